@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.22)
+project(dronecourse VERSION 0.1.0 LANGUAGES C CXX ASM)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# DC_BOARD names the folder under boards/ for cross builds; empty on the host.
+set(DC_BOARD "" CACHE STRING "board folder under boards/ (cross builds only)")
+option(DC_SANITIZE "build host targets with AddressSanitizer and UBSan" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+if(DC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Firmware-side discipline: warnings are errors, no exceptions or RTTI, Eigen never allocates.
+# Applied to everything under hal/, drivers/ and firmware/, on the host as on boards, so the rules
+# are checked by every build and not only by the cross compiler.
+function(dc_firmware_target target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align
+    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
+  target_compile_definitions(${target} PUBLIC EIGEN_NO_MALLOC)
+endfunction()
+
+# Host-side targets (simulator, tools, tests) may use the standard library freely but still build
+# warning-free.
+function(dc_host_target target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+# Adds every immediate subfolder of the current folder that has a CMakeLists.txt, so a new
+# driver, module or test folder needs no edit of a shared list.
+function(dc_add_subdirectories)
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
+  list(SORT children)
+  foreach(child ${children})
+    if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${child} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${child}/CMakeLists.txt)
+      add_subdirectory(${child})
+    endif()
+  endforeach()
+endfunction()
+
+add_subdirectory(hal)
+add_subdirectory(firmware)
+add_subdirectory(drivers)
+
+if(CMAKE_CROSSCOMPILING)
+  if(NOT DC_BOARD)
+    message(FATAL_ERROR "cross build without DC_BOARD: use a board preset (see CMakePresets.json)")
+  endif()
+  add_subdirectory(boards/${DC_BOARD})
+else()
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  # One GoogleTest executable per call; each TEST becomes its own CTest entry.
+  function(dc_add_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    dc_host_target(${name})
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
+  endfunction()
+  add_subdirectory(sim_host)
+  add_subdirectory(tests)
+endif()

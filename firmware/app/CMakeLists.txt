@@ -1,0 +1,1 @@
+# The flight application (task table and object graph).

@@ -1,0 +1,108 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/core/printer.hpp"
+
+namespace core {
+
+enum class ParamType : uint8_t { Float, Int32 };
+
+// One row of a module's static parameter table. Integer parameters keep their bounds in the
+// float fields too (exact up to 2^24, far beyond any node-ID or rate).
+struct ParamDef {
+    const char* name;  // at most ParamRegistry::kMaxNameLength characters, upper case by convention
+    ParamType type;
+    float default_value;
+    float min_value;
+    float max_value;
+    const char* unit;
+    const char* description;
+};
+
+// A parameter's slot in the registry, found once at init so every later read is an array index.
+struct ParamHandle {
+    static constexpr uint16_t kInvalid = 0xFFFF;
+    uint16_t index = kInvalid;
+    bool valid() const { return index != kInvalid; }
+};
+
+enum class ParamSetResult : uint8_t { Ok, UnknownName, OutOfRange, NotANumber, NotAnInteger };
+
+// The parameter table of the whole vehicle. Modules add their static ParamDef arrays at init;
+// values live here. Every accepted change bumps generation(), so a module re-reads its cached
+// values only when something changed.
+class ParamRegistry {
+public:
+    static constexpr size_t kCapacity = 256;
+    static constexpr size_t kMaxNameLength = 16;
+
+    // Adds a table; false (and nothing added) when a name is too long, duplicated, its default is
+    // outside its range, or the registry is full.
+    bool add(const ParamDef* defs, size_t count);
+
+    ParamHandle find(const char* name) const;
+    size_t size() const { return size_; }
+    const ParamDef& def(ParamHandle h) const { return *defs_[h.index]; }
+    ParamHandle at(size_t index) const { return ParamHandle{static_cast<uint16_t>(index)}; }
+
+    float get_float(ParamHandle h) const;
+    int32_t get_int(ParamHandle h) const;
+
+    ParamSetResult set(ParamHandle h, float value);
+    ParamSetResult set(const char* name, float value);
+    // Parses text as the parameter's type; the result says why a value was refused.
+    ParamSetResult set_from_text(const char* name, const char* text);
+
+    void reset(ParamHandle h);
+    void reset_all();
+    bool is_default(ParamHandle h) const;
+
+    uint32_t generation() const { return generation_; }
+
+    // "NAME = VALUE [min .. max] unit: description", one parameter a line.
+    void print(ParamHandle h, Printer& out) const;
+    // A one-line reason for a refused set, naming the allowed range.
+    void explain(ParamSetResult result, const char* name, const char* text, Printer& out) const;
+
+private:
+    union Value {
+        float f;
+        int32_t i;
+    };
+    const ParamDef* defs_[kCapacity] = {};
+    Value values_[kCapacity] = {};
+    size_t size_ = 0;
+    uint32_t generation_ = 1;
+};
+
+// Caches one float parameter and refreshes it when the registry's generation moves on.
+class ParamFloat {
+public:
+    ParamFloat() = default;
+    ParamFloat(const ParamRegistry& registry, const char* name);
+    float get() const { return registry_->get_float(handle_); }
+    bool valid() const { return registry_ != nullptr && handle_.valid(); }
+    ParamHandle handle() const { return handle_; }
+
+private:
+    const ParamRegistry* registry_ = nullptr;
+    ParamHandle handle_;
+};
+
+class ParamInt {
+public:
+    ParamInt() = default;
+    ParamInt(const ParamRegistry& registry, const char* name);
+    int32_t get() const { return registry_->get_int(handle_); }
+    bool valid() const { return registry_ != nullptr && handle_.valid(); }
+
+private:
+    const ParamRegistry* registry_ = nullptr;
+    ParamHandle handle_;
+};
+
+// Matches NAME against a pattern where a trailing or inner '*' matches any run of characters.
+bool param_name_matches(const char* pattern, const char* name);
+
+}  // namespace core
