@@ -1,0 +1,56 @@
+#include "firmware/core/log.hpp"
+
+namespace core {
+namespace {
+
+struct LogState {
+    Printer* sink = nullptr;
+    const hal::Clock* clock = nullptr;
+    LogLevel level = LogLevel::Info;
+    uint32_t counts[4] = {};
+};
+
+LogState& state() {
+    static LogState s;
+    return s;
+}
+
+const char* tag(LogLevel level) {
+    switch (level) {
+        case LogLevel::Debug: return "DEBUG";
+        case LogLevel::Info: return "INFO";
+        case LogLevel::Warn: return "WARN";
+        case LogLevel::Error: return "ERROR";
+        default: return "";
+    }
+}
+
+}  // namespace
+
+void Log::attach(Printer* sink, const hal::Clock* clock) {
+    state().sink = sink;
+    state().clock = clock;
+}
+
+void Log::set_level(LogLevel level) { state().level = level; }
+LogLevel Log::level() { return state().level; }
+
+uint32_t Log::count(LogLevel level) {
+    return level < LogLevel::Off ? state().counts[static_cast<int>(level)] : 0;
+}
+
+void Log::write(LogLevel level, const char* module, const char* fmt, ...) {
+    LogState& s = state();
+    if (level >= LogLevel::Off) return;
+    ++s.counts[static_cast<int>(level)];
+    if (s.sink == nullptr || level < s.level) return;
+    double t = s.clock ? static_cast<double>(s.clock->now_us()) * 1e-6 : 0.0;
+    s.sink->printf("[%9.3f] %-5s %s: ", t, tag(level), module);
+    va_list args;
+    va_start(args, fmt);
+    s.sink->vprintf(fmt, args);
+    va_end(args);
+    s.sink->write("\n", 1);
+}
+
+}  // namespace core
