@@ -1,0 +1,92 @@
+#include "sim_host/world/world.hpp"
+
+#include <cstdint>
+
+namespace sim {
+
+World::World(const WorldConfig& config) : config_(config) {
+    // ODE counts its initialisations, so several worlds (one per test) may coexist.
+    dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+    world_ = dWorldCreate();
+    // A simple space tests every pair in insertion order: with a handful of geometries it is as
+    // fast as a hash space, and its order never depends on memory addresses, which keeps runs
+    // bit-reproducible.
+    space_ = dSimpleSpaceCreate(nullptr);
+    contact_group_ = dJointGroupCreate(0);
+    dWorldSetGravity(world_, 0, 0, -config_.gravity_m_s2);  // ENU: gravity along -z
+    dWorldSetAutoDisableFlag(world_, 0);
+    // Ground plane z = 0 (ENU), normal up: the solid half-space is below it.
+    ground_ = dCreatePlane(space_, 0, 0, 1, 0);
+    tag(ground_, BodyKind::Ground);
+}
+
+World::~World() {
+    dJointGroupDestroy(contact_group_);
+    dSpaceDestroy(space_);  // destroys the geometries still in it
+    dWorldDestroy(world_);
+    dCloseODE();
+}
+
+void World::tag(dGeomID geom, BodyKind kind) {
+    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<uintptr_t>(kind)));
+}
+
+BodyKind World::kind_of(dGeomID geom) {
+    return static_cast<BodyKind>(reinterpret_cast<uintptr_t>(dGeomGetData(geom)));
+}
+
+void World::step() {
+    contacts_.clear();
+    for (auto& row : touching_) row.fill(false);
+    dSpaceCollide(space_, this, &World::near_callback);
+    dWorldStep(world_, dt());
+    dJointGroupEmpty(contact_group_);
+    time_us_ += config_.step_us;
+    ++steps_;
+}
+
+bool World::touching(BodyKind a, BodyKind b) const {
+    return touching_[static_cast<size_t>(a)][static_cast<size_t>(b)];
+}
+
+void World::near_callback(void* data, dGeomID g1, dGeomID g2) {
+    static_cast<World*>(data)->collide_pair(g1, g2);
+}
+
+namespace {
+bool is_dynamic(dBodyID body) { return body != nullptr && !dBodyIsKinematic(body); }
+}  // namespace
+
+void World::collide_pair(dGeomID g1, dGeomID g2) {
+    dBodyID b1 = dGeomGetBody(g1);
+    dBodyID b2 = dGeomGetBody(g2);
+    // Static and kinematic geometries move by decree: contacts between them would do nothing.
+    if (!is_dynamic(b1) && !is_dynamic(b2)) return;
+    if (b1 == b2) return;
+
+    constexpr int kMaxContacts = 16;
+    dContact contact[kMaxContacts];
+    const int limit = config_.contact.max_per_pair < kMaxContacts ? config_.contact.max_per_pair
+                                                                  : kMaxContacts;
+    const int n = dCollide(g1, g2, limit, &contact[0].geom, sizeof(dContact));
+    if (n <= 0) return;
+
+    const BodyKind k1 = kind_of(g1);
+    const BodyKind k2 = kind_of(g2);
+    touching_[static_cast<size_t>(k1)][static_cast<size_t>(k2)] = true;
+    touching_[static_cast<size_t>(k2)][static_cast<size_t>(k1)] = true;
+    for (int i = 0; i < n; ++i) {
+        dSurfaceParameters& s = contact[i].surface;
+        s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+        s.mu = config_.contact.friction;
+        s.soft_erp = config_.contact.soft_erp;
+        s.soft_cfm = config_.contact.soft_cfm;
+        dJointID joint = dJointCreateContact(world_, contact_group_, &contact[i]);
+        dJointAttach(joint, b1, b2);
+        contacts_.push_back(ContactPoint{k1, k2, enu_to_ned(from_ode(contact[i].geom.pos)),
+                                         contact[i].geom.depth});
+    }
+}
+
+}  // namespace sim
