@@ -35,6 +35,7 @@ struct Board {
     Gimbal& gimbal;
     IoService& io;
     CanNetworkStatus* can_status;
+    const char* name = "unnamed board";  // printed in the boot banner
 };
 
 }  // namespace hal

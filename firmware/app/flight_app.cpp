@@ -1,0 +1,69 @@
+#include "firmware/app/flight_app.hpp"
+
+#include "firmware/app/task_table.hpp"
+#include "firmware/core/log.hpp"
+
+namespace app {
+namespace {
+
+// One task table for the one application object a process has.
+core::TaskDef g_tasks[core::Scheduler::kMaxTasks];
+
+}  // namespace
+
+FlightApp::FlightApp(hal::Board& board)
+    : board_(board),
+      printer_(board.console),
+      storage_(params_, board.param_store),
+      scheduler_(board.clock, 250),
+      console_(board.console, printer_),
+      builtin_{params_, storage_, topics_, scheduler_, board.can_status} {}
+
+bool FlightApp::init() {
+    core::Log::attach(&printer_, &board_.clock);
+    if (!params_.add(kSystemParams, kSystemParamCount)) {
+        DC_LOG_ERROR("app", "system parameter table rejected");
+        return false;
+    }
+    load_report_ = storage_.load();
+    if (load_report_.status == core::ParamLoadReport::Status::Loaded ||
+        load_report_.status == core::ParamLoadReport::Status::Empty) {
+        DC_LOG_INFO("params", "%s (%u applied, %u unknown, %u out of range)",
+                    core::ParamStorage::describe(load_report_.status), load_report_.applied, load_report_.unknown,
+                    load_report_.rejected);
+    } else {
+        DC_LOG_WARN("params", "%s", core::ParamStorage::describe(load_report_.status));
+    }
+    core::Log::set_level(static_cast<core::LogLevel>(params_.get_int(params_.find("SYS_LOG_LEVEL"))));
+    scheduler_.set_base_rate(static_cast<uint32_t>(params_.get_int(params_.find("SCHED_RATE_HZ"))));
+    return true;
+}
+
+bool FlightApp::start() {
+    size_t n = build_task_table(*this, g_tasks, core::Scheduler::kMaxTasks);
+    if (n == 0 || !scheduler_.set_tasks(g_tasks, n)) {
+        DC_LOG_ERROR("app", "task table rejected (too many tasks or a rate above %lu Hz)",
+                     static_cast<unsigned long>(scheduler_.base_rate_hz()));
+        return false;
+    }
+    if (!core::add_builtin_commands(console_, builtin_)) {
+        DC_LOG_ERROR("app", "console command table full");
+        return false;
+    }
+    printer_.printf("dronecourse firmware on %s: %u tasks at %lu Hz, %u parameters, %u topics\n", board_.name,
+                    static_cast<unsigned>(n), static_cast<unsigned long>(scheduler_.base_rate_hz()),
+                    static_cast<unsigned>(params_.size()), static_cast<unsigned>(topics_.size()));
+    printer_.print("nsh> ");
+    started_ = true;
+    return true;
+}
+
+void FlightApp::tick() {
+    if (started_) scheduler_.tick();
+}
+
+void FlightApp::run_io() { board_.io.service(board_.clock.now_us()); }
+
+void FlightApp::run_console() { console_.poll(); }
+
+}  // namespace app

@@ -1,0 +1,59 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/app/system_params.hpp"
+#include "firmware/core/builtin_commands.hpp"
+#include "firmware/core/console.hpp"
+#include "firmware/core/param_storage.hpp"
+#include "firmware/core/params.hpp"
+#include "firmware/core/scheduler.hpp"
+#include "firmware/core/topic.hpp"
+#include "hal/board.hpp"
+
+namespace app {
+
+// The whole flight application: one object, built once by a board's main() (or the SITL's) around
+// the hal::Board it is handed. Start-up is three steps so that main() can register its drivers'
+// parameters and read them back before the first tick:
+//   FlightApp app(board);
+//   app.params().add(driver_params, n);   // optional
+//   app.init();                           // firmware parameters + `param load` from the store
+//   ... configure drivers from app.params() ...
+//   app.start();                          // task table, banner, prompt
+//   loop: app.tick() once per base period (app.base_rate_hz())
+class FlightApp {
+public:
+    explicit FlightApp(hal::Board& board);
+    FlightApp(const FlightApp&) = delete;
+    FlightApp& operator=(const FlightApp&) = delete;
+
+    bool init();
+    bool start();
+    void tick();
+
+    core::ParamRegistry& params() { return params_; }
+    core::Console& console() { return console_; }
+    core::Printer& printer() { return printer_; }
+    core::Scheduler& scheduler() { return scheduler_; }
+    core::TopicList& topics() { return topics_; }
+    uint32_t base_rate_hz() const { return scheduler_.base_rate_hz(); }
+    const core::ParamLoadReport& load_report() const { return load_report_; }
+
+    // Task bodies (public so the static task table can bind them).
+    void run_io();
+    void run_console();
+
+private:
+    hal::Board& board_;
+    core::SerialPrinter printer_;
+    core::ParamRegistry params_;
+    core::ParamStorage storage_;
+    core::TopicList topics_;
+    core::Scheduler scheduler_;
+    core::Console console_;
+    core::BuiltinContext builtin_;
+    core::ParamLoadReport load_report_;
+    bool started_ = false;
+};
+
+}  // namespace app

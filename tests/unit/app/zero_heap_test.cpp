@@ -1,0 +1,33 @@
+#include <gtest/gtest.h>
+
+#include "alloc_counter.hpp"
+#include "fake_board.hpp"
+#include "firmware/app/flight_app.hpp"
+
+// The firmware allocates nothing once started: 10 000 ticks of the full task table, with console
+// traffic, under a counting allocator.
+TEST(ZeroHeap, NoAllocationAcrossTenThousandTicks) {
+    FakeBoard fb;
+    app::FlightApp flight(fb.board);
+    ASSERT_TRUE(flight.init());
+    ASSERT_TRUE(flight.start());
+    fb.serial.input = "param show\nlistener\ntop\nparam set SYS_LOG_LEVEL 2\nbogus command\n";
+    fb.serial.output.reserve(1 << 20);  // the fake's own capture buffer must not count
+
+    // Proves the counter works before trusting a zero from it.
+    // (Direct calls: a new-expression may legally be optimised away.)
+    alloc_counter::start();
+    void* volatile probe = ::operator new(16);
+    ::operator delete(probe);
+    ASSERT_EQ(alloc_counter::stop(), 1u);
+
+    alloc_counter::start();
+    for (int k = 0; k < 10000; ++k) {
+        flight.tick();
+        fb.advance_us(4000);
+    }
+    size_t allocations = alloc_counter::stop();
+    EXPECT_EQ(allocations, 0u);
+    EXPECT_GT(fb.serial.output.size(), 100u);
+    EXPECT_EQ(flight.scheduler().stats(0).runs, 10000u);
+}
