@@ -13,7 +13,8 @@ option(DC_SANITIZE "build host targets with AddressSanitizer and UBSan" OFF)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 if(DC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # vptr checks need RTTI, which firmware targets are built without.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

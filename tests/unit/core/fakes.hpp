@@ -21,7 +21,7 @@ struct FakeSerial : hal::Serial {
     std::string output;
     size_t read(uint8_t* dst, size_t max_len) override {
         size_t n = std::min(max_len, input.size() - read_pos);
-        std::memcpy(dst, input.data() + read_pos, n);
+        if (n > 0) std::memcpy(dst, input.data() + read_pos, n);
         read_pos += n;
         return n;
     }
@@ -38,7 +38,7 @@ struct RamParamStore : hal::ParamStore {
     size_t capacity() const override { return cap; }
     size_t read(uint8_t* dst, size_t max_len) override {
         size_t n = std::min(max_len, bytes.size());
-        std::memcpy(dst, bytes.data(), n);
+        if (n > 0) std::memcpy(dst, bytes.data(), n);
         return n;
     }
     bool write(const uint8_t* src, size_t len) override {
