@@ -1,0 +1,158 @@
+#include "sim_host/sitl/options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace sitl {
+namespace {
+
+bool parse_u64(const char* text, uint64_t& out) {
+    if (text == nullptr || *text == '\0' || *text == '-') return false;
+    char* end = nullptr;
+    errno = 0;
+    unsigned long long v = std::strtoull(text, &end, 10);
+    if (*end != '\0' || errno == ERANGE) return false;
+    out = v;
+    return true;
+}
+
+bool parse_seconds(const char* text, double& out) {
+    if (text == nullptr || *text == '\0') return false;
+    char* end = nullptr;
+    double v = std::strtod(text, &end);
+    if (*end != '\0' || !std::isfinite(v) || v <= 0) return false;
+    out = v;
+    return true;
+}
+
+}  // namespace
+
+const char* mission_name(MissionKind kind) {
+    switch (kind) {
+        case MissionKind::Full: return "full";
+        case MissionKind::Waypoints: return "waypoints";
+        case MissionKind::SonarLanding: return "sonar_landing";
+        case MissionKind::TargetFollowing: return "target_following";
+        case MissionKind::Hover: return "hover";
+    }
+    return "?";
+}
+
+const char* usage_text() {
+    return "usage: dronecourse-sitl [--mission full|waypoints|sonar_landing|target_following|hover]\n"
+           "                        [--seed N] [--batch N] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
+           "                        [--log FILE.csv] [--capture FILE.pcap|-] [--candump FILE.log|-]\n"
+           "                        [--can virtual|socketcan:IFACE] [--realtime] [--console] [--json]\n"
+           "Flies the mission in the simulator (headless, lockstep, as fast as the CPU allows) and prints\n"
+           "a summary. Exit status: 0 mission succeeded, 1 mission failed, 2 bad usage.\n"
+           "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n";
+}
+
+bool parse_options(int argc, const char* const* argv, Options& out, std::string& error) {
+    auto need_value = [&](int& i, const char* name) -> const char* {
+        if (i + 1 >= argc) {
+            error = std::string(name) + " needs a value";
+            return nullptr;
+        }
+        return argv[++i];
+    };
+    for (int i = 1; i < argc; ++i) {
+        const char* a = argv[i];
+        if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
+            out.help = true;
+        } else if (std::strcmp(a, "--mission") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            const MissionKind kinds[] = {MissionKind::Full, MissionKind::Waypoints, MissionKind::SonarLanding,
+                                         MissionKind::TargetFollowing, MissionKind::Hover};
+            bool found = false;
+            for (MissionKind k : kinds) {
+                if (std::strcmp(v, mission_name(k)) == 0) {
+                    out.mission = k;
+                    found = true;
+                }
+            }
+            if (!found) {
+                error = std::string("unknown mission '") + v +
+                        "' (full, waypoints, sonar_landing, target_following, hover)";
+                return false;
+            }
+        } else if (std::strcmp(a, "--seed") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            if (!parse_u64(v, out.seed)) {
+                error = std::string("--seed takes a non-negative integer, not '") + v + "'";
+                return false;
+            }
+        } else if (std::strcmp(a, "--batch") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            uint64_t n = 0;
+            if (!parse_u64(v, n) || n == 0 || n > 100000) {
+                error = std::string("--batch takes a count from 1 to 100000, not '") + v + "'";
+                return false;
+            }
+            out.batch = static_cast<uint32_t>(n);
+        } else if (std::strcmp(a, "--set") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            const char* eq = std::strchr(v, '=');
+            if (eq == nullptr || eq == v || eq[1] == '\0') {
+                error = std::string("--set takes NAME=VALUE, not '") + v + "'";
+                return false;
+            }
+            out.sets.emplace_back(std::string(v, eq), std::string(eq + 1));
+        } else if (std::strcmp(a, "--time-limit") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            if (!parse_seconds(v, out.time_limit_s)) {
+                error = std::string("--time-limit takes a positive number of seconds, not '") + v + "'";
+                return false;
+            }
+        } else if (std::strcmp(a, "--log") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            out.log_path = v;
+        } else if (std::strcmp(a, "--capture") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            out.capture_path = v;
+        } else if (std::strcmp(a, "--candump") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            out.candump_path = v;
+        } else if (std::strcmp(a, "--can") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            if (std::strcmp(v, "virtual") != 0 && (std::strncmp(v, "socketcan:", 10) != 0 || v[10] == '\0')) {
+                error = std::string("--can takes virtual or socketcan:IFACE, not '") + v + "'";
+                return false;
+            }
+            out.can_backend = v;
+        } else if (std::strcmp(a, "--realtime") == 0) {
+            out.realtime = true;
+        } else if (std::strcmp(a, "--console") == 0) {
+            out.console = true;
+            out.realtime = true;  // a person types at human speed
+        } else if (std::strcmp(a, "--json") == 0) {
+            out.json = true;
+        } else {
+            error = std::string("unknown option '") + a + "' (try --help)";
+            return false;
+        }
+    }
+    if (out.batch > 1 && (out.console || !out.log_path.empty() || !out.capture_path.empty() ||
+                          !out.candump_path.empty())) {
+        error = "--batch cannot be combined with --console, --log, --capture or --candump";
+        return false;
+    }
+    if (out.capture_path == "-" && out.candump_path == "-") {
+        error = "--capture - and --candump - cannot both write to standard output";
+        return false;
+    }
+    return true;
+}
+
+}  // namespace sitl

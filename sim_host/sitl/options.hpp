@@ -1,0 +1,34 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace sitl {
+
+enum class MissionKind { Full, Waypoints, SonarLanding, TargetFollowing, Hover };
+
+const char* mission_name(MissionKind kind);
+
+struct Options {
+    MissionKind mission = MissionKind::Full;
+    uint64_t seed = 1;
+    uint32_t batch = 1;
+    std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
+    double time_limit_s = 0;  // 0: the mission's own default
+    std::string log_path;
+    std::string capture_path;  // pcap, "-" for stdout
+    std::string candump_path;  // candump -L, "-" for stdout
+    std::string can_backend = "virtual";  // or "socketcan:IFACE"
+    bool realtime = false;
+    bool console = false;
+    bool json = false;
+    bool help = false;
+};
+
+// Parses argv; on failure returns false with a one-line message naming the offending word.
+bool parse_options(int argc, const char* const* argv, Options& out, std::string& error);
+
+const char* usage_text();
+
+}  // namespace sitl
