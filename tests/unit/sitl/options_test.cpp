@@ -71,3 +71,38 @@ TEST(SitlOptions, BadWordsAreNamed) {
         EXPECT_NE(e.find(c.expect), std::string::npos) << "got: " << e;
     }
 }
+
+#include "sim_host/sitl/run_result.hpp"
+
+TEST(SitlSummary, JsonIsValidAndCarriesTheNumbers) {
+    sitl::RunResult r;
+    r.seed = 7;
+    r.success = false;
+    r.failure_reason = "lost \"track\"\n";
+    r.phases.push_back({"waypoints", true, true, 1.0, 40.5, "3/3"});
+    r.platform_touchdown_error_m = 0.125;
+    r.sim_time_s = 100;
+    r.wall_time_s = 4;
+    std::string j = sitl::format_json(r);
+    EXPECT_NE(j.find("\"seed\":7"), std::string::npos);
+    EXPECT_NE(j.find("\"failure_reason\":\"lost \\\"track\\\"\\n\""), std::string::npos) << j;
+    EXPECT_NE(j.find("\"platform_touchdown_error_m\":0.1250"), std::string::npos);
+    EXPECT_NE(j.find("\"truck_touchdown_offset_m\":null"), std::string::npos);
+    EXPECT_NE(j.find("\"real_time_factor\":25.00"), std::string::npos);
+    EXPECT_EQ(j.find('\n'), std::string::npos);
+    std::string text = sitl::format_summary(r);
+    EXPECT_NE(text.find("FAILED"), std::string::npos);
+    EXPECT_NE(text.find("real-time factor 25.0"), std::string::npos);
+}
+
+TEST(SitlSummary, BatchTableCountsPhaseSuccess) {
+    std::vector<sitl::RunResult> runs(4);
+    for (int k = 0; k < 4; ++k) {
+        runs[k].seed = static_cast<uint64_t>(k + 1);
+        runs[k].success = k != 2;
+        runs[k].phases.push_back({"sonar_landing", true, k != 2, 0, 1, ""});
+    }
+    std::string t = sitl::format_batch_table(runs);
+    EXPECT_NE(t.find("sonar_landing        3/4    75.0 %"), std::string::npos) << t;
+    EXPECT_NE(t.find("mission              3/4    75.0 %"), std::string::npos) << t;
+}

@@ -1,0 +1,132 @@
+#include "sim_host/sitl/run_result.hpp"
+
+#include <cstdio>
+#include <map>
+
+namespace sitl {
+namespace {
+
+std::string number(double v, int decimals = 3) {
+    if (!std::isfinite(v)) return "null";
+    char buf[64];
+    std::snprintf(buf, sizeof(buf), "%.*f", decimals, v);
+    return buf;
+}
+
+std::string metric(double v, const char* unit) {
+    if (!std::isfinite(v)) return "-";
+    return number(v, 3) + " " + unit;
+}
+
+}  // namespace
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\r': out += "\\r"; break;
+            case '\t': out += "\\t"; break;
+            default:
+                if (c < 0x20) {
+                    char buf[8];
+                    std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+                    out += buf;
+                } else {
+                    out += static_cast<char>(c);
+                }
+        }
+    }
+    return out + "\"";
+}
+
+std::string format_summary(const RunResult& r) {
+    std::string out;
+    char line[512];
+    std::snprintf(line, sizeof(line), "mission %s, seed %llu: %s%s%s\n", mission_name(r.mission),
+                  static_cast<unsigned long long>(r.seed), r.success ? "SUCCESS" : "FAILED",
+                  r.success ? "" : " - ", r.success ? "" : r.failure_reason.c_str());
+    out += line;
+    for (const PhaseResult& p : r.phases) {
+        std::string when = p.reached ? number(p.start_s, 1) + " s .. " + number(p.end_s, 1) + " s" : "not reached";
+        std::snprintf(line, sizeof(line), "  %-18s %-8s %-24s %s\n", p.name.c_str(),
+                      !p.reached ? "-" : p.success ? "ok" : "FAILED", when.c_str(), p.detail.c_str());
+        out += line;
+    }
+    std::snprintf(line, sizeof(line),
+                  "  platform touchdown error %s; cargo-bed touchdown offset %s; tracking RMS error %s",
+                  metric(r.platform_touchdown_error_m, "m").c_str(), metric(r.truck_touchdown_offset_m, "m").c_str(),
+                  metric(r.tracking_rms_m, "m").c_str());
+    out += line;
+    if (std::isfinite(r.hover_max_error_m)) out += "; hover max error " + metric(r.hover_max_error_m, "m");
+    out += "\n";
+    std::snprintf(line, sizeof(line), "  simulated %.1f s in %.2f s wall time: real-time factor %.1f (%llu ticks)\n",
+                  r.sim_time_s, r.wall_time_s, r.real_time_factor(), static_cast<unsigned long long>(r.ticks));
+    out += line;
+    return out;
+}
+
+std::string format_json(const RunResult& r) {
+    std::string out = "{";
+    out += "\"mission\":" + json_string(mission_name(r.mission));
+    out += ",\"seed\":" + std::to_string(r.seed);
+    out += std::string(",\"success\":") + (r.success ? "true" : "false");
+    out += ",\"failure_reason\":" + json_string(r.failure_reason);
+    out += ",\"phases\":[";
+    for (size_t k = 0; k < r.phases.size(); ++k) {
+        const PhaseResult& p = r.phases[k];
+        if (k) out += ",";
+        out += "{\"name\":" + json_string(p.name) + ",\"reached\":" + (p.reached ? "true" : "false") +
+               ",\"success\":" + (p.success ? "true" : "false") + ",\"start_s\":" + number(p.start_s) +
+               ",\"end_s\":" + number(p.end_s) + ",\"detail\":" + json_string(p.detail) + "}";
+    }
+    out += "]";
+    out += ",\"platform_touchdown_error_m\":" + number(r.platform_touchdown_error_m, 4);
+    out += ",\"truck_touchdown_offset_m\":" + number(r.truck_touchdown_offset_m, 4);
+    out += ",\"tracking_rms_m\":" + number(r.tracking_rms_m, 4);
+    out += ",\"hover_max_error_m\":" + number(r.hover_max_error_m, 4);
+    out += ",\"sim_time_s\":" + number(r.sim_time_s) + ",\"wall_time_s\":" + number(r.wall_time_s) +
+           ",\"real_time_factor\":" + number(r.real_time_factor(), 2) + ",\"ticks\":" + std::to_string(r.ticks);
+    out += "}";
+    return out;
+}
+
+std::string format_batch_table(const std::vector<RunResult>& runs) {
+    std::string out;
+    char line[512];
+    std::snprintf(line, sizeof(line), "%-8s %-8s %10s %10s %10s %8s  %s\n", "seed", "result", "platform_m", "truck_m",
+                  "track_rms", "sim_s", "failure");
+    out += line;
+    std::vector<std::string> order;
+    std::map<std::string, std::pair<int, int>> phase_counts;  // name -> (successes, runs)
+    int successes = 0;
+    for (const RunResult& r : runs) {
+        std::snprintf(line, sizeof(line), "%-8llu %-8s %10s %10s %10s %8.1f  %s\n",
+                      static_cast<unsigned long long>(r.seed), r.success ? "ok" : "FAILED",
+                      number(r.platform_touchdown_error_m, 3).c_str(), number(r.truck_touchdown_offset_m, 3).c_str(),
+                      number(r.tracking_rms_m, 3).c_str(), r.sim_time_s, r.failure_reason.c_str());
+        out += line;
+        successes += r.success ? 1 : 0;
+        for (const PhaseResult& p : r.phases) {
+            if (!phase_counts.count(p.name)) order.push_back(p.name);
+            auto& c = phase_counts[p.name];
+            c.first += p.success ? 1 : 0;
+            c.second += 1;
+        }
+    }
+    out += "success rate per phase:\n";
+    for (const std::string& name : order) {
+        const auto& c = phase_counts[name];
+        std::snprintf(line, sizeof(line), "  %-18s %3d/%-3d %5.1f %%\n", name.c_str(), c.first, c.second,
+                      c.second ? 100.0 * c.first / c.second : 0.0);
+        out += line;
+    }
+    std::snprintf(line, sizeof(line), "  %-18s %3d/%-3zu %5.1f %%\n", "mission", successes, runs.size(),
+                  runs.empty() ? 0.0 : 100.0 * successes / static_cast<double>(runs.size()));
+    out += line;
+    return out;
+}
+
+}  // namespace sitl

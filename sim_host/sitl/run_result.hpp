@@ -1,0 +1,46 @@
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sim_host/sitl/options.hpp"
+
+namespace sitl {
+
+struct PhaseResult {
+    std::string name;       // "takeoff", "waypoints", "sonar_landing", ...
+    bool reached = false;   // the phase started
+    bool success = false;
+    double start_s = NAN;
+    double end_s = NAN;
+    std::string detail;     // why it failed, or a short measurement
+};
+
+// What one flight produced, measured against the simulator's truth.
+struct RunResult {
+    uint64_t seed = 0;
+    MissionKind mission = MissionKind::Full;
+    bool success = false;
+    std::string failure_reason;
+    std::vector<PhaseResult> phases;
+    double platform_touchdown_error_m = NAN;  // touchdown point to platform centre, horizontal
+    double truck_touchdown_offset_m = NAN;    // touchdown point to cargo-bed centre, horizontal
+    double tracking_rms_m = NAN;              // filtered target estimate vs truck truth
+    double hover_max_error_m = NAN;           // hover mission: worst distance from the hold point
+    double sim_time_s = 0;
+    double wall_time_s = 0;
+    uint64_t ticks = 0;
+    double real_time_factor() const { return wall_time_s > 0 ? sim_time_s / wall_time_s : 0; }
+};
+
+// Human summary of one run (several lines).
+std::string format_summary(const RunResult& r);
+// The same as one JSON object on one line.
+std::string format_json(const RunResult& r);
+// A batch: one row per seed, then the success rate of each phase.
+std::string format_batch_table(const std::vector<RunResult>& runs);
+// Escapes a string for a JSON string literal (quotes included).
+std::string json_string(const std::string& s);
+
+}  // namespace sitl
