@@ -1,0 +1,78 @@
+#include "boards/common/systick_clock.hpp"
+
+#include "boards/common/cortex_m.hpp"
+
+namespace boards {
+
+using namespace cortex_m;
+
+SysTickClock::SysTickClock(uint32_t core_hz, uint32_t tick_hz)
+    : core_hz_(core_hz), tick_hz_(tick_hz), reload_(core_hz / tick_hz - 1 > kSysTickMaxReload ? kSysTickMaxReload : core_hz / tick_hz - 1) {}
+
+void SysTickClock::start() {
+    // Cycle counter: enable it, then check that it both exists and moves.
+    reg(kDemcr) |= kDemcrTrcena;
+    if ((reg(kDwtCtrl) & kDwtCtrlNoCycCnt) == 0) {
+        reg(kDwtCyccnt) = 0;
+        reg(kDwtCtrl) |= kDwtCtrlCyccntena;
+        const uint32_t first = reg(kDwtCyccnt);
+        for (volatile int i = 0; i < 100; ++i) {
+        }
+        use_dwt_ = reg(kDwtCyccnt) != first;
+    }
+    dwt_last_ = use_dwt_ ? reg(kDwtCyccnt) : 0;
+
+    reg(kSysTickRvr) = reload_ > kSysTickMaxReload ? kSysTickMaxReload : reload_;
+    reg(kSysTickCvr) = 0;
+    // SysTick gets the lowest priority of the system handlers used: UART and CAN receive
+    // interrupts must preempt it.
+    reg(kScbShpr3) = (reg(kScbShpr3) & 0x00FFFFFFu) | (0xF0u << 24);
+    reg(kSysTickCsr) = kSysTickCsrEnable | kSysTickCsrTickInt | kSysTickCsrProcessorClock;
+}
+
+void SysTickClock::on_tick() {
+    ticks_ = ticks_ + 1;
+    if (use_dwt_) (void)profile_ns();  // keeps the 64-bit extension in step with the wraps
+}
+
+namespace {
+// a * b / d without overflowing 64 bits for any a we meet (b, d < 2^32).
+uint64_t scale(uint64_t a, uint32_t b, uint32_t d) {
+    return (a / d) * b + (a % d) * b / d;
+}
+}  // namespace
+
+SysTickClock::Reading SysTickClock::read() const {
+    // A tick may have wrapped the counter without the handler having run yet (interrupts off, or
+    // a higher-priority handler is reading the clock). The pending bit tells; the count is
+    // re-read after seeing it so that it belongs to the new period.
+    for (;;) {
+        const uint32_t t0 = ticks_;
+        const uint32_t before = reg(kSysTickCvr);
+        const bool pending = (reg(kScbIcsr) & kScbIcsrPendstset) != 0;
+        const uint32_t after = reg(kSysTickCvr);
+        if (ticks_ != t0) continue;  // the handler ran in between: start over
+        if (pending) return Reading{static_cast<uint64_t>(t0) + 1, reload_ - after};
+        return Reading{t0, reload_ - before};
+    }
+}
+
+uint64_t SysTickClock::now_us() const {
+    const Reading r = read();
+    return scale(r.ticks, 1000000u, tick_hz_) + scale(r.cycles_in_tick, 1000000u, core_hz_);
+}
+
+uint64_t SysTickClock::profile_ns() const {
+    if (!use_dwt_) {
+        const Reading r = read();
+        return scale(r.ticks, 1000000000u, tick_hz_) + scale(r.cycles_in_tick, 1000000000u, core_hz_);
+    }
+    InterruptLock lock;
+    const uint32_t now = reg(kDwtCyccnt);
+    if (now < dwt_last_) ++dwt_high_;
+    dwt_last_ = now;
+    const uint64_t cycles = (static_cast<uint64_t>(dwt_high_) << 32) | now;
+    return scale(cycles, 1000000000u, core_hz_);
+}
+
+}  // namespace boards

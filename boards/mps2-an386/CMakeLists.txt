@@ -1,0 +1,12 @@
+# MPS2 AN386: the Cortex-M4F board that qemu-system-arm -M mps2-an386 emulates.
+add_subdirectory(${PROJECT_SOURCE_DIR}/boards/common ${CMAKE_BINARY_DIR}/boards/common)
+
+add_executable(dronecourse-mps2-an386
+  cmsdk_uart.cpp
+  main.cpp
+  vectors.cpp
+)
+target_link_libraries(dronecourse-mps2-an386 PRIVATE dc_board_common)
+dc_firmware_target(dronecourse-mps2-an386)
+# SSRAM1 (4 MiB) stands in for flash; SSRAM2/3 (4 MiB) is RAM.
+dc_board_image(dronecourse-mps2-an386 ${CMAKE_CURRENT_SOURCE_DIR}/linker.ld 4096 4096)

@@ -1,0 +1,43 @@
+// Vector table of the MPS2 AN386 (Cortex-M4F, 32 external interrupts in QEMU's model; UART0
+// receive is IRQ 0 and transmit IRQ 1, per the AN386 application note).
+#include <cstdint>
+
+#include "boards/common/startup.hpp"
+
+extern "C" {
+extern uint32_t _estack;
+void board_systick_handler();
+void board_uart0_rx_handler();
+void board_uart0_tx_handler();
+}
+
+namespace {
+using Handler = void (*)();
+constexpr int kExternalIrqs = 32;
+constexpr int kSystemVectors = 16;
+}  // namespace
+
+#define FAULT reinterpret_cast<Handler>(&dc_fault_handler)
+
+extern "C" __attribute__((section(".isr_vector"), used)) const Handler dc_vector_table[kSystemVectors + kExternalIrqs] = {
+    reinterpret_cast<Handler>(&_estack),
+    reinterpret_cast<Handler>(&dc_reset_handler),
+    FAULT,  // NMI
+    FAULT,  // HardFault
+    FAULT,  // MemManage
+    FAULT,  // BusFault
+    FAULT,  // UsageFault
+    nullptr, nullptr, nullptr, nullptr,
+    FAULT,  // SVCall (unused)
+    FAULT,  // DebugMonitor
+    nullptr,
+    FAULT,  // PendSV (unused)
+    &board_systick_handler,
+    // External interrupts.
+    &board_uart0_rx_handler,  // 0  UART0 RX
+    &board_uart0_tx_handler,  // 1  UART0 TX
+    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 2..9
+    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 10..19
+    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 20..29
+    FAULT, FAULT,  // 30..31
+};

@@ -1,0 +1,161 @@
+#!/usr/bin/env python3
+"""QEMU boot test of the mps2-an386 image: boots it under qemu-system-arm with UART0 on the
+process's stdin/stdout, waits for the banner and the prompt, then talks to the console:
+
+  param show              -> a listing whose rows parse as "NAME = VALUE [MIN .. MAX] ..." and
+                             whose summary line counts exactly those rows
+  param set NAME MAX+1    -> refused, naming the allowed range
+  param set NAME OTHER    -> accepted; param show NAME then shows OTHER, marked changed
+  param save, param reset, param load -> the default comes back, then the saved value
+  no_such_command         -> a one-line error
+
+Every wait has a bound (a hang guard, not a performance assertion); QEMU is killed at the end
+whatever happens. Exit 0 pass, 1 fail, 77 skipped (image not built).
+"""
+import argparse
+import os
+import re
+import select
+import subprocess
+import sys
+import time
+
+PARAM_ROW = re.compile(r"^(\*)?\s*([A-Z0-9_]+)\s+=\s+(\S+)\s+\[(\S+) \.\. (\S+)\]")
+SUMMARY = re.compile(r"(\d+) of (\d+) parameters")
+
+
+class Qemu:
+    def __init__(self, qemu, elf, log):
+        self.log = log
+        self.proc = subprocess.Popen(
+            [qemu, "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-serial", "stdio",
+             "-kernel", elf],
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0)
+        self.buffer = ""
+
+    def send(self, line):
+        self.log.write(">>> %s\n" % line)
+        # Typed one character at a time, as a terminal would, with CR as the line end.
+        self.proc.stdin.write((line + "\r").encode())
+        self.proc.stdin.flush()
+
+    def expect(self, pattern, timeout_s):
+        """Reads until pattern (regex) matches the output since the last expect; returns the
+        text up to and including the match."""
+        rx = re.compile(pattern, re.M)
+        deadline = time.monotonic() + timeout_s
+        while True:
+            m = rx.search(self.buffer)
+            if m:
+                text = self.buffer[:m.end()]
+                self.buffer = self.buffer[m.end():]
+                return text, m
+            left = deadline - time.monotonic()
+            if left <= 0 or self.proc.poll() is not None:
+                raise TimeoutError("no %r within %.0f s; got:\n%s" % (pattern, timeout_s, self.buffer))
+            ready, _, _ = select.select([self.proc.stdout], [], [], min(left, 0.5))
+            if ready:
+                chunk = os.read(self.proc.stdout.fileno(), 4096).decode(errors="replace")
+                if not chunk:
+                    continue
+                self.log.write(chunk)
+                self.log.flush()
+                self.buffer += chunk.replace("\r\n", "\n")
+
+    def close(self):
+        if self.proc.poll() is None:
+            self.proc.kill()
+        self.proc.wait(timeout=10)
+
+
+def pick_other_value(value, lo, hi):
+    """A legal value different from the current one, in the parameter's own notation."""
+    is_int = all(re.fullmatch(r"-?\d+", v) for v in (value, lo, hi))
+    num = float(value)
+    target = float(hi) if num != float(hi) else float(lo)
+    return str(int(target)) if is_int else repr(target), target
+
+
+def above_max(hi):
+    return str(int(hi) + 1) if re.fullmatch(r"-?\d+", hi) else repr(float(hi) * 2 + 1)
+
+
+def show_value(q, name, timeout):
+    """(value, mark) of one parameter as param show prints it."""
+    q.send("param show %s" % name)
+    text, _ = q.expect(SUMMARY.pattern, timeout)
+    q.expect(r"nsh> ", timeout)
+    row = next((PARAM_ROW.match(l) for l in text.splitlines() if PARAM_ROW.match(l)), None)
+    assert row is not None and row.group(2) == name, "param show %s printed no row for it:\n%s" % (name, text)
+    return float(row.group(3)), row.group(1)
+
+
+def run_test(args):
+    if not os.path.exists(args.elf):
+        print("SKIP: %s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
+        return 77
+    log = sys.stdout
+    q = Qemu(args.qemu, args.elf, log)
+    try:
+        q.expect(r"dronecourse mps2-an386", args.timeout)
+        q.expect(r"nsh> ", args.timeout)
+
+        q.send("param show")
+        text, m = q.expect(SUMMARY.pattern, args.timeout)
+        rows = [PARAM_ROW.match(l) for l in text.splitlines()]
+        rows = [r for r in rows if r]
+        shown, total = int(m.group(1)), int(m.group(2))
+        assert total > 0, "the board has no parameters"
+        assert shown == total, "param show without a pattern listed %d of %d" % (shown, total)
+        assert len(rows) == shown, "summary says %d parameters but %d rows parse" % (shown, len(rows))
+        q.expect(r"nsh> ", args.timeout)
+
+        _, name, value, lo, hi = rows[0].groups()
+        q.send("param set %s %s" % (name, above_max(hi)))
+        refusal, _ = q.expect(r"nsh> ", args.timeout)
+        assert lo in refusal and hi in refusal, "refusal does not name the range [%s .. %s]:\n%s" % (lo, hi, refusal)
+
+        other_text, other = pick_other_value(value, lo, hi)
+        q.send("param set %s %s" % (name, other_text))
+        q.expect(r"nsh> ", args.timeout)
+        q.send("param show %s" % name)
+        text, m = q.expect(SUMMARY.pattern, args.timeout)
+        row = next((PARAM_ROW.match(l) for l in text.splitlines() if PARAM_ROW.match(l)), None)
+        assert row is not None, "param show %s printed no row:\n%s" % (name, text)
+        assert row.group(2) == name and float(row.group(3)) == other, \
+            "after param set %s %s, param show says %s = %s" % (name, other_text, row.group(2), row.group(3))
+        assert row.group(1) == "*", "a changed value is not marked with '*'"
+        q.expect(r"nsh> ", args.timeout)
+
+        # Round trip through the board's hal::ParamStore: save, reset to defaults, load.
+        for command in ("param save", "param reset"):
+            q.send(command)
+            q.expect(r"nsh> ", args.timeout)
+        assert show_value(q, name, args.timeout)[0] == float(value), "param reset did not restore the default"
+        q.send("param load")
+        q.expect(r"nsh> ", args.timeout)
+        assert show_value(q, name, args.timeout) == (other, "*"), "param load did not bring back the saved value"
+
+        q.send("no_such_command")
+        text, _ = q.expect(r"nsh> ", args.timeout)
+        assert "unknown command" in text, "no error for an unknown command:\n" + text
+        print("\nPASS: booted, %d parameters listed, %s range enforced, set took effect, save/reset/load round trip, errors reported"
+              % (total, name))
+        return 0
+    except (AssertionError, TimeoutError) as e:
+        print("\nFAIL: %s" % e)
+        return 1
+    finally:
+        q.close()
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--qemu", default="qemu-system-arm")
+    p.add_argument("--timeout", type=float, default=20.0, help="bound on each wait, seconds")
+    p.add_argument("elf")
+    return run_test(p.parse_args())
+
+
+if __name__ == "__main__":
+    sys.exit(main())
