@@ -1,0 +1,153 @@
+#include "sim_host/sitl/referee.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace sitl {
+namespace {
+
+double horizontal(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+
+std::string fmt(const char* f, double a, double b = 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof(buf), f, a, b);
+    return buf;
+}
+
+}  // namespace
+
+Referee::Referee(MissionKind mission, const RefereeConfig& config)
+    : mission_(mission), config_(config), waypoint_times_(config.waypoints.size(), NAN) {}
+
+void Referee::observe(const RefereeInput& in) {
+    if (std::isnan(first_time_)) first_time_ = in.t_s;
+    last_time_ = in.t_s;
+    bool touching = in.touching_ground || in.touching_platform || in.touching_truck_bed || in.touching_truck_cab;
+    if (!touching && !airborne_seen_) {
+        airborne_seen_ = true;
+        takeoff_time_ = in.t_s;
+    }
+
+    // Waypoints count only in order, and only for the missions that fly them.
+    if ((mission_ == MissionKind::Full || mission_ == MissionKind::Waypoints) &&
+        next_waypoint_ < config_.waypoints.size() &&
+        (in.position_ned - config_.waypoints[next_waypoint_]).norm() <= config_.acceptance_radius_m) {
+        waypoint_times_[next_waypoint_] = in.t_s;
+        ++next_waypoint_;
+        if (mission_ == MissionKind::Waypoints && next_waypoint_ == config_.waypoints.size()) finished_ = true;
+    }
+
+    if (platform_landed_ && std::isnan(leave_platform_time_) && !in.touching_platform) leave_platform_time_ = in.t_s;
+
+    if (in.tracker_valid) {
+        double e = (in.tracker_position_ned - in.truck_position_ned).norm();
+        tracking_sq_sum_ += e * e;
+        ++tracking_samples_;
+    }
+
+    if (mission_ == MissionKind::Hover && airborne_seen_ && in.t_s - takeoff_time_ >= config_.hover_settle_s) {
+        if (!hover_point_set_) {
+            hover_point_ = in.position_ned;
+            hover_point_set_ = true;
+            hover_max_error_ = 0;
+        }
+        double e = (in.position_ned - hover_point_).norm();
+        if (e > hover_max_error_) hover_max_error_ = e;
+    }
+
+    // A touchdown counts once the vehicle has rested, disarmed, on one surface for a while.
+    Surface s = in.touching_truck_bed ? Surface::TruckBed
+              : in.touching_truck_cab ? Surface::TruckCab
+              : in.touching_platform  ? Surface::Platform
+              : in.touching_ground    ? Surface::Ground
+                                      : Surface::None;
+    bool at_rest = s != Surface::None && !in.armed && airborne_seen_ &&
+                   (s == Surface::TruckBed || in.velocity_ned.norm() < config_.settle_speed_m_s);
+    if (!at_rest || s != resting_on_) {
+        resting_on_ = at_rest ? s : Surface::None;
+        rest_start_ = at_rest ? in.t_s : NAN;
+        return;
+    }
+    if (in.t_s - rest_start_ >= config_.settle_time_s) on_landed(in, s);
+}
+
+void Referee::on_landed(const RefereeInput& in, Surface s) {
+    if (s == Surface::Platform && !platform_landed_) {
+        platform_landed_ = true;
+        platform_land_time_ = in.t_s;
+        platform_error_ = horizontal(in.position_ned, in.platform_centre_ned);
+        if (mission_ == MissionKind::SonarLanding) finished_ = true;
+    } else if (s == Surface::TruckBed && !truck_landed_) {
+        truck_landed_ = true;
+        truck_land_time_ = in.t_s;
+        truck_offset_ = horizontal(in.position_ned, in.truck_bed_centre_ned);
+        if (mission_ == MissionKind::TargetFollowing || mission_ == MissionKind::Full) finished_ = true;
+    } else if (s == Surface::Ground && !failed_ && mission_ != MissionKind::Hover && mission_ != MissionKind::Waypoints) {
+        failed_ = true;
+        failure_ = fmt("landed on the ground at (%.1f, %.1f)", in.position_ned.x(), in.position_ned.y());
+    } else if (s == Surface::TruckCab && !failed_) {
+        failed_ = true;
+        failure_ = "landed on the truck's cab, not its bed";
+    }
+}
+
+void Referee::fill(RunResult& r, bool timed_out) const {
+    r.phases.clear();
+    bool flies_waypoints = mission_ == MissionKind::Full || mission_ == MissionKind::Waypoints;
+    bool lands_platform = mission_ == MissionKind::Full || mission_ == MissionKind::SonarLanding;
+    bool lands_truck = mission_ == MissionKind::Full || mission_ == MissionKind::TargetFollowing;
+
+    PhaseResult takeoff{"takeoff", true, airborne_seen_, first_time_, takeoff_time_, ""};
+    if (!airborne_seen_) takeoff.detail = "never left the ground";
+    r.phases.push_back(takeoff);
+    double phase_start = takeoff_time_;
+
+    if (flies_waypoints) {
+        PhaseResult p{"waypoints", airborne_seen_, next_waypoint_ == config_.waypoints.size(), phase_start, NAN, ""};
+        p.detail = std::to_string(next_waypoint_) + "/" + std::to_string(config_.waypoints.size()) + " in order";
+        if (next_waypoint_ > 0) p.end_s = waypoint_times_[next_waypoint_ - 1];
+        r.phases.push_back(p);
+        phase_start = p.end_s;
+    }
+    if (mission_ == MissionKind::Hover) {
+        bool ok = std::isfinite(hover_max_error_) && hover_max_error_ <= 0.2;
+        PhaseResult p{"hover", hover_point_set_, ok, takeoff_time_ + config_.hover_settle_s, last_time_, ""};
+        if (std::isfinite(hover_max_error_)) p.detail = fmt("max deviation %.3f m", hover_max_error_);
+        r.phases.push_back(p);
+    }
+    if (lands_platform) {
+        PhaseResult p{"sonar_landing", airborne_seen_ && (!flies_waypoints || next_waypoint_ == config_.waypoints.size()),
+                      platform_landed_, phase_start, platform_land_time_, ""};
+        if (platform_landed_) p.detail = fmt("%.3f m from the platform centre", platform_error_);
+        r.phases.push_back(p);
+        phase_start = leave_platform_time_;
+    }
+    if (lands_truck) {
+        bool reached = mission_ == MissionKind::TargetFollowing ? airborne_seen_ : platform_landed_;
+        PhaseResult p{"target_following", reached, truck_landed_, phase_start, truck_land_time_, ""};
+        if (truck_landed_) p.detail = fmt("%.3f m from the cargo-bed centre", truck_offset_);
+        r.phases.push_back(p);
+    }
+
+    r.platform_touchdown_error_m = platform_error_;
+    r.truck_touchdown_offset_m = truck_offset_;
+    r.tracking_rms_m = tracking_samples_ > 0 ? std::sqrt(tracking_sq_sum_ / static_cast<double>(tracking_samples_)) : NAN;
+    r.hover_max_error_m = hover_max_error_;
+
+    bool all_ok = true;
+    for (const PhaseResult& p : r.phases) all_ok = all_ok && p.success;
+    r.success = all_ok && !failed_;
+    if (failed_) {
+        r.failure_reason = failure_;
+    } else if (!all_ok) {
+        for (const PhaseResult& p : r.phases) {
+            if (!p.success) {
+                r.failure_reason = p.name + (timed_out ? " not completed within the time limit" : " not completed");
+                if (!p.detail.empty()) r.failure_reason += " (" + p.detail + ")";
+                break;
+            }
+        }
+    }
+}
+
+}  // namespace sitl

@@ -1,0 +1,87 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "sim_host/sitl/run_result.hpp"
+
+namespace sitl {
+
+// What the referee sees each tick: the simulator's truth, never the firmware's beliefs, plus the
+// firmware's own tracker output (to score it against the truth).
+struct RefereeInput {
+    double t_s = 0;
+    Eigen::Vector3d position_ned = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity_ned = Eigen::Vector3d::Zero();
+    bool armed = false;
+    bool touching_ground = false;
+    bool touching_platform = false;
+    bool touching_truck_bed = false;
+    bool touching_truck_cab = false;
+    Eigen::Vector3d platform_centre_ned = Eigen::Vector3d::Zero();  // top face centre
+    Eigen::Vector3d truck_bed_centre_ned = Eigen::Vector3d::Zero();
+    double truck_yaw_rad = 0;
+    bool tracker_valid = false;  // the firmware has a filtered estimate worth scoring
+    Eigen::Vector3d tracker_position_ned = Eigen::Vector3d::Zero();
+    Eigen::Vector3d truck_position_ned = Eigen::Vector3d::Zero();  // the point the tracker estimates
+};
+
+struct RefereeConfig {
+    std::vector<Eigen::Vector3d> waypoints;
+    double acceptance_radius_m = 2.0;
+    double settle_speed_m_s = 0.3;   // at rest on a surface
+    double settle_time_s = 1.0;      // ... for this long, disarmed, counts as landed
+    double hover_settle_s = 8.0;     // hover: ignore the climb
+};
+
+// Judges a flight from the truth: waypoints passed in order (within the acceptance radius),
+// touchdowns (where, on what), and the tracking error. Phases are recorded as events happen, so
+// the result does not depend on what the firmware claims.
+class Referee {
+public:
+    Referee(MissionKind mission, const RefereeConfig& config);
+
+    void observe(const RefereeInput& in);
+    // The mission's own success criterion is met: the run may stop.
+    bool finished() const { return finished_; }
+    // A failure that cannot be recovered (crash, landed in the wrong place).
+    bool failed() const { return failed_; }
+
+    // Fills phases, touchdown and tracking numbers, success and reason.
+    void fill(RunResult& result, bool timed_out) const;
+
+    size_t waypoints_passed() const { return next_waypoint_; }
+
+private:
+    enum class Surface { None, Ground, Platform, TruckBed, TruckCab };
+    void on_landed(const RefereeInput& in, Surface s);
+
+    MissionKind mission_;
+    RefereeConfig config_;
+    size_t next_waypoint_ = 0;
+    std::vector<double> waypoint_times_;
+    bool airborne_seen_ = false;
+    double takeoff_time_ = NAN;
+    double first_time_ = NAN;
+    double last_time_ = 0;
+    Surface resting_on_ = Surface::None;
+    double rest_start_ = NAN;
+    bool platform_landed_ = false;
+    double platform_land_time_ = NAN;
+    double platform_error_ = NAN;
+    bool truck_landed_ = false;
+    double truck_land_time_ = NAN;
+    double truck_offset_ = NAN;
+    double leave_platform_time_ = NAN;
+    double tracking_sq_sum_ = 0;
+    long tracking_samples_ = 0;
+    Eigen::Vector3d hover_point_ = Eigen::Vector3d::Zero();
+    bool hover_point_set_ = false;
+    double hover_max_error_ = NAN;
+    bool finished_ = false;
+    bool failed_ = false;
+    std::string failure_;
+};
+
+}  // namespace sitl
