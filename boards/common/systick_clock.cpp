@@ -6,10 +6,12 @@ namespace boards {
 
 using namespace cortex_m;
 
-SysTickClock::SysTickClock(uint32_t core_hz, uint32_t tick_hz)
-    : core_hz_(core_hz), tick_hz_(tick_hz), reload_(core_hz / tick_hz - 1 > kSysTickMaxReload ? kSysTickMaxReload : core_hz / tick_hz - 1) {}
+SysTickClock::SysTickClock(uint32_t core_hz) : core_hz_(core_hz), tick_hz_(1), reload_(0) {}
 
-void SysTickClock::start() {
+void SysTickClock::start(uint32_t tick_hz) {
+    tick_hz_ = tick_hz == 0 ? 1 : tick_hz;
+    const uint32_t cycles = core_hz_ / tick_hz_;
+    reload_ = cycles - 1 > kSysTickMaxReload ? kSysTickMaxReload : cycles - 1;
     // Cycle counter: enable it, then check that it both exists and moves.
     reg(kDemcr) |= kDemcrTrcena;
     if ((reg(kDwtCtrl) & kDwtCtrlNoCycCnt) == 0) {
@@ -22,7 +24,7 @@ void SysTickClock::start() {
     }
     dwt_last_ = use_dwt_ ? reg(kDwtCyccnt) : 0;
 
-    reg(kSysTickRvr) = reload_ > kSysTickMaxReload ? kSysTickMaxReload : reload_;
+    reg(kSysTickRvr) = reload_;
     reg(kSysTickCvr) = 0;
     // SysTick gets the lowest priority of the system handlers used: UART and CAN receive
     // interrupts must preempt it.
@@ -58,12 +60,14 @@ SysTickClock::Reading SysTickClock::read() const {
 }
 
 uint64_t SysTickClock::now_us() const {
+    if (reload_ == 0) return 0;  // not started
     const Reading r = read();
     return scale(r.ticks, 1000000u, tick_hz_) + scale(r.cycles_in_tick, 1000000u, core_hz_);
 }
 
 uint64_t SysTickClock::profile_ns() const {
     if (!use_dwt_) {
+        if (reload_ == 0) return 0;
         const Reading r = read();
         return scale(r.ticks, 1000000000u, tick_hz_) + scale(r.cycles_in_tick, 1000000000u, core_hz_);
     }

@@ -11,10 +11,11 @@ namespace boards {
 // resolves one core clock cycle as well.
 class SysTickClock : public hal::Clock {
 public:
-    SysTickClock(uint32_t core_hz, uint32_t tick_hz);
+    explicit SysTickClock(uint32_t core_hz);
 
-    // Programs SysTick and probes the cycle counter; call once before enabling interrupts.
-    void start();
+    // Programs SysTick at tick_hz (the scheduler's base rate, read from its parameter) and
+    // probes the cycle counter. Before start() the clock reads 0.
+    void start(uint32_t tick_hz);
     // From the SysTick handler.
     void on_tick();
 

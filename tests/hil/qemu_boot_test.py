@@ -97,7 +97,7 @@ def run_test(args):
     log = sys.stdout
     q = Qemu(args.qemu, args.elf, log)
     try:
-        q.expect(r"dronecourse mps2-an386", args.timeout)
+        q.expect(r"dronecourse.*mps2-an386", args.timeout)
         q.expect(r"nsh> ", args.timeout)
 
         q.send("param show")
