@@ -29,6 +29,6 @@ get_filename_component(image ${ELF} NAME)
 math(EXPR flash_total "${FLASH_KIB} * 1024")
 math(EXPR ram_total "${RAM_KIB} * 1024")
 math(EXPR flash_pct "100 * ${flash} / ${flash_total}")
-math(EXPR ram_pct "100 * (${ram} + ${stack}) / ${ram_total}")
+math(EXPR ram_pct "100 * ${ram} / ${ram_total}")
 message(STATUS "size report ${image}: flash ${flash} B of ${FLASH_KIB} KiB (${flash_pct}%), "
-               "static RAM ${ram} B + stack ${stack} B of ${RAM_KIB} KiB (${ram_pct}%)")
+               "static RAM ${ram} B of ${RAM_KIB} KiB (${ram_pct}%), main stack ${stack} B")

@@ -1,0 +1,77 @@
+// Pixhawk FMUv3-class flight controller (STM32F427VI): builds the board's hal implementations
+// into a hal::Board and hands it to the flight application. Nothing else belongs here.
+#include "boards/common/absent_devices.hpp"
+#include "boards/common/board_command.hpp"
+#include "boards/common/cortex_m.hpp"
+#include "boards/common/startup.hpp"
+#include "boards/common/systick_clock.hpp"
+#include "boards/fmuv3/clock_tree.hpp"
+#include "boards/fmuv3/flash_param_store.hpp"
+#include "boards/fmuv3/stm32f4_regs.hpp"
+#include "boards/fmuv3/usart.hpp"
+#include "firmware/app/flight_app.hpp"
+
+namespace {
+
+// The console on UART7 (PE7 RX, PE8 TX, alternate function 8): the FMUv3 debug port.
+constexpr uint32_t kConsolePinRx = 7;
+constexpr uint32_t kConsolePinTx = 8;
+constexpr uint32_t kUart7Af = 8;
+constexpr uint32_t kConsoleBaud = 115200;
+
+fmuv3::Usart console_uart(stm32::usart::kUart7, stm32::irq::kUart7, true);
+boards::SysTickClock board_clock(fmuv3::kSysclkHz);
+fmuv3::FlashParamStore param_store;
+// IMU, position fix and motors come over CAN (issue 6); until their drivers exist the board
+// reports them absent.
+boards::AbsentImu imu;
+boards::AbsentPositionFix position_fix;
+boards::AbsentMotors motors;
+boards::AbsentCamera camera;
+boards::AbsentRangeFinder range_finder;
+boards::AbsentGimbal gimbal;
+boards::NoIo io;
+
+hal::Board board{board_clock, console_uart, param_store, imu,    position_fix, motors,
+                 camera,      range_finder, gimbal,      io,     nullptr,      "fmuv3"};
+app::FlightApp flight_app(board);
+
+uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
+boards::BoardStatus board_status{"fmuv3 (STM32F427VI)", fmuv3::kSysclkHz, board_clock, "UART7 115200 8N1",
+                                 &console_rx_overruns};
+
+void start_console_uart() {
+    stm32::reg(stm32::rcc::kAhb1enr) |= stm32::rcc::kAhb1GpioeEn;
+    stm32::reg(stm32::rcc::kApb1enr) |= stm32::rcc::kApb1Uart7En;
+    cortex_m::data_sync_barrier();  // the clock enable must land before the first access
+    stm32::gpio::set_alternate(stm32::gpio::kPortE, kConsolePinRx, kUart7Af);
+    stm32::gpio::set_alternate(stm32::gpio::kPortE, kConsolePinTx, kUart7Af);
+    console_uart.start(fmuv3::kApb1Hz, kConsoleBaud);
+}
+
+}  // namespace
+
+extern "C" void board_systick_handler() { board_clock.on_tick(); }
+extern "C" void board_uart7_handler() { console_uart.on_interrupt(); }
+// CAN1 interrupts are routed here once the bxCAN driver is wired in (issue 6).
+extern "C" void board_can1_tx_handler() { boards::panic("CAN1 TX interrupt without a driver"); }
+extern "C" void board_can1_rx0_handler() { boards::panic("CAN1 RX0 interrupt without a driver"); }
+extern "C" void board_can1_sce_handler() { boards::panic("CAN1 SCE interrupt without a driver"); }
+
+void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
+
+int main() {
+    const bool crystal = fmuv3::configure_clock_tree();
+    start_console_uart();
+    if (!crystal) boards::panic_write("warning: 24 MHz crystal did not start, running from HSI\r\n");
+    if (!flight_app.init()) boards::panic("flight application init failed");
+    board_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
+    flight_app.console().add(boards::board_command(board_status));
+    if (!flight_app.start()) boards::panic("flight application start failed");
+    uint32_t last_tick = board_clock.ticks();
+    for (;;) {
+        while (board_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();
+        last_tick = board_clock.ticks();
+        flight_app.tick();
+    }
+}
