@@ -1,0 +1,36 @@
+#include "drivers/can_network/can_network_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "drivers/cyphal/cyphal_params.hpp"
+
+TEST(CanNetworkConfig, DefaultsMatchTheDriversOwnDefaults) {
+    core::ParamRegistry r;
+    ASSERT_TRUE(r.add(kCyphalParams, kCyphalParamCount));
+    can_network::CanNetworkConfig c = can_network::read_can_network_config(r);
+    sonar::CyphalSonarConfig sonar_defaults;
+    gimbal::CyphalGimbalConfig gimbal_defaults;
+    EXPECT_EQ(c.node.node_id, 1);
+    EXPECT_EQ(c.sonar.subject_id, sonar_defaults.subject_id);
+    EXPECT_EQ(c.sonar.source_node_id, sonar_defaults.source_node_id);
+    EXPECT_EQ(c.sonar.timeout_us, sonar_defaults.timeout_us);
+    EXPECT_FLOAT_EQ(c.sonar.max_range_m, sonar_defaults.max_range_m);
+    EXPECT_EQ(c.gimbal.command_subject_id, gimbal_defaults.command_subject_id);
+    EXPECT_EQ(c.gimbal.status_subject_id, gimbal_defaults.status_subject_id);
+    EXPECT_EQ(c.gimbal.command_period_us, gimbal_defaults.command_period_us);
+    EXPECT_EQ(c.gimbal.timeout_us, gimbal_defaults.timeout_us);
+}
+
+TEST(CanNetworkConfig, ParametersReachTheConfigs) {
+    core::ParamRegistry r;
+    ASSERT_TRUE(r.add(kCyphalParams, kCyphalParamCount));
+    r.set("CAN_NODE_ID", 42);
+    r.set("CAN_SONAR_SUBJ", 2000);
+    r.set("CAN_GMB_RATE_HZ", 25);
+    r.set("CAN_SONAR_TMO_MS", 350);
+    can_network::CanNetworkConfig c = can_network::read_can_network_config(r);
+    EXPECT_EQ(c.node.node_id, 42);
+    EXPECT_EQ(c.sonar.subject_id, 2000);
+    EXPECT_EQ(c.gimbal.command_period_us, 40000u);
+    EXPECT_EQ(c.sonar.timeout_us, 350000u);
+}
