@@ -1,6 +1,8 @@
 #pragma once
 
 #include "drivers/cyphal/node.hpp"
+#include "drivers/esc/cyphal_motors.hpp"
+#include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "firmware/core/params.hpp"
@@ -14,9 +16,19 @@ struct CanNetworkConfig {
     cyphal::NodeConfig node;
     sonar::CyphalSonarConfig sonar;
     gimbal::CyphalGimbalConfig gimbal;
+    nav::CyphalNavConfig nav;    // IMU and position fix, when they sit on the bus (HIL)
+    esc::CyphalMotorsConfig esc;
 };
 
-// registry must hold kCyphalParams (drivers/cyphal/cyphal_params.hpp).
+// Subject- and node-IDs of the navigation node and the ESCs (a vehicle whose IMU, position fix
+// and ESCs are CAN nodes, as in the HIL set-up):
+//   CAN_NAV_NODE 22, CAN_GYRO_SUBJ 1300, CAN_ACCEL_SUBJ 1301, CAN_FIX_SUBJ 1302,
+//   CAN_ESC_SP_SUBJ 1400, CAN_ESC_RDY_SUBJ 1401.
+extern const core::ParamDef kVehicleBusParams[];
+extern const size_t kVehicleBusParamCount;
+
+// registry must hold kCyphalParams (drivers/cyphal/cyphal_params.hpp); kVehicleBusParams are
+// read when present, else the drivers' defaults stand.
 CanNetworkConfig read_can_network_config(const core::ParamRegistry& registry);
 
 }  // namespace can_network

@@ -34,3 +34,18 @@ TEST(CanNetworkConfig, ParametersReachTheConfigs) {
     EXPECT_EQ(c.gimbal.command_period_us, 40000u);
     EXPECT_EQ(c.sonar.timeout_us, 350000u);
 }
+
+TEST(CanNetworkConfig, VehicleBusParametersWhenPresent) {
+    core::ParamRegistry r;
+    ASSERT_TRUE(r.add(kCyphalParams, kCyphalParamCount));
+    can_network::CanNetworkConfig without = can_network::read_can_network_config(r);
+    EXPECT_EQ(without.nav.gyro_subject_id, nav::CyphalNavConfig{}.gyro_subject_id);
+    ASSERT_TRUE(r.add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount));
+    r.set("CAN_FIX_SUBJ", 777);
+    r.set("CAN_ESC_SP_SUBJ", 888);
+    r.set("CAN_NAV_NODE", 30);
+    can_network::CanNetworkConfig with = can_network::read_can_network_config(r);
+    EXPECT_EQ(with.nav.fix_subject_id, 777);
+    EXPECT_EQ(with.esc.setpoint_subject_id, 888);
+    EXPECT_EQ(with.nav.source_node_id, 30);
+}

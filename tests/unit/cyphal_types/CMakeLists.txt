@@ -1,0 +1,1 @@
+dc_add_test(cyphal_types_tests SOURCES cyphal_types_test.cpp LIBS dc_cyphal_types)

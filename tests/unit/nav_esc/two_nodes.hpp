@@ -1,0 +1,33 @@
+#pragma once
+#include <random>
+
+#include "drivers/cyphal/node.hpp"
+#include "sim_host/can/virtual_bus.hpp"
+
+// Two Cyphal nodes on one fault-free virtual bus, advanced together in 1 ms steps.
+struct TwoNodes {
+    std::mt19937_64 rng{1};
+    simcan::VirtualBus bus{[this] { return std::uniform_real_distribution<double>(0, 1)(rng); }};
+    simcan::VirtualBus::Endpoint& a_port = bus.add_endpoint("a");
+    simcan::VirtualBus::Endpoint& b_port = bus.add_endpoint("b");
+    cyphal::Node a{a_port, config(1)};
+    cyphal::Node b{b_port, config(22)};
+    uint64_t now = 0;
+
+    static cyphal::NodeConfig config(uint8_t id) {
+        cyphal::NodeConfig c;
+        c.node_id = id;
+        return c;
+    }
+    // Lets the wire carry everything queued, then both nodes handle what arrived.
+    void run_ms(int ms) {
+        for (int k = 0; k < ms; ++k) {
+            now += 1000;
+            a.service(now);
+            b.service(now);
+            bus.advance_to(now);
+            a.service(now);
+            b.service(now);
+        }
+    }
+};
