@@ -3,6 +3,8 @@
 add_subdirectory(${PROJECT_SOURCE_DIR}/boards/common ${CMAKE_BINARY_DIR}/boards/common)
 
 add_executable(dronecourse-fmuv3
+  bxcan.cpp
+  bxcan_timing.cpp
   clock_tree.cpp
   flash_param_store.cpp
   main.cpp

@@ -2,13 +2,17 @@
 // into a hal::Board and hands it to the flight application. Nothing else belongs here.
 #include "boards/common/absent_devices.hpp"
 #include "boards/common/board_command.hpp"
+#include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
+#include "boards/fmuv3/bxcan.hpp"
 #include "boards/fmuv3/clock_tree.hpp"
 #include "boards/fmuv3/flash_param_store.hpp"
 #include "boards/fmuv3/stm32f4_regs.hpp"
 #include "boards/fmuv3/usart.hpp"
+#include "drivers/can_network/can_network_config.hpp"
+#include "drivers/cyphal/cyphal_params.hpp"
 #include "firmware/app/flight_app.hpp"
 
 namespace {
@@ -18,22 +22,24 @@ constexpr uint32_t kConsolePinRx = 7;
 constexpr uint32_t kConsolePinTx = 8;
 constexpr uint32_t kUart7Af = 8;
 constexpr uint32_t kConsoleBaud = 115200;
+constexpr uint32_t kCanBitrate = 1000000;  // Cyphal/CAN on classic CAN at 1 Mbit/s
 
 fmuv3::Usart console_uart(stm32::usart::kUart7, stm32::irq::kUart7, true);
 boards::SysTickClock board_clock(fmuv3::kSysclkHz);
 fmuv3::FlashParamStore param_store;
-// IMU, position fix and motors come over CAN (issue 6); until their drivers exist the board
-// reports them absent.
+fmuv3::Bxcan can1(board_clock);
+// Sonar and gimbal are Cyphal nodes on CAN1; the stack is built once the parameters are loaded.
+boards::CanStack can_stack;
+// IMU, position fix and motors over CAN are issue 6; until their drivers exist the board
+// reports them absent. No camera on this board.
 boards::AbsentImu imu;
 boards::AbsentPositionFix position_fix;
 boards::AbsentMotors motors;
 boards::AbsentCamera camera;
-boards::AbsentRangeFinder range_finder;
-boards::AbsentGimbal gimbal;
-boards::NoIo io;
 
-hal::Board board{board_clock, console_uart, param_store, imu,    position_fix, motors,
-                 camera,      range_finder, gimbal,      io,     nullptr,      "fmuv3"};
+hal::Board board{board_clock,  console_uart, param_store,          imu,           position_fix,
+                 motors,       camera,       can_stack.range_finder(), can_stack.gimbal(), can_stack.io(),
+                 &can_stack.status(), "fmuv3"};
 app::FlightApp flight_app(board);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
@@ -53,10 +59,9 @@ void start_console_uart() {
 
 extern "C" void board_systick_handler() { board_clock.on_tick(); }
 extern "C" void board_uart7_handler() { console_uart.on_interrupt(); }
-// CAN1 interrupts are routed here once the bxCAN driver is wired in (issue 6).
-extern "C" void board_can1_tx_handler() { boards::panic("CAN1 TX interrupt without a driver"); }
-extern "C" void board_can1_rx0_handler() { boards::panic("CAN1 RX0 interrupt without a driver"); }
-extern "C" void board_can1_sce_handler() { boards::panic("CAN1 SCE interrupt without a driver"); }
+extern "C" void board_can1_tx_handler() { can1.on_tx_interrupt(); }
+extern "C" void board_can1_rx0_handler() { can1.on_rx0_interrupt(); }
+extern "C" void board_can1_sce_handler() { can1.on_status_interrupt(); }
 
 void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
 
@@ -64,7 +69,14 @@ int main() {
     const bool crystal = fmuv3::configure_clock_tree();
     start_console_uart();
     if (!crystal) boards::panic_write("warning: 24 MHz crystal did not start, running from HSI\r\n");
+    if (!flight_app.params().add(kCyphalParams, kCyphalParamCount)) boards::panic("CAN parameters rejected");
     if (!flight_app.init()) boards::panic("flight application init failed");
+    // Accept every extended data frame: the Cyphal node filters by port in software, and one
+    // hardware filter keeps the configuration independent of the subject-ID parameters.
+    if (!can1.start(fmuv3::kApb1Hz, kCanBitrate, fmuv3::bxcan::accept_all_extended())) {
+        boards::panic_write("warning: CAN1 did not join the bus (no transceiver or bus?); CAN stays down\r\n");
+    }
+    can_stack.build(can1, can_network::read_can_network_config(flight_app.params()));
     board_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
     flight_app.console().add(boards::board_command(board_status));
     if (!flight_app.start()) boards::panic("flight application start failed");

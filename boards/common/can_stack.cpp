@@ -1,0 +1,18 @@
+#include "boards/common/can_stack.hpp"
+
+namespace boards {
+
+void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& config) {
+    if (built()) return;
+    cyphal::Node& node = node_.emplace(bus, config.node);
+    sonar::CyphalSonar& sonar = sonar_.emplace(node, config.sonar);
+    gimbal::CyphalGimbal& gimbal = gimbal_driver_.emplace(node, config.gimbal);
+    io_.add(node);
+    io_.add(sonar);
+    io_.add(gimbal);
+    range_finder_.attach(sonar);
+    gimbal_.attach(gimbal);
+    status_.attach(node);
+}
+
+}  // namespace boards

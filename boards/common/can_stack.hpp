@@ -1,0 +1,40 @@
+#pragma once
+#include "boards/common/device_slots.hpp"
+#include "boards/common/late.hpp"
+#include "drivers/can_network/can_network_config.hpp"
+#include "drivers/cyphal/io_service_group.hpp"
+#include "drivers/cyphal/node.hpp"
+#include "drivers/gimbal/cyphal_gimbal.hpp"
+#include "drivers/sonar/cyphal_sonar.hpp"
+#include "hal/board.hpp"
+#include "hal/can_bus.hpp"
+
+namespace boards {
+
+// The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and the
+// sonar and gimbal drivers on the node. The Board refers to the slots and to io() from the
+// start; build() creates the drivers from the parameters once they are loaded and attaches them.
+class CanStack {
+public:
+    RangeFinderSlot& range_finder() { return range_finder_; }
+    GimbalSlot& gimbal() { return gimbal_; }
+    CanStatusSlot& status() { return status_; }
+    hal::IoService& io() { return io_; }
+
+    // Once, after the parameters are loaded (a change takes effect at the next start).
+    void build(hal::CanBus& bus, const can_network::CanNetworkConfig& config);
+    bool built() const { return static_cast<bool>(node_); }
+    cyphal::Node* node() const { return node_.get(); }
+
+private:
+    RangeFinderSlot range_finder_;
+    GimbalSlot gimbal_;
+    CanStatusSlot status_;
+    // Node first: received transfers reach the drivers before they judge staleness.
+    cyphal::IoServiceGroup<3> io_;
+    Late<cyphal::Node> node_;
+    Late<sonar::CyphalSonar> sonar_;
+    Late<gimbal::CyphalGimbal> gimbal_driver_;
+};
+
+}  // namespace boards

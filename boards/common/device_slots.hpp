@@ -1,0 +1,58 @@
+#pragma once
+#include <cstddef>
+
+#include "boards/common/absent_devices.hpp"
+#include "hal/can_network.hpp"
+#include "hal/gimbal.hpp"
+#include "hal/range_finder.hpp"
+
+namespace boards {
+
+// A hal::Board holds references, fixed when the board and the application are built; the CAN
+// drivers can only be built after the parameters are loaded. A slot is the stable object the
+// Board refers to: it forwards to the driver once attached, and behaves as an absent device
+// until then (or for good, if the driver is never built).
+class RangeFinderSlot : public hal::RangeFinder {
+public:
+    void attach(hal::RangeFinder& device) { device_ = &device; }
+    bool read(hal::RangeSample& out) override { return device_ ? device_->read(out) : absent_.read(out); }
+
+private:
+    hal::RangeFinder* device_ = nullptr;
+    AbsentRangeFinder absent_;
+};
+
+class GimbalSlot : public hal::Gimbal {
+public:
+    void attach(hal::Gimbal& device) { device_ = &device; }
+    void command(float pitch_rad, float yaw_rad) override {
+        if (device_) device_->command(pitch_rad, yaw_rad);
+    }
+    hal::GimbalStatus status() const override { return device_ ? device_->status() : hal::GimbalStatus{}; }
+
+private:
+    hal::Gimbal* device_ = nullptr;
+};
+
+// Until attached: no nodes, no ports, zero counters.
+class CanStatusSlot : public hal::CanNetworkStatus {
+public:
+    void attach(hal::CanNetworkStatus& status) { status_ = &status; }
+    uint8_t local_node_id() const override { return status_ ? status_->local_node_id() : 0; }
+    hal::CanBusCounters bus_counters() const override {
+        return status_ ? status_->bus_counters() : hal::CanBusCounters{};
+    }
+    size_t node_count() const override { return status_ ? status_->node_count() : 0; }
+    bool node(size_t i, hal::CanNodeInfo& out) const override { return status_ && status_->node(i, out); }
+    size_t port_count() const override { return status_ ? status_->port_count() : 0; }
+    bool port(size_t i, hal::CanPortInfo& out) const override { return status_ && status_->port(i, out); }
+    size_t error_counter_count() const override { return status_ ? status_->error_counter_count() : 0; }
+    bool error_counter(size_t i, hal::CanErrorCounter& out) const override {
+        return status_ && status_->error_counter(i, out);
+    }
+
+private:
+    hal::CanNetworkStatus* status_ = nullptr;
+};
+
+}  // namespace boards
