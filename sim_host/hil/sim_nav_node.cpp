@@ -1,0 +1,54 @@
+#include "sim_host/hil/sim_nav_node.hpp"
+
+#include "drivers/cyphal_types/local_fix.hpp"
+#include "drivers/cyphal_types/vector3_sample.hpp"
+
+namespace simhil {
+namespace {
+
+cyphal::NodeConfig node_config(uint8_t id) {
+    cyphal::NodeConfig c;
+    c.node_id = id;
+    return c;
+}
+
+}  // namespace
+
+SimNavNode::SimNavNode(hal::CanBus& bus, const nav::CyphalNavConfig& subjects)
+    : node_(bus, node_config(subjects.source_node_id)) {
+    // The IMU is what the control loop waits for: it goes out ahead of everything else.
+    gyro_pub_ = node_.advertise(subjects.gyro_subject_id, "uavcan.si.sample.angular_velocity.Vector3.1.0",
+                                cyphal::Priority::Fast);
+    accel_pub_ = node_.advertise(subjects.accel_subject_id, "uavcan.si.sample.acceleration.Vector3.1.0",
+                                 cyphal::Priority::Fast);
+    fix_pub_ = node_.advertise(subjects.fix_subject_id, "dronecourse.nav.LocalFix.1.0");
+}
+
+void SimNavNode::publish_imu(const hal::ImuSample& s, uint64_t now_us) {
+    cyphal::Vector3Sample gyro, accel;
+    gyro.timestamp_us = accel.timestamp_us = s.timestamp_us;
+    for (int i = 0; i < 3; ++i) {
+        gyro.value[i] = s.gyro_rad_s[i];
+        accel.value[i] = s.accel_m_s2[i];
+    }
+    uint8_t buf[cyphal::Vector3Sample::kSize];
+    bool ok = node_.publish(gyro_pub_, buf, cyphal::serialize(gyro, buf, sizeof buf), now_us);
+    ok = node_.publish(accel_pub_, buf, cyphal::serialize(accel, buf, sizeof buf), now_us) && ok;
+    if (ok) ++imu_published_;
+}
+
+void SimNavNode::publish_fix(const hal::PositionFixSample& s, uint64_t now_us) {
+    cyphal::LocalFix f;
+    f.timestamp_us = s.timestamp_us;
+    for (int i = 0; i < 3; ++i) {
+        f.position_m[i] = s.position_m[i];
+        f.velocity_m_s[i] = s.velocity_m_s[i];
+    }
+    f.position_std_m = s.position_std_m;
+    f.velocity_std_m_s = s.velocity_std_m_s;
+    f.valid = s.valid;
+    uint8_t buf[cyphal::LocalFix::kSize];
+    node_.publish(fix_pub_, buf, cyphal::serialize(f, buf, sizeof buf), now_us);
+}
+
+}  // namespace simhil

@@ -1,0 +1,80 @@
+#include <gtest/gtest.h>
+
+#include "drivers/esc/cyphal_motors.hpp"
+#include "drivers/nav/cyphal_nav.hpp"
+#include "sim_host/hil/sim_esc_node.hpp"
+#include "sim_host/hil/sim_nav_node.hpp"
+#include "two_nodes.hpp"
+
+// The whole vehicle bus of the HIL set-up, end to end: the simulator's navigation and ESC nodes
+// on one side, the flight controller's drivers on the other.
+TEST(VehicleBus, ImuFixAndMotorsCrossTheBus) {
+    TwoNodes r;  // node a: flight controller (id 1); b is unused here
+    simhil::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{});
+    simhil::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{});
+    nav::CyphalNav nav(r.a, nav::CyphalNavConfig{});
+    esc::CyphalMotors motors(r.a, esc::CyphalMotorsConfig{});
+
+    int imu_samples = 0;
+    for (int tick = 0; tick < 250; ++tick) {  // one second at 250 Hz
+        hal::ImuSample s;
+        s.timestamp_us = r.now;
+        s.gyro_rad_s[2] = 0.01f * static_cast<float>(tick);
+        s.accel_m_s2[2] = -9.81f;
+        nav_node.publish_imu(s, r.now);
+        if (tick % 25 == 0) {
+            hal::PositionFixSample f;
+            f.timestamp_us = r.now;
+            f.position_m[0] = static_cast<float>(tick);
+            f.valid = true;
+            nav_node.publish_fix(f, r.now);
+        }
+        for (int ms = 0; ms < 4; ++ms) {
+            nav_node.service(r.now);
+            esc_node.service(r.now);
+            motors.service(r.now);
+            r.run_ms(1);
+        }
+        hal::ImuSample got;
+        if (nav.read(got)) ++imu_samples;
+        hal::MotorCommand c;
+        c.armed = tick >= 100;
+        for (float& t : c.throttle) t = 0.55f;
+        c.timestamp_us = r.now;
+        motors.write(c);
+    }
+    EXPECT_EQ(imu_samples, 250);  // every sample crossed, none lost, none merged
+    EXPECT_EQ(nav.unpaired_halves(), 0u);
+    hal::PositionFixSample fix;
+    ASSERT_TRUE(nav.read(fix));
+    EXPECT_FLOAT_EQ(fix.position_m[0], 225.f);
+    hal::MotorCommand spinning = esc_node.command();
+    EXPECT_TRUE(spinning.armed);
+    EXPECT_NEAR(spinning.throttle[2], 0.55f, 0.001f);
+    EXPECT_GT(esc_node.setpoints_received(), 240u);
+    // At 250 Hz this traffic loads a 1 Mbit/s bus by about a fifth.
+    EXPECT_GT(r.bus.stats().load, 0.10);
+    EXPECT_LT(r.bus.stats().load, 0.40);
+}
+
+TEST(VehicleBus, EscsStopWhenTheFlightControllerGoesSilent) {
+    TwoNodes r;
+    simhil::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{}, 300000);
+    esc::CyphalMotors motors(r.a, esc::CyphalMotorsConfig{});
+    hal::MotorCommand c;
+    c.armed = true;
+    for (float& t : c.throttle) t = 0.6f;
+    motors.write(c);
+    for (int ms = 0; ms < 200; ++ms) {
+        motors.service(r.now);
+        esc_node.service(r.now);
+        r.run_ms(1);
+    }
+    EXPECT_TRUE(esc_node.command().armed);
+    for (int ms = 0; ms < 400; ++ms) {  // the flight controller stops servicing: no readiness
+        esc_node.service(r.now);
+        r.run_ms(1);
+    }
+    EXPECT_FALSE(esc_node.command().armed);
+    EXPECT_EQ(esc_node.command().throttle[0], 0.f);
+}
