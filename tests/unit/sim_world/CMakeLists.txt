@@ -3,4 +3,9 @@ dc_add_test(sim_world_tests
     rng_test.cpp
     frames_test.cpp
     quadrotor_test.cpp
+    sonar_test.cpp
+    camera_test.cpp
+    truck_test.cpp
+    simulation_test.cpp
+    params_test.cpp
   LIBS dc_sim_world)

@@ -1,0 +1,44 @@
+#include "sim_host/world/camera_model.hpp"
+
+namespace sim {
+
+CameraModel::CameraModel(const CameraConfig& config, Rng& rng)
+    : config_(config),
+      pinhole_{config.hfov_rad, config.width_px, config.height_px},
+      rng_(rng),
+      schedule_(config.rate_hz) {}
+
+bool CameraModel::observe(const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
+                          double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
+                          double& u, double& v, double& distance) const {
+    const Mat3 ned_from_camera =
+        vehicle_attitude * body_from_gimbal(gimbal_pitch, gimbal_yaw) * gimbal_from_camera();
+    const Vec3 p_cam = ned_from_camera.transpose() * (target_ned - vehicle_position_ned);
+    distance = p_cam.norm();
+    if (distance < config_.min_range_m || distance > config_.max_range_m) return false;
+    return pinhole_.project(p_cam, u, v);
+}
+
+bool CameraModel::step(uint64_t now_us, const Vec3& vehicle_position_ned,
+                       const Mat3& vehicle_attitude, double gimbal_pitch, double gimbal_yaw,
+                       const Vec3& target_ned, hal::CameraDetection& out) {
+    if (!schedule_.due(now_us)) return false;
+    ++captures_;
+    double u = 0, v = 0, d = 0;
+    if (!observe(vehicle_position_ned, vehicle_attitude, gimbal_pitch, gimbal_yaw, target_ned, u,
+                 v, d))
+        return false;
+    const double sigma_d = config_.distance_noise * d;
+    out.timestamp_us = now_us;
+    out.u_px = static_cast<float>(rng_.gaussian(u, config_.pixel_noise_px));
+    out.v_px = static_cast<float>(rng_.gaussian(v, config_.pixel_noise_px));
+    out.distance_m = static_cast<float>(rng_.gaussian(d, sigma_d));
+    out.var_u_px2 = static_cast<float>(config_.pixel_noise_px * config_.pixel_noise_px);
+    out.var_v_px2 = out.var_u_px2;
+    out.var_distance_m2 = static_cast<float>(sigma_d * sigma_d);
+    out.gimbal_pitch_rad = static_cast<float>(gimbal_pitch);
+    out.gimbal_yaw_rad = static_cast<float>(gimbal_yaw);
+    return true;
+}
+
+}  // namespace sim

@@ -1,0 +1,52 @@
+#pragma once
+#include <cstdint>
+
+#include "hal/camera.hpp"
+#include "sim_host/world/frames.hpp"
+#include "sim_host/world/pinhole.hpp"
+#include "sim_host/world/rng.hpp"
+#include "sim_host/world/schedule.hpp"
+
+namespace sim {
+
+struct CameraConfig {
+    double rate_hz = 2.0;
+    double hfov_rad = 1.0;
+    double width_px = 640;
+    double height_px = 480;
+    double pixel_noise_px = 4.0;        // standard deviation on u and on v
+    double distance_noise = 0.1;        // standard deviation as a fraction of the distance
+    double min_range_m = 0.3;
+    double max_range_m = 80.0;
+};
+
+// The course's "vision pipeline": at each capture, if the target point projects inside the image
+// and lies within range, a detection with Gaussian noise on u, v and distance, the variances of
+// that noise (the distance variance from the true distance), and the gimbal angles at capture.
+// The camera sits at the vehicle's centre (as the course assumes).
+class CameraModel {
+public:
+    CameraModel(const CameraConfig& config, Rng& rng);
+
+    // Noise-free projection; false when the target is not visible.
+    bool observe(const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude, double gimbal_pitch,
+                 double gimbal_yaw, const Vec3& target_ned, double& u, double& v,
+                 double& distance) const;
+
+    // True when a capture fell in this step and saw the target (out then holds the detection).
+    bool step(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
+              double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
+              hal::CameraDetection& out);
+
+    const PinholeCamera& pinhole() const { return pinhole_; }
+    uint32_t captures() const { return captures_; }
+
+private:
+    CameraConfig config_;
+    PinholeCamera pinhole_;
+    Rng& rng_;
+    Schedule schedule_;
+    uint32_t captures_ = 0;
+};
+
+}  // namespace sim

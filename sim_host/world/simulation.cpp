@@ -1,0 +1,85 @@
+#include "sim_host/world/simulation.hpp"
+
+#include <stdexcept>
+
+namespace sim {
+
+const SimConfig& Simulation::checked(const SimConfig& config) {
+    const std::string why = validate(config);
+    if (!why.empty()) throw std::invalid_argument("simulator configuration: " + why);
+    return config;
+}
+
+// Members are built in declaration order, and with them the random draws: platform (height,
+// north, east), truck (speed and lateral variations), IMU biases. Changing that order changes
+// every seed's world.
+Simulation::Simulation(const SimConfig& config, uint64_t seed)
+    : config_(checked(config)),
+      rng_(seed),
+      world_(config_.world),
+      quad_(world_, config_.vehicle),
+      platform_(world_, config_.platform, rng_),
+      truck_(world_, config_.truck, rng_),
+      imu_(config_.imu, rng_),
+      fix_(config_.position_fix, rng_),
+      sonar_(config_.sonar, rng_),
+      camera_(config_.camera, rng_),
+      gimbal_(config_.gimbal) {
+    sonar_.add_target(world_.ground());
+    sonar_.add_target(platform_.geom());
+    sonar_.add_target(truck_.bed_geom());
+    sonar_.add_target(truck_.cab_geom());
+    VehicleState start;
+    start.position_ned = Vec3(config_.start.north_m, config_.start.east_m,
+                              -(config_.start.altitude_m + 0.5 * config_.vehicle.box_size_m.z()));
+    start.attitude = rotation_from_euler(0, 0, config_.start.yaw_rad);
+    quad_.reset(start, config_.start.throttle);
+}
+
+Vec3 Simulation::vehicle_specific_force_frd() const {
+    const Vec3 gravity(0, 0, world_.gravity());
+    return quad_.state().attitude.transpose() * (quad_.acceleration_ned() - gravity);
+}
+
+VehicleContact Simulation::vehicle_contact() const {
+    VehicleContact c;
+    c.ground = world_.touching(BodyKind::Vehicle, BodyKind::Ground);
+    c.platform = world_.touching(BodyKind::Vehicle, BodyKind::Platform);
+    c.truck_bed = world_.touching(BodyKind::Vehicle, BodyKind::TruckBed);
+    c.truck_cab = world_.touching(BodyKind::Vehicle, BodyKind::TruckCab);
+    return c;
+}
+
+void Simulation::step() {
+    const double dt = world_.dt();
+    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = false;
+
+    gimbal_.step(dt);
+    quad_.apply_forces(dt);
+    world_.step();
+    quad_.after_step(dt);
+    // The truck is moved to the pose of the new time, with the velocity for the next step.
+    truck_.before_step(time_s(), dt);
+
+    const uint64_t now = time_us();
+    const VehicleState v = quad_.state();
+    if (imu_.step(now, vehicle_specific_force_frd(), v.angular_velocity_frd, imu_out_.sample)) {
+        imu_out_.fresh = true;
+        ++imu_out_.count;
+    }
+    if (fix_.step(now, v.position_ned, v.velocity_ned, fix_out_.sample)) {
+        fix_out_.fresh = true;
+        ++fix_out_.count;
+    }
+    if (sonar_.step(now, v, sonar_out_.sample)) {
+        sonar_out_.fresh = true;
+        ++sonar_out_.count;
+    }
+    if (camera_.step(now, v.position_ned, v.attitude, gimbal_.pitch(), gimbal_.yaw(),
+                     truck_.state().bed_top_centre_ned, camera_out_.sample)) {
+        camera_out_.fresh = true;
+        ++camera_out_.count;
+    }
+}
+
+}  // namespace sim

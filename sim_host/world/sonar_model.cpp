@@ -1,0 +1,67 @@
+#include "sim_host/world/sonar_model.hpp"
+
+#include <cmath>
+
+namespace sim {
+
+SonarModel::SonarModel(const SonarConfig& config, Rng& rng)
+    : config_(config), rng_(rng), schedule_(config.rate_hz) {
+    // One ray geometry outside every space, re-aimed for each direction: it never takes part in
+    // the world's contact generation.
+    ray_ = dCreateRay(nullptr, 1.0);
+}
+
+SonarModel::~SonarModel() { dGeomDestroy(ray_); }
+
+double SonarModel::half_angle_rad() const {
+    return std::atan2(config_.cone_radius_m, config_.max_range_m);
+}
+
+double SonarModel::cast(const VehicleState& vehicle) const {
+    const Vec3 origin_ned = vehicle.position_ned + vehicle.attitude * config_.mount_frd_m;
+    const Vec3 axis_ned = vehicle.attitude * Vec3::UnitZ();  // body down
+    const Vec3 origin = ned_to_enu(origin_ned);
+    // Rays reach a little past the far end of the range, so an echo just beyond it is seen and
+    // reported as out of range rather than as silence.
+    const double reach = 1.5 * config_.max_range_m;
+    const double half_angle = half_angle_rad();
+
+    double nearest = -1.0;
+    const int rings = config_.rings < 0 ? 0 : config_.rings;
+    for (int ring = 0; ring <= rings; ++ring) {
+        const double tilt = rings == 0 ? 0.0 : half_angle * ring / rings;
+        const int count = ring == 0 ? 1 : config_.rays_per_ring;
+        for (int k = 0; k < count; ++k) {
+            // Alternate rings are turned by half a step so the rays cover the cone evenly.
+            const double azimuth = 2.0 * M_PI * (k + 0.5 * (ring % 2)) / count;
+            const Vec3 dir_frd(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
+                               std::cos(tilt));
+            const Vec3 dir = ned_to_enu(vehicle.attitude * dir_frd);
+            dGeomRaySet(ray_, origin.x(), origin.y(), origin.z(), dir.x(), dir.y(), dir.z());
+            dGeomRaySetLength(ray_, reach / std::cos(tilt));
+            for (dGeomID target : targets_) {
+                dContactGeom hit;
+                if (dCollide(ray_, target, 1, &hit, sizeof(dContactGeom)) < 1) continue;
+                const double along_axis = (enu_to_ned(from_ode(hit.pos)) - origin_ned).dot(axis_ned);
+                if (along_axis >= 0 && (nearest < 0 || along_axis < nearest)) nearest = along_axis;
+            }
+        }
+    }
+    return nearest;
+}
+
+bool SonarModel::step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out) {
+    if (!schedule_.due(now_us)) return false;
+    const double truth = cast(vehicle);
+    // One draw per reading whatever the outcome, so the random sequence never depends on
+    // where the vehicle flies.
+    const double measured = truth + rng_.gaussian(0.0, config_.noise_m);
+    out.timestamp_us = now_us;
+    out.min_range_m = static_cast<float>(config_.min_range_m);
+    out.max_range_m = static_cast<float>(config_.max_range_m);
+    out.valid = truth >= 0 && measured >= config_.min_range_m && measured <= config_.max_range_m;
+    out.distance_m = out.valid ? static_cast<float>(measured) : 0.0f;
+    return true;
+}
+
+}  // namespace sim

@@ -1,0 +1,55 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <ode/ode.h>
+
+#include "hal/range_finder.hpp"
+#include "sim_host/world/frames.hpp"
+#include "sim_host/world/quadrotor.hpp"
+#include "sim_host/world/rng.hpp"
+#include "sim_host/world/schedule.hpp"
+
+namespace sim {
+
+struct SonarConfig {
+    double rate_hz = 20.0;
+    double min_range_m = 0.02;          // dead zone below
+    double max_range_m = 5.0;           // dead zone above
+    double cone_radius_m = 1.34;        // radius of the cone at max_range_m
+    double noise_m = 0.01;              // standard deviation added to each reading
+    Vec3 mount_frd_m{0.0, 0.0, 0.055};  // cone apex in body FRD: the underside of the airframe
+    int rings = 2;                      // rings of rays around the axis, evenly spread in angle
+    int rays_per_ring = 8;
+};
+
+// A downward sonar: the cone is sampled by a ray along its axis and rings of rays up to its
+// half-angle. The reading is the nearest echo projected on the axis, as the course describes;
+// readings in a dead zone, or with no echo at all, are reported invalid with distance 0.
+class SonarModel {
+public:
+    SonarModel(const SonarConfig& config, Rng& rng);
+    ~SonarModel();
+    SonarModel(const SonarModel&) = delete;
+    SonarModel& operator=(const SonarModel&) = delete;
+
+    // Geometry the sound can echo from (ground, platform, truck).
+    void add_target(dGeomID geom) { targets_.push_back(geom); }
+
+    // Noise-free nearest echo projected on the axis; negative when nothing is within reach.
+    double cast(const VehicleState& vehicle) const;
+
+    bool step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out);
+
+    double half_angle_rad() const;
+    int ray_count() const { return 1 + config_.rings * config_.rays_per_ring; }
+
+private:
+    SonarConfig config_;
+    Rng& rng_;
+    Schedule schedule_;
+    std::vector<dGeomID> targets_;
+    dGeomID ray_ = nullptr;
+};
+
+}  // namespace sim

@@ -1,0 +1,104 @@
+#include "sim_host/world/truck.hpp"
+
+#include <cmath>
+
+namespace sim {
+
+SmoothVariation::SmoothVariation(Rng& rng, double typical_period) {
+    double total = 0;
+    for (size_t k = 0; k < weight_.size(); ++k) {
+        weight_[k] = rng.uniform(0.5, 1.0);
+        omega_[k] = 2.0 * M_PI / (typical_period * rng.uniform(0.5, 2.0));
+        phase_[k] = rng.uniform(0.0, 2.0 * M_PI);
+        total += weight_[k];
+    }
+    for (double& w : weight_) w /= total;  // weights sum to 1: |value| <= 1
+}
+
+double SmoothVariation::value(double x) const {
+    double v = 0;
+    for (size_t k = 0; k < weight_.size(); ++k) v += weight_[k] * std::sin(omega_[k] * x + phase_[k]);
+    return v;
+}
+
+double SmoothVariation::integral(double x) const {
+    double v = 0;
+    for (size_t k = 0; k < weight_.size(); ++k)
+        v += weight_[k] * (std::cos(phase_[k]) - std::cos(omega_[k] * x + phase_[k])) / omega_[k];
+    return v;
+}
+
+double SmoothVariation::derivative(double x) const {
+    double v = 0;
+    for (size_t k = 0; k < weight_.size(); ++k)
+        v += weight_[k] * omega_[k] * std::cos(omega_[k] * x + phase_[k]);
+    return v;
+}
+
+Truck::Truck(World& world, const TruckConfig& config, Rng& rng)
+    : config_(config),
+      road_(config.start_north_m, config.start_east_m, config.road_radius_m),
+      speed_(rng, config.speed_period_s),
+      lateral_(rng, config.lateral_period_m) {
+    body_ = dBodyCreate(world.ode_world());
+    dBodySetKinematic(body_);
+    const Vec3& bed = config_.bed_size_m;
+    const Vec3& cab = config_.cab_size_m;
+    const double bed_bottom = config_.bed_top_m - bed.z();
+    bed_ = dCreateBox(world.space(), bed.x(), bed.y(), bed.z());
+    dGeomSetBody(bed_, body_);
+    dGeomSetOffsetPosition(bed_, 0, 0, config_.bed_top_m - 0.5 * bed.z());  // body FLU
+    World::tag(bed_, BodyKind::TruckBed);
+    cab_ = dCreateBox(world.space(), cab.x(), cab.y(), cab.z());
+    dGeomSetBody(cab_, body_);
+    dGeomSetOffsetPosition(cab_, 0.5 * (bed.x() + cab.x()), 0, bed_bottom + 0.5 * cab.z());
+    World::tag(cab_, BodyKind::TruckCab);
+    before_step(0.0, world.dt());
+}
+
+Truck::~Truck() {
+    dGeomDestroy(bed_);
+    dGeomDestroy(cab_);
+    dBodyDestroy(body_);
+}
+
+TruckState Truck::pose_at(double t) const {
+    TruckState s;
+    const double v0 = config_.speed_m_s;
+    const double a = config_.speed_variation;
+    // Travelled distance: integral of v0 (1 + a f(t)).
+    const double travelled = v0 * (t + a * speed_.integral(t));
+    // The lateral bias is a function of distance, not time: a parked truck stays put, and the
+    // bias swings at a rate proportional to speed. It starts at zero so the truck starts on the
+    // road's centre line.
+    const double half = 0.5 * config_.lateral_max_m;
+    const double lateral = half * (lateral_.value(travelled) - lateral_.value(0.0));
+    const double slope = half * lateral_.derivative(travelled);  // d lateral / d s
+    const FigureEightRoad::Point p = road_.at(config_.start_s_m + travelled);
+    const Vec3 right(-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0);
+    s.position_ned = Vec3(p.north_m, p.east_m, 0.0) + lateral * right;
+    s.yaw_rad = p.heading_rad + std::atan(slope);
+    s.bed_top_centre_ned = s.position_ned + Vec3(0, 0, -config_.bed_top_m);
+    s.road_s_m = config_.start_s_m + travelled;
+    s.lateral_m = lateral;
+    return s;
+}
+
+void Truck::before_step(double t, double dt) {
+    TruckState now = pose_at(t);
+    const TruckState next = pose_at(t + dt);
+    now.velocity_ned = (next.position_ned - now.position_ned) / dt;
+    now.yaw_rate_rad_s = std::remainder(next.yaw_rad - now.yaw_rad, 2.0 * M_PI) / dt;
+    state_ = now;
+
+    const Vec3 p = ned_to_enu(now.position_ned);
+    dBodySetPosition(body_, p.x(), p.y(), p.z());
+    dMatrix3 r;
+    to_ode_rotation(enu_flu_from_ned_frd(rotation_from_euler(0, 0, now.yaw_rad)), r);
+    dBodySetRotation(body_, r);
+    const Vec3 v = ned_to_enu(now.velocity_ned);
+    dBodySetLinearVel(body_, v.x(), v.y(), v.z());
+    dBodySetAngularVel(body_, 0, 0, -now.yaw_rate_rad_s);  // NED yaw is about -z in ENU
+}
+
+}  // namespace sim

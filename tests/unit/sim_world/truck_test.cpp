@@ -1,0 +1,139 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim_host/world/figure_eight.hpp"
+#include "sim_host/world/simulation.hpp"
+
+namespace {
+
+using sim::Vec3;
+
+TEST(SimRoad, FigureEightByHand) {
+    const sim::FigureEightRoad road(0, -50, 50);
+    const double r = 50;
+    struct Expect { double s, n, e, heading; };
+    // Loop A is centred on (0, 0), loop B on (0, 100); they touch at (0, 50).
+    const Expect expect[] = {
+        {0, 0, -50, 0},                          // start, heading north
+        {M_PI * r / 2, 50, 0, M_PI / 2},         // north point of A, heading east
+        {M_PI * r, 0, 50, M_PI},                 // touching point, heading south
+        {1.5 * M_PI * r, -50, 100, M_PI / 2},    // south point of B, heading east
+        {2 * M_PI * r, 0, 150, 0},               // east point of B, heading north
+        {2.5 * M_PI * r, 50, 100, -M_PI / 2},    // north point of B, heading west
+        {3 * M_PI * r, 0, 50, M_PI},             // touching point again, heading south
+        {3.5 * M_PI * r, -50, 0, -M_PI / 2},     // south point of A, heading west
+        {4 * M_PI * r, 0, -50, 0},               // back at the start
+    };
+    for (const auto& x : expect) {
+        const auto p = road.at(x.s);
+        EXPECT_NEAR(p.north_m, x.n, 1e-9) << x.s;
+        EXPECT_NEAR(p.east_m, x.e, 1e-9) << x.s;
+        EXPECT_NEAR(std::remainder(p.heading_rad - x.heading, 2 * M_PI), 0.0, 1e-9) << x.s;
+    }
+    EXPECT_NEAR(road.length(), 4 * M_PI * r, 1e-12);
+}
+
+TEST(SimRoad, ContinuousHeadingMatchesDirectionOfTravel) {
+    const sim::FigureEightRoad road(0, -50, 50);
+    const double ds = 0.01;
+    for (double s = 0; s < road.length(); s += 0.5) {
+        const auto a = road.at(s), b = road.at(s + ds);
+        const double travel = std::atan2(b.east_m - a.east_m, b.north_m - a.north_m);
+        EXPECT_NEAR(std::remainder(travel - a.heading_rad, 2 * M_PI), 0.0, 2e-4) << s;
+        EXPECT_NEAR(std::hypot(b.north_m - a.north_m, b.east_m - a.east_m), ds, 1e-6);
+        EXPECT_NEAR(road.distance_to(a.north_m, a.east_m), 0.0, 1e-9);
+    }
+}
+
+TEST(SimTruck, FollowsTheRoadWithinTheLateralBias) {
+    sim::SimConfig c;
+    sim::Simulation sim(c, 11);
+    const auto& t = c.truck;
+    double max_off = 0, min_v = 1e9, max_v = 0, max_lat = 0;
+    for (int i = 0; i < 60000; ++i) {  // 120 s
+        sim.step();
+        const auto& s = sim.truck();
+        max_off = std::fmax(max_off, sim.truck_model().road().distance_to(s.position_ned.x(), s.position_ned.y()));
+        const double v = s.velocity_ned.norm();
+        min_v = std::fmin(min_v, v);
+        max_v = std::fmax(max_v, v);
+        max_lat = std::fmax(max_lat, std::fabs(s.lateral_m));
+        ASSERT_EQ(s.position_ned.z(), 0.0);
+    }
+    EXPECT_LE(max_off, t.lateral_max_m + 1e-6);
+    EXPECT_GT(max_lat, 0.05);  // the bias does move it off the centre line
+    // Speed within nominal (1 +- variation); the lateral swing adds a little.
+    EXPECT_GT(min_v, t.speed_m_s * (1 - t.speed_variation) - 0.05);
+    EXPECT_LT(max_v, t.speed_m_s * (1 + t.speed_variation) + 0.05);
+    EXPECT_GT(max_v - min_v, 0.1);  // and it does vary
+    // 120 s at 2 m/s nominal: about 240 m along the road.
+    EXPECT_NEAR(sim.truck().road_s_m, 240.0, 240.0 * t.speed_variation);
+}
+
+TEST(SimTruck, OdeBodyMovesWithTheReportedVelocity) {
+    sim::SimConfig c;
+    c.truck.speed_m_s = 5;
+    sim::Simulation sim(c, 4);
+    for (int i = 0; i < 1000; ++i) sim.step();
+    const Vec3 before = sim.truck().position_ned;
+    const Vec3 v = sim.truck().velocity_ned;
+    const dReal* ode = dGeomGetPosition(sim.truck_model().bed_geom());
+    // Bed geometry centre sits bed_top - thickness/2 above the road point.
+    EXPECT_NEAR(sim::enu_to_ned(sim::from_ode(ode)).x(), before.x(), 1e-9);
+    sim.step();
+    EXPECT_NEAR((sim.truck().position_ned - before - v * sim.dt()).norm(), 0.0, 1e-9);
+}
+
+TEST(SimTruck, SpeedZeroParksAtTheStart) {
+    sim::SimConfig c;
+    c.truck.speed_m_s = 0;
+    c.truck.start_north_m = 7;
+    c.truck.start_east_m = -20;
+    sim::Simulation sim(c, 9);
+    const double yaw = sim.truck().yaw_rad;
+    const Vec3 at_start = sim.truck().position_ned;
+    // It stands along the road (north), turned at most by the lateral bias's slope.
+    EXPECT_LT(std::fabs(yaw), 0.1);
+    for (int i = 0; i < 5000; ++i) sim.step();
+    const Vec3 parked = sim.truck().position_ned;
+    EXPECT_NEAR((parked - Vec3(7, -20, 0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(parked, at_start);
+    EXPECT_EQ(sim.truck().velocity_ned, Vec3::Zero());
+    EXPECT_EQ(sim.truck().yaw_rad, yaw);
+    EXPECT_EQ(sim.truck().yaw_rate_rad_s, 0.0);
+}
+
+TEST(SimTruck, CarriesALandedDrone) {
+    sim::SimConfig c;
+    c.truck.speed_m_s = 3;
+    sim::Simulation sim(c, 21);
+    const auto& bed = sim.truck().bed_top_centre_ned;
+    sim::VehicleState on_bed;
+    on_bed.position_ned = bed + Vec3(0, 0, -0.5 * c.vehicle.box_size_m.z() - 0.01);
+    on_bed.attitude = sim::rotation_from_euler(0, 0, sim.truck().yaw_rad);
+    on_bed.velocity_ned = sim.truck().velocity_ned;
+    sim.reset_vehicle(on_bed, 0.0);
+    const double start_yaw = sim.truck().yaw_rad;
+    auto offset_in_truck = [&] {
+        const auto& t = sim.truck();
+        const Vec3 d = sim.vehicle().position_ned - t.bed_top_centre_ned;
+        return sim::Vec3(sim::rotation_from_euler(0, 0, t.yaw_rad).transpose() * d);
+    };
+    for (int i = 0; i < 500; ++i) sim.step();  // settle
+    const Vec3 settled = offset_in_truck();
+    const Vec3 start = sim.vehicle().position_ned;
+    for (int i = 0; i < 15000; ++i) {  // 30 s, through a part of the loop
+        sim.step();
+        ASSERT_TRUE(sim.vehicle_contact().truck_bed) << i;
+        ASSERT_FALSE(sim.vehicle_contact().ground);
+    }
+    EXPECT_LT((offset_in_truck() - settled).norm(), 0.05);
+    EXPECT_GT((sim.vehicle().position_ned - start).norm(), 50.0);
+    // The drone turned with the truck.
+    const double drone_yaw = std::atan2(sim.vehicle().attitude(1, 0), sim.vehicle().attitude(0, 0));
+    EXPECT_GT(std::fabs(sim.truck().yaw_rad - start_yaw), 0.5);
+    EXPECT_NEAR(std::remainder(drone_yaw - sim.truck().yaw_rad, 2 * M_PI), 0.0, 0.02);
+}
+
+}  // namespace
