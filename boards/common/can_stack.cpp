@@ -7,11 +7,17 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     cyphal::Node& node = node_.emplace(bus, config.node);
     sonar::CyphalSonar& sonar = sonar_.emplace(node, config.sonar);
     gimbal::CyphalGimbal& gimbal = gimbal_driver_.emplace(node, config.gimbal);
+    nav::CyphalNav& nav = nav_.emplace(node, config.nav);
+    esc::CyphalMotors& esc = esc_.emplace(node, config.esc);
     io_.add(node);
     io_.add(sonar);
     io_.add(gimbal);
+    io_.add(esc);
     range_finder_.attach(sonar);
     gimbal_.attach(gimbal);
+    imu_.attach(nav);
+    position_fix_.attach(nav);
+    motors_.attach(esc);
     status_.attach(node);
 }
 

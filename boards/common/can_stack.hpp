@@ -4,20 +4,26 @@
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
+#include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
+#include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "hal/board.hpp"
 #include "hal/can_bus.hpp"
 
 namespace boards {
 
-// The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and the
-// sonar and gimbal drivers on the node. The Board refers to the slots and to io() from the
+// The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and on the
+// node the sonar, gimbal, navigation (IMU + position fix) and ESC drivers: everything the board
+// senses or drives crosses the bus, as on a vehicle built from CAN peripherals (and in HIL). The Board refers to the slots and to io() from the
 // start; build() creates the drivers from the parameters once they are loaded and attaches them.
 class CanStack {
 public:
     RangeFinderSlot& range_finder() { return range_finder_; }
     GimbalSlot& gimbal() { return gimbal_; }
+    ImuSlot& imu() { return imu_; }
+    PositionFixSlot& position_fix() { return position_fix_; }
+    MotorsSlot& motors() { return motors_; }
     CanStatusSlot& status() { return status_; }
     hal::IoService& io() { return io_; }
 
@@ -29,12 +35,17 @@ public:
 private:
     RangeFinderSlot range_finder_;
     GimbalSlot gimbal_;
+    ImuSlot imu_;
+    PositionFixSlot position_fix_;
+    MotorsSlot motors_;
     CanStatusSlot status_;
     // Node first: received transfers reach the drivers before they judge staleness.
-    cyphal::IoServiceGroup<3> io_;
+    cyphal::IoServiceGroup<4> io_;
     Late<cyphal::Node> node_;
     Late<sonar::CyphalSonar> sonar_;
     Late<gimbal::CyphalGimbal> gimbal_driver_;
+    Late<nav::CyphalNav> nav_;
+    Late<esc::CyphalMotors> esc_;
 };
 
 }  // namespace boards

@@ -4,6 +4,9 @@
 #include "boards/common/absent_devices.hpp"
 #include "hal/can_network.hpp"
 #include "hal/gimbal.hpp"
+#include "hal/imu.hpp"
+#include "hal/motors.hpp"
+#include "hal/position_fix.hpp"
 #include "hal/range_finder.hpp"
 
 namespace boards {
@@ -20,6 +23,36 @@ public:
 private:
     hal::RangeFinder* device_ = nullptr;
     AbsentRangeFinder absent_;
+};
+
+class ImuSlot : public hal::Imu {
+public:
+    void attach(hal::Imu& device) { device_ = &device; }
+    bool read(hal::ImuSample& out) override { return device_ && device_->read(out); }
+
+private:
+    hal::Imu* device_ = nullptr;
+};
+
+class PositionFixSlot : public hal::PositionFix {
+public:
+    void attach(hal::PositionFix& device) { device_ = &device; }
+    bool read(hal::PositionFixSample& out) override { return device_ && device_->read(out); }
+
+private:
+    hal::PositionFix* device_ = nullptr;
+};
+
+// Commands before attach() go nowhere, as to unplugged ESCs.
+class MotorsSlot : public hal::Motors {
+public:
+    void attach(hal::Motors& device) { device_ = &device; }
+    void write(const hal::MotorCommand& command) override {
+        if (device_) device_->write(command);
+    }
+
+private:
+    hal::Motors* device_ = nullptr;
 };
 
 class GimbalSlot : public hal::Gimbal {

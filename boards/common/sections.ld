@@ -54,6 +54,14 @@ SECTIONS
         _ebss = .;
     } > RAM
 
+    /* Not zeroed at reset: RAM that keeps its contents across a warm reset (QEMU keeps RAM
+       on system reset too), for the QEMU board's parameter store. Its users check a magic. */
+    .noinit (NOLOAD) : ALIGN(4)
+    {
+        *(.noinit .noinit.*)
+        . = ALIGN(4);
+    } > RAM
+
     /* The main stack, full-descending from _estack. Sized statically so the RAM report counts
        it, and painted at reset for the high-water mark. */
     .stack (NOLOAD) : ALIGN(8)

@@ -4,6 +4,7 @@
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
+#include "boards/common/reboot_command.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/fmuv3/bxcan.hpp"
@@ -28,18 +29,23 @@ fmuv3::Usart console_uart(stm32::usart::kUart7, stm32::irq::kUart7, true);
 boards::SysTickClock board_clock(fmuv3::kSysclkHz);
 fmuv3::FlashParamStore param_store;
 fmuv3::Bxcan can1(board_clock);
-// Sonar and gimbal are Cyphal nodes on CAN1; the stack is built once the parameters are loaded.
+// Sonar, gimbal, navigation node (IMU, position fix) and ESCs are Cyphal nodes on CAN1; the
+// stack is built once the parameters are loaded. No camera on this board.
 boards::CanStack can_stack;
-// IMU, position fix and motors over CAN are issue 6; until their drivers exist the board
-// reports them absent. No camera on this board.
-boards::AbsentImu imu;
-boards::AbsentPositionFix position_fix;
-boards::AbsentMotors motors;
 boards::AbsentCamera camera;
 
-hal::Board board{board_clock,  console_uart, param_store,          imu,           position_fix,
-                 motors,       camera,       can_stack.range_finder(), can_stack.gimbal(), can_stack.io(),
-                 &can_stack.status(), "fmuv3"};
+hal::Board board{board_clock,
+                 console_uart,
+                 param_store,
+                 can_stack.imu(),
+                 can_stack.position_fix(),
+                 can_stack.motors(),
+                 camera,
+                 can_stack.range_finder(),
+                 can_stack.gimbal(),
+                 can_stack.io(),
+                 &can_stack.status(),
+                 "fmuv3"};
 app::FlightApp flight_app(board);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
@@ -69,7 +75,10 @@ int main() {
     const bool crystal = fmuv3::configure_clock_tree();
     start_console_uart();
     if (!crystal) boards::panic_write("warning: 24 MHz crystal did not start, running from HSI\r\n");
-    if (!flight_app.params().add(kCyphalParams, kCyphalParamCount)) boards::panic("CAN parameters rejected");
+    if (!flight_app.params().add(kCyphalParams, kCyphalParamCount) ||
+        !flight_app.params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount)) {
+        boards::panic("CAN parameters rejected");
+    }
     if (!flight_app.init()) boards::panic("flight application init failed");
     // Accept every extended data frame: the Cyphal node filters by port in software, and one
     // hardware filter keeps the configuration independent of the subject-ID parameters.
@@ -79,6 +88,7 @@ int main() {
     can_stack.build(can1, can_network::read_can_network_config(flight_app.params()));
     board_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
     flight_app.console().add(boards::board_command(board_status));
+    flight_app.console().add(boards::reboot_command());
     if (!flight_app.start()) boards::panic("flight application start failed");
     uint32_t last_tick = board_clock.ticks();
     for (;;) {

@@ -6,7 +6,7 @@ add_executable(dronecourse-mps2-an386
   main.cpp
   vectors.cpp
 )
-target_link_libraries(dronecourse-mps2-an386 PRIVATE dc_board_common)
+target_link_libraries(dronecourse-mps2-an386 PRIVATE dc_board_common dc_slcan)
 dc_firmware_target(dronecourse-mps2-an386)
 # SSRAM1 (4 MiB) stands in for flash; SSRAM2/3 (4 MiB) is RAM.
 dc_board_image(dronecourse-mps2-an386 ${CMAKE_CURRENT_SOURCE_DIR}/linker.ld 4096 4096)

@@ -1,5 +1,5 @@
-// Vector table of the MPS2 AN386 (Cortex-M4F, 32 external interrupts in QEMU's model; UART0
-// receive is IRQ 0 and transmit IRQ 1, per the AN386 application note).
+// Vector table of the MPS2 AN386 (Cortex-M4F, 32 external interrupts in QEMU's model; UARTn
+// receive is IRQ 2n and transmit IRQ 2n+1 for UART0..2, per the AN386 application note).
 #include <cstdint>
 
 #include "boards/common/startup.hpp"
@@ -9,6 +9,8 @@ extern uint32_t _estack;
 void board_systick_handler();
 void board_uart0_rx_handler();
 void board_uart0_tx_handler();
+void board_uart1_rx_handler();
+void board_uart1_tx_handler();
 }
 
 namespace {
@@ -36,7 +38,9 @@ extern "C" __attribute__((section(".isr_vector"), used)) const Handler dc_vector
     // External interrupts.
     &board_uart0_rx_handler,  // 0  UART0 RX
     &board_uart0_tx_handler,  // 1  UART0 TX
-    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 2..9
+    &board_uart1_rx_handler,  // 2  UART1 RX
+    &board_uart1_tx_handler,  // 3  UART1 TX
+    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 4..9
     FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 10..19
     FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 20..29
     FAULT, FAULT,  // 30..31

@@ -36,6 +36,26 @@ if(DC_QEMU_ARM)
                    ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
   # TIMEOUT is CTest's own hang guard above the script's per-step bounds.
   set_tests_properties(hil.qemu_boot.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+  # The CAN test reads the board's SLCAN link with python-can: use an interpreter that has it
+  # (Debian's python3-can lives in the system Python, which a pyenv or venv on PATH may hide).
+  set(DC_HIL_CAN_PYTHON "")
+  foreach(candidate ${Python3_EXECUTABLE} /usr/bin/python3)
+    if(NOT DC_HIL_CAN_PYTHON AND EXISTS ${candidate})
+      execute_process(COMMAND ${candidate} -c "import can, serial" RESULT_VARIABLE has_can OUTPUT_QUIET ERROR_QUIET)
+      if(has_can EQUAL 0)
+        set(DC_HIL_CAN_PYTHON ${candidate})
+      endif()
+    endif()
+  endforeach()
+  if(NOT DC_HIL_CAN_PYTHON)
+    message(STATUS "tests/hil: no Python with python-can (python3-can); the QEMU CAN test will skip")
+    set(DC_HIL_CAN_PYTHON ${Python3_EXECUTABLE})
+  endif()
+  add_test(NAME hil.qemu_can.mps2-an386
+           COMMAND ${DC_HIL_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_can_test.py --qemu ${DC_QEMU_ARM}
+                   ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
+  set_tests_properties(hil.qemu_can.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
 else()
   message(STATUS "tests/hil: qemu-system-arm not found, QEMU boot test not added")
 endif()

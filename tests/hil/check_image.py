@@ -36,7 +36,7 @@ DELETE_PREFIXES = ("_ZdlPv", "_ZdaPv")
 DELETE_TRAP_MAX_BYTES = 16
 FORBIDDEN_SECTIONS = (".ARM.exidx", ".ARM.extab", ".eh_frame", ".gcc_except_table", ".heap")
 FLASH_SECTIONS = (".isr_vector", ".text", ".init_array", ".data")
-RAM_SECTIONS = (".data", ".bss", ".stack")
+RAM_SECTIONS = (".data", ".bss", ".noinit", ".stack")
 
 
 def run(cmd):

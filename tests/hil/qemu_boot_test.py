@@ -15,57 +15,12 @@ whatever happens. Exit 0 pass, 1 fail, 77 skipped (image not built).
 import argparse
 import os
 import re
-import select
-import subprocess
 import sys
-import time
+
+from qemu_board import Qemu
 
 PARAM_ROW = re.compile(r"^(\*)?\s*([A-Z0-9_]+)\s+=\s+(\S+)\s+\[(\S+) \.\. (\S+)\]")
 SUMMARY = re.compile(r"(\d+) of (\d+) parameters")
-
-
-class Qemu:
-    def __init__(self, qemu, elf, log):
-        self.log = log
-        self.proc = subprocess.Popen(
-            [qemu, "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-serial", "stdio",
-             "-kernel", elf],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0)
-        self.buffer = ""
-
-    def send(self, line):
-        self.log.write(">>> %s\n" % line)
-        # Typed one character at a time, as a terminal would, with CR as the line end.
-        self.proc.stdin.write((line + "\r").encode())
-        self.proc.stdin.flush()
-
-    def expect(self, pattern, timeout_s):
-        """Reads until pattern (regex) matches the output since the last expect; returns the
-        text up to and including the match."""
-        rx = re.compile(pattern, re.M)
-        deadline = time.monotonic() + timeout_s
-        while True:
-            m = rx.search(self.buffer)
-            if m:
-                text = self.buffer[:m.end()]
-                self.buffer = self.buffer[m.end():]
-                return text, m
-            left = deadline - time.monotonic()
-            if left <= 0 or self.proc.poll() is not None:
-                raise TimeoutError("no %r within %.0f s; got:\n%s" % (pattern, timeout_s, self.buffer))
-            ready, _, _ = select.select([self.proc.stdout], [], [], min(left, 0.5))
-            if ready:
-                chunk = os.read(self.proc.stdout.fileno(), 4096).decode(errors="replace")
-                if not chunk:
-                    continue
-                self.log.write(chunk)
-                self.log.flush()
-                self.buffer += chunk.replace("\r\n", "\n")
-
-    def close(self):
-        if self.proc.poll() is None:
-            self.proc.kill()
-        self.proc.wait(timeout=10)
 
 
 def pick_other_value(value, lo, hi):
