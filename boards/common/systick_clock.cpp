@@ -1,6 +1,7 @@
 #include "boards/common/systick_clock.hpp"
 
 #include "boards/common/cortex_m.hpp"
+#include "boards/common/tick_time.hpp"
 
 namespace boards {
 
@@ -37,12 +38,6 @@ void SysTickClock::on_tick() {
     if (use_dwt_) (void)profile_ns();  // keeps the 64-bit extension in step with the wraps
 }
 
-namespace {
-// a * b / d without overflowing 64 bits for any a we meet (b, d < 2^32).
-uint64_t scale(uint64_t a, uint32_t b, uint32_t d) {
-    return (a / d) * b + (a % d) * b / d;
-}
-}  // namespace
 
 SysTickClock::Reading SysTickClock::read() const {
     // A tick may have wrapped the counter without the handler having run yet (interrupts off, or
@@ -62,14 +57,14 @@ SysTickClock::Reading SysTickClock::read() const {
 uint64_t SysTickClock::now_us() const {
     if (reload_ == 0) return 0;  // not started
     const Reading r = read();
-    return scale(r.ticks, 1000000u, tick_hz_) + scale(r.cycles_in_tick, 1000000u, core_hz_);
+    return tick_time(r.ticks, r.cycles_in_tick, tick_hz_, core_hz_, 1000000u);
 }
 
 uint64_t SysTickClock::profile_ns() const {
     if (!use_dwt_) {
         if (reload_ == 0) return 0;
         const Reading r = read();
-        return scale(r.ticks, 1000000000u, tick_hz_) + scale(r.cycles_in_tick, 1000000000u, core_hz_);
+        return tick_time(r.ticks, r.cycles_in_tick, tick_hz_, core_hz_, 1000000000u);
     }
     InterruptLock lock;
     const uint32_t now = reg(kDwtCyccnt);

@@ -7,6 +7,7 @@ process's stdin/stdout, waits for the banner and the prompt, then talks to the c
   param set NAME MAX+1    -> refused, naming the allowed range
   param set NAME OTHER    -> accepted; param show NAME then shows OTHER, marked changed
   param save, param reset, param load -> the default comes back, then the saved value
+  board                   -> stack high-water mark above 0 and below 75 % of the stack
   no_such_command         -> a one-line error
 
 Every wait has a bound (a hang guard, not a performance assertion); QEMU is killed at the end
@@ -91,11 +92,20 @@ def run_test(args):
         q.expect(r"nsh> ", args.timeout)
         assert show_value(q, name, args.timeout) == (other, "*"), "param load did not bring back the saved value"
 
+        # Stack budget: after the listings above (the deepest console paths), the painted stack
+        # must show real use and keep a quarter of it untouched.
+        q.send("board")
+        text, m = q.expect(r"main stack: high water (\d+) of (\d+) bytes", args.timeout)
+        q.expect(r"nsh> ", args.timeout)
+        high, size = int(m.group(1)), int(m.group(2))
+        assert 0 < high < size * 3 // 4, "stack high water %d of %d bytes is outside (0, 75 %%)" % (high, size)
+        stack_note = "stack high water %d of %d bytes" % (high, size)
+
         q.send("no_such_command")
         text, _ = q.expect(r"nsh> ", args.timeout)
         assert "unknown command" in text, "no error for an unknown command:\n" + text
-        print("\nPASS: booted, %d parameters listed, %s range enforced, set took effect, save/reset/load round trip, errors reported"
-              % (total, name))
+        print("\nPASS: booted, %d parameters listed, %s range enforced, set took effect, save/reset/load round trip, "
+              "errors reported, %s" % (total, name, stack_note))
         return 0
     except (AssertionError, TimeoutError) as e:
         print("\nFAIL: %s" % e)
