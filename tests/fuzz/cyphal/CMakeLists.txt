@@ -1,0 +1,62 @@
+# libFuzzer targets for the Cyphal receive path and dronecourse-can's file reader. libFuzzer
+# needs clang; the project may be built with gcc, so the targets are compiled here by a direct
+# clang++ command (with a depfile, so header edits rebuild them). A bounded run of each is a
+# CTest test; files in regressions_*/ (inputs that once crashed) are replayed by another.
+find_program(DC_CLANGXX NAMES clang++ clang++-14)
+if(NOT DC_CLANGXX)
+  message(STATUS "fuzz: clang++ not found; fuzz targets not built")
+  return()
+endif()
+set(_probe_src ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe.cpp)
+file(WRITE ${_probe_src} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+execute_process(COMMAND ${DC_CLANGXX} -fsanitize=fuzzer,address ${_probe_src} -o ${CMAKE_CURRENT_BINARY_DIR}/libfuzzer_probe
+                RESULT_VARIABLE _probe OUTPUT_QUIET ERROR_QUIET)
+if(NOT _probe EQUAL 0)
+  message(STATUS "fuzz: ${DC_CLANGXX} cannot link libFuzzer (install libclang-rt-dev); fuzz targets not built")
+  return()
+endif()
+
+set(_root ${PROJECT_SOURCE_DIR})
+set(_cyphal_sources
+  ${_root}/drivers/cyphal/crc16.cpp ${_root}/drivers/cyphal/can_id.cpp ${_root}/drivers/cyphal/transfer.cpp
+  ${_root}/drivers/cyphal/errors.cpp ${_root}/drivers/cyphal/rx_session.cpp ${_root}/drivers/cyphal/frame_parser.cpp
+  ${_root}/drivers/cyphal/heartbeat.cpp ${_root}/drivers/cyphal/length_scalar.cpp ${_root}/drivers/cyphal/node.cpp)
+
+function(dc_fuzz_target name)
+  cmake_parse_arguments(F "" "SEEDS;REGRESSIONS" "SOURCES" ${ARGN})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  add_custom_command(
+    OUTPUT ${out}
+    COMMAND ${DC_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+            -DEIGEN_NO_MALLOC -I${_root} -MD -MF ${out}.d ${F_SOURCES} -o ${out}
+    DEPENDS ${F_SOURCES}
+    DEPFILE ${out}.d
+    COMMENT "clang++ libFuzzer target ${name}"
+    VERBATIM)
+  add_custom_target(${name}_build ALL DEPENDS ${out})
+  # New inputs go to a corpus in the build tree; the checked-in seeds are only read.
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
+  file(MAKE_DIRECTORY ${corpus})
+  add_test(NAME fuzz_${name} COMMAND ${out} -seed=1 -runs=20000 -max_total_time=20 -rss_limit_mb=1024
+                                     ${corpus} ${F_SEEDS})
+  set_tests_properties(fuzz_${name} PROPERTIES LABELS fuzz TIMEOUT 120)
+  file(GLOB regressions ${F_REGRESSIONS}/*)
+  list(FILTER regressions EXCLUDE REGEX "README")
+  if(regressions)
+    add_test(NAME fuzz_${name}_regressions COMMAND ${out} ${regressions})
+    set_tests_properties(fuzz_${name}_regressions PROPERTIES LABELS fuzz)
+  endif()
+endfunction()
+
+dc_fuzz_target(cyphal_rx
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_cyphal_rx.cpp ${_cyphal_sources}
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds_rx
+  REGRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/regressions_rx)
+
+dc_fuzz_target(can_log
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_can_log.cpp ${_cyphal_sources}
+          ${_root}/drivers/gimbal/gimbal_types.cpp
+          ${_root}/sim_host/can_tool/can_log_reader.cpp ${_root}/sim_host/can_tool/transfer_decoder.cpp
+          ${_root}/sim_host/can_tool/transfer_format.cpp ${_root}/sim_host/can_tool/capture_stats.cpp
+  SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds_log
+  REGRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/regressions_log)
