@@ -24,6 +24,7 @@ const char* error_name(Error error) {
         case Error::Duplicate: return "duplicate";
         case Error::NoSessionSlot: return "no_session_slot";
         case Error::NodeTableFull: return "node_table_full";
+        case Error::NodeIdConflict: return "node_id_conflict";
         case Error::TxQueueFull: return "tx_queue_full";
         case Error::TxExpired: return "tx_expired";
         case Error::TxTooLarge: return "tx_too_large";

@@ -28,6 +28,7 @@ enum class Error : uint8_t {
     Duplicate,         // same transfer-ID again within the timeout (redundant copy)
     NoSessionSlot,     // every reassembly slot of the port is busy with other sources
     NodeTableFull,     // a heartbeat from one node too many
+    NodeIdConflict,    // a frame from another node using this node's ID (misconfiguration)
     TxQueueFull,       // publish refused: the node's transmit queue had no room
     TxExpired,         // frame not sent within its deadline (bus-off or overloaded bus)
     TxTooLarge,        // publish refused: payload over the node's maximum

@@ -127,6 +127,12 @@ void Node::process_frame(const hal::CanFrame& frame) {
         errors_.add(Error::ServiceIgnored);
         return;
     }
+    // Controllers do not receive their own frames, so this source is a second node with our ID:
+    // its transfers would corrupt our sessions' view of "self"; drop and make it visible.
+    if (!rx.id.anonymous && rx.id.source_node_id == config_.node_id) {
+        errors_.add(Error::NodeIdConflict);
+        return;
+    }
     Subscription* sub = nullptr;
     for (size_t i = 0; i < subscription_count_; ++i) {
         if (subscriptions_[i].subject_id == rx.id.port_id) {

@@ -57,7 +57,7 @@ uint64_t VirtualBus::frame_ns(const hal::CanFrame& frame) const {
     return static_cast<uint64_t>(worst_case_frame_bits(frame)) * 1000000000ull / config_.bitrate;
 }
 
-void VirtualBus::force_bus_off(Endpoint& ep) {
+void VirtualBus::force_bus_off(Endpoint& ep, uint64_t recovery_us) {
     for (const auto& p : ep.tx_) {
         ++stats_.frames_flushed_bus_off;
         notify(p.frame, static_cast<int>(ep.index_), FrameFate::FlushedBusOff);
@@ -68,7 +68,7 @@ void VirtualBus::force_bus_off(Endpoint& ep) {
         ++ep.counters_.bus_off_events;
     }
     ep.counters_.bus_off = true;
-    ep.bus_off_until_us_ = now_us_ + config_.bus_off_recovery_us;
+    ep.bus_off_until_us_ = now_us_ + recovery_us;
 }
 
 void VirtualBus::update_bus_off(uint64_t now_us) {

@@ -100,7 +100,8 @@ public:
 
     // The endpoint goes bus-off now: its queue is lost, it neither sends nor receives until it
     // recovers after config.bus_off_recovery_us.
-    void force_bus_off(Endpoint& endpoint);
+    void force_bus_off(Endpoint& endpoint) { force_bus_off(endpoint, config_.bus_off_recovery_us); }
+    void force_bus_off(Endpoint& endpoint, uint64_t recovery_us);
 
     void add_observer(FrameObserver& observer) { observers_.push_back(&observer); }
     // Frames as they appear on the wire (delivered, corrupted-delivered, babble) and an error

@@ -222,3 +222,14 @@ TEST(CyphalNode, PortRatesAndNetworkStatus) {
     EXPECT_NEAR(info.rate_hz, 1.f, 0.01f);
     EXPECT_FALSE(node.port(3, info));
 }
+
+TEST(CyphalNode, FramesFromAnotherNodeWithOurIdAreCountedAndDropped) {
+    FakeCanBus bus;
+    NodeConfig cfg;
+    cfg.node_id = 20;
+    Node node(bus, cfg);
+    bus.inbox.push_back(heartbeat_frame(20, 1, 0, 0));
+    node.service(0);
+    EXPECT_EQ(node.errors()[Error::NodeIdConflict], 1u);
+    EXPECT_EQ(node.node_count(), 0u);
+}
