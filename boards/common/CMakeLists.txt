@@ -3,6 +3,7 @@
 add_library(dc_board_common STATIC
   board_command.cpp
   can_stack.cpp
+  lockstep_clock.cpp
   reboot_command.cpp
   runtime.cpp
   startup.cpp

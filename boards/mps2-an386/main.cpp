@@ -7,6 +7,7 @@
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
+#include "boards/common/lockstep_clock.hpp"
 #include "boards/common/reboot_command.hpp"
 #include "boards/common/retained_param_store.hpp"
 #include "boards/common/startup.hpp"
@@ -27,7 +28,9 @@ constexpr size_t kParamStoreBytes = 4096;
 
 mps2::CmsdkUart console_uart(kUart0Base, 0, 1, true);
 mps2::CmsdkUart can_uart(kUart1Base, 2, 3, false);
-boards::SysTickClock board_clock(kSysclkHz);
+boards::SysTickClock systick_clock(kSysclkHz);
+boards::LockstepClock lockstep_clock(systick_clock);
+boards::BoardClock board_clock(systick_clock);  // SysTick, or the simulator's time in HIL lockstep
 __attribute__((section(".noinit"))) boards::RetainedBytes<kParamStoreBytes> retained_params;
 boards::RetainedParamStore<kParamStoreBytes> param_store(retained_params);
 slcan::SlcanBus can_bus(can_uart, &board_clock);
@@ -49,11 +52,40 @@ hal::Board board{board_clock,
 app::FlightApp flight_app(board);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
-boards::BoardStatus board_status{"mps2-an386", kSysclkHz, board_clock, "UART0 115200 8N1", &console_rx_overruns};
+boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock, "UART0 115200 8N1", &console_rx_overruns};
+
+int32_t param_int(const char* name) { return flight_app.params().get_int(flight_app.params().find(name)); }
+
+// Free-running: one scheduler tick per SysTick, sleeping in between.
+[[noreturn]] void run_on_systick() {
+    uint32_t last_tick = systick_clock.ticks();
+    for (;;) {
+        while (systick_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();
+        last_tick = systick_clock.ticks();
+        flight_app.tick();
+    }
+}
+
+// HIL lockstep: one scheduler tick per simulator time message, at that time, answered by a
+// step-done message (see boards/common/lockstep_clock.hpp). The bus is
+// serviced between ticks so that the time message (which arrives after its step's sensor
+// messages) is seen; the I/O task inside the tick services it again. The console is polled
+// between ticks too, so it answers while the simulator is paused.
+[[noreturn]] void run_in_lockstep() {
+    for (;;) {
+        cortex_m::wait_for_interrupt();  // a UART byte or SysTick
+        can_stack.io().service(board_clock.now_us());
+        while (lockstep_clock.take_step()) {
+            flight_app.tick();
+            lockstep_clock.step_done();
+        }
+        flight_app.console().poll();
+    }
+}
 
 }  // namespace
 
-extern "C" void board_systick_handler() { board_clock.on_tick(); }
+extern "C" void board_systick_handler() { systick_clock.on_tick(); }
 extern "C" void board_uart0_rx_handler() { console_uart.on_rx_interrupt(); }
 extern "C" void board_uart0_tx_handler() { console_uart.on_tx_interrupt(); }
 extern "C" void board_uart1_rx_handler() { can_uart.on_rx_interrupt(); }
@@ -65,20 +97,28 @@ int main() {
     console_uart.start(kSysclkHz, kBaud);
     can_uart.start(kSysclkHz, kBaud);
     if (!flight_app.params().add(kCyphalParams, kCyphalParamCount) ||
-        !flight_app.params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount)) {
-        boards::panic("CAN parameters rejected");
+        !flight_app.params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount) ||
+        !flight_app.params().add(boards::kHilParams, boards::kHilParamCount)) {
+        boards::panic("board parameters rejected");
     }
     if (!flight_app.init()) boards::panic("flight application init failed");
     can_stack.build(can_bus, can_network::read_can_network_config(flight_app.params()));
-    board_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
+    const bool lockstep = param_int("HIL_LOCKSTEP") != 0;
+    if (lockstep) {
+        if (!lockstep_clock.attach(*can_stack.node(), static_cast<uint16_t>(param_int("HIL_TIME_SUBJ")),
+                                   static_cast<uint16_t>(param_int("HIL_DONE_SUBJ")))) {
+            boards::panic("HIL time subscription refused");
+        }
+        board_clock.follow(lockstep_clock);
+    }
+    systick_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
     flight_app.console().add(boards::board_command(board_status));
     flight_app.console().add(boards::reboot_command());
-    if (!flight_app.start()) boards::panic("flight application start failed");
-    // One scheduler tick per SysTick; sleep in between.
-    uint32_t last_tick = board_clock.ticks();
-    for (;;) {
-        while (board_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();
-        last_tick = board_clock.ticks();
-        flight_app.tick();
+    if (lockstep) {
+        flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
+                                    static_cast<long>(param_int("HIL_TIME_SUBJ")));
     }
+    if (!flight_app.start()) boards::panic("flight application start failed");
+    if (lockstep) run_in_lockstep();
+    run_on_systick();
 }

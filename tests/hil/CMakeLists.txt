@@ -56,6 +56,10 @@ if(DC_QEMU_ARM)
            COMMAND ${DC_HIL_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_can_test.py --qemu ${DC_QEMU_ARM}
                    ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
   set_tests_properties(hil.qemu_can.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
+  add_test(NAME hil.qemu_lockstep.mps2-an386
+           COMMAND ${DC_HIL_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_lockstep_test.py --qemu ${DC_QEMU_ARM}
+                   ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
+  set_tests_properties(hil.qemu_lockstep.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
 else()
   message(STATUS "tests/hil: qemu-system-arm not found, QEMU boot test not added")
 endif()

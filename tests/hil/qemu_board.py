@@ -22,7 +22,7 @@ class Qemu:
         self.log = log
         cmd = [qemu, "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-serial", "stdio"]
         if can_port is not None:
-            cmd += ["-serial", "tcp:127.0.0.1:%d,server=on,wait=off" % can_port]
+            cmd += ["-serial", "tcp:127.0.0.1:%d,server=on,wait=off,nodelay=on" % can_port]
         self.proc = subprocess.Popen(cmd + ["-kernel", elf], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
                                      stderr=subprocess.STDOUT, bufsize=0)
         self.buffer = ""
