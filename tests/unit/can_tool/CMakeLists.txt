@@ -33,3 +33,12 @@ foreach(check tshark log2asc python_can tool tool_errors)
                    ${_cap}.pcap ${_cap}.log ${_cap}.txt $<TARGET_FILE:dronecourse-can>)
   set_tests_properties(can_oracle_${check} PROPERTIES FIXTURES_REQUIRED can_capture SKIP_RETURN_CODE 77 LABELS unit)
 endforeach()
+
+# Live capture to standard output: the generator's pcap piped straight into `tshark -r -`.
+find_program(DC_TSHARK tshark)
+if(DC_TSHARK)
+  add_test(NAME can_oracle_tshark_stdin
+           COMMAND sh -c "'$<TARGET_FILE:can_capture_gen>' - /dev/null /dev/null | '${DC_TSHARK}' -r - -d can.subdissector=uavcan_can -Y 'uavcan_can.subject_id == 7509' -T fields -e uavcan_can.src_addr 2>/dev/null | sort -n | uniq -c | tr -s ' \\n' ' '")
+  # Four heartbeats (0..3 s) from each of the nodes 1, 20 and 21.
+  set_tests_properties(can_oracle_tshark_stdin PROPERTIES PASS_REGULAR_EXPRESSION " 4 1 4 20 4 21 " LABELS unit)
+endif()
