@@ -6,7 +6,7 @@ add_executable(dronecourse-fmuv3
   bxcan.cpp
   bxcan_timing.cpp
   clock_tree.cpp
-  flash_param_store.cpp
+  stm32_flash_sector.cpp
   main.cpp
   usart.cpp
   vectors.cpp

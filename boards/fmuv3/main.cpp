@@ -5,11 +5,12 @@
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
 #include "boards/common/reboot_command.hpp"
+#include "boards/common/sector_param_store.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/fmuv3/bxcan.hpp"
 #include "boards/fmuv3/clock_tree.hpp"
-#include "boards/fmuv3/flash_param_store.hpp"
+#include "boards/fmuv3/stm32_flash_sector.hpp"
 #include "boards/fmuv3/stm32f4_regs.hpp"
 #include "boards/fmuv3/usart.hpp"
 #include "drivers/can_network/can_network_config.hpp"
@@ -27,7 +28,8 @@ constexpr uint32_t kCanBitrate = 1000000;  // Cyphal/CAN on classic CAN at 1 Mbi
 
 fmuv3::Usart console_uart(stm32::usart::kUart7, stm32::irq::kUart7, true);
 boards::SysTickClock board_clock(fmuv3::kSysclkHz);
-fmuv3::FlashParamStore param_store;
+fmuv3::Stm32FlashSector param_sector;
+boards::SectorParamStore param_store(param_sector);
 fmuv3::Bxcan can1(board_clock);
 // Sonar, gimbal, navigation node (IMU, position fix) and ESCs are Cyphal nodes on CAN1; the
 // stack is built once the parameters are loaded. No camera on this board.
