@@ -16,6 +16,7 @@ bool run_board(void* context, const core::Args&, core::Printer& out) {
                static_cast<unsigned>(stack_size_bytes()));
     out.printf("console: %s, %lu receive bytes lost\n", s.console_port,
                static_cast<unsigned long>(s.console_rx_overruns()));
+    if (s.print_more != nullptr) s.print_more(out);
     return true;
 }
 

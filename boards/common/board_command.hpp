@@ -14,6 +14,7 @@ struct BoardStatus {
     const SysTickClock& clock;
     const char* console_port;         // e.g. "UART0 115200 8N1"
     uint32_t (*console_rx_overruns)();  // bytes lost on console receive
+    void (*print_more)(core::Printer& out) = nullptr;  // board-specific lines, may be null
 };
 
 // `board`: one screen of board facts. Register with console.add(board_command(status)).

@@ -52,7 +52,18 @@ hal::Board board{board_clock,
 app::FlightApp flight_app(board);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
-boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock, "UART0 115200 8N1", &console_rx_overruns};
+void print_can_link(core::Printer& out) {
+    out.printf("CAN link: SLCAN on UART1 115200 8N1, %lu receive bytes lost, %lu bad lines, %lu overlong lines\n",
+               static_cast<unsigned long>(can_uart.rx_overruns()), static_cast<unsigned long>(can_bus.bad_lines()),
+               static_cast<unsigned long>(can_bus.overlong_lines()));
+    if (board_clock.lockstep()) {
+        out.printf("HIL lockstep: %lu steps, %lu time messages rejected, %lu lost to a full queue\n",
+                   static_cast<unsigned long>(lockstep_clock.steps()), static_cast<unsigned long>(lockstep_clock.rejected()),
+                   static_cast<unsigned long>(lockstep_clock.overruns()));
+    }
+}
+boards::BoardStatus board_status{"mps2-an386", kSysclkHz,          systick_clock,
+                                 "UART0 115200 8N1", &console_rx_overruns, &print_can_link};
 
 int32_t param_int(const char* name) { return flight_app.params().get_int(flight_app.params().find(name)); }
 

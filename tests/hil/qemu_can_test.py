@@ -9,7 +9,10 @@ implementation) reads and writes it.
      incrementing, single-frame tail bits.
   2. A heartbeat sent by a node played here (node 20) reaches the board: the console's `can`
      lists node 20 online with the uptime we sent.
-  3. A parameter set over the console takes effect: CAN_NODE_ID 42, `param save`, `reboot`;
+  3. Garbage on the link (bad hex, a wrong length, an overlong line, binary noise) is counted
+     (the console's `board` shows the counts) and dropped: the board keeps publishing
+     heartbeats and answering.
+  4. A parameter set over the console takes effect: CAN_NODE_ID 42, `param save`, `reboot`;
      after the reboot heartbeats come from node 42 and no longer from the old node-ID.
 
 Waits are bounded (hang guards). Exit 0 pass, 1 fail, 77 skipped (no image or no python-can).
@@ -112,6 +115,20 @@ def run_test(args):
                 break
             assert time.monotonic() < deadline, "node %d never appeared in the board's node table:\n%s" % (peer, text)
             time.sleep(0.2)
+
+        # Bad input on the CAN link: raw bytes past python-can's encoder.
+        raw = bus.serialPortOrig
+        raw.write(b"T1234ZZZZ8\r" + b"T107D552A9" + b"00" * 9 + b"\r" + b"t" + b"7" * 300 + b"\r" +
+                  bytes(range(256)) + b"\r")
+        raw.flush()
+        beats_after = heartbeat_frames(bus, node_id, 2, args.timeout)
+        check_heartbeats(beats_after)
+        q.send("board")
+        text, m = q.expect(r"CAN link: .*, (\d+) bad lines, (\d+) overlong lines", args.timeout)
+        q.expect(r"nsh> ", args.timeout)
+        bad, overlong = int(m.group(1)), int(m.group(2))
+        # Bad hex and DLC 9 are bad lines; the 300-character line is overlong; the noise adds more.
+        assert bad >= 2 and overlong >= 1, "garbage not counted: %d bad, %d overlong" % (bad, overlong)
 
         new_id = 42 if node_id != 42 else 43
         for command in ("param set CAN_NODE_ID %d" % new_id, "param save"):

@@ -114,6 +114,11 @@ def run_test(args):
         q.expect(r"nsh> ", args.timeout)
         ticks = int(m.group(1))
         assert ticks == STEPS, "%d time messages but %d scheduler ticks" % (STEPS, ticks)
+        q.send("board")
+        text, m = q.expect(r"HIL lockstep: (\d+) steps, (\d+) time messages rejected, (\d+) lost", args.timeout)
+        q.expect(r"nsh> ", args.timeout)
+        assert (int(m.group(1)), int(m.group(2)), int(m.group(3))) == (STEPS, 0, 0), \
+            "board counts %s steps / %s rejected / %s lost" % m.groups()
         print("\nPASS: frozen without time, heartbeats at simulated seconds %s, %d ticks for %d messages"
               % (uptimes, ticks, STEPS))
         return 0
