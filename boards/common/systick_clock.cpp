@@ -27,9 +27,10 @@ void SysTickClock::start(uint32_t tick_hz) {
 
     reg(kSysTickRvr) = reload_;
     reg(kSysTickCvr) = 0;
-    // SysTick gets the lowest priority of the system handlers used: UART and CAN receive
-    // interrupts must preempt it.
-    reg(kScbShpr3) = (reg(kScbShpr3) & 0x00FFFFFFu) | (0xF0u << 24);
+    // SysTick gets the highest priority: its handler is a few instructions, and every other
+    // handler that reads the clock (CAN receive time stamps) must never run between the counter's
+    // reload and the tick count's increment, or it would see time step back by a tick.
+    reg(kScbShpr3) = reg(kScbShpr3) & 0x00FFFFFFu;
     reg(kSysTickCsr) = kSysTickCsrEnable | kSysTickCsrTickInt | kSysTickCsrProcessorClock;
 }
 
