@@ -5,6 +5,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(DC_ARM_NM arm-none-eabi-nm)
 find_program(DC_ARM_OBJDUMP arm-none-eabi-objdump)
 find_program(DC_ARM_CXX arm-none-eabi-g++)
+find_program(DC_ARM_OBJCOPY arm-none-eabi-objcopy)
 find_program(DC_QEMU_ARM qemu-system-arm)
 set(DC_BOARD_BUILD_ROOT ${PROJECT_SOURCE_DIR}/build CACHE PATH "binary dirs of the board presets")
 
@@ -12,16 +13,29 @@ set(DC_BOARD_BUILD_ROOT ${PROJECT_SOURCE_DIR}/build CACHE PATH "binary dirs of t
 set(DC_IMAGE_FLASH_BUDGET_KIB 256)
 set(DC_IMAGE_RAM_BUDGET_KIB 64)
 
-if(DC_ARM_NM AND DC_ARM_OBJDUMP AND DC_ARM_CXX)
+# Vector table entries to check, as exception numbers (16 + IRQ): SysTick is 15; MPS2 AN386
+# (application note): UART0 RX/TX IRQ 0/1, UART1 RX/TX 2/3; STM32F427 (RM0090 table 62): CAN1
+# TX 19, RX0 20, SCE 22, UART7 82.
+set(DC_VECTORS_mps2-an386 15=board_systick_handler 16=board_uart0_rx_handler 17=board_uart0_tx_handler
+    18=board_uart1_rx_handler 19=board_uart1_tx_handler)
+set(DC_VECTORS_fmuv3 15=board_systick_handler 35=board_can1_tx_handler 36=board_can1_rx0_handler
+    38=board_can1_sce_handler 98=board_uart7_handler)
+
+if(DC_ARM_NM AND DC_ARM_OBJDUMP AND DC_ARM_CXX AND DC_ARM_OBJCOPY)
   add_test(NAME hil.image_check.self_test
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py --self-test
                    --nm ${DC_ARM_NM} --objdump ${DC_ARM_OBJDUMP} --cxx ${DC_ARM_CXX})
   set_tests_properties(hil.image_check.self_test PROPERTIES LABELS hil)
   foreach(board mps2-an386 fmuv3)
     set(elf ${DC_BOARD_BUILD_ROOT}/${board}/boards/${board}/dronecourse-${board}.elf)
+    set(vector_args "")
+    foreach(v ${DC_VECTORS_${board}})
+      list(APPEND vector_args --vector ${v})
+    endforeach()
     add_test(NAME hil.image_check.${board}
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/check_image.py
-                     --nm ${DC_ARM_NM} --objdump ${DC_ARM_OBJDUMP} --board ${board}
+                     --nm ${DC_ARM_NM} --objdump ${DC_ARM_OBJDUMP} --objcopy ${DC_ARM_OBJCOPY} --board ${board}
+                     ${vector_args}
                      --max-flash-kib ${DC_IMAGE_FLASH_BUDGET_KIB} --max-ram-kib ${DC_IMAGE_RAM_BUDGET_KIB}
                      ${elf})
     set_tests_properties(hil.image_check.${board} PROPERTIES LABELS hil SKIP_RETURN_CODE 77)

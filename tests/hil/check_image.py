@@ -4,7 +4,8 @@ and against its memory budget.
 
 Reads the symbol table with arm-none-eabi-nm and the section table with arm-none-eabi-objdump.
 Fails (exit 1) when a heap or exception symbol appears (defined or referenced), when an unwind
-or exception-table section is present, or when flash or static RAM exceeds the budget. Exits 77
+or exception-table section is present, when flash or static RAM exceeds the budget, or when a
+vector table entry does not point where the chip's manual says (--vector). Exits 77
 (CTest: skipped) when the image has not been built.
 
 --self-test compiles a probe that does use malloc, new and throw with the cross compiler and
@@ -76,6 +77,38 @@ def section_sizes(objdump, path):
     return sizes
 
 
+def vector_problems(nm, objcopy, path, expected):
+    """Checks the vector table: entry 0 is _estack, entry 1 dc_reset_handler, and every
+    expected (exception number -> handler symbol) pair, Thumb bit set."""
+    symbols = {}
+    for line in run([nm, path]).splitlines():
+        parts = line.split()
+        if len(parts) == 3:
+            symbols[parts[2]] = int(parts[0], 16)
+    with tempfile.TemporaryDirectory() as tmp:
+        raw = os.path.join(tmp, "vectors.bin")
+        subprocess.run([objcopy, "-O", "binary", "--only-section=.isr_vector", path, raw], check=True)
+        with open(raw, "rb") as f:
+            blob = f.read()
+    words = [int.from_bytes(blob[i:i + 4], "little") for i in range(0, len(blob) - 3, 4)]
+    problems = []
+    wanted = {0: ("_estack", 0), 1: ("dc_reset_handler", 1)}
+    for number, name in expected.items():
+        wanted[number] = (name, 1)
+    for number, (name, thumb) in sorted(wanted.items()):
+        if name not in symbols:
+            problems.append("vector %d: symbol %s not in the image" % (number, name))
+        elif number >= len(words):
+            problems.append("vector %d: table has only %d entries" % (number, len(words)))
+        elif words[number] != symbols[name] | thumb:
+            problems.append("vector %d is 0x%08x, expected %s = 0x%08x" % (number, words[number], name,
+                                                                           symbols[name] | thumb))
+    if not problems:
+        print("vector table: %d entries, %s" % (len(words), ", ".join(
+            "%d=%s" % (n, v[0]) for n, v in sorted(wanted.items()))))
+    return problems
+
+
 def check_image(args):
     if not os.path.exists(args.elf):
         print("SKIP: %s not built (build the board preset first: cmake --preset %s && cmake --build build/%s)"
@@ -96,6 +129,12 @@ def check_image(args):
         problems.append("flash %d B over the budget of %d KiB" % (flash, args.max_flash_kib))
     if args.max_ram_kib is not None and ram > args.max_ram_kib * 1024:
         problems.append("static RAM %d B over the budget of %d KiB" % (ram, args.max_ram_kib))
+    if args.vector:
+        expected = {}
+        for item in args.vector:
+            number, name = item.split("=", 1)
+            expected[int(number)] = name
+        problems += vector_problems(args.nm, args.objcopy, args.elf, expected)
     for p in problems:
         print("FAIL: " + p)
     if not problems:
@@ -162,6 +201,9 @@ def main():
     p.add_argument("--nm", default="arm-none-eabi-nm")
     p.add_argument("--objdump", default="arm-none-eabi-objdump")
     p.add_argument("--cxx", default="arm-none-eabi-g++")
+    p.add_argument("--objcopy", default="arm-none-eabi-objcopy")
+    p.add_argument("--vector", action="append", metavar="N=SYMBOL",
+                   help="exception number N (16 + IRQ) must point at SYMBOL; repeatable")
     p.add_argument("--board", default="<board>")
     p.add_argument("--max-flash-kib", type=int)
     p.add_argument("--max-ram-kib", type=int)
