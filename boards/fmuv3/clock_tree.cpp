@@ -26,7 +26,7 @@ uint32_t pllcfgr(const PllConfig& c, bool from_hse) {
 
 }  // namespace
 
-bool configure_clock_tree() {
+ClockTreeStatus configure_clock_tree() {
     namespace rcc = stm32::rcc;
     namespace flash = stm32::flash;
 
@@ -45,18 +45,19 @@ bool configure_clock_tree() {
     wait_for(rcc::kCr, rcc::kCrPllrdy, 0);
     reg(rcc::kPllcfgr) = pllcfgr(hse ? kPllFromHse : kPllFromHsi, hse);
     reg(rcc::kCr) |= rcc::kCrPllon;
-    wait_for(rcc::kCr, rcc::kCrPllrdy, rcc::kCrPllrdy);
+    ClockTreeStatus status;
+    status.crystal = hse;
+    if (!wait_for(rcc::kCr, rcc::kCrPllrdy, rcc::kCrPllrdy)) return status;  // stay on HSI
 
     // 5 wait states for 150-168 MHz at 2.7-3.6 V (RM0090 table 10), before the clock goes up.
     reg(flash::kAcr) = (reg(flash::kAcr) & ~flash::kAcrLatencyMask) | 5u | flash::kAcrPrften | flash::kAcrIcen |
                        flash::kAcrDcen;
-    while ((reg(flash::kAcr) & flash::kAcrLatencyMask) != 5u) {
-    }
+    wait_for(flash::kAcr, flash::kAcrLatencyMask, 5u);  // the new latency must be in effect first
     // AHB /1, APB1 /4, APB2 /2 (HPRE bits 4-7, PPRE1 10-12, PPRE2 13-15).
     reg(rcc::kCfgr) = (reg(rcc::kCfgr) & ~((0xFu << 4) | (7u << 10) | (7u << 13))) | rcc::kCfgrPpre1Div4 | rcc::kCfgrPpre2Div2;
     reg(rcc::kCfgr) = (reg(rcc::kCfgr) & ~rcc::kCfgrSwMask) | rcc::kCfgrSwPll;
-    wait_for(rcc::kCfgr, rcc::kCfgrSwsMask, rcc::kCfgrSwsPll);
-    return hse;
+    status.pll_running = wait_for(rcc::kCfgr, rcc::kCfgrSwsMask, rcc::kCfgrSwsPll);
+    return status;
 }
 
 }  // namespace fmuv3

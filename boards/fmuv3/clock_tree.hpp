@@ -32,8 +32,13 @@ static_assert(kPllFromHse.sysclk_hz() == kSysclkHz && kPllFromHsi.sysclk_hz() ==
 static_assert(kPllFromHse.usb_hz() == 48000000 && kPllFromHsi.usb_hz() == 48000000, "USB clock");
 static_assert(kApb1Hz <= 45000000 && kApb2Hz <= 90000000, "APB limits");
 
+struct ClockTreeStatus {
+    bool crystal = false;     // false: the PLL runs from HSI
+    bool pll_running = false;  // false: the core stayed on HSI at 16 MHz and every rate is wrong
+};
+
 // Sets up regulator, flash wait states, PLL and bus prescalers and switches the core to the
-// PLL. Returns true when the crystal started, false when it fell back to HSI.
-bool configure_clock_tree();
+// PLL. Every wait is bounded, so a dead oscillator is reported instead of hanging the boot.
+ClockTreeStatus configure_clock_tree();
 
 }  // namespace fmuv3

@@ -74,9 +74,10 @@ extern "C" void board_can1_sce_handler() { can1.on_status_interrupt(); }
 void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
 
 int main() {
-    const bool crystal = fmuv3::configure_clock_tree();
+    const fmuv3::ClockTreeStatus clocks = fmuv3::configure_clock_tree();
     start_console_uart();
-    if (!crystal) boards::panic_write("warning: 24 MHz crystal did not start, running from HSI\r\n");
+    if (!clocks.crystal) boards::panic_write("warning: 24 MHz crystal did not start, PLL from HSI\r\n");
+    if (!clocks.pll_running) boards::panic_write("warning: PLL not running: core at 16 MHz, all rates wrong\r\n");
     if (!flight_app.params().add(kCyphalParams, kCyphalParamCount) ||
         !flight_app.params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount)) {
         boards::panic("CAN parameters rejected");
