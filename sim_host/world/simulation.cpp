@@ -63,6 +63,9 @@ void Simulation::step() {
 
     const uint64_t now = time_us();
     const VehicleState v = quad_.state();
+    if (!v.position_ned.allFinite() || !v.velocity_ned.allFinite() ||
+        !v.angular_velocity_frd.allFinite() || v.position_ned.norm() > 1e5)
+        diverged_ = true;
     if (imu_.step(now, vehicle_specific_force_frd(), v.angular_velocity_frd, imu_out_.sample)) {
         imu_out_.fresh = true;
         ++imu_out_.count;

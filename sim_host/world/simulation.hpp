@@ -77,6 +77,10 @@ public:
     hal::GimbalStatus gimbal_status() const { return gimbal_.status(time_us()); }
     uint32_t camera_captures() const { return camera_.captures(); }
 
+    // True once the vehicle's state stopped being finite or flew off beyond 100 km (a controller
+    // gone wild can make the physics explode); the run should then be ended as failed.
+    bool diverged() const { return diverged_; }
+
     // Puts the vehicle somewhere (tests, scenario set-up), rotors at the given throttle.
     void reset_vehicle(const VehicleState& state, double throttle) { quad_.reset(state, throttle); }
 
@@ -87,6 +91,7 @@ public:
     const Platform& platform() const { return platform_; }
     const SonarModel& sonar_model() const { return sonar_; }
     const CameraModel& camera_model() const { return camera_; }
+    const ImuModel& imu_model() const { return imu_; }
     Rng& rng() { return rng_; }
 
 private:
@@ -107,6 +112,7 @@ private:
     SensorOutput<hal::PositionFixSample> fix_out_;
     SensorOutput<hal::RangeSample> sonar_out_;
     SensorOutput<hal::CameraDetection> camera_out_;
+    bool diverged_ = false;
 };
 
 }  // namespace sim

@@ -75,6 +75,35 @@ TEST(SimSimulation, FreeFallImuReadsZeroAndGyroSeesRotation) {
     EXPECT_NEAR(std::atan2(r(1, 0), r(0, 0)), 0.2, 1e-6);
 }
 
+TEST(SimSimulation, ImuNoiseAndBiasMatchTheirParameters) {
+    sim::SimConfig c;
+    c.imu.gyro_bias_rad_s = 0.01;
+    sim::Simulation sim(c, 12);
+    for (int i = 0; i < 500; ++i) sim.step();  // settle on the ground
+    Vec3 sum = Vec3::Zero(), sum2 = Vec3::Zero(), acc = Vec3::Zero();
+    int n = 0;
+    for (int i = 0; i < 20000; ++i) {
+        sim.step();
+        if (!sim.imu().fresh) continue;
+        const auto& s = sim.imu().sample;
+        const Vec3 g(s.gyro_rad_s[0], s.gyro_rad_s[1], s.gyro_rad_s[2]);
+        sum += g;
+        sum2 += g.cwiseProduct(g);
+        acc += Vec3(s.accel_m_s2[0], s.accel_m_s2[1], s.accel_m_s2[2]);
+        ++n;
+    }
+    ASSERT_EQ(n, 10000);
+    // The world is still, so the mean is the bias drawn at start and the spread is the noise.
+    // Bias estimate error is 0.003 / sqrt(n) = 3e-5.
+    const Vec3 mean = sum / n;
+    EXPECT_LT((mean - sim.imu_model().gyro_bias()).cwiseAbs().maxCoeff(), 2e-4);
+    EXPECT_GT(sim.imu_model().gyro_bias().norm(), 1e-4);  // a bias was drawn
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::sqrt(sum2[k] / n - mean[k] * mean[k]), 0.003, 2e-4);
+    const Vec3 acc_mean = acc / n;
+    const Vec3 expected = Vec3(0, 0, -9.80665) + sim.imu_model().accel_bias();
+    EXPECT_LT((acc_mean - expected).cwiseAbs().maxCoeff(), 3e-3);
+}
+
 TEST(SimSimulation, SensorRatesOverOneSecond) {
     sim::Simulation sim(sim::SimConfig{}, 1);
     int imu = 0, fix = 0, sonar = 0;
@@ -161,6 +190,17 @@ TEST(SimSimulation, GimbalIsRateLimited) {
     EXPECT_NEAR(sim.gimbal_pitch(), -M_PI / 2, 1e-6);
     EXPECT_NEAR(sim.gimbal_yaw(), M_PI, 1e-6);
     EXPECT_TRUE(sim.gimbal_status().online);
+}
+
+TEST(SimSimulation, DivergenceIsFlagged) {
+    sim::Simulation sim(sim::SimConfig{}, 1);
+    for (int i = 0; i < 100; ++i) sim.step();
+    EXPECT_FALSE(sim.diverged());
+    sim::VehicleState gone;
+    gone.position_ned = Vec3(2e5, 0, -10);
+    sim.reset_vehicle(gone, 0.0);
+    sim.step();
+    EXPECT_TRUE(sim.diverged());
 }
 
 TEST(SimSimulation, RejectsAnInconsistentConfig) {
