@@ -1,1 +1,2 @@
 dc_add_test(gimbal_unit_tests SOURCES cyphal_gimbal_test.cpp LIBS dc_gimbal)
+dc_add_test(test_gimbal_pointing SOURCES pointing_test.cpp LIBS dc_gimbal_algo dc_detection_algo)

@@ -1,0 +1,3 @@
+add_library(dc_position_control_algo STATIC position_controller.cpp waypoint_list.cpp)
+target_link_libraries(dc_position_control_algo PUBLIC dc_hal Eigen3::Eigen)
+dc_firmware_target(dc_position_control_algo)

@@ -1,0 +1,91 @@
+#pragma once
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <unsupported/Eigen/MatrixFunctions>
+#include <cmath>
+
+namespace tracking {
+
+// Linear Kalman filter with M states and N measurements on fixed-size Eigen matrices (course
+// chapter 4). The continuous model x' = F x + G u is discretised with Van Loan's method
+// (eq. 4.8-4.12): B = expm([-F, G G^T; 0, F^T] dt), Phi = B22^T, Q = Phi B12.
+template <int M, int N>
+class KalmanFilter {
+public:
+    using StateVector = Eigen::Matrix<float, M, 1>;
+    using StateMatrix = Eigen::Matrix<float, M, M>;
+    using MeasurementVector = Eigen::Matrix<float, N, 1>;
+    using MeasurementMatrix = Eigen::Matrix<float, N, N>;
+    using MeasurementModel = Eigen::Matrix<float, N, M>;
+
+    // f: dynamic matrix, h: measurement matrix, dt: prediction period, x0: initial state,
+    // p0_variances: the initial covariance's diagonal, w: system-noise standard deviations (the
+    // diagonal of G).
+    void init(const StateMatrix& f, const MeasurementModel& h, float dt, const StateVector& x0,
+              const StateVector& p0_variances, const StateVector& w) {
+        f_ = f;
+        h_ = h;
+        dt_ = dt;
+        x_ = x0;
+        p_ = p0_variances.asDiagonal();
+        set_system_noise(w);
+    }
+
+    void set_system_noise(const StateVector& w) {
+        using Block = Eigen::Matrix<float, 2 * M, 2 * M>;
+        const StateMatrix g = w.asDiagonal();
+        Block a = Block::Zero();
+        a.template topLeftCorner<M, M>() = -f_;
+        a.template topRightCorner<M, M>() = g * g.transpose();
+        a.template bottomRightCorner<M, M>() = f_.transpose();
+        a *= dt_;
+        const Block b = a.exp();
+        phi_ = b.template bottomRightCorner<M, M>().transpose();
+        q_ = phi_ * b.template topRightCorner<M, M>();
+        q_ = 0.5f * (q_ + q_.transpose());  // exact maths is symmetric; float rounding is not
+        ++discretisations_;
+    }
+
+    void predict() {
+        x_ = phi_ * x_;
+        p_ = phi_ * p_ * phi_.transpose() + q_;
+    }
+
+    // K = P H^T (H P H^T + R)^-1, x += K (z - H x), P = (I - K H) P. Refuses (false, nothing
+    // changed) a non-finite z or R, or an innovation covariance that is not positive definite.
+    bool correct(const MeasurementVector& z, const MeasurementMatrix& r) {
+        if (!z.allFinite() || !r.allFinite()) return false;
+        const MeasurementMatrix s = h_ * p_ * h_.transpose() + r;
+        const Eigen::LLT<MeasurementMatrix> llt(s);
+        if (llt.info() != Eigen::Success) return false;
+        // S is symmetric, so K^T = S^-1 H P.
+        const Eigen::Matrix<float, M, N> k = llt.solve(h_ * p_).transpose();
+        x_ = x_ + k * (z - h_ * x_);
+        p_ = (StateMatrix::Identity() - k * h_) * p_;
+        p_ = 0.5f * (p_ + p_.transpose());
+        return true;
+    }
+
+    const StateVector& state() const { return x_; }
+    StateVector variances() const { return p_.diagonal(); }
+    const StateMatrix& covariance() const { return p_; }
+    const StateMatrix& phi() const { return phi_; }
+    const StateMatrix& q() const { return q_; }
+    float dt() const { return dt_; }
+    unsigned discretisations() const { return discretisations_; }
+
+    void set_state(const StateVector& x) { x_ = x; }
+    void set_covariance(const StateMatrix& p) { p_ = p; }
+
+private:
+    StateMatrix f_ = StateMatrix::Zero();
+    MeasurementModel h_ = MeasurementModel::Zero();
+    StateMatrix phi_ = StateMatrix::Identity();
+    StateMatrix q_ = StateMatrix::Zero();
+    StateMatrix p_ = StateMatrix::Identity();
+    StateVector x_ = StateVector::Zero();
+    float dt_ = 0.f;
+    unsigned discretisations_ = 0;
+};
+
+}  // namespace tracking

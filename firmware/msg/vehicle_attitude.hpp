@@ -1,0 +1,24 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/msg/print_helpers.hpp"
+
+namespace msg {
+
+// Estimated attitude: quaternion w, x, y, z rotating body FRD into local NED, the bias-corrected
+// body rates and the estimated gyro bias.
+struct VehicleAttitude {
+    uint64_t timestamp_us = 0;
+    float q[4] = {1.f, 0.f, 0.f, 0.f};
+    float rates_rad_s[3] = {};
+    float gyro_bias_rad_s[3] = {};
+};
+
+inline void print_fields(const VehicleAttitude& m, core::Printer& out) {
+    out.printf("  %-14s %10.5f %10.5f %10.5f %10.5f\n", "q (w x y z)", static_cast<double>(m.q[0]),
+               static_cast<double>(m.q[1]), static_cast<double>(m.q[2]), static_cast<double>(m.q[3]));
+    print_vec3(out, "rates_rad_s", m.rates_rad_s);
+    print_vec3(out, "gyro_bias", m.gyro_bias_rad_s);
+}
+
+}  // namespace msg

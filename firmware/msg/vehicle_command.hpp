@@ -1,0 +1,34 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/msg/print_helpers.hpp"
+
+namespace msg {
+
+// A request to the control module's flight-mode logic (arming, take-off, hold, land, offboard).
+struct VehicleCommand {
+    enum class Command : uint8_t { None = 0, Arm, Disarm, Takeoff, Hold, Land, Offboard };
+    uint64_t timestamp_us = 0;
+    Command command = Command::None;
+    float param = 0.f;  // Takeoff: height above the take-off point in metres (positive up)
+};
+
+inline const char* command_name(VehicleCommand::Command c) {
+    switch (c) {
+        case VehicleCommand::Command::None: return "none";
+        case VehicleCommand::Command::Arm: return "arm";
+        case VehicleCommand::Command::Disarm: return "disarm";
+        case VehicleCommand::Command::Takeoff: return "takeoff";
+        case VehicleCommand::Command::Hold: return "hold";
+        case VehicleCommand::Command::Land: return "land";
+        case VehicleCommand::Command::Offboard: return "offboard";
+    }
+    return "?";
+}
+
+inline void print_fields(const VehicleCommand& m, core::Printer& out) {
+    out.printf("  %-14s %s\n", "command", command_name(m.command));
+    print_float(out, "param", m.param);
+}
+
+}  // namespace msg

@@ -1,0 +1,20 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/msg/print_helpers.hpp"
+
+namespace msg {
+
+// The land detector's verdict, from the firmware's own signals (no ground-truth contact).
+struct VehicleLandDetected {
+    uint64_t timestamp_us = 0;
+    bool maybe_landed = false;  // all conditions hold, not yet for the full trigger time
+    bool landed = false;
+};
+
+inline void print_fields(const VehicleLandDetected& m, core::Printer& out) {
+    print_bool(out, "maybe_landed", m.maybe_landed);
+    print_bool(out, "landed", m.landed);
+}
+
+}  // namespace msg

@@ -1,0 +1,37 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/msg/print_helpers.hpp"
+
+namespace msg {
+
+// Arming state and flight mode, published by the control module.
+struct VehicleStatus {
+    enum class Mode : uint8_t { Disarmed = 0, Idle, Takeoff, Hold, Offboard, Land };
+    uint64_t timestamp_us = 0;
+    Mode mode = Mode::Disarmed;
+    bool armed = false;
+    bool takeoff_done = false;  // set when a take-off reached its height (stays until next one)
+    uint32_t commands_rejected = 0;
+};
+
+inline const char* mode_name(VehicleStatus::Mode m) {
+    switch (m) {
+        case VehicleStatus::Mode::Disarmed: return "disarmed";
+        case VehicleStatus::Mode::Idle: return "idle";
+        case VehicleStatus::Mode::Takeoff: return "takeoff";
+        case VehicleStatus::Mode::Hold: return "hold";
+        case VehicleStatus::Mode::Offboard: return "offboard";
+        case VehicleStatus::Mode::Land: return "land";
+    }
+    return "?";
+}
+
+inline void print_fields(const VehicleStatus& m, core::Printer& out) {
+    out.printf("  %-14s %s\n", "mode", mode_name(m.mode));
+    print_bool(out, "armed", m.armed);
+    print_bool(out, "takeoff_done", m.takeoff_done);
+    print_uint(out, "cmd_rejected", m.commands_rejected);
+}
+
+}  // namespace msg

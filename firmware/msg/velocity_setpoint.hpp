@@ -1,0 +1,20 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/msg/print_helpers.hpp"
+
+namespace msg {
+
+// Velocity command in local NED, the position controller's output and the velocity loop's input.
+struct VelocitySetpoint {
+    uint64_t timestamp_us = 0;
+    float velocity_m_s[3] = {};
+    float yaw_rad = 0.f;
+};
+
+inline void print_fields(const VelocitySetpoint& m, core::Printer& out) {
+    print_vec3(out, "velocity_m_s", m.velocity_m_s);
+    print_float(out, "yaw_rad", m.yaw_rad);
+}
+
+}  // namespace msg

@@ -1,0 +1,1 @@
+dc_add_test(test_position_control SOURCES position_controller_test.cpp LIBS dc_position_control_algo)

@@ -1,0 +1,1 @@
+dc_add_test(test_tracking SOURCES kalman_filter_test.cpp LIBS dc_tracking_algo)
