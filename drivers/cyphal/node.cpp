@@ -61,10 +61,7 @@ bool Node::publish(int publication, const uint8_t* payload, size_t size, uint64_
     const size_t n = split_transfer(can_id, pub.next_transfer_id, payload, size, now_us, frames,
                                     sizeof frames / sizeof frames[0]);
     for (size_t i = 0; i < n; ++i) {
-        QueuedFrame& q = tx_queue_[(tx_head_ + tx_size_) % kTxQueueFrames];
-        q.frame = frames[i];
-        q.deadline_us = now_us + config_.tx_deadline_us;
-        ++tx_size_;
+        enqueue_tx(frames[i], now_us + config_.tx_deadline_us);
     }
     pub.next_transfer_id = static_cast<uint8_t>((pub.next_transfer_id + 1) % kTransferIdModulo);
     ++pub.stats.transfers;
@@ -73,17 +70,37 @@ bool Node::publish(int publication, const uint8_t* payload, size_t size, uint64_
     return true;
 }
 
-void Node::flush_tx(uint64_t now_us) {
-    while (tx_size_ > 0) {
-        QueuedFrame& q = tx_queue_[tx_head_];
-        if (now_us > q.deadline_us) {
-            errors_.add(Error::TxExpired);
-        } else if (!bus_.send(q.frame)) {
-            return;  // the controller is full or bus-off: retry at the next service
-        }
-        tx_head_ = (tx_head_ + 1) % kTxQueueFrames;
-        --tx_size_;
+void Node::enqueue_tx(const hal::CanFrame& frame, uint64_t deadline_us) {
+    // After every queued frame with an identifier <= this one: lowest identifier first, FIFO
+    // among equals.
+    size_t pos = tx_size_;
+    while (pos > 0 && tx_queue_[pos - 1].frame.id > frame.id) {
+        tx_queue_[pos] = tx_queue_[pos - 1];
+        --pos;
     }
+    tx_queue_[pos].frame = frame;
+    tx_queue_[pos].deadline_us = deadline_us;
+    ++tx_size_;
+}
+
+void Node::flush_tx(uint64_t now_us) {
+    size_t kept = 0;
+    for (size_t i = 0; i < tx_size_; ++i) {
+        if (now_us > tx_queue_[i].deadline_us) {
+            errors_.add(Error::TxExpired);
+        } else {
+            tx_queue_[kept++] = tx_queue_[i];
+        }
+    }
+    tx_size_ = kept;
+    size_t sent = 0;
+    while (sent < tx_size_ && bus_.send(tx_queue_[sent].frame)) {
+        ++sent;  // stops at the first refusal: the controller is full or bus-off, retry later
+    }
+    for (size_t i = sent; i < tx_size_; ++i) {
+        tx_queue_[i - sent] = tx_queue_[i];
+    }
+    tx_size_ -= sent;
 }
 
 RxSession* Node::session_for(Subscription& sub, uint8_t source) {

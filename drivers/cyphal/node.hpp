@@ -109,6 +109,7 @@ private:
     void process_frame(const hal::CanFrame& frame);
     RxSession* session_for(Subscription& sub, uint8_t source);
     void flush_tx(uint64_t now_us);
+    void enqueue_tx(const hal::CanFrame& frame, uint64_t deadline_us);
     void send_heartbeat(uint64_t now_us);
     void update_rates(uint64_t now_us);
     void on_heartbeat(const Transfer& transfer);
@@ -127,8 +128,10 @@ private:
     size_t publication_count_ = 0;
     int heartbeat_publication_ = -1;
 
+    // Kept sorted by CAN identifier (stable, so a transfer's frames keep their order): the most
+    // urgent frame is always offered to the controller first, and a low-priority transfer
+    // queued earlier never delays a high-priority one (no inner priority inversion).
     QueuedFrame tx_queue_[kTxQueueFrames];
-    size_t tx_head_ = 0;
     size_t tx_size_ = 0;
 
     hal::CanNodeInfo nodes_[kMaxNodes];

@@ -233,3 +233,35 @@ TEST(CyphalNode, FramesFromAnotherNodeWithOurIdAreCountedAndDropped) {
     EXPECT_EQ(node.errors()[Error::NodeIdConflict], 1u);
     EXPECT_EQ(node.node_count(), 0u);
 }
+
+TEST(CyphalNode, TransmitQueueSendsMostUrgentFirstKeepingTransferOrder) {
+    FakeCanBus bus;
+    NodeConfig cfg;
+    cfg.node_id = 7;
+    cfg.heartbeat_period_us = 100000000;
+    Node node(bus, cfg);
+    const int slow = node.advertise(1000, "slow", Priority::Slow);
+    const int fast = node.advertise(2000, "fast", Priority::Fast);
+    bus.refuse_sends = true;
+    node.service(0);  // heartbeat (nominal) queued
+    uint8_t p[20];
+    for (int i = 0; i < 20; ++i) p[i] = static_cast<uint8_t>(i);
+    ASSERT_TRUE(node.publish(slow, p, 20, 0));  // 4 frames
+    ASSERT_TRUE(node.publish(fast, p, 20, 0));  // 4 frames, queued later
+    bus.refuse_sends = false;
+    node.service(10);
+    ASSERT_EQ(bus.sent.size(), 9u);
+    // Fast (priority 2) frames, then the nominal heartbeat, then slow (6); each in order.
+    for (size_t i = 0; i < 4; ++i) {
+        EXPECT_EQ(bus.sent[i].id, encode_message_id(Priority::Fast, 2000, 7)) << i;
+        EXPECT_EQ(decode_tail(bus.sent[i].data[bus.sent[i].len - 1]).start, i == 0);
+        EXPECT_EQ(decode_tail(bus.sent[i].data[bus.sent[i].len - 1]).end, i == 3);
+    }
+    EXPECT_EQ(bus.sent[4].id, encode_message_id(Priority::Nominal, 7509, 7));
+    for (size_t i = 5; i < 9; ++i) {
+        EXPECT_EQ(bus.sent[i].id, encode_message_id(Priority::Slow, 1000, 7)) << i;
+        EXPECT_EQ(decode_tail(bus.sent[i].data[bus.sent[i].len - 1]).start, i == 5);
+    }
+    EXPECT_EQ(bus.sent[5].data[0], 0);
+    EXPECT_EQ(bus.sent[6].data[0], 7);
+}
