@@ -140,6 +140,12 @@ void Node::process_frame(const hal::CanFrame& frame) {
         errors_.add(why);
         return;
     }
+    // Timeouts and the node table need frame times on the clock of service(). A backend without
+    // timestamps (0) or on another time base (kernel epoch time, ahead of mission time) gets the
+    // time of this service() call, at most one I/O period late.
+    if (rx.timestamp_us == 0 || rx.timestamp_us > now_us_) {
+        rx.timestamp_us = now_us_;
+    }
     if (rx.id.kind != FrameKind::Message) {
         errors_.add(Error::ServiceIgnored);
         return;

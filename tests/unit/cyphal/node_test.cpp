@@ -265,3 +265,19 @@ TEST(CyphalNode, TransmitQueueSendsMostUrgentFirstKeepingTransferOrder) {
     EXPECT_EQ(bus.sent[5].data[0], 0);
     EXPECT_EQ(bus.sent[6].data[0], 7);
 }
+
+TEST(CyphalNode, FrameTimesOnAnotherClockAreReplacedByServiceTime) {
+    FakeCanBus bus;
+    Node node(bus, NodeConfig{});
+    // A SocketCAN-style epoch timestamp, far ahead of mission time, then an unstamped frame.
+    bus.inbox.push_back(heartbeat_frame(20, 1, 0, 1767225600000000ull));
+    bus.inbox.push_back(heartbeat_frame(21, 1, 0, 0));
+    node.service(5000000);
+    hal::CanNodeInfo info;
+    ASSERT_TRUE(node.find_node(20, info));
+    EXPECT_EQ(info.last_seen_us, 5000000u);
+    ASSERT_TRUE(node.find_node(21, info));
+    EXPECT_EQ(info.last_seen_us, 5000000u);
+    node.service(8000001);  // 3 s of silence on the service clock: both lost
+    EXPECT_EQ(node.online_node_count(), 0u);
+}
