@@ -1,0 +1,1 @@
+dc_add_test(land_detector_tests SOURCES land_detector_test.cpp LIBS dc_land_detector_algo)
