@@ -1,3 +1,0 @@
-add_library(dc_land_detector_algo STATIC land_detector.cpp)
-target_link_libraries(dc_land_detector_algo PUBLIC dc_hal)
-dc_firmware_target(dc_land_detector_algo)

@@ -1,1 +1,0 @@
-dc_add_test(land_detector_tests SOURCES land_detector_test.cpp LIBS dc_land_detector_algo)
