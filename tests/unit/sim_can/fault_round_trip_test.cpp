@@ -152,3 +152,85 @@ TEST(CyphalFaultRoundTrip, UndetectedBitFlipsNeverYieldCorruptMultiFrameTransfer
     // flip hid the start bit so the transfer was never begun (bounded by the corrupted frames).
     EXPECT_LE(o.sent - intact, o.abandoned + o.starts_lost + o.corrupted_frames);
 }
+
+namespace {
+struct BySource {
+    std::map<uint8_t, std::vector<std::vector<uint8_t>>> payloads;
+    static void handler(void* ctx, const cyphal::Transfer& t) {
+        static_cast<BySource*>(ctx)->payloads[t.source_node_id].emplace_back(t.payload, t.payload + t.size);
+    }
+};
+struct StartWatcherAll : simcan::FrameObserver {
+    uint32_t starts_lost = 0;
+    void on_frame(const hal::CanFrame& f, int, simcan::FrameFate fate) override {
+        if (f.len == 0 || ((f.id >> 8) & 0x1FFF) != kSubject) return;
+        if ((f.data[f.len - 1] & 0x80) != 0 &&
+            (fate == simcan::FrameFate::Dropped || fate == simcan::FrameFate::FlushedBusOff))
+            ++starts_lost;
+    }
+};
+}  // namespace
+
+TEST(CyphalFaultRoundTrip, TwoSourcesInterleavedOnOneSubjectWithFaults) {
+    std::mt19937_64 g(77);
+    simcan::VirtualBus bus([&g] { return std::uniform_real_distribution<double>(0.0, 1.0)(g); });
+    simcan::FaultConfig f;
+    f.drop_rate = 0.03;
+    f.corrupt_rate = 0.03;
+    bus.set_faults(f);
+    StartWatcherAll watcher;
+    bus.add_observer(watcher);
+    auto& ep_a = bus.add_endpoint("a");
+    auto& ep_b = bus.add_endpoint("b");
+    auto& ep_rx = bus.add_endpoint("rx");
+    cyphal::NodeConfig ca, cb, cr;
+    ca.node_id = 10;
+    cb.node_id = 12;
+    cr.node_id = 11;
+    ca.tx_deadline_us = cb.tx_deadline_us = 10000000;
+    cyphal::Node a(ep_a, ca), b(ep_b, cb), rx(ep_rx, cr);
+    BySource received;
+    ASSERT_TRUE(rx.subscribe(kSubject, kLimit, "test", &BySource::handler, &received));
+    const int pa = a.advertise(kSubject, "test");
+    const int pb = b.advertise(kSubject, "test");
+    std::mt19937_64 prng(3);
+    std::map<uint8_t, std::vector<std::vector<uint8_t>>> sent;
+    uint64_t t = 0;
+    for (int round = 0; round < 4; ++round) {
+        for (size_t len = 0; len <= kLimit; ++len) {
+            std::vector<uint8_t> pa_bytes(len), pb_bytes(kLimit - len);
+            for (auto& x : pa_bytes) x = static_cast<uint8_t>(prng());
+            for (auto& x : pb_bytes) x = static_cast<uint8_t>(prng());
+            if (a.publish(pa, pa_bytes.data(), pa_bytes.size(), t)) sent[10].push_back(pa_bytes);
+            if (b.publish(pb, pb_bytes.data(), pb_bytes.size(), t)) sent[12].push_back(pb_bytes);
+            t += 2000;
+            bus.advance_to(t);
+            a.service(t);
+            b.service(t);
+            rx.service(t);
+        }
+    }
+    for (int i = 0; i < 100; ++i) {
+        t += 2000;
+        bus.advance_to(t);
+        a.service(t);
+        b.service(t);
+        rx.service(t);
+    }
+    uint32_t total_sent = 0, total_delivered = 0;
+    for (auto& kv : sent) {
+        const auto& got = received.payloads[kv.first];
+        size_t cursor = 0;
+        for (const auto& p : got) {
+            while (cursor < kv.second.size() && kv.second[cursor] != p) ++cursor;
+            ASSERT_LT(cursor, kv.second.size()) << "source " << int(kv.first) << " delivered a payload it never sent";
+            ++cursor;
+        }
+        total_sent += static_cast<uint32_t>(kv.second.size());
+        total_delivered += static_cast<uint32_t>(got.size());
+    }
+    EXPECT_EQ(received.payloads.size(), 2u);
+    EXPECT_LT(total_delivered, total_sent);
+    EXPECT_EQ(total_sent - total_delivered, rx.errors().abandoned_transfers() + watcher.starts_lost);
+    EXPECT_EQ(rx.errors()[cyphal::Error::NoSessionSlot], 0u);
+}
