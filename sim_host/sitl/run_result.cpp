@@ -50,7 +50,8 @@ std::string format_summary(const RunResult& r) {
                   r.success ? "" : " - ", r.success ? "" : r.failure_reason.c_str());
     out += line;
     for (const PhaseResult& p : r.phases) {
-        std::string when = p.reached ? number(p.start_s, 1) + " s .. " + number(p.end_s, 1) + " s" : "not reached";
+        auto at = [](double t) { return std::isfinite(t) ? number(t, 1) + " s" : std::string("-"); };
+        std::string when = p.reached ? at(p.start_s) + " .. " + at(p.end_s) : "not reached";
         std::snprintf(line, sizeof(line), "  %-18s %-8s %-24s %s\n", p.name.c_str(),
                       !p.reached ? "-" : p.success ? "ok" : "FAILED", when.c_str(), p.detail.c_str());
         out += line;

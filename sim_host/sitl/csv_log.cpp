@@ -1,0 +1,71 @@
+#include "sim_host/sitl/csv_log.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+
+#include "sim_host/sitl/sitl_vehicle.hpp"
+
+namespace sitl {
+
+CsvLog::~CsvLog() {
+    if (file_) std::fclose(file_);
+}
+
+bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& waypoints, std::string& error) {
+    file_ = std::fopen(path.c_str(), "w");
+    if (!file_) {
+        error = "cannot write log '" + path + "': " + std::strerror(errno);
+        return false;
+    }
+    waypoints_ = waypoints;
+    std::fputs("t_s,phase,armed,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_vx,est_vy,est_vz,"
+               "sonar_m,gimbal_pitch,gimbal_yaw,m1,m2,m3,m4,"
+               "truck_x,truck_y,truck_z,truck_vx,truck_vy,trk_x,trk_y,trk_z,trk_vx,trk_vy,trk_vz,trk_var_x,"
+               "platform_x,platform_y,platform_z",
+               file_);
+    for (size_t k = 0; k < waypoints_.size(); ++k) std::fprintf(file_, ",wp%zu_x,wp%zu_y,wp%zu_z", k + 1, k + 1, k + 1);
+    std::fputc('\n', file_);
+    return true;
+}
+
+void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, const msg::TargetPositionNedFiltered* trk,
+                   const msg::MissionStatus* status) {
+    if (!file_) return;
+    const sim::Simulation& s = v.sim();
+    sim::VehicleState st = s.vehicle();
+    const Eigen::Matrix3d& R = st.attitude;
+    double roll = std::atan2(R(2, 1), R(2, 2));
+    double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
+    double yaw = std::atan2(R(1, 0), R(0, 0));
+    const hal::MotorCommand& m = v.motors().last();
+    const sim::TruckState& truck = s.truck();
+    const hal::RangeSample& sonar = s.sonar().sample;
+    Eigen::Vector3d plat = s.platform_top_centre_ned();
+    std::fprintf(file_, "%.3f,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,", s.time_s(),
+                 status ? static_cast<int>(status->phase) : 0, m.armed ? 1 : 0, st.position_ned.x(),
+                 st.position_ned.y(), st.position_ned.z(), st.velocity_ned.x(), st.velocity_ned.y(),
+                 st.velocity_ned.z(), roll, pitch, yaw);
+    if (e) {
+        std::fprintf(file_, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,", e->position_m[0], e->position_m[1], e->position_m[2],
+                     e->velocity_m_s[0], e->velocity_m_s[1], e->velocity_m_s[2]);
+    } else {
+        std::fputs(",,,,,,", file_);
+    }
+    std::fprintf(file_, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,", sonar.valid ? sonar.distance_m : NAN, s.gimbal_pitch(),
+                 s.gimbal_yaw(), m.throttle[0], m.throttle[1], m.throttle[2], m.throttle[3]);
+    std::fprintf(file_, "%.4f,%.4f,%.4f,%.4f,%.4f,", truck.position_ned.x(), truck.position_ned.y(),
+                 truck.position_ned.z(), truck.velocity_ned.x(), truck.velocity_ned.y());
+    if (trk && trk->initialised) {
+        std::fprintf(file_, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,", trk->position_m[0], trk->position_m[1],
+                     trk->position_m[2], trk->velocity_m_s[0], trk->velocity_m_s[1], trk->velocity_m_s[2],
+                     trk->var_position_m2[0]);
+    } else {
+        std::fputs(",,,,,,,", file_);
+    }
+    std::fprintf(file_, "%.4f,%.4f,%.4f", plat.x(), plat.y(), plat.z());
+    for (const Eigen::Vector3d& w : waypoints_) std::fprintf(file_, ",%.2f,%.2f,%.2f", w.x(), w.y(), w.z());
+    std::fputc('\n', file_);
+}
+
+}  // namespace sitl

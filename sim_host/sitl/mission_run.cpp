@@ -1,0 +1,168 @@
+#include "sim_host/sitl/mission_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "firmware/core/topic.hpp"
+#include "firmware/msg/mission_status.hpp"
+#include "firmware/msg/target_position_ned_filtered.hpp"
+#include "firmware/msg/vehicle_local_position.hpp"
+#include "sim_host/sitl/csv_log.hpp"
+#include "sim_host/sitl/referee.hpp"
+#include "sim_host/sitl/sitl_vehicle.hpp"
+
+namespace sitl {
+namespace {
+
+const char* start_command(MissionKind mission) {
+    switch (mission) {
+        case MissionKind::Full: return "dronecourse mission";
+        case MissionKind::Waypoints: return "dronecourse waypoint_navigation";
+        case MissionKind::SonarLanding: return "dronecourse sonar_landing";
+        case MissionKind::TargetFollowing: return "dronecourse target_following";
+        case MissionKind::Hover: return "dronecourse pos 0 0 -5";
+    }
+    return "";
+}
+
+// The waypoints the firmware flies, read from its parameters so the referee judges what the
+// user configured.
+std::vector<Eigen::Vector3d> firmware_waypoints(const core::ParamRegistry& p) {
+    std::vector<Eigen::Vector3d> w;
+    for (int i = 1; i <= 9; ++i) {
+        char name[3][17];
+        const char axes[3] = {'X', 'Y', 'Z'};
+        bool found = true;
+        Eigen::Vector3d v;
+        for (int a = 0; a < 3; ++a) {
+            std::snprintf(name[a], sizeof(name[a]), "TRJ_WP%d_%c", i, axes[a]);
+            core::ParamHandle h = p.find(name[a]);
+            found = found && h.valid();
+            if (found) v[a] = p.get_float(h);
+        }
+        if (!found) break;
+        w.push_back(v);
+    }
+    core::ParamHandle count = p.find("TRJ_WP_COUNT");
+    if (count.valid() && static_cast<size_t>(p.get_int(count)) < w.size()) w.resize(static_cast<size_t>(p.get_int(count)));
+    return w;
+}
+
+}  // namespace
+
+double default_time_limit_s(MissionKind mission) {
+    switch (mission) {
+        case MissionKind::Full: return 900;
+        case MissionKind::Waypoints: return 180;
+        case MissionKind::SonarLanding: return 420;
+        case MissionKind::TargetFollowing: return 420;
+        case MissionKind::Hover: return 30;
+    }
+    return 300;
+}
+
+RunResult fly(const RunSettings& s) {
+    VehicleSetup setup;
+    setup.sim_config = s.sim_config;
+    setup.seed = s.seed;
+    setup.firmware_sets = s.firmware_sets;
+    setup.interactive_console = s.options.console;
+    setup.echo_console = false;
+    setup.pcap = s.pcap;
+    setup.candump = s.candump;
+    std::unique_ptr<SitlVehicle> vehicle;
+    try {
+        vehicle = std::make_unique<SitlVehicle>(setup);
+    } catch (const std::invalid_argument& e) {
+        throw SetupError(e.what());
+    } catch (const std::runtime_error& e) {
+        throw SetupError(e.what());
+    }
+    SitlVehicle& v = *vehicle;
+    core::ParamRegistry& params = v.firmware().params();
+
+    RefereeConfig rc;
+    rc.waypoints = firmware_waypoints(params);
+    core::ParamHandle accept = params.find("POS_ACCEPT_RAD");
+    if (accept.valid()) rc.acceptance_radius_m = params.get_float(accept);
+    Referee referee(s.options.mission, rc);
+
+    std::unique_ptr<CsvLog> log;
+    if (!s.options.log_path.empty()) {
+        std::string error;
+        log = std::make_unique<CsvLog>();
+        if (!log->open(s.options.log_path, rc.waypoints, error)) throw SetupError(error);
+    }
+
+    double limit = s.options.time_limit_s > 0 ? s.options.time_limit_s : default_time_limit_s(s.options.mission);
+    const core::TopicList& topics = v.firmware().topics();
+    if (!s.options.console) v.command(start_command(s.options.mission));
+
+    auto wall_start = std::chrono::steady_clock::now();
+    msg::MissionPhase last_phase = msg::MissionPhase::Idle;
+    double finish_at = -1;
+    bool timed_out = false;
+    for (;;) {
+        v.tick();
+        const sim::Simulation& sim = v.sim();
+        double t = sim.time_s();
+
+        const msg::MissionStatus* status = core::latest_as<msg::MissionStatus>(topics, "mission_status");
+        if (status && status->phase != last_phase) {
+            if (s.progress) std::fprintf(s.progress, "[%7.1f s] phase %s\n", t, msg::phase_name(status->phase));
+            last_phase = status->phase;
+        }
+
+        sim::VehicleState truth = sim.vehicle();
+        sim::VehicleContact contact = sim.vehicle_contact();
+        RefereeInput in;
+        in.t_s = t;
+        in.position_ned = truth.position_ned;
+        in.velocity_ned = truth.velocity_ned;
+        in.armed = v.motors().last().armed;
+        in.touching_ground = contact.ground;
+        in.touching_platform = contact.platform;
+        in.touching_truck_bed = contact.truck_bed;
+        in.touching_truck_cab = contact.truck_cab;
+        in.platform_centre_ned = sim.platform_top_centre_ned();
+        in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
+        in.truck_yaw_rad = sim.truck().yaw_rad;
+        in.truck_position_ned = sim.truck().position_ned;
+        const msg::TargetPositionNedFiltered* track =
+            core::latest_as<msg::TargetPositionNedFiltered>(topics, "target_position_ned_filtered");
+        if (track && track->initialised && track->corrections > 0) {
+            in.tracker_valid = true;
+            in.tracker_position_ned = Eigen::Vector3d(track->position_m[0], track->position_m[1], track->position_m[2]);
+        }
+        referee.observe(in);
+
+        if (log) {
+            const msg::VehicleLocalPosition* est = core::latest_as<msg::VehicleLocalPosition>(topics, "vehicle_local_position");
+            log->write(v, est, track, status);
+        }
+
+        if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;
+        if (finish_at >= 0 && t >= finish_at) break;
+        if (t >= limit && !s.options.console) {
+            timed_out = true;
+            break;
+        }
+        if (s.options.realtime) {
+            auto due = wall_start + std::chrono::microseconds(static_cast<int64_t>(t * 1e6));
+            std::this_thread::sleep_until(due);
+        }
+    }
+    double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+
+    RunResult r;
+    r.seed = s.seed;
+    r.mission = s.options.mission;
+    referee.fill(r, timed_out);
+    r.sim_time_s = v.sim().time_s();
+    r.wall_time_s = wall;
+    r.ticks = v.firmware().scheduler().ticks();
+    return r;
+}
+
+}  // namespace sitl

@@ -1,0 +1,37 @@
+#pragma once
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "sim_host/sitl/options.hpp"
+#include "sim_host/sitl/run_result.hpp"
+#include "sim_host/world/sim_config.hpp"
+
+namespace sitl {
+
+// A run could not even start (an unknown or refused parameter, an unusable configuration): the
+// user's mistake, exit status 2.
+class SetupError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+struct RunSettings {
+    Options options;
+    uint64_t seed = 1;
+    sim::SimConfig sim_config;
+    std::vector<std::pair<std::string, std::string>> firmware_sets;
+    std::FILE* pcap = nullptr;
+    std::FILE* candump = nullptr;
+    std::FILE* progress = nullptr;  // a line per phase as it starts and ends; null for none
+};
+
+// Flies one mission from power-on to its end (success, failure or time limit).
+RunResult fly(const RunSettings& settings);
+
+// The default time limit of a mission, in simulated seconds.
+double default_time_limit_s(MissionKind mission);
+
+}  // namespace sitl

@@ -1,0 +1,87 @@
+// dronecourse-sitl: flies the firmware in the simulator, headless and in lockstep by default.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "sim_host/can/capture.hpp"
+#include "sim_host/sitl/mission_run.hpp"
+#include "sim_host/sitl/options.hpp"
+#include "sim_host/sitl/run_result.hpp"
+#include "sim_host/world/sim_params.hpp"
+
+namespace {
+
+int usage_error(const std::string& message) {
+    std::fprintf(stderr, "dronecourse-sitl: %s\n", message.c_str());
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    sitl::Options options;
+    std::string error;
+    if (!sitl::parse_options(argc, argv, options, error)) return usage_error(error);
+    if (options.help) {
+        std::fputs(sitl::usage_text(), stdout);
+        return 0;
+    }
+
+    // --set: SIM_* names go to the simulator now, the rest to the firmware after boot.
+    sim::SimConfig config;
+    std::vector<std::pair<std::string, std::string>> firmware_sets;
+    for (const auto& [name, value] : options.sets) {
+        if (name.rfind("SIM_", 0) == 0) {
+            sim::SimParamResult r = sim::set_sim_param_from_text(config, name.c_str(), value.c_str());
+            if (r != sim::SimParamResult::Ok) return usage_error(sim::explain_sim_param(r, name.c_str(), value.c_str()));
+        } else {
+            firmware_sets.emplace_back(name, value);
+        }
+    }
+    std::string invalid = sim::validate(config);
+    if (!invalid.empty()) return usage_error(invalid);
+
+    simcan::CaptureOutput pcap, candump;
+    if (!options.capture_path.empty() && !pcap.open(options.capture_path, error)) return usage_error(error);
+    if (!options.candump_path.empty() && !candump.open(options.candump_path, error)) return usage_error(error);
+    // With a capture on stdout, the human-readable output moves to stderr.
+    std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
+
+    std::vector<sitl::RunResult> results;
+    for (uint32_t k = 0; k < options.batch; ++k) {
+        sitl::RunSettings settings;
+        settings.options = options;
+        settings.seed = options.seed + k;
+        settings.sim_config = config;
+        settings.firmware_sets = firmware_sets;
+        settings.pcap = pcap.file();
+        settings.candump = candump.file();
+        settings.progress = options.batch == 1 && !options.json ? report : nullptr;
+        sitl::RunResult result;
+        try {
+            result = sitl::fly(settings);
+        } catch (const sitl::SetupError& e) {
+            return usage_error(e.what());
+        }
+        if (options.json) {
+            std::fprintf(report, "%s\n", sitl::format_json(result).c_str());
+        } else if (options.batch == 1) {
+            std::fputs(sitl::format_summary(result).c_str(), report);
+        } else {
+            std::fprintf(report, "seed %llu: %s%s%s\n", static_cast<unsigned long long>(result.seed),
+                         result.success ? "ok" : "FAILED - ", "", result.success ? "" : result.failure_reason.c_str());
+        }
+        std::fflush(report);
+        results.push_back(result);
+    }
+    if (options.batch > 1 && !options.json) std::fputs(sitl::format_batch_table(results).c_str(), report);
+
+    for (const sitl::RunResult& r : results) {
+        if (!r.success) return 1;
+    }
+    return 0;
+}

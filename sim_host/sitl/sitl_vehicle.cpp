@@ -1,0 +1,136 @@
+#include "sim_host/sitl/sitl_vehicle.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "drivers/can_network/can_network_config.hpp"
+#include "drivers/cyphal/cyphal_params.hpp"
+#include "sim_host/world/sim_params.hpp"
+
+namespace sitl {
+namespace {
+
+// The firmware parameters a vehicle boots with: the CAN network's come from --set before the
+// drivers exist, everything else is applied after boot through the firmware's own registry, so
+// a refused value is reported exactly as `param set` would.
+void apply_sets(core::ParamRegistry& registry, const std::vector<std::pair<std::string, std::string>>& sets,
+                bool only_known) {
+    for (const auto& [name, value] : sets) {
+        if (only_known && !registry.find(name.c_str()).valid()) continue;
+        core::ParamSetResult r = registry.set_from_text(name.c_str(), value.c_str());
+        if (r == core::ParamSetResult::Ok) continue;
+        char buf[256];
+        core::BufferPrinter out(buf, sizeof(buf));
+        registry.explain(r, name.c_str(), value.c_str(), out);
+        std::string text = out.text();
+        if (!text.empty() && text.back() == '\n') text.pop_back();
+        throw std::runtime_error(text);
+    }
+}
+
+}  // namespace
+
+SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
+    sim_ = std::make_unique<sim::Simulation>(setup.sim_config, setup.seed);
+    sim::Rng& rng = sim_->rng();
+    bus_ = std::make_unique<simcan::VirtualBus>([&rng] { return rng.uniform01(); });
+    fc_port_ = &bus_->add_endpoint("flight_controller");
+    if (setup.pcap) {
+        pcap_ = std::make_unique<simcan::PcapWriter>(setup.pcap);
+        bus_->add_tap(*pcap_);
+    }
+    if (setup.candump) {
+        candump_ = std::make_unique<simcan::CandumpWriter>(setup.candump, "vcan0");
+        bus_->add_tap(*candump_);
+    }
+
+    // The CAN network as the parameters describe it (defaults plus --set).
+    core::ParamRegistry boot;
+    boot.add(kCyphalParams, kCyphalParamCount);
+    apply_sets(boot, setup.firmware_sets, true);
+    can_network::CanNetworkConfig can = can_network::read_can_network_config(boot);
+
+    simcan::SimSonarNodeConfig sonar_cfg;
+    sonar_cfg.node_id = can.sonar.source_node_id;
+    sonar_cfg.subject_id = can.sonar.subject_id;
+    sonar_cfg.period_us = static_cast<uint64_t>(1e6 / std::max(1.0, setup.sim_config.sonar.rate_hz));
+    sonar_node_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"), sonar_cfg);
+    simcan::SimGimbalNodeConfig gimbal_cfg;
+    gimbal_cfg.node_id = can.gimbal.source_node_id;
+    gimbal_cfg.command_subject_id = can.gimbal.command_subject_id;
+    gimbal_cfg.status_subject_id = can.gimbal.status_subject_id;
+    gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_cfg);
+
+    node_ = std::make_unique<cyphal::Node>(*fc_port_, can.node);
+    sonar_ = std::make_unique<sonar::CyphalSonar>(*node_, can.sonar);
+    gimbal_ = std::make_unique<gimbal::CyphalGimbal>(*node_, can.gimbal);
+    io_.add(*node_);
+    io_.add(*sonar_);
+    io_.add(*gimbal_);
+
+    if (setup.interactive_console) {
+        serial_ = std::make_unique<simhal::StdioSerial>();
+    } else {
+        auto captured = std::make_unique<simhal::CapturedSerial>(setup.echo_console);
+        captured_ = captured.get();
+        serial_ = std::move(captured);
+    }
+    board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu_, fix_, motors_, camera_, *sonar_,
+                                                        *gimbal_, io_, node_.get(), "sitl"});
+    app_ = std::make_unique<app::FlightApp>(*board_);
+    app_->params().add(kCyphalParams, kCyphalParamCount);
+    if (!app_->init()) throw std::runtime_error("firmware init failed: " + console_tail());
+    apply_sets(app_->params(), setup.firmware_sets, false);
+
+    uint64_t dt_us = sim_->config().world.step_us;
+    tick_us_ = 1000000u / app_->base_rate_hz();
+    if (tick_us_ % dt_us != 0) {
+        throw std::runtime_error("the scheduler period (" + std::to_string(tick_us_) +
+                                 " us) is not a whole number of physics steps (SIM_DT_US " + std::to_string(dt_us) +
+                                 " us)");
+    }
+    steps_per_tick_ = static_cast<int>(tick_us_ / dt_us);
+    clock_.set_us(sim_->time_us());
+    if (!app_->start()) throw std::runtime_error("firmware start failed: " + console_tail());
+}
+
+SitlVehicle::~SitlVehicle() = default;
+
+void SitlVehicle::tick() {
+    // 1. Physics under the outputs the firmware commanded at its previous tick.
+    sim_->set_motor_command(motors_.last());
+    if (gimbal_node_->has_command()) {
+        gimbal::AngularCommand c = gimbal_node_->last_command();
+        sim_->set_gimbal_command(c.pitch_rad, c.yaw_rad);
+    }
+    for (int k = 0; k < steps_per_tick_; ++k) {
+        sim_->step();
+        if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
+        if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
+        if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
+        if (sim_->sonar().fresh) {
+            const hal::RangeSample& s = sim_->sonar().sample;
+            // No echo inside the usable range goes out as NaN: the driver reports it invalid.
+            sonar_node_->set_distance(s.valid ? s.distance_m : std::numeric_limits<float>::quiet_NaN());
+        }
+    }
+    uint64_t now = sim_->time_us();
+    clock_.set_us(now);
+
+    // 2. The peripherals speak, the wire carries frames up to now.
+    hal::GimbalStatus g = sim_->gimbal_status();
+    gimbal_node_->set_status(g.pitch_rad, g.yaw_rad);
+    sonar_node_->service(now);
+    gimbal_node_->service(now);
+    bus_->advance_to(now);
+
+    // 3. Exactly one firmware tick.
+    app_->tick();
+}
+
+void SitlVehicle::command(const std::string& line) { app_->console().execute(line.c_str()); }
+
+std::string SitlVehicle::console_tail() const { return captured_ ? captured_->tail() : std::string(); }
+
+}  // namespace sitl

@@ -1,0 +1,86 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "drivers/cyphal/io_service_group.hpp"
+#include "drivers/cyphal/node.hpp"
+#include "drivers/gimbal/cyphal_gimbal.hpp"
+#include "drivers/sonar/cyphal_sonar.hpp"
+#include "firmware/app/flight_app.hpp"
+#include "sim_host/can/capture.hpp"
+#include "sim_host/can/sim_gimbal_node.hpp"
+#include "sim_host/can/sim_sonar_node.hpp"
+#include "sim_host/can/virtual_bus.hpp"
+#include "sim_host/hal/latched_inputs.hpp"
+#include "sim_host/hal/ram_param_store.hpp"
+#include "sim_host/hal/sim_clock.hpp"
+#include "sim_host/hal/stdio_serial.hpp"
+#include "sim_host/world/simulation.hpp"
+
+namespace sitl {
+
+// How a vehicle is put together for one run: the simulator's configuration, the firmware
+// parameters to apply after boot, and where the console and captures go.
+struct VehicleSetup {
+    sim::SimConfig sim_config;
+    uint64_t seed = 1;
+    std::vector<std::pair<std::string, std::string>> firmware_sets;  // NAME, VALUE
+    bool interactive_console = false;
+    bool echo_console = false;
+    std::FILE* pcap = nullptr;     // capture taps on the virtual bus (not owned)
+    std::FILE* candump = nullptr;
+};
+
+// One simulated vehicle in lockstep: the ODE world, the virtual CAN bus with the simulated sonar
+// and gimbal nodes, the host HAL, and the flight firmware on top. tick() is one scheduler period:
+// physics steps, peripherals, bus, then exactly one firmware tick.
+class SitlVehicle {
+public:
+    // Throws std::runtime_error with a one-line reason (unknown or refused parameter, bad config).
+    explicit SitlVehicle(const VehicleSetup& setup);
+    ~SitlVehicle();
+
+    void tick();
+    // Types a console line into the firmware, as a person at the console would.
+    void command(const std::string& line);
+
+    const sim::Simulation& sim() const { return *sim_; }
+    app::FlightApp& firmware() { return *app_; }
+    const simhal::SimMotors& motors() const { return motors_; }
+    simcan::VirtualBus& bus() { return *bus_; }
+    uint64_t tick_period_us() const { return tick_us_; }
+    uint64_t now_us() const { return clock_.now_us(); }
+    // What the firmware printed lately (headless runs), for failure reports.
+    std::string console_tail() const;
+
+private:
+    std::unique_ptr<sim::Simulation> sim_;
+    std::unique_ptr<simcan::VirtualBus> bus_;
+    simcan::VirtualBus::Endpoint* fc_port_ = nullptr;
+    std::unique_ptr<simcan::SimSonarNode> sonar_node_;
+    std::unique_ptr<simcan::SimGimbalNode> gimbal_node_;
+    std::unique_ptr<simcan::PcapWriter> pcap_;
+    std::unique_ptr<simcan::CandumpWriter> candump_;
+
+    simhal::SimClock clock_;
+    std::unique_ptr<hal::Serial> serial_;
+    simhal::CapturedSerial* captured_ = nullptr;
+    simhal::RamParamStore store_;
+    simhal::SimImu imu_;
+    simhal::SimPositionFix fix_;
+    simhal::SimMotors motors_;
+    simhal::SimCamera camera_;
+    std::unique_ptr<cyphal::Node> node_;
+    std::unique_ptr<sonar::CyphalSonar> sonar_;
+    std::unique_ptr<gimbal::CyphalGimbal> gimbal_;
+    cyphal::IoServiceGroup<4> io_;
+    std::unique_ptr<hal::Board> board_;
+    std::unique_ptr<app::FlightApp> app_;
+
+    uint64_t tick_us_ = 4000;
+    int steps_per_tick_ = 2;
+};
+
+}  // namespace sitl
