@@ -3,3 +3,9 @@
 add_library(dc_sim_hil STATIC sim_esc_node.cpp sim_nav_node.cpp)
 target_link_libraries(dc_sim_hil PUBLIC dc_nav dc_esc dc_cyphal_types)
 dc_host_target(dc_sim_hil)
+
+# The HIL executable: the mps2-an386 flight binary under QEMU, in lockstep with the simulator.
+add_executable(dronecourse-hil fd_serial.cpp hil_main.cpp hil_vehicle.cpp qemu_board.cpp)
+target_link_libraries(dronecourse-hil PRIVATE dc_sim_hil dc_sim_can dc_sim_world dc_sitl dc_slcan dc_can_network)
+dc_host_target(dronecourse-hil)
+set_target_properties(dronecourse-hil PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/sim_host)

@@ -1,0 +1,146 @@
+// dronecourse-hil: the cross-compiled flight binary on an emulated Cortex-M4 (QEMU mps2-an386)
+// flies the simulated mission; its CAN link (SLCAN on UART1) is bridged onto the virtual bus and
+// the board follows the simulator's time (lockstep), so a seed gives the same flight every time.
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "sim_host/can/capture.hpp"
+#include "sim_host/hil/hil_vehicle.hpp"
+#include "sim_host/sitl/mission_run.hpp"
+#include "sim_host/sitl/options.hpp"
+#include "sim_host/sitl/referee.hpp"
+#include "sim_host/sitl/run_result.hpp"
+#include "sim_host/world/sim_params.hpp"
+
+namespace {
+
+int usage_error(const std::string& message) {
+    std::fprintf(stderr, "dronecourse-hil: %s\n", message.c_str());
+    return 2;
+}
+
+const char* start_command(sitl::MissionKind m) {
+    switch (m) {
+        case sitl::MissionKind::Full: return "dronecourse mission";
+        case sitl::MissionKind::Waypoints: return "dronecourse waypoint_navigation";
+        case sitl::MissionKind::SonarLanding: return "dronecourse sonar_landing";
+        case sitl::MissionKind::TargetFollowing: return "dronecourse target_following";
+        case sitl::MissionKind::Hover: return "dronecourse pos 0 0 -5";
+    }
+    return "";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    simhil::HilSetup setup;
+    std::vector<const char*> rest{argv[0]};
+    for (int i = 1; i < argc; ++i) {
+        if (std::strcmp(argv[i], "--firmware") == 0 || std::strcmp(argv[i], "--qemu") == 0) {
+            if (i + 1 >= argc) return usage_error(std::string(argv[i]) + " needs a value");
+            (std::strcmp(argv[i], "--firmware") == 0 ? setup.firmware : setup.qemu) = argv[i + 1];
+            ++i;
+        } else {
+            rest.push_back(argv[i]);
+        }
+    }
+    sitl::Options options;
+    std::string error;
+    if (!sitl::parse_options(static_cast<int>(rest.size()), rest.data(), options, error)) return usage_error(error);
+    if (options.help) {
+        std::printf("usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [the options of dronecourse-sitl]\n%s",
+                    sitl::usage_text());
+        return 0;
+    }
+    if (setup.firmware.empty()) return usage_error("--firmware FILE.elf is required (the mps2-an386 flight binary)");
+    if (options.batch > 1) return usage_error("--batch is not supported by the HIL (one board, one flight)");
+
+    for (const auto& [name, value] : options.sets) {
+        if (name.rfind("SIM_", 0) == 0) {
+            sim::SimParamResult r = sim::set_sim_param_from_text(setup.sim_config, name.c_str(), value.c_str());
+            if (r != sim::SimParamResult::Ok) return usage_error(sim::explain_sim_param(r, name.c_str(), value.c_str()));
+        } else {
+            setup.firmware_sets.emplace_back(name, value);
+        }
+    }
+    simcan::CaptureOutput pcap, candump;
+    if (!options.capture_path.empty() && !pcap.open(options.capture_path, error)) return usage_error(error);
+    if (!options.candump_path.empty() && !candump.open(options.candump_path, error)) return usage_error(error);
+    setup.pcap = pcap.file();
+    setup.candump = candump.file();
+    setup.seed = options.seed;
+
+    std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
+    auto wall_start = std::chrono::steady_clock::now();
+    std::unique_ptr<simhil::HilVehicle> vehicle;
+    try {
+        vehicle = std::make_unique<simhil::HilVehicle>(setup);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "dronecourse-hil: %s\n", e.what());
+        return 2;
+    }
+    simhil::HilVehicle& v = *vehicle;
+
+    sitl::RefereeConfig rc;
+    rc.waypoints = {{35, 60, -8}, {0, 80, -15}, {-35, 55, -13}};
+    sitl::Referee referee(options.mission, rc);
+    v.command(start_command(options.mission));
+    double limit = options.time_limit_s > 0 ? options.time_limit_s : sitl::default_time_limit_s(options.mission);
+    double finish_at = -1;
+    bool timed_out = false;
+    std::string failure;
+    std::FILE* log = options.log_path.empty() ? nullptr : std::fopen(options.log_path.c_str(), "w");
+    if (log) std::fputs("t_s,armed,x,y,z,vx,vy,vz\n", log);
+    try {
+        for (;;) {
+            v.tick();
+            const sim::Simulation& sim = v.sim();
+            sim::VehicleState truth = sim.vehicle();
+            sim::VehicleContact contact = sim.vehicle_contact();
+            sitl::RefereeInput in;
+            in.t_s = sim.time_s();
+            in.position_ned = truth.position_ned;
+            in.velocity_ned = truth.velocity_ned;
+            in.armed = v.armed();
+            in.touching_ground = contact.ground;
+            in.touching_platform = contact.platform;
+            in.touching_truck_bed = contact.truck_bed;
+            in.touching_truck_cab = contact.truck_cab;
+            in.platform_centre_ned = sim.platform_top_centre_ned();
+            in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
+            in.truck_position_ned = sim.truck().position_ned;
+            referee.observe(in);
+            if (log) {
+                std::fprintf(log, "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", in.t_s, in.armed ? 1 : 0,
+                             truth.position_ned.x(), truth.position_ned.y(), truth.position_ned.z(),
+                             truth.velocity_ned.x(), truth.velocity_ned.y(), truth.velocity_ned.z());
+            }
+            if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = in.t_s + 1.0;
+            if (finish_at >= 0 && in.t_s >= finish_at) break;
+            if (in.t_s >= limit) {
+                timed_out = true;
+                break;
+            }
+        }
+    } catch (const std::runtime_error& e) {
+        failure = e.what();
+    }
+    if (log) std::fclose(log);
+    sitl::RunResult r;
+    r.seed = options.seed;
+    r.mission = options.mission;
+    referee.fill(r, timed_out);
+    if (!failure.empty()) {
+        r.success = false;
+        r.failure_reason = failure;
+    }
+    r.sim_time_s = v.sim().time_s();
+    r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    r.ticks = v.steps();
+    std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
+    return r.success ? 0 : 1;
+}

@@ -1,0 +1,174 @@
+#include "sim_host/hil/hil_vehicle.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "drivers/cyphal/can_id.hpp"
+#include "drivers/cyphal/cyphal_params.hpp"
+#include "firmware/core/params.hpp"
+
+namespace simhil {
+namespace {
+
+std::string last_lines(const std::string& text, size_t n = 6) {
+    size_t pos = text.size();
+    for (size_t k = 0; k < n && pos > 0; ++k) pos = text.rfind('\n', pos - 1);
+    return pos == std::string::npos ? text : text.substr(pos + 1);
+}
+
+}  // namespace
+
+HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
+    // The network the board will be told to use: defaults plus --set, as the board reads them.
+    core::ParamRegistry net;
+    net.add(kCyphalParams, kCyphalParamCount);
+    net.add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
+    uint32_t base_rate = 250;
+    for (const auto& [name, value] : setup.firmware_sets) {
+        if (net.find(name.c_str()).valid()) net.set_from_text(name.c_str(), value.c_str());
+        if (name == "HIL_DONE_SUBJ") done_subject_ = static_cast<uint16_t>(std::stoi(value));
+        if (name == "SCHED_RATE_HZ") base_rate = static_cast<uint32_t>(std::stoi(value));
+    }
+    can_network::CanNetworkConfig can = can_network::read_can_network_config(net);
+    board_node_id_ = can.node.node_id;
+
+    std::string error;
+    if (!board_.start(setup.qemu, setup.firmware, error)) throw std::runtime_error(error);
+    if (!board_.expect("dronecourse firmware on", 20.0)) {
+        throw std::runtime_error("the board printed no banner: " + last_lines(board_.console_log()));
+    }
+    auto set = [&](const std::string& name, const std::string& value) {
+        board_.type("param set " + name + " " + value);
+        if (!board_.expect(name, 5.0)) throw std::runtime_error("the board did not answer 'param set " + name + "'");
+        board_.read_console(0.05);
+        std::string tail = last_lines(board_.console_log(), 2);
+        if (tail.find("refused") != std::string::npos || tail.find("unknown") != std::string::npos ||
+            tail.find("not a") != std::string::npos) {
+            throw std::runtime_error("board: " + tail.substr(0, tail.find('\n')));
+        }
+    };
+    for (const auto& [name, value] : setup.firmware_sets) set(name, value);
+    set("HIL_LOCKSTEP", "1");
+    board_.type("param save");
+    if (!board_.expect("parameters saved", 5.0)) throw std::runtime_error("the board could not save its parameters");
+    board_.type("reboot");
+    if (!board_.expect("HIL lockstep", 20.0)) {
+        throw std::runtime_error("the board did not restart in lockstep: " + last_lines(board_.console_log()));
+    }
+    link_ = std::make_unique<FdSerial>(board_.can_fd());
+    slcan_ = std::make_unique<slcan::SlcanBus>(*link_);
+
+    sim_ = std::make_unique<sim::Simulation>(setup.sim_config, setup.seed);
+    sim::Rng& rng = sim_->rng();
+    bus_ = std::make_unique<simcan::VirtualBus>([&rng] { return rng.uniform01(); });
+    bridge_ = &bus_->add_endpoint("board");
+    if (setup.pcap) {
+        pcap_ = std::make_unique<simcan::PcapWriter>(setup.pcap);
+        bus_->add_tap(*pcap_);
+    }
+    if (setup.candump) {
+        candump_ = std::make_unique<simcan::CandumpWriter>(setup.candump, "vcan0");
+        bus_->add_tap(*candump_);
+    }
+    nav_ = std::make_unique<SimNavNode>(bus_->add_endpoint("nav"), can.nav);
+    esc_ = std::make_unique<SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
+    simcan::SimSonarNodeConfig sonar_cfg;
+    sonar_cfg.node_id = can.sonar.source_node_id;
+    sonar_cfg.subject_id = can.sonar.subject_id;
+    sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"), sonar_cfg);
+    simcan::SimGimbalNodeConfig gimbal_cfg;
+    gimbal_cfg.node_id = can.gimbal.source_node_id;
+    gimbal_cfg.command_subject_id = can.gimbal.command_subject_id;
+    gimbal_cfg.status_subject_id = can.gimbal.status_subject_id;
+    gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_cfg);
+    for (const auto& [name, value] : setup.firmware_sets) {
+        if (name == "HIL_TIME_SUBJ") time_subject_ = static_cast<uint16_t>(std::stoi(value));
+    }
+    // Lowest priority: on the wire it follows every sensor frame queued with it.
+    time_pub_ = nav_->node().advertise(time_subject_, "uavcan.time.SynchronizedTimestamp.1.0", cyphal::Priority::Optional);
+
+    tick_us_ = 1000000u / base_rate;
+    steps_per_tick_ = static_cast<int>(tick_us_ / sim_->config().world.step_us);
+    if (steps_per_tick_ < 1 || tick_us_ % sim_->config().world.step_us != 0) {
+        throw std::runtime_error("the scheduler period is not a whole number of physics steps");
+    }
+}
+
+void HilVehicle::tick() {
+    // 1. Physics under what the ESCs and the gimbal were last told.
+    sim_->set_motor_command(esc_->command());
+    if (gimbal_->has_command()) {
+        gimbal::AngularCommand c = gimbal_->last_command();
+        sim_->set_gimbal_command(c.pitch_rad, c.yaw_rad);
+    }
+    uint64_t now = 0;
+    for (int k = 0; k < steps_per_tick_; ++k) {
+        sim_->step();
+        now = sim_->time_us();
+        if (sim_->imu().fresh) nav_->publish_imu(sim_->imu().sample, now);
+        if (sim_->position_fix().fresh) nav_->publish_fix(sim_->position_fix().sample, now);
+        if (sim_->sonar().fresh) {
+            const hal::RangeSample& s = sim_->sonar().sample;
+            sonar_->set_distance(s.valid ? s.distance_m : std::numeric_limits<float>::quiet_NaN());
+        }
+    }
+    hal::GimbalStatus g = sim_->gimbal_status();
+    gimbal_->set_status(g.pitch_rad, g.yaw_rad);
+    nav_->service(now);
+    esc_->service(now);
+    sonar_->service(now);
+    gimbal_->service(now);
+
+    // 2. The step's time goes out after its sensors; the wire carries them to the board.
+    uint8_t stamp[7];
+    for (int i = 0; i < 7; ++i) stamp[i] = static_cast<uint8_t>(now >> (8 * i));
+    nav_->node().publish(time_pub_, stamp, sizeof stamp, now);
+    bool time_sent = false;
+    for (uint64_t t = now + 250; !time_sent && t <= now + tick_us_; t += 250) {
+        bus_->advance_to(t);
+        hal::CanFrame f;
+        while (bridge_->receive(f)) {
+            slcan_->send(f);
+            uint32_t subject = (f.id >> 8) & 0x1FFFu;
+            bool single_frame = f.len == 8 && (f.data[7] & 0xC0u) == 0xC0u;
+            if (subject == time_subject_ && (f.id & 0x7Fu) == nav_->node().node_id() && single_frame) {
+                uint64_t t_msg = 0;
+                for (int i = 0; i < 7; ++i) t_msg |= static_cast<uint64_t>(f.data[i]) << (8 * i);
+                time_sent = time_sent || t_msg == now;
+            }
+        }
+    }
+    slcan_->flush();
+    if (!time_sent) throw std::runtime_error("the virtual bus could not carry the step's time within one tick");
+
+    // 3. The board's tick: wait for its step-done; its outputs go onto the bus as they come.
+    wait_step_done(now);
+    ++steps_;
+}
+
+void HilVehicle::wait_step_done(uint64_t t_us) {
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup_.step_timeout_s);
+    for (;;) {
+        hal::CanFrame f;
+        while (slcan_->receive(f)) {
+            f.timestamp_us = t_us;
+            bridge_->send(f);
+            bool from_board = (f.id & 0x7Fu) == board_node_id_ && (f.id & (1u << 25)) == 0;
+            if (from_board && ((f.id >> 8) & 0x1FFFu) == done_subject_ && f.len == 8) {
+                uint64_t done = 0;
+                for (int i = 0; i < 7; ++i) done |= static_cast<uint64_t>(f.data[i]) << (8 * i);
+                if (done == t_us) return;
+            }
+        }
+        board_.read_console(0.0);
+        if (std::chrono::steady_clock::now() >= deadline || !board_.running()) {
+            throw std::runtime_error("the board stopped answering at t = " + std::to_string(t_us * 1e-6) +
+                                     " s: " + last_lines(board_.console_log()));
+        }
+        link_->wait_readable(5);
+    }
+}
+
+}  // namespace simhil

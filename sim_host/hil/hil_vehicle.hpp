@@ -1,0 +1,76 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "drivers/can_network/can_network_config.hpp"
+#include "drivers/slcan/slcan_bus.hpp"
+#include "sim_host/can/capture.hpp"
+#include "sim_host/can/sim_gimbal_node.hpp"
+#include "sim_host/can/sim_sonar_node.hpp"
+#include "sim_host/can/virtual_bus.hpp"
+#include "sim_host/hil/fd_serial.hpp"
+#include "sim_host/hil/qemu_board.hpp"
+#include "sim_host/hil/sim_esc_node.hpp"
+#include "sim_host/hil/sim_nav_node.hpp"
+#include "sim_host/world/simulation.hpp"
+
+namespace simhil {
+
+struct HilSetup {
+    std::string qemu = "qemu-system-arm";
+    std::string firmware;
+    sim::SimConfig sim_config;
+    uint64_t seed = 1;
+    std::vector<std::pair<std::string, std::string>> firmware_sets;  // typed as `param set`
+    std::FILE* pcap = nullptr;
+    std::FILE* candump = nullptr;
+    double step_timeout_s = 10.0;  // wall time the board may take for one tick before it counts as hung
+};
+
+// The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or
+// drives crosses its CAN link: the simulator is the navigation node (IMU, position fix), the ESCs,
+// the sonar and the gimbal; the board's UART1 SLCAN link is bridged onto the virtual bus. In
+// lockstep: each tick the simulator publishes the sensors and then its time, the board runs one
+// scheduler tick and answers step-done, and only then does physics advance.
+class HilVehicle {
+public:
+    // Throws std::runtime_error with a one-line reason (QEMU missing, board silent, a parameter
+    // refused by the board's console).
+    explicit HilVehicle(const HilSetup& setup);
+    void command(const std::string& line) { board_.type(line); }
+    void tick();
+
+    const sim::Simulation& sim() const { return *sim_; }
+    bool armed() const { return esc_->command().armed; }
+    const std::string& console_log() const { return board_.console_log(); }
+    uint64_t steps() const { return steps_; }
+    const simcan::VirtualBus& bus() const { return *bus_; }
+
+private:
+    void wait_step_done(uint64_t t_us);
+
+    HilSetup setup_;
+    QemuBoard board_;
+    std::unique_ptr<FdSerial> link_;
+    std::unique_ptr<slcan::SlcanBus> slcan_;
+    std::unique_ptr<sim::Simulation> sim_;
+    std::unique_ptr<simcan::VirtualBus> bus_;
+    simcan::VirtualBus::Endpoint* bridge_ = nullptr;
+    std::unique_ptr<simcan::PcapWriter> pcap_;
+    std::unique_ptr<simcan::CandumpWriter> candump_;
+    std::unique_ptr<SimNavNode> nav_;
+    std::unique_ptr<SimEscNode> esc_;
+    std::unique_ptr<simcan::SimSonarNode> sonar_;
+    std::unique_ptr<simcan::SimGimbalNode> gimbal_;
+    int time_pub_ = -1;
+    uint16_t time_subject_ = 1500;
+    uint16_t done_subject_ = 1501;
+    uint8_t board_node_id_ = 1;
+    uint64_t tick_us_ = 4000;
+    int steps_per_tick_ = 2;
+    uint64_t steps_ = 0;
+};
+
+}  // namespace simhil

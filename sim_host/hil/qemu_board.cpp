@@ -1,0 +1,145 @@
+#include "sim_host/hil/qemu_board.hpp"
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <netinet/tcp.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <thread>
+#include <vector>
+
+namespace simhil {
+namespace {
+
+int free_tcp_port() {
+    int s = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    a.sin_port = 0;
+    bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    socklen_t len = sizeof a;
+    getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
+    int port = ntohs(a.sin_port);
+    close(s);
+    return port;
+}
+
+}  // namespace
+
+QemuBoard::~QemuBoard() { stop(); }
+
+bool QemuBoard::start(const std::string& qemu, const std::string& elf, std::string& error) {
+    if (access(elf.c_str(), R_OK) != 0) {
+        error = "cannot read firmware '" + elf + "': " + std::strerror(errno);
+        return false;
+    }
+    int to_board[2], from_board[2];
+    if (pipe(to_board) != 0 || pipe(from_board) != 0) {
+        error = std::string("pipe: ") + std::strerror(errno);
+        return false;
+    }
+    int port = free_tcp_port();
+    std::string serial1 = "tcp:127.0.0.1:" + std::to_string(port) + ",server=on,wait=off,nodelay=on";
+    pid_ = fork();
+    if (pid_ == 0) {
+        dup2(to_board[0], STDIN_FILENO);
+        dup2(from_board[1], STDOUT_FILENO);
+        dup2(from_board[1], STDERR_FILENO);
+        close(to_board[1]);
+        close(from_board[0]);
+        std::vector<const char*> argv = {qemu.c_str(), "-M", "mps2-an386", "-display", "none", "-monitor", "none",
+                                         "-serial", "stdio", "-serial", serial1.c_str(), "-kernel", elf.c_str(),
+                                         nullptr};
+        execvp(argv[0], const_cast<char* const*>(argv.data()));
+        std::fprintf(stderr, "exec %s: %s\n", qemu.c_str(), std::strerror(errno));
+        _exit(127);
+    }
+    close(to_board[0]);
+    close(from_board[1]);
+    console_in_ = to_board[1];
+    console_out_ = from_board[0];
+    fcntl(console_out_, F_SETFL, fcntl(console_out_, F_GETFL) | O_NONBLOCK);
+
+    // QEMU opens its server socket at start; retry the connection for a few seconds.
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        if (!running()) break;
+        int s = socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        a.sin_port = htons(static_cast<uint16_t>(port));
+        if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+            int one = 1;
+            setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+            fcntl(s, F_SETFL, fcntl(s, F_GETFL) | O_NONBLOCK);
+            can_fd_ = s;
+            return true;
+        }
+        close(s);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    read_console(0.2);
+    error = "QEMU did not open its CAN port (" + qemu + " -M mps2-an386): " + console_;
+    stop();
+    return false;
+}
+
+void QemuBoard::stop() {
+    if (can_fd_ >= 0) close(can_fd_);
+    if (console_in_ >= 0) close(console_in_);
+    if (console_out_ >= 0) close(console_out_);
+    can_fd_ = console_in_ = console_out_ = -1;
+    if (pid_ > 0) {
+        kill(pid_, SIGKILL);
+        waitpid(pid_, nullptr, 0);
+        pid_ = -1;
+    }
+}
+
+bool QemuBoard::running() const { return pid_ > 0 && waitpid(pid_, nullptr, WNOHANG) == 0; }
+
+void QemuBoard::read_console(double timeout_s) {
+    pollfd p{console_out_, POLLIN, 0};
+    if (poll(&p, 1, static_cast<int>(timeout_s * 1000)) <= 0) return;
+    char buf[4096];
+    for (;;) {
+        ssize_t n = read(console_out_, buf, sizeof buf);
+        if (n <= 0) break;
+        for (ssize_t k = 0; k < n; ++k) {
+            if (buf[k] != '\r') console_ += buf[k];
+        }
+    }
+}
+
+bool QemuBoard::expect(const std::string& text, double timeout_s) {
+    auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    for (;;) {
+        size_t at = console_.find(text, expect_from_);
+        if (at != std::string::npos) {
+            expect_from_ = at + text.size();
+            return true;
+        }
+        if (std::chrono::steady_clock::now() >= deadline || !running()) return false;
+        read_console(0.05);
+    }
+}
+
+void QemuBoard::type(const std::string& line) {
+    std::string l = line + "\r";
+    // Typed as a terminal would, so the board's receive ring never overflows.
+    for (char c : l) {
+        if (write(console_in_, &c, 1) != 1) return;
+    }
+    read_console(0.0);
+}
+
+}  // namespace simhil

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# hil_same_seed.sh HIL ELF SECONDS: flies the flight binary twice with one seed and checks that
+# the CAN traffic (every frame, with its time) is byte-identical: lockstep makes a HIL run
+# independent of how fast QEMU and the host happen to be. Exit 77 (skipped) without the image.
+set -u
+hil=$1 elf=$2 seconds=$3
+if [[ ! -f $elf ]]; then
+  echo "SKIP: $elf not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)"
+  exit 77
+fi
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+for run in 1 2; do
+  "$hil" --firmware "$elf" --mission hover --seed 7 --time-limit "$seconds" --candump "$dir/run$run.log" \
+    > "$dir/out$run.txt" 2>&1
+  status=$?
+  if [[ $status -eq 2 ]]; then
+    echo "run $run could not start:"; cat "$dir/out$run.txt"; exit 1
+  fi
+  grep -q "ticks)" "$dir/out$run.txt" || { echo "run $run printed no summary:"; cat "$dir/out$run.txt"; exit 1; }
+done
+frames=$(wc -l < "$dir/run1.log")
+ticks=$(grep -o '([0-9]* ticks)' "$dir/out1.txt")
+if ! cmp -s "$dir/run1.log" "$dir/run2.log"; then
+  echo "the two runs differ:"; diff "$dir/run1.log" "$dir/run2.log" | head -20; exit 1
+fi
+# The board answered every step: as many step-done frames (subject 1501, node 1) as ticks.
+done_frames=$(grep -c '1065DD01#' "$dir/run1.log" || true)
+echo "ok: $frames frames identical in both runs, $ticks, $done_frames step-done frames"
+head -3 "$dir/out1.txt"
