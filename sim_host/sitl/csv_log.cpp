@@ -38,7 +38,7 @@ void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, con
     double roll = std::atan2(R(2, 1), R(2, 2));
     double pitch = std::asin(std::max(-1.0, std::min(1.0, -R(2, 0))));
     double yaw = std::atan2(R(1, 0), R(0, 0));
-    const hal::MotorCommand& m = v.motors().last();
+    const hal::MotorCommand m = v.motor_command();
     const sim::TruckState& truck = s.truck();
     const hal::RangeSample& sonar = s.sonar().sample;
     Eigen::Vector3d plat = s.platform_top_centre_ned();

@@ -71,6 +71,8 @@ RunResult fly(const RunSettings& s) {
     setup.echo_console = false;
     setup.pcap = s.pcap;
     setup.candump = s.candump;
+    setup.can_backend = s.options.can_backend;
+    setup.vehicle_bus = s.options.vehicle_bus;
     std::unique_ptr<SitlVehicle> vehicle;
     try {
         vehicle = std::make_unique<SitlVehicle>(setup);
@@ -120,7 +122,7 @@ RunResult fly(const RunSettings& s) {
         in.t_s = t;
         in.position_ned = truth.position_ned;
         in.velocity_ned = truth.velocity_ned;
-        in.armed = v.motors().last().armed;
+        in.armed = v.motor_command().armed;
         in.touching_ground = contact.ground;
         in.touching_platform = contact.platform;
         in.touching_truck_bed = contact.truck_bed;

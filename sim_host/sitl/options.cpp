@@ -44,9 +44,10 @@ const char* usage_text() {
     return "usage: dronecourse-sitl [--mission full|waypoints|sonar_landing|target_following|hover]\n"
            "                        [--seed N] [--batch N] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
            "                        [--log FILE.csv] [--capture FILE.pcap|-] [--candump FILE.log|-]\n"
-           "                        [--can virtual|socketcan:IFACE] [--realtime] [--console] [--json]\n"
+           "                        [--can virtual|socketcan:IFACE] [--vehicle-bus] [--realtime] [--console] [--json]\n"
            "Flies the mission in the simulator (headless, lockstep, as fast as the CPU allows) and prints\n"
            "a summary. Exit status: 0 mission succeeded, 1 mission failed, 2 bad usage.\n"
+           "--vehicle-bus puts the IMU, position fix and motors on CAN too, as the HIL board has them.\n"
            "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n";
 }
 
@@ -131,6 +132,8 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
                 return false;
             }
             out.can_backend = v;
+        } else if (std::strcmp(a, "--vehicle-bus") == 0) {
+            out.vehicle_bus = true;
         } else if (std::strcmp(a, "--realtime") == 0) {
             out.realtime = true;
         } else if (std::strcmp(a, "--console") == 0) {

@@ -20,6 +20,7 @@ struct Options {
     std::string capture_path;  // pcap, "-" for stdout
     std::string candump_path;  // candump -L, "-" for stdout
     std::string can_backend = "virtual";  // or "socketcan:IFACE"
+    bool vehicle_bus = false;  // IMU, fix and motors over CAN as on the HIL board
     bool realtime = false;
     bool console = false;
     bool json = false;

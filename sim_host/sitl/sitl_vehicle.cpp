@@ -48,6 +48,7 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     // The CAN network as the parameters describe it (defaults plus --set).
     core::ParamRegistry boot;
     boot.add(kCyphalParams, kCyphalParamCount);
+    boot.add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
     apply_sets(boot, setup.firmware_sets, true);
     can_network::CanNetworkConfig can = can_network::read_can_network_config(boot);
 
@@ -62,12 +63,28 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     gimbal_cfg.status_subject_id = can.gimbal.status_subject_id;
     gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_cfg);
 
+    if (setup.can_backend.rfind("socketcan:", 0) == 0) {
+        std::string iface = setup.can_backend.substr(10);
+        socketcan_ = std::make_unique<socketcan::SocketCanBus>();
+        char error[256] = {};
+        if (!socketcan_->open(iface.c_str(), error, sizeof error, &clock_)) throw std::runtime_error(error);
+        bridge_ = std::make_unique<simcan::CanBridge>(bus_->add_endpoint("socketcan:" + iface), *socketcan_);
+    }
+
     node_ = std::make_unique<cyphal::Node>(*fc_port_, can.node);
     sonar_ = std::make_unique<sonar::CyphalSonar>(*node_, can.sonar);
     gimbal_ = std::make_unique<gimbal::CyphalGimbal>(*node_, can.gimbal);
     io_.add(*node_);
     io_.add(*sonar_);
     io_.add(*gimbal_);
+    vehicle_bus_ = setup.vehicle_bus;
+    if (vehicle_bus_) {
+        nav_node_ = std::make_unique<simhil::SimNavNode>(bus_->add_endpoint("nav"), can.nav);
+        esc_node_ = std::make_unique<simhil::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
+        nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
+        esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);
+        io_.add(*esc_);
+    }
 
     if (setup.interactive_console) {
         serial_ = std::make_unique<simhal::StdioSerial>();
@@ -76,10 +93,14 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
         captured_ = captured.get();
         serial_ = std::move(captured);
     }
-    board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu_, fix_, motors_, camera_, *sonar_,
+    hal::Imu& imu = vehicle_bus_ ? static_cast<hal::Imu&>(*nav_) : imu_;
+    hal::PositionFix& fix = vehicle_bus_ ? static_cast<hal::PositionFix&>(*nav_) : fix_;
+    hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
+    board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu, fix, motors, camera_, *sonar_,
                                                         *gimbal_, io_, node_.get(), "sitl"});
     app_ = std::make_unique<app::FlightApp>(*board_);
     app_->params().add(kCyphalParams, kCyphalParamCount);
+    app_->params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
     if (!app_->init()) throw std::runtime_error("firmware init failed: " + console_tail());
     apply_sets(app_->params(), setup.firmware_sets, false);
 
@@ -99,15 +120,20 @@ SitlVehicle::~SitlVehicle() = default;
 
 void SitlVehicle::tick() {
     // 1. Physics under the outputs the firmware commanded at its previous tick.
-    sim_->set_motor_command(motors_.last());
+    sim_->set_motor_command(motor_command());
     if (gimbal_node_->has_command()) {
         gimbal::AngularCommand c = gimbal_node_->last_command();
         sim_->set_gimbal_command(c.pitch_rad, c.yaw_rad);
     }
     for (int k = 0; k < steps_per_tick_; ++k) {
         sim_->step();
-        if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
-        if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
+        if (vehicle_bus_) {
+            if (sim_->imu().fresh) nav_node_->publish_imu(sim_->imu().sample, sim_->time_us());
+            if (sim_->position_fix().fresh) nav_node_->publish_fix(sim_->position_fix().sample, sim_->time_us());
+        } else {
+            if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
+            if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
+        }
         if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
         if (sim_->sonar().fresh) {
             const hal::RangeSample& s = sim_->sonar().sample;
@@ -123,7 +149,15 @@ void SitlVehicle::tick() {
     gimbal_node_->set_status(g.pitch_rad, g.yaw_rad);
     sonar_node_->service(now);
     gimbal_node_->service(now);
-    bus_->advance_to(now);
+    if (vehicle_bus_) {
+        nav_node_->service(now);
+        esc_node_->service(now);
+        // As on the HIL board: the firmware's tick starts once this step's frames are across.
+        bus_->advance_to(now + tick_us_ / 2);
+    } else {
+        bus_->advance_to(now);
+    }
+    if (bridge_) bridge_->pump();
 
     // 3. Exactly one firmware tick.
     app_->tick();

@@ -9,7 +9,13 @@
 #include "drivers/gimbal/cyphal_gimbal.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "firmware/app/flight_app.hpp"
+#include "drivers/esc/cyphal_motors.hpp"
+#include "drivers/nav/cyphal_nav.hpp"
+#include "drivers/socketcan/socketcan_bus.hpp"
+#include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
+#include "sim_host/hil/sim_esc_node.hpp"
+#include "sim_host/hil/sim_nav_node.hpp"
 #include "sim_host/can/sim_gimbal_node.hpp"
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
@@ -31,6 +37,10 @@ struct VehicleSetup {
     bool echo_console = false;
     std::FILE* pcap = nullptr;     // capture taps on the virtual bus (not owned)
     std::FILE* candump = nullptr;
+    // "virtual", or "socketcan:IFACE" to join the virtual bus to a real interface (candump sees it).
+    std::string can_backend = "virtual";
+    // IMU, position fix and motors over CAN too, as on the HIL board (else direct).
+    bool vehicle_bus = false;
 };
 
 // One simulated vehicle in lockstep: the ODE world, the virtual CAN bus with the simulated sonar
@@ -48,7 +58,8 @@ public:
 
     const sim::Simulation& sim() const { return *sim_; }
     app::FlightApp& firmware() { return *app_; }
-    const simhal::SimMotors& motors() const { return motors_; }
+    // The motor command the vehicle flies with (over CAN: what the ESCs were last told).
+    hal::MotorCommand motor_command() const { return vehicle_bus_ ? esc_node_->command() : motors_.last(); }
     simcan::VirtualBus& bus() { return *bus_; }
     uint64_t tick_period_us() const { return tick_us_; }
     uint64_t now_us() const { return clock_.now_us(); }
@@ -63,6 +74,13 @@ private:
     std::unique_ptr<simcan::SimGimbalNode> gimbal_node_;
     std::unique_ptr<simcan::PcapWriter> pcap_;
     std::unique_ptr<simcan::CandumpWriter> candump_;
+    std::unique_ptr<socketcan::SocketCanBus> socketcan_;
+    std::unique_ptr<simcan::CanBridge> bridge_;
+    std::unique_ptr<simhil::SimNavNode> nav_node_;
+    std::unique_ptr<simhil::SimEscNode> esc_node_;
+    std::unique_ptr<nav::CyphalNav> nav_;
+    std::unique_ptr<esc::CyphalMotors> esc_;
+    bool vehicle_bus_ = false;
 
     simhal::SimClock clock_;
     std::unique_ptr<hal::Serial> serial_;
@@ -75,7 +93,7 @@ private:
     std::unique_ptr<cyphal::Node> node_;
     std::unique_ptr<sonar::CyphalSonar> sonar_;
     std::unique_ptr<gimbal::CyphalGimbal> gimbal_;
-    cyphal::IoServiceGroup<4> io_;
+    cyphal::IoServiceGroup<5> io_;
     std::unique_ptr<hal::Board> board_;
     std::unique_ptr<app::FlightApp> app_;
 
