@@ -1,13 +1,33 @@
 #include "sim_host/world/world.hpp"
 
+#include <atomic>
+#include <cstdarg>
 #include <cstdint>
+#include <cstdio>
 
 namespace sim {
+
+namespace {
+std::atomic<uint64_t> g_ode_messages{0};
+
+// ODE reports solver trouble (e.g. "LCP internal error" after a violent crash) as messages on
+// stderr. They are counted and the first few printed, so a batch run is not flooded.
+void on_ode_message(int number, const char* format, va_list args) {
+    if (g_ode_messages.fetch_add(1) < 5) {
+        std::fprintf(stderr, "ODE message %d: ", number);
+        std::vfprintf(stderr, format, args);
+        std::fputc('\n', stderr);
+    }
+}
+}  // namespace
+
+uint64_t World::ode_messages() { return g_ode_messages.load(); }
 
 World::World(const WorldConfig& config) : config_(config) {
     // ODE counts its initialisations, so several worlds (one per test) may coexist.
     dInitODE2(0);
     dAllocateODEDataForThread(dAllocateMaskAll);
+    dSetMessageHandler(&on_ode_message);
     world_ = dWorldCreate();
     // A simple space tests every pair in insertion order: with a handful of geometries it is as
     // fast as a hash space, and its order never depends on memory addresses, which keeps runs

@@ -64,6 +64,9 @@ public:
     bool touching(BodyKind a, BodyKind b) const;
     const std::vector<ContactPoint>& contacts() const { return contacts_; }
 
+    // ODE warnings seen by this process (all worlds): counted, only the first few printed.
+    static uint64_t ode_messages();
+
 private:
     static void near_callback(void* data, dGeomID g1, dGeomID g2);
     void collide_pair(dGeomID g1, dGeomID g2);

@@ -67,6 +67,8 @@ TEST(SimClosedLoop, TakesOffAndHoldsAPointAndHeadingWithThePx4Mixer) {
                 0.0, 0.05);
     // Hovering: the IMU's accelerometer reads about -g along body z.
     EXPECT_NEAR(sim.imu().sample.accel_m_s2[2], -9.80665, 0.5);
+    EXPECT_EQ(sim::World::ode_messages(), 0u);  // the solver had no trouble
+    EXPECT_FALSE(sim.diverged());
 }
 
 }  // namespace

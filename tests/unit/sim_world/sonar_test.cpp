@@ -63,6 +63,19 @@ TEST(SimSonar, StepOverThePlatformEdge) {
     EXPECT_NEAR(read_at(1.1 * H * tan_half), H, 1e-9);    // the cone misses the platform
 }
 
+TEST(SimSonar, SeesTheTruckBedAndItsCab) {
+    const auto c = quiet_config();  // truck parked at (0, -50), heading about north
+    sim::Simulation sim(c, 1);
+    const Vec3 bed = sim.truck().bed_top_centre_ned;
+    EXPECT_NEAR(sim.sonar_model().cast(apex_at(c, bed + Vec3(0, 0, -3.0))), 3.0, 1e-6);
+    // Over the cab (1.5 m ahead of the bed's front edge, its top 2.2 m above the road) the
+    // echo comes from the cab roof: 1.2 m closer than the bed.
+    const double yaw = sim.truck().yaw_rad;
+    const Vec3 ahead(std::cos(yaw), std::sin(yaw), 0);
+    const Vec3 over_cab = bed + 2.25 * ahead + Vec3(0, 0, -3.0);
+    EXPECT_NEAR(sim.sonar_model().cast(apex_at(c, over_cab)), 3.0 - 1.2, 1e-6);
+}
+
 TEST(SimSonar, DeadZonesAreInvalid) {
     auto c = quiet_config();
     c.sonar.rate_hz = 500;  // one reading every step
