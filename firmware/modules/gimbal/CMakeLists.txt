@@ -1,3 +1,7 @@
 add_library(dc_gimbal_algo STATIC pointing.cpp)
 target_link_libraries(dc_gimbal_algo PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_gimbal_algo)
+
+add_library(dc_mod_gimbal STATIC gimbal_controller.cpp)
+target_link_libraries(dc_mod_gimbal PUBLIC dc_gimbal_algo dc_flight_topics)
+dc_firmware_target(dc_mod_gimbal)

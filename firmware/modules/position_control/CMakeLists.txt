@@ -1,3 +1,7 @@
 add_library(dc_position_control_algo STATIC position_controller.cpp waypoint_list.cpp)
 target_link_libraries(dc_position_control_algo PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_position_control_algo)
+
+add_library(dc_mod_position_control STATIC position_control_module.cpp trajectory_module.cpp)
+target_link_libraries(dc_mod_position_control PUBLIC dc_position_control_algo dc_flight_topics)
+dc_firmware_target(dc_mod_position_control)

@@ -1,1 +1,3 @@
-dc_add_test(test_control SOURCES mixer_test.cpp closed_loop_test.cpp LIBS dc_control_algo)
+dc_add_test(test_control SOURCES mixer_test.cpp closed_loop_test.cpp control_module_test.cpp
+  LIBS dc_mod_control dc_mod_land_detector)
+target_include_directories(test_control PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/module_support)

@@ -6,11 +6,12 @@
 #include "firmware/modules/control/mixer.hpp"
 #include "firmware/modules/control/rate_controller.hpp"
 #include "firmware/modules/control/velocity_controller.hpp"
+#include "rigid_body.hpp"
 
 using namespace control;
 
 namespace {
-constexpr float kG = 9.80665f;
+using test_support::kG;
 
 // A point mass whose specific force is the thrust vector, thrust proportional to throttle and
 // hover at hover_throttle; a constant disturbance acceleration stands for wind.
@@ -23,40 +24,7 @@ struct PointMass {
     }
 };
 
-// An Iris-like rigid body: 1.5 kg, 0.25 m arms at 45 degrees, motors with linear throttle ->
-// thrust (hover at 0.5) and drag torque 0.016 m per newton, first-order motor lag.
-struct RigidBody {
-    float mass = 1.5f, arm = 0.25f, km = 0.016f, tau = 0.02f;
-    Eigen::Vector3f inertia = Eigen::Vector3f(0.029f, 0.029f, 0.055f);
-    float max_thrust = 1.5f * kG / (4 * 0.5f);
-    Eigen::Vector3f p = Eigen::Vector3f::Zero(), v = Eigen::Vector3f::Zero(), w = Eigen::Vector3f::Zero();
-    Eigen::Vector3f a = Eigen::Vector3f::Zero();
-    Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
-    Eigen::Vector4f motor = Eigen::Vector4f::Constant(0.5f);
-
-    void step(const Eigen::Vector4f& throttle, float dt) {
-        motor += (throttle - motor) * (dt / tau);
-        // Positions x, y and spin (+1 CCW reaction pushes body yaw positive) for motors 1..4.
-        const float d = arm * std::sqrt(0.5f);
-        const float xs[4] = {d, -d, d, -d}, ys[4] = {d, -d, -d, d}, spin[4] = {1.f, 1.f, -1.f, -1.f};
-        Eigen::Vector3f torque = Eigen::Vector3f::Zero();
-        float thrust = 0.f;
-        for (int i = 0; i < 4; ++i) {
-            const float f = motor(i) * max_thrust;
-            thrust += f;
-            const Eigen::Vector3f r(xs[i], ys[i], 0.f);
-            torque += r.cross(Eigen::Vector3f(0.f, 0.f, -f));
-            torque.z() += spin[i] * km * f;
-        }
-        const Eigen::Vector3f wdot = (torque - w.cross(inertia.cwiseProduct(w))).cwiseQuotient(inertia);
-        w += wdot * dt;
-        const Eigen::Quaternionf dq(Eigen::AngleAxisf(w.norm() * dt, w.norm() > 0 ? w.normalized() : Eigen::Vector3f::UnitX()));
-        q = (q * dq).normalized();
-        a = q * Eigen::Vector3f(0.f, 0.f, -thrust / mass) + Eigen::Vector3f(0.f, 0.f, kG);
-        v += a * dt;
-        p += v * dt;
-    }
-};
+using test_support::RigidBody;
 }  // namespace
 
 // The velocity loop on a point mass reaches its setpoint and, thanks to the integrator, removes
@@ -119,6 +87,8 @@ TEST(Cascade, RigidBodyFliesVelocitySetpoint) {
     rate.configure(RateController::Config{});
     QuadXMixer mixer;
     RigidBody body;
+    body.floor_z = 1e9f;  // free flight, no ground
+    body.motor.setConstant(0.5f);
     body.q = Eigen::Quaternionf(Eigen::AngleAxisf(0.4f, Eigen::Vector3f::UnitX()) *
                                 Eigen::AngleAxisf(-0.3f, Eigen::Vector3f::UnitY()));
     const Eigen::Vector3f v_sp(2.f, -1.f, -0.5f);

@@ -1,0 +1,286 @@
+#include "firmware/modules/control/control_module.hpp"
+
+#include <cmath>
+
+#include "firmware/core/log.hpp"
+
+namespace control {
+
+namespace {
+const core::ParamDef kParams[] = {
+    {"MPC_HOVER_THR", core::ParamType::Float, 0.5f, 0.1f, 0.9f, "", "collective thrust that hovers"},
+    {"MPC_VELXY_P", core::ParamType::Float, 1.8f, 0.f, 10.f, "1/s", "horizontal velocity P"},
+    {"MPC_VELXY_I", core::ParamType::Float, 0.4f, 0.f, 10.f, "1/s^2", "horizontal velocity I"},
+    {"MPC_VELXY_D", core::ParamType::Float, 0.2f, 0.f, 2.f, "", "horizontal velocity D"},
+    {"MPC_VELZ_P", core::ParamType::Float, 4.f, 0.f, 20.f, "1/s", "vertical velocity P"},
+    {"MPC_VELZ_I", core::ParamType::Float, 2.f, 0.f, 20.f, "1/s^2", "vertical velocity I"},
+    {"MPC_TILTMAX", core::ParamType::Float, 0.6f, 0.05f, 1.4f, "rad", "largest tilt the velocity loop asks for"},
+    {"MPC_THR_MIN", core::ParamType::Float, 0.08f, 0.f, 0.5f, "", "lowest collective thrust in flight"},
+    {"MPC_THR_MAX", core::ParamType::Float, 0.9f, 0.5f, 1.f, "", "highest collective thrust"},
+    {"MPC_HOLD_P", core::ParamType::Float, 1.0f, 0.f, 10.f, "1/s", "position hold gain (hold, takeoff, land)"},
+    {"MPC_TKO_SPEED", core::ParamType::Float, 1.5f, 0.2f, 5.f, "m/s", "take-off climb speed"},
+    {"MPC_LAND_SPEED", core::ParamType::Float, 0.7f, 0.1f, 3.f, "m/s", "landing descent speed"},
+    {"MPC_SP_TIMEOUT", core::ParamType::Float, 0.5f, 0.05f, 5.f, "s", "offboard setpoint age that falls back to hold"},
+    {"MC_ROLL_P", core::ParamType::Float, 6.5f, 0.f, 20.f, "1/s", "roll angle P"},
+    {"MC_PITCH_P", core::ParamType::Float, 6.5f, 0.f, 20.f, "1/s", "pitch angle P"},
+    {"MC_YAW_P", core::ParamType::Float, 2.0f, 0.f, 10.f, "1/s", "yaw angle P"},
+    {"MC_RR_P", core::ParamType::Float, 0.15f, 0.f, 2.f, "", "roll rate P"},
+    {"MC_RR_I", core::ParamType::Float, 0.2f, 0.f, 2.f, "", "roll rate I"},
+    {"MC_RR_D", core::ParamType::Float, 0.003f, 0.f, 0.1f, "", "roll rate D"},
+    {"MC_PR_P", core::ParamType::Float, 0.15f, 0.f, 2.f, "", "pitch rate P"},
+    {"MC_PR_I", core::ParamType::Float, 0.2f, 0.f, 2.f, "", "pitch rate I"},
+    {"MC_PR_D", core::ParamType::Float, 0.003f, 0.f, 0.1f, "", "pitch rate D"},
+    {"MC_YR_P", core::ParamType::Float, 1.0f, 0.f, 5.f, "", "yaw rate P"},
+    {"MC_YR_I", core::ParamType::Float, 0.1f, 0.f, 5.f, "", "yaw rate I"},
+    {"MC_IDLE_THR", core::ParamType::Float, 0.05f, 0.f, 0.3f, "", "motor throttle when armed on the ground"},
+};
+enum Index {
+    kHover, kVxyP, kVxyI, kVxyD, kVzP, kVzI, kTilt, kThrMin, kThrMax, kHoldP, kTkoSpeed, kLandSpeed, kSpTimeout,
+    kRollP, kPitchP, kYawP, kRrP, kRrI, kRrD, kPrP, kPrI, kPrD, kYrP, kYrI, kIdle
+};
+static_assert(sizeof(kParams) / sizeof(kParams[0]) == kIdle + 1, "index list matches the table");
+}  // namespace
+
+ControlModule::ControlModule(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
+    : command_(t.command), velocity_sp_(t.velocity_setpoint), local_position_(t.local_position), attitude_(t.attitude),
+      land_(t.land_detected), status_(t.status), attitude_sp_out_(t.attitude_setpoint),
+      rates_sp_out_(t.rates_setpoint), controls_out_(t.actuator_controls), outputs_out_(t.actuator_outputs),
+      registry_(params), clock_(clock) {}
+
+bool ControlModule::init() {
+    if (!table_.add(registry_, kParams, handles_)) return false;
+    refresh_params();
+    return true;
+}
+
+void ControlModule::refresh_params() {
+    if (!table_.changed()) return;
+    auto f = [this](int i) { return table_.f(handles_[i]); };
+    VelocityController::Config vc;
+    vc.kp = Eigen::Vector3f(f(kVxyP), f(kVxyP), f(kVzP));
+    vc.ki = Eigen::Vector3f(f(kVxyI), f(kVxyI), f(kVzI));
+    vc.kd = Eigen::Vector3f(f(kVxyD), f(kVxyD), 0.f);
+    vc.hover_throttle = f(kHover);
+    vc.thrust_min = f(kThrMin);
+    vc.thrust_max = f(kThrMax);
+    vc.max_tilt_rad = f(kTilt);
+    velocity_.configure(vc);
+    attitude_ctrl_.set_gains(Eigen::Vector3f(f(kRollP), f(kPitchP), f(kYawP)));
+    RateController::Config rc;
+    rc.kp = Eigen::Vector3f(f(kRrP), f(kPrP), f(kYrP));
+    rc.ki = Eigen::Vector3f(f(kRrI), f(kPrI), f(kYrI));
+    rc.kd = Eigen::Vector3f(f(kRrD), f(kPrD), 0.f);
+    rate_.configure(rc);
+    hover_ = f(kHover);
+    hold_gain_ = f(kHoldP);
+    takeoff_speed_ = f(kTkoSpeed);
+    land_speed_ = f(kLandSpeed);
+    sp_timeout_ = f(kSpTimeout);
+    idle_ = f(kIdle);
+}
+
+bool ControlModule::airborne() const {
+    return mode_ == Mode::Takeoff || mode_ == Mode::Hold || mode_ == Mode::Offboard || mode_ == Mode::Land;
+}
+
+void ControlModule::enter(Mode m) {
+    if (m == Mode::Hold || m == Mode::Land) {
+        hold_ = position_;
+        hold_yaw_ = yaw_;
+    }
+    if (m == Mode::Disarmed || m == Mode::Idle) {
+        velocity_.reset();
+        rate_.reset();
+    }
+    if (m != mode_) DC_LOG_INFO("control", "mode %s -> %s", msg::mode_name(mode_), msg::mode_name(m));
+    mode_ = m;
+}
+
+void ControlModule::handle(const msg::VehicleCommand& cmd) {
+    using C = msg::VehicleCommand::Command;
+    const bool landed = !land_.published() || land_.peek().landed;
+    bool ok = true;
+    switch (cmd.command) {
+        case C::None: break;
+        case C::Arm:
+            if (mode_ == Mode::Disarmed && landed) enter(Mode::Idle);
+            else ok = mode_ == Mode::Idle;
+            break;
+        case C::Disarm:
+            if (mode_ == Mode::Idle || mode_ == Mode::Disarmed || (landed && mode_ != Mode::Takeoff)) enter(Mode::Disarmed);
+            else ok = false;
+            break;
+        case C::Takeoff:
+            if (!(cmd.param > 0.f) || !std::isfinite(cmd.param)) {
+                ok = false;
+            } else if (mode_ == Mode::Takeoff) {
+                // Already climbing: nothing to do (the mission repeats commands until it sees them).
+            } else {
+                takeoff_height_ = cmd.param;
+                hold_ = Eigen::Vector3f(position_.x(), position_.y(), position_.z() - cmd.param);
+                hold_yaw_ = yaw_;
+                takeoff_done_ = false;
+                velocity_.reset();
+                mode_ = Mode::Takeoff;
+                DC_LOG_INFO("control", "takeoff to %.1f m", static_cast<double>(cmd.param));
+            }
+            break;
+        case C::Hold:
+            if (airborne()) {
+                if (mode_ != Mode::Hold) enter(Mode::Hold);
+            } else ok = false;
+            break;
+        case C::Land:
+            if (airborne()) {
+                if (mode_ != Mode::Land) enter(Mode::Land);
+            } else ok = mode_ == Mode::Disarmed || mode_ == Mode::Idle;  // already down
+            break;
+        case C::Offboard:
+            if (airborne()) {
+                if (mode_ != Mode::Offboard) enter(Mode::Offboard);
+            } else ok = false;
+            break;
+    }
+    if (!ok) {
+        ++rejected_;
+        DC_LOG_WARN("control", "command %s refused in mode %s", msg::command_name(cmd.command), msg::mode_name(mode_));
+    }
+}
+
+Eigen::Vector3f ControlModule::hold_velocity(const Eigen::Vector3f& target) const {
+    Eigen::Vector3f v = hold_gain_ * (target - position_);
+    const float n = v.norm();
+    if (n > 3.f) v *= 3.f / n;
+    return v;
+}
+
+void ControlModule::update() {
+    refresh_params();
+    const uint64_t now = clock_.now_us();
+    const float dt = 1.f / kRateHz;
+
+    const msg::VehicleLocalPosition& lp = local_position_.peek();
+    const msg::VehicleAttitude& att = attitude_.peek();
+    position_ = Eigen::Vector3f(lp.position_m[0], lp.position_m[1], lp.position_m[2]);
+    velocity_est_ = Eigen::Vector3f(lp.velocity_m_s[0], lp.velocity_m_s[1], lp.velocity_m_s[2]);
+    const Eigen::Vector3f accel(lp.acceleration_m_s2[0], lp.acceleration_m_s2[1], lp.acceleration_m_s2[2]);
+    const Eigen::Quaternionf q = Eigen::Quaternionf(att.q[0], att.q[1], att.q[2], att.q[3]).normalized();
+    const Eigen::Vector3f rates(att.rates_rad_s[0], att.rates_rad_s[1], att.rates_rad_s[2]);
+    yaw_ = yaw_of(q);
+    const bool estimate_ok = local_position_.published() && attitude_.published() && lp.valid;
+
+    msg::VehicleCommand cmd;
+    if (command_.update(cmd)) handle(cmd);
+
+    msg::VelocitySetpoint vsp;
+    if (velocity_sp_.update(vsp)) velocity_sp_time_us_ = now;
+
+    // Flying without an estimate is not possible: land in place as well as we can (hold the
+    // last setpoint, descend slowly) until it returns.
+    Eigen::Vector3f v_sp = Eigen::Vector3f::Zero();
+    float yaw_sp = hold_yaw_;
+    switch (mode_) {
+        case Mode::Disarmed:
+        case Mode::Idle:
+            break;
+        case Mode::Takeoff: {
+            v_sp = hold_velocity(Eigen::Vector3f(hold_.x(), hold_.y(), position_.z()));
+            v_sp.z() = std::fmax(-takeoff_speed_, std::fmin(takeoff_speed_, hold_gain_ * (hold_.z() - position_.z())));
+            if (std::fabs(position_.z() - hold_.z()) < 0.3f) {
+                takeoff_done_ = true;
+                const Eigen::Vector3f target = hold_;
+                enter(Mode::Hold);
+                hold_ = target;
+            }
+            break;
+        }
+        case Mode::Hold:
+            v_sp = hold_velocity(hold_);
+            break;
+        case Mode::Offboard: {
+            const bool fresh = velocity_sp_time_us_ != 0 &&
+                               static_cast<float>(now - velocity_sp_time_us_) * 1e-6f <= sp_timeout_;
+            const msg::VelocitySetpoint& last = velocity_sp_.peek();
+            const Eigen::Vector3f v(last.velocity_m_s[0], last.velocity_m_s[1], last.velocity_m_s[2]);
+            if (!fresh || !v.allFinite()) {
+                DC_LOG_WARN("control", "offboard setpoint lost: hold");
+                enter(Mode::Hold);
+                v_sp = hold_velocity(hold_);
+            } else {
+                v_sp = v;
+                yaw_sp = std::isfinite(last.yaw_rad) ? last.yaw_rad : hold_yaw_;
+            }
+            break;
+        }
+        case Mode::Land:
+            v_sp = hold_velocity(Eigen::Vector3f(hold_.x(), hold_.y(), position_.z()));
+            v_sp.z() = land_speed_;
+            if (land_.published() && land_.peek().landed) enter(Mode::Disarmed);
+            break;
+    }
+    if (!estimate_ok && airborne()) v_sp = Eigen::Vector3f(0.f, 0.f, 0.5f * land_speed_);
+
+    msg::ActuatorOutputs out;
+    out.timestamp_us = now;
+    msg::ActuatorControls ctl;
+    ctl.timestamp_us = now;
+    msg::AttitudeSetpoint asp;
+    asp.timestamp_us = now;
+    msg::RatesSetpoint rsp;
+    rsp.timestamp_us = now;
+
+    if (airborne()) {
+        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, accel, dt);
+        const Eigen::Quaternionf q_sp = attitude_from_thrust(thrust, yaw_sp);
+        const Eigen::Vector3f rates_sp = attitude_ctrl_.update(q, q_sp);
+        rate_derivative_ += 0.3f * ((rates - last_rates_) / dt - rate_derivative_);
+        last_rates_ = rates;
+        const Eigen::Vector3f torque = rate_.update(rates_sp, rates, rate_derivative_, dt);
+        // Only the part of the thrust vector along the body z axis lifts the vehicle.
+        const float collective = std::fmax(0.f, thrust.dot(-(q * Eigen::Vector3f::UnitZ())));
+        const QuadXMixer::Result mix = mixer_.mix(torque, collective);
+        if (mix.saturated) {
+            // Tell the rate integrator which way the mixer cut, so it does not wind up.
+            const Eigen::Vector4f achieved = mixer_.unmix(mix.throttle);
+            Eigen::Vector3f sign = Eigen::Vector3f::Zero();
+            for (int i = 0; i < 3; ++i) {
+                const float d = torque(i) - achieved(i);
+                sign(i) = d > 1e-4f ? 1.f : (d < -1e-4f ? -1.f : 0.f);
+            }
+            rate_.hold_integrator(sign);
+        }
+        for (int i = 0; i < 4; ++i) out.throttle[i] = mix.throttle(i);
+        out.saturated = mix.saturated;
+        for (int i = 0; i < 3; ++i) {
+            ctl.torque[i] = torque(i);
+            rsp.rates_rad_s[i] = rates_sp(i);
+        }
+        ctl.thrust = collective;
+        rsp.thrust = collective;
+        asp.q_d[0] = q_sp.w();
+        asp.q_d[1] = q_sp.x();
+        asp.q_d[2] = q_sp.y();
+        asp.q_d[3] = q_sp.z();
+        asp.thrust = thrust.norm();
+    } else if (mode_ == Mode::Idle) {
+        for (int i = 0; i < 4; ++i) out.throttle[i] = idle_;
+        ctl.thrust = idle_;
+    }
+    out.armed = mode_ != Mode::Disarmed;
+
+    msg::VehicleStatus st;
+    st.timestamp_us = now;
+    st.mode = mode_;
+    st.armed = out.armed;
+    st.takeoff_done = takeoff_done_;
+    st.commands_rejected = rejected_;
+    status_.publish(st);
+    controls_out_.publish(ctl);
+    outputs_out_.publish(out);
+    if (airborne()) {
+        attitude_sp_out_.publish(asp);
+        rates_sp_out_.publish(rsp);
+    }
+}
+
+}  // namespace control

@@ -1,0 +1,50 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/core/params.hpp"
+#include "firmware/core/topic.hpp"
+#include "firmware/modules/detection/pinhole.hpp"
+#include "firmware/modules/param_cache.hpp"
+#include "firmware/msg/target_position_image.hpp"
+#include "firmware/msg/target_position_ned.hpp"
+#include "firmware/msg/vehicle_attitude.hpp"
+#include "firmware/msg/vehicle_local_position.hpp"
+#include "hal/clock.hpp"
+
+namespace detection {
+
+// The target detector task: each new target_position_image becomes a target_position_ned through
+// the pinhole model, the gimbal angles of the capture and the vehicle's attitude and position,
+// with its covariance. Implausible detections (non-finite, non-positive distance) and detections
+// before the vehicle has a position are counted and dropped.
+class TargetDetector {
+public:
+    static constexpr uint16_t kRateHz = 20;
+
+    TargetDetector(const core::Topic<msg::TargetPositionImage>& image,
+                   const core::Topic<msg::VehicleAttitude>& attitude,
+                   const core::Topic<msg::VehicleLocalPosition>& position, core::Topic<msg::TargetPositionNed>& out,
+                   core::ParamRegistry& params, const hal::Clock& clock);
+
+    bool init();
+    void update();
+
+    uint32_t published() const { return published_; }
+    uint32_t rejected() const { return rejected_; }
+    const CameraModel& camera() const { return camera_; }
+
+private:
+    core::Subscription<msg::TargetPositionImage> image_;
+    core::Subscription<msg::VehicleAttitude> attitude_;
+    core::Subscription<msg::VehicleLocalPosition> position_;
+    core::Topic<msg::TargetPositionNed>& out_;
+    core::ParamRegistry& registry_;
+    const hal::Clock& clock_;
+    modules::ParamTable table_;
+    core::ParamHandle handles_[3];
+    CameraModel camera_;
+    uint32_t published_ = 0;
+    uint32_t rejected_ = 0;
+};
+
+}  // namespace detection

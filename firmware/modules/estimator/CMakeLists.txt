@@ -1,0 +1,7 @@
+add_library(dc_estimator_algo STATIC attitude_filter.cpp position_filter.cpp)
+target_link_libraries(dc_estimator_algo PUBLIC dc_hal Eigen3::Eigen)
+dc_firmware_target(dc_estimator_algo)
+
+add_library(dc_mod_estimator STATIC estimator_module.cpp)
+target_link_libraries(dc_mod_estimator PUBLIC dc_estimator_algo dc_flight_topics)
+dc_firmware_target(dc_mod_estimator)

@@ -1,0 +1,7 @@
+add_library(dc_following_algo STATIC follower_logic.cpp)
+target_link_libraries(dc_following_algo PUBLIC dc_hal Eigen3::Eigen)
+dc_firmware_target(dc_following_algo)
+
+add_library(dc_mod_following STATIC target_follower.cpp)
+target_link_libraries(dc_mod_following PUBLIC dc_following_algo dc_flight_topics)
+dc_firmware_target(dc_mod_following)

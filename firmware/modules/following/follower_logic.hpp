@@ -1,0 +1,83 @@
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace following {
+
+// The target follower's state machine (course chapter 5.2):
+//   Search   climb to the search height, sweep the gimbal, wait for a good fresh track
+//   Approach fly above the target at the follow height, target velocity as feed-forward
+//   Follow   stay above it until the track has been good and close for follow_time
+//   Descend  lower the height above the target gradually, still following
+//   Land     the last metres: keep descending, the sonar must see the truck below
+//   Abort    the sonar saw no truck (or the track went stale) low down: climb, then search
+//   Done     landed (land detector) and disarmed
+// The track is "good" when its newest correction is fresh and its position variance is under the
+// gate; low down the camera is unreliable (the truck fills the image), so there the sonar decides.
+class FollowerLogic {
+public:
+    struct Config {
+        float search_height_m = 12.f;   // above the take-off level
+        float follow_height_m = 5.f;    // above the target
+        float land_height_m = 1.5f;     // below this height above the target: Land (sonar-checked)
+        float descend_speed_m_s = 0.6f;
+        float land_speed_m_s = 0.4f;
+        float approach_radius_m = 1.5f;
+        float follow_time_s = 3.f;
+        float stale_time_s = 2.5f;
+        float var_gate_m2 = 2.f;
+        float sonar_step_m = 0.5f;      // ground minus reading above which something is below
+        float max_speed_m_s = 8.f;
+        float sweep_pitch_rad = -0.5f;
+        float sweep_rate_rad_s = 0.5f;
+    };
+    struct Target {
+        Eigen::Vector3f position = Eigen::Vector3f::Zero();
+        Eigen::Vector3f velocity = Eigen::Vector3f::Zero();
+        Eigen::Vector3f var_position = Eigen::Vector3f::Constant(1e6f);
+        uint64_t last_correction_us = 0;
+        bool initialised = false;
+    };
+    struct Inputs {
+        uint64_t now_us = 0;
+        Eigen::Vector3f position = Eigen::Vector3f::Zero();
+        Target target;
+        float sonar_distance_m = 0.f;
+        bool sonar_valid = false;
+        bool landed = false;
+        bool armed = true;
+    };
+    struct Outputs {
+        Eigen::Vector3f setpoint = Eigen::Vector3f::Zero();
+        Eigen::Vector3f velocity_ff = Eigen::Vector3f::Zero();
+        float speed_limit_m_s = 0.f;
+        bool gimbal_automatic = true;
+        float gimbal_pitch_rad = 0.f;
+        float gimbal_yaw_rad = 0.f;
+        bool request_disarm = false;
+    };
+    enum class State : uint8_t { Search, Approach, Follow, Descend, Land, Abort, Done };
+
+    void configure(const Config& c) { config_ = c; }
+    void start(uint64_t now_us);
+    Outputs update(const Inputs& in);
+    State state() const { return state_; }
+    static const char* state_name(State s);
+    uint32_t aborts() const { return aborts_; }
+    float height_above_target() const { return height_; }
+
+private:
+    bool track_good(const Inputs& in) const;
+    void enter(State s, uint64_t now_us);
+
+    Config config_;
+    State state_ = State::Search;
+    uint64_t state_since_us_ = 0;
+    uint64_t search_start_us_ = 0;
+    uint64_t last_update_us_ = 0;
+    float height_ = 5.f;  // commanded height above the target
+    uint32_t aborts_ = 0;
+    uint8_t no_truck_samples_ = 0;
+};
+
+}  // namespace following

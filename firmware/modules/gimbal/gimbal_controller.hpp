@@ -1,0 +1,52 @@
+#pragma once
+#include <cstdint>
+
+#include "firmware/core/params.hpp"
+#include "firmware/core/topic.hpp"
+#include "firmware/modules/param_cache.hpp"
+#include "firmware/msg/gimbal_command.hpp"
+#include "firmware/msg/gimbal_request.hpp"
+#include "firmware/msg/target_position_ned_filtered.hpp"
+#include "firmware/msg/vehicle_attitude.hpp"
+#include "firmware/msg/vehicle_local_position.hpp"
+#include "hal/clock.hpp"
+
+namespace gimbal {
+
+// The gimbal controller task (course 5.1): manual angles (set_command, or a gimbal_request with
+// automatic = false) or automatic pointing at the filtered target with point_at(). Publishes
+// gimbal_command every run, angles clamped to the gimbal's range.
+class GimbalController {
+public:
+    static constexpr uint16_t kRateHz = 50;
+
+    GimbalController(const core::Topic<msg::GimbalRequest>& request,
+                     const core::Topic<msg::TargetPositionNedFiltered>& target,
+                     const core::Topic<msg::VehicleAttitude>& attitude,
+                     const core::Topic<msg::VehicleLocalPosition>& position, core::Topic<msg::GimbalCommand>& out,
+                     core::ParamRegistry& params, const hal::Clock& clock);
+
+    bool init();
+    void update();
+
+    // A manual command overrides the automatic mode, as in the course.
+    void set_command(float pitch_rad, float yaw_rad);
+    void set_automatic();
+    bool automatic() const { return automatic_; }
+
+private:
+    core::Subscription<msg::GimbalRequest> request_;
+    core::Subscription<msg::TargetPositionNedFiltered> target_;
+    core::Subscription<msg::VehicleAttitude> attitude_;
+    core::Subscription<msg::VehicleLocalPosition> position_;
+    core::Topic<msg::GimbalCommand>& out_;
+    core::ParamRegistry& registry_;
+    const hal::Clock& clock_;
+    modules::ParamTable table_;
+    core::ParamHandle handles_[2];
+    bool automatic_ = false;
+    float pitch_ = -0.5f;
+    float yaw_ = 0.f;
+};
+
+}  // namespace gimbal

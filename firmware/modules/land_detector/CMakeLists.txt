@@ -1,0 +1,7 @@
+add_library(dc_land_detector_algo STATIC land_logic.cpp)
+target_link_libraries(dc_land_detector_algo PUBLIC dc_hal)
+dc_firmware_target(dc_land_detector_algo)
+
+add_library(dc_mod_land_detector STATIC land_detector_module.cpp)
+target_link_libraries(dc_mod_land_detector PUBLIC dc_land_detector_algo dc_flight_topics)
+dc_firmware_target(dc_mod_land_detector)

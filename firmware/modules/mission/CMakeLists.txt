@@ -1,0 +1,7 @@
+add_library(dc_mission_algo STATIC mission_sequencer.cpp)
+target_link_libraries(dc_mission_algo PUBLIC dc_msg)
+dc_firmware_target(dc_mission_algo)
+
+add_library(dc_mod_mission STATIC mission_module.cpp dronecourse_command.cpp)
+target_link_libraries(dc_mod_mission PUBLIC dc_mission_algo dc_flight_topics)
+dc_firmware_target(dc_mod_mission)

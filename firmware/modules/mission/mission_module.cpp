@@ -1,0 +1,94 @@
+#include "firmware/modules/mission/mission_module.hpp"
+
+#include <cmath>
+
+#include "firmware/core/log.hpp"
+
+namespace mission {
+
+namespace {
+const core::ParamDef kParams[] = {
+    {"MIS_TKO_HEIGHT", core::ParamType::Float, 5.f, 1.f, 100.f, "m", "take-off height above the starting point"},
+};
+}  // namespace
+
+MissionModule::MissionModule(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
+    : command_in_(t.command_in), status_(t.status), land_(t.land_detected), position_control_(t.position_control),
+      trajectory_(t.trajectory), sonar_landing_(t.sonar_landing), follower_(t.follower),
+      mission_status_(t.mission_status), vehicle_command_(t.vehicle_command), setpoint_(t.setpoint),
+      registry_(params), clock_(clock) {}
+
+bool MissionModule::init() { return table_.add(registry_, kParams, handles_); }
+
+void MissionModule::update() {
+    const uint64_t now = clock_.now_us();
+    sequencer_.set_takeoff_height(table_.f(handles_[0]));
+    const msg::VehicleStatus& vs = status_.peek();
+    const bool landed = !land_.published() || land_.peek().landed;
+    const bool airborne = vs.armed && !landed && vs.mode != msg::VehicleStatus::Mode::Idle;
+
+    msg::MissionCommand mc;
+    if (command_in_.update(mc)) {
+        using R = msg::MissionCommand::Request;
+        if (mc.request == R::FullMission) {
+            sequencer_.start_full(now);
+        } else if (mc.request == R::Abort) {
+            sequencer_.abort(now);
+        } else if (mc.request == R::StartPhase) {
+            if (mc.phase == msg::MissionPhase::GotoPosition) {
+                for (int i = 0; i < 3; ++i) goto_[i] = mc.position_m[i];
+            }
+            sequencer_.start_phase(mc.phase, now, airborne);
+        }
+    }
+
+    MissionSequencer::Inputs in;
+    in.now_us = now;
+    in.armed = vs.armed;
+    in.landed = landed;
+    in.takeoff_done = vs.takeoff_done;
+    in.in_takeoff = vs.mode == msg::VehicleStatus::Mode::Takeoff;
+    in.in_offboard = vs.mode == msg::VehicleStatus::Mode::Offboard;
+    const core::Subscription<msg::PhaseReport>* report = nullptr;
+    switch (sequencer_.phase()) {
+        case msg::MissionPhase::Waypoints: report = &trajectory_; break;
+        case msg::MissionPhase::SonarLanding: report = &sonar_landing_; break;
+        case msg::MissionPhase::TargetFollowing: report = &follower_; break;
+        default: break;
+    }
+    if (report != nullptr && report->published()) {
+        in.report_seq = report->peek().phase_seq;
+        in.report_done = report->peek().done;
+        in.report_failed = report->peek().failed;
+    }
+    in.goto_reached = position_control_.published() && position_control_.peek().goal_reached &&
+                      now - position_control_.peek().timestamp_us < 500000u;
+
+    const MissionSequencer::Outputs out = sequencer_.update(in);
+    if (out.command != msg::VehicleCommand::Command::None) {
+        msg::VehicleCommand cmd;
+        cmd.timestamp_us = now;
+        cmd.command = out.command;
+        cmd.param = out.command_param;
+        vehicle_command_.publish(cmd);
+    }
+    if (sequencer_.phase() == msg::MissionPhase::GotoPosition) {
+        msg::PositionSetpoint sp;
+        sp.timestamp_us = now;
+        for (int i = 0; i < 3; ++i) sp.position_m[i] = goto_[i];
+        setpoint_.publish(sp);
+    }
+    if (sequencer_.phase() != last_phase_) {
+        DC_LOG_INFO("mission", "%s -> %s", msg::phase_name(last_phase_), msg::phase_name(sequencer_.phase()));
+        last_phase_ = sequencer_.phase();
+    }
+    msg::MissionStatus st;
+    st.timestamp_us = now;
+    st.phase = sequencer_.phase();
+    st.full_mission = sequencer_.full_mission();
+    st.phase_start_us = sequencer_.phase_start_us();
+    st.phase_seq = sequencer_.phase_seq();
+    mission_status_.publish(st);
+}
+
+}  // namespace mission

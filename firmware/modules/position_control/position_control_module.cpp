@@ -1,0 +1,64 @@
+#include "firmware/modules/position_control/position_control_module.hpp"
+
+namespace position_control {
+
+namespace {
+const core::ParamDef kParams[] = {
+    {"POS_GAIN", core::ParamType::Float, 0.8f, 0.f, 20.f, "1/s", "position controller P gain"},
+    {"POS_ACCEPT_RAD", core::ParamType::Float, 2.f, 0.05f, 50.f, "m", "goal reached within this distance"},
+    {"POS_MAX_SPEED", core::ParamType::Float, 5.f, 0.1f, 20.f, "m/s", "speed limit of the velocity command"},
+    {"POS_SP_TIMEOUT", core::ParamType::Float, 1.f, 0.05f, 10.f, "s", "a setpoint older than this is ignored"},
+};
+}  // namespace
+
+PositionControlModule::PositionControlModule(const core::Topic<msg::PositionSetpoint>& setpoint,
+                                             const core::Topic<msg::VehicleLocalPosition>& position,
+                                             core::Topic<msg::VelocitySetpoint>& velocity,
+                                             core::Topic<msg::PositionControlStatus>& status,
+                                             core::ParamRegistry& params, const hal::Clock& clock)
+    : setpoint_(setpoint), position_(position), velocity_(velocity), status_(status), registry_(params),
+      clock_(clock) {}
+
+bool PositionControlModule::init() { return table_.add(registry_, kParams, handles_); }
+
+void PositionControlModule::update() {
+    if (table_.changed()) {
+        controller_.set_gain(table_.f(handles_[0]));
+        controller_.set_acceptance_radius(table_.f(handles_[1]));
+        controller_.set_max_speed(table_.f(handles_[2]));
+    }
+    const uint64_t now = clock_.now_us();
+    msg::PositionSetpoint sp;
+    if (setpoint_.update(sp)) {
+        const Eigen::Vector3f p(sp.position_m[0], sp.position_m[1], sp.position_m[2]);
+        if (p.allFinite()) {
+            controller_.set_setpoint(p);
+            setpoint_time_us_ = now;
+        }
+    }
+    if (!position_.published() || setpoint_time_us_ == 0) return;
+    if (static_cast<float>(now - setpoint_time_us_) * 1e-6f > table_.f(handles_[3])) return;
+    const msg::VehicleLocalPosition& lp = position_.peek();
+    if (!lp.valid) return;
+    const Eigen::Vector3f here(lp.position_m[0], lp.position_m[1], lp.position_m[2]);
+    const msg::PositionSetpoint& last = setpoint_.peek();
+    Eigen::Vector3f ff(last.velocity_ff_m_s[0], last.velocity_ff_m_s[1], last.velocity_ff_m_s[2]);
+    if (!ff.allFinite()) ff.setZero();
+    bool limited = false;
+    const Eigen::Vector3f v = controller_.command(here, ff, last.max_speed_m_s, &limited);
+
+    msg::VelocitySetpoint out;
+    out.timestamp_us = now;
+    for (int i = 0; i < 3; ++i) out.velocity_m_s[i] = v(i);
+    out.yaw_rad = last.yaw_rad;
+    velocity_.publish(out);
+
+    msg::PositionControlStatus st;
+    st.timestamp_us = now;
+    st.distance_m = (controller_.setpoint() - here).norm();
+    st.goal_reached = controller_.is_goal_reached(here);
+    st.limited = limited;
+    status_.publish(st);
+}
+
+}  // namespace position_control

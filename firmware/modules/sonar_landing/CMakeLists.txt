@@ -1,0 +1,7 @@
+add_library(dc_sonar_landing_algo STATIC platform_detector.cpp search_pattern.cpp sonar_landing_controller.cpp)
+target_link_libraries(dc_sonar_landing_algo PUBLIC dc_hal Eigen3::Eigen)
+dc_firmware_target(dc_sonar_landing_algo)
+
+add_library(dc_mod_sonar_landing STATIC sonar_landing_module.cpp)
+target_link_libraries(dc_mod_sonar_landing PUBLIC dc_sonar_landing_algo dc_flight_topics)
+dc_firmware_target(dc_mod_sonar_landing)

@@ -1,0 +1,34 @@
+#include "firmware/modules/sonar_landing/platform_detector.hpp"
+
+#include <cmath>
+
+namespace sonar_landing {
+
+void PlatformDetector::reset() {
+    on_ = false;
+    run_ = 0;
+    last_step_ = 0.f;
+}
+
+PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, float height_above_ground_m,
+                                                const Eigen::Vector2f& position) {
+    const bool ground_visible = sonar_.usable(height_above_ground_m);
+    if (!valid || !std::isfinite(distance_m) || !sonar_.usable(distance_m) || !ground_visible) {
+        ++ignored_;
+        return Edge::None;  // no evidence: keep the state and the run in progress
+    }
+    last_step_ = height_above_ground_m - distance_m;
+    const bool against = on_ ? (last_step_ < config_.off_step_m) : (last_step_ > config_.on_step_m);
+    if (!against) {
+        run_ = 0;
+        return Edge::None;
+    }
+    if (run_ == 0) run_start_ = position;
+    if (++run_ < config_.confirm_samples) return Edge::None;
+    run_ = 0;
+    on_ = !on_;
+    edge_position_ = run_start_;
+    return on_ ? Edge::Rising : Edge::Falling;
+}
+
+}  // namespace sonar_landing

@@ -1,0 +1,63 @@
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+
+namespace sonar_landing {
+
+// The sonar as the landing logic needs it: usable range and cone. Outside [min, max] it reads
+// nothing useful (its dead zones), and a margin inside each end keeps readings that graze them out.
+struct SonarGeometry {
+    float min_range_m = 0.02f;
+    float max_range_m = 5.0f;
+    float cone_radius_at_max_m = 1.34f;
+    float dead_zone_margin_m = 0.1f;
+
+    // Radius of the cone's footprint at a distance: it grows linearly from the sonar.
+    float footprint_radius(float distance_m) const { return cone_radius_at_max_m * distance_m / max_range_m; }
+    bool usable(float distance_m) const {
+        return distance_m >= min_range_m + dead_zone_margin_m && distance_m <= max_range_m - dead_zone_margin_m;
+    }
+};
+
+// Detects the platform as a step in the sonar distance against the height above the ground:
+// step = height - distance. The platform is at least 0.8 m tall, so "on" needs a step above
+// on_step and "off" a step below off_step (hysteresis), each confirmed by a run of samples.
+// Readings in the dead zones, invalid, or while the ground itself would be out of range are no
+// evidence either way and leave the state as it is.
+class PlatformDetector {
+public:
+    struct Config {
+        float on_step_m = 0.5f;
+        float off_step_m = 0.3f;
+        uint8_t confirm_samples = 2;
+    };
+    enum class Edge : uint8_t { None, Rising, Falling };
+
+    void configure(const Config& config, const SonarGeometry& sonar) {
+        config_ = config;
+        sonar_ = sonar;
+    }
+    void reset();
+
+    // position: where the vehicle was for this sample (horizontal, NED). On an edge, edge_position()
+    // is where the first sample of the confirming run was taken, so the confirmation delay does
+    // not shift the edge along the path.
+    Edge update(float distance_m, bool valid, float height_above_ground_m, const Eigen::Vector2f& position);
+
+    bool on_platform() const { return on_; }
+    const Eigen::Vector2f& edge_position() const { return edge_position_; }
+    float last_step_m() const { return last_step_; }
+    uint32_t ignored_samples() const { return ignored_; }
+
+private:
+    Config config_;
+    SonarGeometry sonar_;
+    bool on_ = false;
+    uint8_t run_ = 0;
+    Eigen::Vector2f run_start_ = Eigen::Vector2f::Zero();
+    Eigen::Vector2f edge_position_ = Eigen::Vector2f::Zero();
+    float last_step_ = 0.f;
+    uint32_t ignored_ = 0;
+};
+
+}  // namespace sonar_landing

@@ -1,0 +1,1 @@
+dc_add_test(test_following SOURCES follower_logic_test.cpp LIBS dc_following_algo)

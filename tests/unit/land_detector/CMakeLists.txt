@@ -1,0 +1,1 @@
+dc_add_test(test_land_detector SOURCES land_logic_test.cpp LIBS dc_land_detector_algo)

@@ -1,0 +1,1 @@
+dc_add_test(test_mission SOURCES mission_sequencer_test.cpp LIBS dc_mission_algo)

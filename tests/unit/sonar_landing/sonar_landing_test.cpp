@@ -1,0 +1,218 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "firmware/modules/sonar_landing/platform_detector.hpp"
+#include "firmware/modules/sonar_landing/search_pattern.hpp"
+#include "firmware/modules/sonar_landing/sonar_landing_controller.hpp"
+
+using namespace sonar_landing;
+
+namespace {
+
+// A synthetic downward sonar over flat ground with one box platform: the cone is cast as rays
+// (a centre ray and rings inside the cone), each hitting the pad top or the ground; the reading
+// is the nearest hit projected on the cone's axis, with Gaussian noise, dead zones and dropouts.
+struct SyntheticWorld {
+    Eigen::Vector2f platform_centre;
+    float platform_height;
+    float pad_half = 1.f;
+    SonarGeometry sonar;
+    std::mt19937 rng;
+    std::normal_distribution<float> noise{0.f, 0.01f};
+    std::uniform_real_distribution<float> unit{0.f, 1.f};
+    float dropout = 0.05f;
+
+    SyntheticWorld(Eigen::Vector2f c, float h, uint32_t seed) : platform_centre(c), platform_height(h), rng(seed) {}
+
+    bool on_pad(const Eigen::Vector2f& p) const {
+        const Eigen::Vector2f d = (p - platform_centre).cwiseAbs();
+        return d.x() <= pad_half && d.y() <= pad_half;
+    }
+
+    bool read(const Eigen::Vector3f& vehicle, float& distance) {
+        const float h = -vehicle.z();
+        const float half_angle = std::atan(sonar.cone_radius_at_max_m / sonar.max_range_m);
+        float nearest = h;  // the ground, straight down
+        for (int ring = 0; ring <= 4; ++ring) {
+            const float a = half_angle * static_cast<float>(ring) / 4.f;
+            const int rays = ring == 0 ? 1 : 12 * ring;
+            for (int k = 0; k < rays; ++k) {
+                const float az = 6.2831853f * static_cast<float>(k) / static_cast<float>(rays);
+                const Eigen::Vector2f dir(std::cos(az), std::sin(az));
+                // The ray meets the pad top's plane at depth h - H.
+                const float depth = h - platform_height;
+                if (depth > 0.f && on_pad(vehicle.head<2>() + dir * (std::tan(a) * depth))) nearest = std::fmin(nearest, depth);
+            }
+        }
+        distance = nearest + noise(rng);
+        if (unit(rng) < dropout) return false;
+        return distance >= sonar.min_range_m && distance <= sonar.max_range_m;
+    }
+};
+
+struct Flight {
+    SonarLandingController::Outputs out;
+    SonarLandingController::State final_state;
+    Eigen::Vector3f touchdown;
+    double seconds;
+};
+
+// Flies the controller in closed loop: a point mass following the setpoint with a P controller and
+// the controller's speed limit, the sonar at 20 Hz, a land descent at 0.7 m/s ending on whatever is
+// below (pad top or ground), "landed" a second after touchdown, disarm on request.
+Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
+    const float dt = 0.05f;
+    Eigen::Vector3f p(0.f, 70.f, -8.f);
+    slc.start(p);
+    bool landed = false, armed = true;
+    double touchdown_s = -1;
+    Flight f{};
+    for (int k = 0; k < static_cast<int>(max_s / dt); ++k) {
+        SonarLandingController::Inputs in;
+        in.now_us = static_cast<uint64_t>(k) * 50000u;
+        in.position = p;
+        in.sonar_updated = true;
+        in.sonar_valid = world.read(p, in.sonar_distance_m);
+        in.landed = landed;
+        in.armed = armed;
+        f.out = slc.update(in);
+        if (slc.state() == SonarLandingController::State::Done) break;
+        if (f.out.request_disarm) armed = false;
+        const float floor_z = world.on_pad(p.head<2>()) ? -world.platform_height : 0.f;
+        if (f.out.request_land) {
+            p.z() = std::fmin(p.z() + 0.7f * dt, floor_z);
+            if (p.z() >= floor_z && touchdown_s < 0) {
+                touchdown_s = k * dt;
+                f.touchdown = p;
+            }
+            if (touchdown_s >= 0 && k * dt - touchdown_s > 1.0) landed = true;
+            continue;
+        }
+        Eigen::Vector3f v = 1.5f * (f.out.setpoint - p);
+        const float limit = f.out.speed_limit_m_s > 0 ? f.out.speed_limit_m_s : 3.f;
+        if (v.norm() > limit) v *= limit / v.norm();
+        p += v * dt;
+    }
+    f.final_state = slc.state();
+    return f;
+}
+
+SonarLandingController::Config config_for(float region, PatternType pattern) {
+    SonarLandingController::Config c;
+    c.area.centre = Eigen::Vector2f(0.f, 100.f);
+    c.area.size_m = region;
+    c.pattern = pattern;
+    return c;
+}
+
+}  // namespace
+
+TEST(PlatformDetector, StepWithHysteresisAndDeadZones) {
+    PlatformDetector d;
+    d.configure(PlatformDetector::Config{}, SonarGeometry{});
+    const Eigen::Vector2f p0(0.f, 0.f), p1(1.f, 0.f), p2(2.f, 0.f);
+    // Ground at 3.5 m: no step.
+    EXPECT_EQ(d.update(3.5f, true, 3.5f, p0), PlatformDetector::Edge::None);
+    // A 0.4 m step is inside the hysteresis band: not enough to switch on.
+    EXPECT_EQ(d.update(3.1f, true, 3.5f, p0), PlatformDetector::Edge::None);
+    EXPECT_EQ(d.update(3.1f, true, 3.5f, p0), PlatformDetector::Edge::None);
+    EXPECT_FALSE(d.on_platform());
+    // A 1 m step, confirmed by a second sample: rising edge, placed at the first sample.
+    EXPECT_EQ(d.update(2.5f, true, 3.5f, p1), PlatformDetector::Edge::None);
+    EXPECT_EQ(d.update(2.5f, true, 3.5f, p2), PlatformDetector::Edge::Rising);
+    EXPECT_EQ(d.edge_position(), p1);
+    // Back in the band (0.4 m): stays on. Below 0.3 m twice: falling.
+    EXPECT_EQ(d.update(3.1f, true, 3.5f, p2), PlatformDetector::Edge::None);
+    EXPECT_EQ(d.update(3.1f, true, 3.5f, p2), PlatformDetector::Edge::None);
+    EXPECT_TRUE(d.on_platform());
+    EXPECT_EQ(d.update(3.45f, true, 3.5f, p1), PlatformDetector::Edge::None);
+    EXPECT_EQ(d.update(3.45f, true, 3.5f, p2), PlatformDetector::Edge::Falling);
+    // Dead zones and invalid readings are no evidence: a single noisy sample in between does not
+    // break a confirming run, and nothing switches.
+    const uint32_t ignored = d.ignored_samples();
+    EXPECT_EQ(d.update(2.5f, true, 3.5f, p0), PlatformDetector::Edge::None);
+    EXPECT_EQ(d.update(0.05f, true, 3.5f, p1), PlatformDetector::Edge::None);   // inside the near dead zone
+    EXPECT_EQ(d.update(2.5f, false, 3.5f, p1), PlatformDetector::Edge::None);   // invalid
+    EXPECT_EQ(d.update(2.5f, true, 6.0f, p1), PlatformDetector::Edge::None);    // ground beyond range
+    EXPECT_EQ(d.update(NAN, true, 3.5f, p1), PlatformDetector::Edge::None);
+    EXPECT_EQ(d.ignored_samples(), ignored + 4);
+    EXPECT_EQ(d.update(2.5f, true, 3.5f, p2), PlatformDetector::Edge::Rising);
+    EXPECT_EQ(d.edge_position(), p0);
+}
+
+TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
+    const float spacing = track_spacing(0.5f, 2.f, 0.8f);
+    EXPECT_NEAR(spacing, 2.f * 1.5f * 0.8f, 1e-6f);
+    SearchArea area{Eigen::Vector2f(0.f, 100.f), 20.f};
+    Eigen::Vector2f pts[64];
+    const size_t n = make_pattern(PatternType::LawnMower, area, spacing, 1.5f, pts, 64);
+    ASSERT_GE(n, 4u);
+    ASSERT_EQ(n % 2, 0u);
+    // Tracks run north-south past both borders, neighbours at most one spacing apart, borders on tracks.
+    for (size_t i = 0; i + 1 < n; i += 2) {
+        EXPECT_FLOAT_EQ(pts[i].y(), pts[i + 1].y());
+        EXPECT_NEAR(std::fabs(pts[i].x() - pts[i + 1].x()), 20.f + 3.f, 1e-4f);
+        if (i + 2 < n) {
+            EXPECT_LE(std::fabs(pts[i + 2].y() - pts[i].y()), spacing + 1e-4f);
+        }
+    }
+    EXPECT_NEAR(pts[0].y(), 90.f, 1e-4f);
+    EXPECT_NEAR(pts[n - 1].y(), 110.f, 1e-4f);
+}
+
+TEST(SearchPattern, SpiralGrowsFromCentreAndCoversArea) {
+    SearchArea area{Eigen::Vector2f(0.f, 100.f), 20.f};
+    Eigen::Vector2f pts[64];
+    const float spacing = 2.f;
+    const size_t n = make_pattern(PatternType::Spiral, area, spacing, 1.5f, pts, 64);
+    ASSERT_GT(n, 8u);
+    EXPECT_EQ(pts[0], area.centre);
+    // Every point of the area is within half a spacing (plus tolerance) of some leg: sample a grid.
+    for (float x = -10.f; x <= 10.f; x += 0.5f) {
+        for (float y = 90.f; y <= 110.f; y += 0.5f) {
+            const Eigen::Vector2f q(x, y);
+            float best = 1e9f;
+            for (size_t i = 0; i + 1 < n; ++i) {
+                const Eigen::Vector2f a = pts[i], b = pts[i + 1];
+                const float t = std::fmax(0.f, std::fmin(1.f, (q - a).dot(b - a) / (b - a).squaredNorm()));
+                best = std::fmin(best, (a + t * (b - a) - q).norm());
+            }
+            EXPECT_LE(best, 0.5f * spacing + 1e-3f) << x << "," << y;
+        }
+    }
+}
+
+// The course's 3 m region and a 20 m one, both patterns, platforms at random places and heights:
+// the vehicle must touch down on the pad, close to its centre, and report done.
+TEST(SonarLanding, FindsAndLandsOnPlatform3mAnd20mRegions) {
+    std::mt19937 rng(1234);
+    for (float region : {3.f, 20.f}) {
+        for (PatternType pattern : {PatternType::LawnMower, PatternType::Spiral}) {
+            for (int trial = 0; trial < 4; ++trial) {
+                std::uniform_real_distribution<float> off(-0.5f * region, 0.5f * region), height(0.8f, 1.3f);
+                const Eigen::Vector2f centre(off(rng), 100.f + off(rng));
+                SyntheticWorld world(centre, height(rng), rng());
+                SonarLandingController slc;
+                slc.configure(config_for(region, pattern));
+                const Flight f = fly(slc, world, 900.0);
+                SCOPED_TRACE(testing::Message() << "region " << region << " pattern " << static_cast<int>(pattern)
+                                                << " trial " << trial << " centre " << centre.transpose());
+                ASSERT_EQ(f.final_state, SonarLandingController::State::Done);
+                EXPECT_LT((slc.centre_estimate() - centre).norm(), 0.2f);
+                EXPECT_LT((f.touchdown.head<2>() - centre).norm(), 0.25f);
+                EXPECT_NEAR(f.touchdown.z(), -world.platform_height, 1e-4f);
+                EXPECT_EQ(slc.passes_flown(), 3u);
+            }
+        }
+    }
+}
+
+TEST(SonarLanding, GivesUpWhenThereIsNoPlatform) {
+    SyntheticWorld world(Eigen::Vector2f(500.f, 500.f), 1.f, 3);
+    SonarLandingController slc;
+    slc.configure(config_for(3.f, PatternType::LawnMower));
+    const Flight f = fly(slc, world, 600.0);
+    EXPECT_EQ(f.final_state, SonarLandingController::State::Failed);
+}

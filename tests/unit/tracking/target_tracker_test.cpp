@@ -1,0 +1,81 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "firmware/modules/tracking/target_tracker.hpp"
+#include "module_fixture.hpp"
+
+using tracking::TargetTracker;
+
+namespace {
+struct TrackerTest : ::testing::Test, test_support::ModuleFixture {
+    TargetTracker tracker{topics.target_position_ned, topics.target_position_ned_filtered, params, clock};
+    void SetUp() override { ASSERT_TRUE(tracker.init()); }
+    void tick() {
+        clock.now += 1000000 / TargetTracker::kRateHz;
+        tracker.update();
+    }
+    void detect(const Eigen::Vector3f& p, float var) {
+        msg::TargetPositionNed m;
+        m.timestamp_us = clock.now;
+        for (int i = 0; i < 3; ++i) {
+            m.position_m[i] = p(i);
+            m.covariance_m2[4 * i] = var;
+        }
+        topics.target_position_ned.publish(m);
+    }
+};
+}  // namespace
+
+// Re-discretised once at start, then only when a TRK_SIG_* value moves by more than the
+// tolerance: not on ticks, not on a rounding-level change, not on another parameter.
+TEST_F(TrackerTest, RediscretisesOnlyOnRealNoiseChange) {
+    EXPECT_EQ(tracker.discretisations(), 1u);
+    for (int i = 0; i < 100; ++i) tick();
+    EXPECT_EQ(tracker.discretisations(), 1u);
+    const float vx = params.get_float(params.find("TRK_SIG_VX"));
+    ASSERT_EQ(params.set("TRK_SIG_VX", std::nextafter(vx, 10.f)), core::ParamSetResult::Ok);
+    tick();
+    EXPECT_EQ(tracker.discretisations(), 1u);
+    ASSERT_EQ(params.set("TRK_INIT_VAR_P", 50.f), core::ParamSetResult::Ok);
+    tick();
+    EXPECT_EQ(tracker.discretisations(), 1u);
+    ASSERT_EQ(params.set("TRK_SIG_VX", 1.5f), core::ParamSetResult::Ok);
+    tick();
+    EXPECT_EQ(tracker.discretisations(), 2u);
+    // The new Q is the one for the new noise: Q_vv = sigma^2 dt.
+    EXPECT_NEAR(tracker.filter().q()(3, 3), 1.5f * 1.5f / TargetTracker::kRateHz, 1e-6f);
+    for (int i = 0; i < 10; ++i) tick();
+    EXPECT_EQ(tracker.discretisations(), 2u);
+}
+
+// End to end over the topics: detections at 2 Hz of a truck at 2 m/s, published estimate every
+// tick; the velocity it never measures converges, bad detections are counted, not used.
+TEST_F(TrackerTest, TracksMovingTargetOverTopics) {
+    core::Subscription<msg::TargetPositionNedFiltered> sub(topics.target_position_ned_filtered);
+    std::mt19937 rng(3);
+    std::normal_distribution<float> n(0.f, 1.f);
+    const Eigen::Vector3f v(0.f, 2.f, 0.f);
+    Eigen::Vector3f p(0.f, -50.f, 0.f);
+    uint32_t published = 0;
+    for (int k = 0; k < 50 * 40; ++k) {
+        p += v / TargetTracker::kRateHz;
+        if (k % 25 == 0) detect(p + Eigen::Vector3f(n(rng), n(rng), 0.3f * n(rng)), 1.f);
+        tick();
+        if (sub.updated()) ++published;
+        msg::TargetPositionNedFiltered m;
+        sub.copy(m);
+    }
+    EXPECT_EQ(published, 50u * 40u);
+    const msg::TargetPositionNedFiltered& est = sub.peek();
+    EXPECT_TRUE(est.initialised);
+    EXPECT_NEAR(est.velocity_m_s[1], 2.f, 0.3f);
+    EXPECT_NEAR(est.position_m[1], p.y(), 1.0f);
+    EXPECT_LT(est.var_position_m2[0], 1.5f);  // R is 1 m^2; it grows between detections
+    EXPECT_EQ(est.corrections, 80u);
+    detect(Eigen::Vector3f(NAN, 0.f, 0.f), 1.f);
+    tick();
+    EXPECT_EQ(sub.peek().rejected, 1u);
+    EXPECT_EQ(sub.peek().corrections, 80u);
+}
