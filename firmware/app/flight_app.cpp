@@ -15,6 +15,7 @@ FlightApp::FlightApp(hal::Board& board)
     : board_(board),
       printer_(board.console),
       storage_(params_, board.param_store),
+      stack_(board, params_),
       scheduler_(board.clock, 250),
       console_(board.console, printer_),
       builtin_{params_, storage_, topics_, scheduler_, board.can_status} {}
@@ -25,6 +26,8 @@ bool FlightApp::init() {
         DC_LOG_ERROR("app", "system parameter table rejected");
         return false;
     }
+    // The modules add their parameter tables before the store is read, so saved values apply.
+    if (!stack_.init(topics_)) return false;
     load_report_ = storage_.load();
     if (load_report_.status == core::ParamLoadReport::Status::Loaded ||
         load_report_.status == core::ParamLoadReport::Status::Empty) {
@@ -46,7 +49,7 @@ bool FlightApp::start() {
                      static_cast<unsigned long>(scheduler_.base_rate_hz()));
         return false;
     }
-    if (!core::add_builtin_commands(console_, builtin_)) {
+    if (!core::add_builtin_commands(console_, builtin_) || !console_.add(stack_.dronecourse().console_command())) {
         DC_LOG_ERROR("app", "console command table full");
         return false;
     }

@@ -8,6 +8,7 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/scheduler.hpp"
 #include "firmware/core/topic.hpp"
+#include "firmware/modules/flight_stack.hpp"
 #include "hal/board.hpp"
 
 namespace app {
@@ -36,6 +37,7 @@ public:
     core::Printer& printer() { return printer_; }
     core::Scheduler& scheduler() { return scheduler_; }
     core::TopicList& topics() { return topics_; }
+    modules::FlightStack& stack() { return stack_; }
     uint32_t base_rate_hz() const { return scheduler_.base_rate_hz(); }
     const core::ParamLoadReport& load_report() const { return load_report_; }
 
@@ -48,6 +50,7 @@ private:
     core::SerialPrinter printer_;
     core::ParamRegistry params_;
     core::ParamStorage storage_;
+    modules::FlightStack stack_;  // every flight topic and module (issue 3)
     core::TopicList topics_;
     core::Scheduler scheduler_;
     core::Console console_;

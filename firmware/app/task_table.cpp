@@ -10,9 +10,15 @@ size_t build_task_table(FlightApp& a, core::TaskDef* table, size_t capacity) {
         DC_TASK("io",        a,      &FlightApp::run_io,      250,     200),
         DC_TASK("console",   a,      &FlightApp::run_console,  50,     500),
     };
-    size_t n = sizeof(tasks) / sizeof(tasks[0]);
-    if (n > capacity) return 0;
-    for (size_t k = 0; k < n; ++k) table[k] = tasks[k];
+    // io first, then the flight stack's own rows (sensors, estimator, control, outputs, the
+    // mission modules: see FlightStack::add_tasks), then the console.
+    if (capacity < 2) return 0;
+    size_t n = 0;
+    table[n++] = tasks[0];
+    const size_t stack_rows = a.stack().add_tasks(table + n, capacity - 2);
+    if (stack_rows == 0) return 0;
+    n += stack_rows;
+    table[n++] = tasks[1];
     return n;
 }
 

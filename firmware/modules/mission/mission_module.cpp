@@ -31,13 +31,16 @@ void MissionModule::update() {
     if (command_in_.update(mc)) {
         using R = msg::MissionCommand::Request;
         if (mc.request == R::FullMission) {
+            hold_goto_ = false;
             sequencer_.start_full(now);
         } else if (mc.request == R::Abort) {
+            hold_goto_ = false;
             sequencer_.abort(now);
         } else if (mc.request == R::StartPhase) {
             if (mc.phase == msg::MissionPhase::GotoPosition) {
                 for (int i = 0; i < 3; ++i) goto_[i] = mc.position_m[i];
             }
+            hold_goto_ = mc.phase == msg::MissionPhase::GotoPosition;
             sequencer_.start_phase(mc.phase, now, airborne);
         }
     }
@@ -72,7 +75,10 @@ void MissionModule::update() {
         cmd.param = out.command_param;
         vehicle_command_.publish(cmd);
     }
-    if (sequencer_.phase() == msg::MissionPhase::GotoPosition) {
+    // `dronecourse pos` keeps the vehicle at the position once reached (phase Done), as the
+    // course's position controller does, until another command.
+    if (sequencer_.phase() == msg::MissionPhase::GotoPosition ||
+        (hold_goto_ && sequencer_.phase() == msg::MissionPhase::Done)) {
         msg::PositionSetpoint sp;
         sp.timestamp_us = now;
         for (int i = 0; i < 3; ++i) sp.position_m[i] = goto_[i];

@@ -59,6 +59,7 @@ private:
     core::ParamHandle handles_[1];
     MissionSequencer sequencer_;
     float goto_[3] = {};
+    bool hold_goto_ = false;
     msg::MissionPhase last_phase_ = msg::MissionPhase::Idle;
 };
 

@@ -7,19 +7,19 @@ namespace position_control {
 namespace {
 // The course's waypoints (local NED), a fourth slot spare.
 const core::ParamDef kParams[] = {
-    {"WP_COUNT", core::ParamType::Int32, 3.f, 0.f, 4.f, "", "number of waypoints used (WP1..WP4)"},
-    {"WP1_N", core::ParamType::Float, 35.f, -1e4f, 1e4f, "m", "waypoint 1 north"},
-    {"WP1_E", core::ParamType::Float, 60.f, -1e4f, 1e4f, "m", "waypoint 1 east"},
-    {"WP1_D", core::ParamType::Float, -8.f, -500.f, 0.f, "m", "waypoint 1 down"},
-    {"WP2_N", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 2 north"},
-    {"WP2_E", core::ParamType::Float, 80.f, -1e4f, 1e4f, "m", "waypoint 2 east"},
-    {"WP2_D", core::ParamType::Float, -15.f, -500.f, 0.f, "m", "waypoint 2 down"},
-    {"WP3_N", core::ParamType::Float, -35.f, -1e4f, 1e4f, "m", "waypoint 3 north"},
-    {"WP3_E", core::ParamType::Float, 55.f, -1e4f, 1e4f, "m", "waypoint 3 east"},
-    {"WP3_D", core::ParamType::Float, -13.f, -500.f, 0.f, "m", "waypoint 3 down"},
-    {"WP4_N", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 4 north"},
-    {"WP4_E", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 4 east"},
-    {"WP4_D", core::ParamType::Float, -10.f, -500.f, 0.f, "m", "waypoint 4 down"},
+    {"TRJ_WP_COUNT", core::ParamType::Int32, 3.f, 0.f, 4.f, "", "number of waypoints used (TRJ_WP1..TRJ_WP4)"},
+    {"TRJ_WP1_X", core::ParamType::Float, 35.f, -1e4f, 1e4f, "m", "waypoint 1 north"},
+    {"TRJ_WP1_Y", core::ParamType::Float, 60.f, -1e4f, 1e4f, "m", "waypoint 1 east"},
+    {"TRJ_WP1_Z", core::ParamType::Float, -8.f, -500.f, 0.f, "m", "waypoint 1 down"},
+    {"TRJ_WP2_X", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 2 north"},
+    {"TRJ_WP2_Y", core::ParamType::Float, 80.f, -1e4f, 1e4f, "m", "waypoint 2 east"},
+    {"TRJ_WP2_Z", core::ParamType::Float, -15.f, -500.f, 0.f, "m", "waypoint 2 down"},
+    {"TRJ_WP3_X", core::ParamType::Float, -35.f, -1e4f, 1e4f, "m", "waypoint 3 north"},
+    {"TRJ_WP3_Y", core::ParamType::Float, 55.f, -1e4f, 1e4f, "m", "waypoint 3 east"},
+    {"TRJ_WP3_Z", core::ParamType::Float, -13.f, -500.f, 0.f, "m", "waypoint 3 down"},
+    {"TRJ_WP4_X", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 4 north"},
+    {"TRJ_WP4_Y", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 4 east"},
+    {"TRJ_WP4_Z", core::ParamType::Float, -10.f, -500.f, 0.f, "m", "waypoint 4 down"},
 };
 }  // namespace
 

@@ -14,7 +14,7 @@
 namespace position_control {
 
 // The course's trajectory controller: while the mission is in its Waypoints phase, publishes the
-// current waypoint (WP1..WP4 parameters, WP_COUNT of them) as position_setpoint and moves on when
+// current waypoint (TRJ_WP1_X..TRJ_WP4_Z parameters, TRJ_WP_COUNT of them) as position_setpoint and moves on when
 // the vehicle is within POS_ACCEPT_RAD of it; reports done after the last one.
 class TrajectoryModule {
 public:

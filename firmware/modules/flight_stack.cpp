@@ -1,0 +1,159 @@
+#include "firmware/modules/flight_stack.hpp"
+
+#include <cmath>
+
+#include "firmware/core/log.hpp"
+
+namespace modules {
+
+FlightStack::FlightStack(hal::Board& board, core::ParamRegistry& params)
+    : board_(board),
+      estimator(topics_.sensor_imu, topics_.sensor_position_fix, topics_.vehicle_attitude,
+                topics_.vehicle_local_position, params, board.clock),
+      control(control::ControlModule::Topics{topics_.vehicle_command, topics_.velocity_setpoint,
+                                             topics_.vehicle_local_position, topics_.vehicle_attitude,
+                                             topics_.vehicle_land_detected, topics_.vehicle_status,
+                                             topics_.attitude_setpoint, topics_.rates_setpoint,
+                                             topics_.actuator_controls, topics_.actuator_outputs},
+              params, board.clock),
+      land_detector(topics_.vehicle_status, topics_.actuator_controls, topics_.vehicle_local_position,
+                    topics_.vehicle_land_detected, params, board.clock),
+      position_control(topics_.position_setpoint, topics_.vehicle_local_position, topics_.velocity_setpoint,
+                       topics_.position_control_status, params, board.clock),
+      trajectory(topics_.mission_status, topics_.vehicle_local_position, topics_.position_setpoint,
+                 topics_.trajectory_status, params, board.clock),
+      sonar_landing(sonar_landing::SonarLandingModule::Topics{topics_.mission_status, topics_.distance_sensor,
+                                                              topics_.vehicle_local_position,
+                                                              topics_.vehicle_land_detected, topics_.vehicle_status,
+                                                              topics_.position_setpoint, topics_.vehicle_command,
+                                                              topics_.sonar_landing_status},
+                    params, board.clock),
+      detection(topics_.target_position_image, topics_.vehicle_attitude, topics_.vehicle_local_position,
+                topics_.target_position_ned, params, board.clock),
+      tracking(topics_.target_position_ned, topics_.target_position_ned_filtered, params, board.clock),
+      gimbal(topics_.gimbal_request, topics_.target_position_ned_filtered, topics_.vehicle_attitude,
+             topics_.vehicle_local_position, topics_.gimbal_command, params, board.clock),
+      following(following::TargetFollower::Topics{topics_.mission_status, topics_.target_position_ned_filtered,
+                                                   topics_.vehicle_local_position, topics_.distance_sensor,
+                                                   topics_.vehicle_land_detected, topics_.vehicle_status,
+                                                   topics_.position_setpoint, topics_.gimbal_request,
+                                                   topics_.vehicle_command, topics_.follower_status},
+                params, board.clock),
+      mission(mission::MissionModule::Topics{topics_.mission_command, topics_.vehicle_status,
+                                             topics_.vehicle_land_detected, topics_.position_control_status,
+                                             topics_.trajectory_status, topics_.sonar_landing_status,
+                                             topics_.follower_status, topics_.mission_status,
+                                             topics_.vehicle_command, topics_.position_setpoint},
+              params, board.clock),
+      dronecourse_{topics_.mission_command, topics_.gimbal_request, board.clock} {}
+
+bool FlightStack::init(core::TopicList& list) {
+    topics_.add_to(list);
+    const bool ok = estimator.init() && control.init() && land_detector.init() && position_control.init() &&
+                    trajectory.init() && sonar_landing.init() && detection.init() && tracking.init() &&
+                    gimbal.init() && following.init() && mission.init();
+    if (!ok) DC_LOG_ERROR("flight", "a module's parameter table was rejected");
+    return ok;
+}
+
+size_t FlightStack::add_tasks(core::TaskDef* table, size_t capacity) {
+    // Inputs, estimation, control, outputs at the base rate; the target chain and the mission
+    // logic slower. The order is the order within a tick.
+    const core::TaskDef tasks[] = {
+        //       name               object            method                                      rate_hz                                   budget_us
+        DC_TASK("sensors",          *this,            &FlightStack::read_sensors,                 250,                                      100),
+        DC_TASK("estimator",        estimator,        &estimator::EstimatorModule::update,        estimator::EstimatorModule::kRateHz,      200),
+        DC_TASK("control",          control,          &control::ControlModule::update,            control::ControlModule::kRateHz,          300),
+        DC_TASK("outputs",          *this,            &FlightStack::write_outputs,                250,                                      100),
+        DC_TASK("land_detector",    land_detector,    &land_detector::LandDetectorModule::update, land_detector::LandDetectorModule::kRateHz, 100),
+        DC_TASK("detection",        detection,        &detection::TargetDetector::update,         detection::TargetDetector::kRateHz,       200),
+        DC_TASK("tracking",         tracking,         &tracking::TargetTracker::update,           tracking::TargetTracker::kRateHz,         300),
+        DC_TASK("gimbal",           gimbal,           &gimbal::GimbalController::update,          gimbal::GimbalController::kRateHz,        100),
+        DC_TASK("position_control", position_control, &position_control::PositionControlModule::update, position_control::PositionControlModule::kRateHz, 100),
+        DC_TASK("trajectory",       trajectory,       &position_control::TrajectoryModule::update, position_control::TrajectoryModule::kRateHz, 100),
+        DC_TASK("sonar_landing",    sonar_landing,    &sonar_landing::SonarLandingModule::update, sonar_landing::SonarLandingModule::kRateHz, 200),
+        DC_TASK("following",        following,        &following::TargetFollower::update,         following::TargetFollower::kRateHz,       200),
+        DC_TASK("mission",          mission,          &mission::MissionModule::update,            mission::MissionModule::kRateHz,          200),
+    };
+    const size_t n = sizeof(tasks) / sizeof(tasks[0]);
+    if (n > capacity) return 0;
+    for (size_t k = 0; k < n; ++k) table[k] = tasks[k];
+    return n;
+}
+
+void FlightStack::read_sensors() {
+    hal::ImuSample imu;
+    if (board_.imu.read(imu)) {
+        msg::SensorImu m;
+        m.timestamp_us = imu.timestamp_us;
+        for (int i = 0; i < 3; ++i) {
+            m.gyro_rad_s[i] = imu.gyro_rad_s[i];
+            m.accel_m_s2[i] = imu.accel_m_s2[i];
+        }
+        topics_.sensor_imu.publish(m);
+    }
+    hal::PositionFixSample fix;
+    if (board_.position_fix.read(fix)) {
+        msg::SensorPositionFix m;
+        m.timestamp_us = fix.timestamp_us;
+        for (int i = 0; i < 3; ++i) {
+            m.position_m[i] = fix.position_m[i];
+            m.velocity_m_s[i] = fix.velocity_m_s[i];
+        }
+        m.position_std_m = fix.position_std_m;
+        m.velocity_std_m_s = fix.velocity_std_m_s;
+        m.valid = fix.valid;
+        topics_.sensor_position_fix.publish(m);
+    }
+    hal::RangeSample range;
+    if (board_.range_finder.read(range)) {
+        msg::DistanceSensor m;
+        m.timestamp_us = range.timestamp_us;
+        m.current_distance_m = range.distance_m;
+        m.min_distance_m = range.min_range_m;
+        m.max_distance_m = range.max_range_m;
+        m.valid = range.valid && std::isfinite(range.distance_m);
+        topics_.distance_sensor.publish(m);
+    }
+    hal::CameraDetection det;
+    if (board_.camera.read(det)) {
+        msg::TargetPositionImage m;
+        m.timestamp_us = det.timestamp_us;
+        m.u_px = det.u_px;
+        m.v_px = det.v_px;
+        m.distance_m = det.distance_m;
+        m.var_u_px2 = det.var_u_px2;
+        m.var_v_px2 = det.var_v_px2;
+        m.var_distance_m2 = det.var_distance_m2;
+        m.gimbal_pitch_rad = det.gimbal_pitch_rad;
+        m.gimbal_yaw_rad = det.gimbal_yaw_rad;
+        topics_.target_position_image.publish(m);
+    }
+    const hal::GimbalStatus gs = board_.gimbal.status();
+    if (gs.timestamp_us != topics_.gimbal_status.latest().timestamp_us) {
+        msg::GimbalStatus m;
+        m.timestamp_us = gs.timestamp_us;
+        m.pitch_rad = gs.pitch_rad;
+        m.yaw_rad = gs.yaw_rad;
+        m.online = gs.online;
+        topics_.gimbal_status.publish(m);
+    }
+}
+
+void FlightStack::write_outputs() {
+    const msg::ActuatorOutputs& out = topics_.actuator_outputs.latest();
+    hal::MotorCommand cmd;
+    cmd.timestamp_us = board_.clock.now_us();
+    cmd.armed = out.armed;
+    for (int i = 0; i < hal::MotorCommand::kCount; ++i) {
+        const float t = out.throttle[i];
+        cmd.throttle[i] = out.armed && std::isfinite(t) ? std::fmax(0.f, std::fmin(1.f, t)) : 0.f;
+    }
+    board_.motors.write(cmd);
+    if (topics_.gimbal_command.generation() != 0) {
+        const msg::GimbalCommand& g = topics_.gimbal_command.latest();
+        board_.gimbal.command(g.pitch_rad, g.yaw_rad);
+    }
+}
+
+}  // namespace modules

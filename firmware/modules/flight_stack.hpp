@@ -1,0 +1,75 @@
+#pragma once
+#include <cstddef>
+#include <cstdint>
+
+#include "firmware/core/console.hpp"
+#include "firmware/core/params.hpp"
+#include "firmware/core/scheduler.hpp"
+#include "firmware/core/topic.hpp"
+#include "firmware/modules/control/control_module.hpp"
+#include "firmware/modules/detection/target_detector.hpp"
+#include "firmware/modules/estimator/estimator_module.hpp"
+#include "firmware/modules/flight_topics.hpp"
+#include "firmware/modules/following/target_follower.hpp"
+#include "firmware/modules/gimbal/gimbal_controller.hpp"
+#include "firmware/modules/land_detector/land_detector_module.hpp"
+#include "firmware/modules/mission/dronecourse_command.hpp"
+#include "firmware/modules/mission/mission_module.hpp"
+#include "firmware/modules/position_control/position_control_module.hpp"
+#include "firmware/modules/position_control/trajectory_module.hpp"
+#include "firmware/modules/sonar_landing/sonar_landing_module.hpp"
+#include "firmware/modules/tracking/target_tracker.hpp"
+#include "hal/board.hpp"
+
+namespace modules {
+
+// The flight stack as one object the application creates once: every topic, every module, the
+// bridge between the board's HAL and the sensor/actuator topics, and the `dronecourse` command.
+//   FlightStack stack(board, params);
+//   stack.init(topic_list)            -> adds every module's parameters and topics
+//   stack.add_tasks(table, capacity) -> the modules' rows of the task table
+//   console.add(stack.dronecourse().console_command())
+class FlightStack {
+public:
+    FlightStack(hal::Board& board, core::ParamRegistry& params);
+    FlightStack(const FlightStack&) = delete;
+    FlightStack& operator=(const FlightStack&) = delete;
+
+    bool init(core::TopicList& list);
+
+    // Appends the stack's tasks to a table; returns how many (0 when capacity is short).
+    size_t add_tasks(core::TaskDef* table, size_t capacity);
+
+    FlightTopics& topics() { return topics_; }
+    mission::DronecourseCommand& dronecourse() { return dronecourse_; }
+
+    // The HAL side, as tasks: sensors -> topics before estimation, topics -> motors and gimbal
+    // after control.
+    void read_sensors();
+    void write_outputs();
+
+    uint32_t sensor_rejects() const { return sensor_rejects_; }
+
+private:
+    hal::Board& board_;
+    FlightTopics topics_;  // before the modules: they keep references to it
+
+public:
+    estimator::EstimatorModule estimator;
+    control::ControlModule control;
+    land_detector::LandDetectorModule land_detector;
+    position_control::PositionControlModule position_control;
+    position_control::TrajectoryModule trajectory;
+    sonar_landing::SonarLandingModule sonar_landing;
+    detection::TargetDetector detection;
+    tracking::TargetTracker tracking;
+    gimbal::GimbalController gimbal;
+    following::TargetFollower following;
+    mission::MissionModule mission;
+
+private:
+    mission::DronecourseCommand dronecourse_;
+    uint32_t sensor_rejects_ = 0;
+};
+
+}  // namespace modules

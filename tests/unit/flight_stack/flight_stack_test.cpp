@@ -1,0 +1,164 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "firmware/core/scheduler.hpp"
+#include "firmware/modules/flight_stack.hpp"
+#include "module_fixture.hpp"
+#include "rigid_body.hpp"
+
+namespace {
+
+using test_support::RigidBody;
+
+// A board whose sensors read the rigid body (ideal IMU at every tick, a 10 Hz position fix) and
+// whose motors drive it: the whole flight stack in closed loop, in lockstep with the test.
+struct BodyBoard {
+    test_support::ManualClock clock;
+    RigidBody body;
+    hal::MotorCommand motors_cmd;
+    float gimbal_pitch = 0.f, gimbal_yaw = 0.f;
+    int ticks = 0;
+
+    struct Serial : hal::Serial {
+        size_t read(uint8_t*, size_t) override { return 0; }
+        size_t write(const uint8_t*, size_t len) override { return len; }
+    } serial;
+    struct Store : hal::ParamStore {
+        size_t capacity() const override { return 0; }
+        size_t read(uint8_t*, size_t) override { return 0; }
+        bool write(const uint8_t*, size_t) override { return false; }
+    } store;
+    struct Imu : hal::Imu {
+        BodyBoard* b;
+        bool read(hal::ImuSample& s) override {
+            s.timestamp_us = b->clock.now;
+            const Eigen::Vector3f f = b->body.q.conjugate() * (b->body.a - Eigen::Vector3f(0.f, 0.f, test_support::kG));
+            for (int i = 0; i < 3; ++i) {
+                s.gyro_rad_s[i] = b->body.w(i);
+                s.accel_m_s2[i] = f(i);
+            }
+            return true;
+        }
+    } imu;
+    struct Fix : hal::PositionFix {
+        BodyBoard* b;
+        bool read(hal::PositionFixSample& s) override {
+            if (b->ticks % 25 != 0) return false;
+            s.timestamp_us = b->clock.now;
+            for (int i = 0; i < 3; ++i) {
+                s.position_m[i] = b->body.p(i);
+                s.velocity_m_s[i] = b->body.v(i);
+            }
+            s.valid = true;
+            return true;
+        }
+    } fix;
+    struct Motors : hal::Motors {
+        BodyBoard* b;
+        void write(const hal::MotorCommand& c) override { b->motors_cmd = c; }
+    } motors;
+    struct Camera : hal::Camera {
+        bool read(hal::CameraDetection&) override { return false; }
+    } camera;
+    struct Range : hal::RangeFinder {
+        BodyBoard* b;
+        bool read(hal::RangeSample& s) override {
+            if (b->ticks % 12 != 0) return false;
+            s.timestamp_us = b->clock.now;
+            s.distance_m = -b->body.p.z();
+            s.min_range_m = 0.02f;
+            s.max_range_m = 5.f;
+            s.valid = s.distance_m >= 0.02f && s.distance_m <= 5.f;
+            return true;
+        }
+    } range;
+    struct Gimbal : hal::Gimbal {
+        BodyBoard* b;
+        void command(float p, float y) override {
+            b->gimbal_pitch = p;
+            b->gimbal_yaw = y;
+        }
+        hal::GimbalStatus status() const override { return {}; }
+    } gimbal;
+    struct Io : hal::IoService {
+        void service(uint64_t) override {}
+    } io;
+    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, "body board"};
+
+    BodyBoard() {
+        imu.b = fix.b = motors.b = range.b = gimbal.b = this;
+        body.on_ground = true;
+    }
+};
+
+struct FlightStackTest : ::testing::Test {
+    BodyBoard b;
+    core::ParamRegistry params;
+    core::TopicList list;
+    modules::FlightStack stack{b.board, params};
+    core::Scheduler scheduler{b.clock, 250};
+    core::TaskDef table[core::Scheduler::kMaxTasks];
+    core::NullPrinter out;
+
+    void SetUp() override {
+        ASSERT_TRUE(stack.init(list));
+        const size_t n = stack.add_tasks(table, core::Scheduler::kMaxTasks);
+        ASSERT_GT(n, 10u);
+        ASSERT_TRUE(scheduler.set_tasks(table, n));
+    }
+    bool console(const char* line) {
+        static char buf[128];
+        std::strncpy(buf, line, sizeof(buf) - 1);
+        core::Args args;
+        for (char* w = std::strtok(buf, " "); w != nullptr && args.count < core::Args::kMaxWords; w = std::strtok(nullptr, " "))
+            args.word[args.count++] = w;
+        return mission::DronecourseCommand::run(&stack.dronecourse(), args, out);
+    }
+    void run_s(float s) {
+        for (int k = 0; k < static_cast<int>(s * 250); ++k) {
+            b.clock.now += 4000;
+            Eigen::Vector4f thr;
+            for (int i = 0; i < 4; ++i) thr(i) = b.motors_cmd.armed ? b.motors_cmd.throttle[i] : 0.f;
+            b.body.step(thr, 0.004f);
+            ++b.ticks;
+            scheduler.tick();
+        }
+    }
+};
+
+}  // namespace
+
+TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
+    EXPECT_EQ(list.size(), 26u);
+    EXPECT_NE(list.find("vehicle_local_position"), nullptr);
+    EXPECT_NE(list.find("target_position_ned_filtered"), nullptr);
+    EXPECT_NE(params.find("POS_GAIN").index, core::ParamHandle::kInvalid);
+    EXPECT_NE(params.find("TRK_SIG_VX").index, core::ParamHandle::kInvalid);
+}
+
+// `dronecourse pos X Y Z` from the ground: the mission takes off first, then the position
+// controller flies there, with the estimator and the control loops in the loop on the rigid body.
+TEST_F(FlightStackTest, DronecoursePosFliesThereFromTheGround) {
+    run_s(1.f);
+    EXPECT_FALSE(b.motors_cmd.armed);
+    ASSERT_TRUE(console("dronecourse pos 6 -4 -8"));
+    run_s(40.f);
+    EXPECT_TRUE(b.motors_cmd.armed);
+    EXPECT_LT((b.body.p - Eigen::Vector3f(6.f, -4.f, -8.f)).norm(), 0.5f) << b.body.p.transpose();
+    const msg::VehicleLocalPosition& lp = stack.topics().vehicle_local_position.latest();
+    EXPECT_LT((Eigen::Vector3f(lp.position_m[0], lp.position_m[1], lp.position_m[2]) - b.body.p).norm(), 0.2f);
+    EXPECT_EQ(stack.topics().mission_status.latest().phase, msg::MissionPhase::Done);
+    EXPECT_EQ(scheduler.stats(0).runs, scheduler.stats(2).runs);  // sensors and control at the base rate
+}
+
+TEST_F(FlightStackTest, GimbalCommandsReachTheBoard) {
+    ASSERT_TRUE(console("dronecourse gimbal -0.4 0.3"));
+    run_s(0.2f);
+    EXPECT_FLOAT_EQ(b.gimbal_pitch, -0.4f);
+    EXPECT_FLOAT_EQ(b.gimbal_yaw, 0.3f);
+    EXPECT_FALSE(console("dronecourse gimbal sideways"));
+    EXPECT_FALSE(console("dronecourse pos 1 2"));
+    EXPECT_FALSE(console("dronecourse"));
+    EXPECT_TRUE(console("dronecourse gimbal auto"));
+}
