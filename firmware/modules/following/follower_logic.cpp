@@ -32,10 +32,14 @@ void FollowerLogic::enter(State s, uint64_t now_us) {
     state_since_us_ = now_us;
 }
 
-bool FollowerLogic::track_good(const Inputs& in) const {
+bool FollowerLogic::fresh(const Inputs& in) const {
     if (!in.target.initialised || in.target.last_correction_us == 0) return false;
     const float age_s = static_cast<float>(in.now_us - in.target.last_correction_us) * 1e-6f;
-    return age_s <= config_.stale_time_s && in.target.var_position.head<2>().maxCoeff() <= config_.var_gate_m2;
+    return age_s <= config_.stale_time_s;
+}
+
+bool FollowerLogic::track_good(const Inputs& in) const {
+    return fresh(in) && in.target.var_position.head<2>().maxCoeff() <= config_.var_gate_m2;
 }
 
 FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
@@ -60,6 +64,13 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         case State::Search: {
             out.setpoint = Eigen::Vector3f(in.position.x(), in.position.y(), -config_.search_height_m);
             out.velocity_ff.setZero();
+            // A fresh detection, even one still too uncertain to follow: stop sweeping and keep
+            // the camera on it (automatic), so the next detections come and the variance drops.
+            if (fresh(in)) {
+                out.gimbal_automatic = true;
+                if (good) enter(State::Approach, in.now_us);
+                break;
+            }
             out.gimbal_automatic = false;
             out.gimbal_pitch_rad = config_.sweep_pitch_rad;
             const float t = static_cast<float>(in.now_us - search_start_us_) * 1e-6f;
@@ -89,7 +100,9 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             if (dt_state >= config_.follow_time_s) enter(State::Descend, in.now_us);
             break;
         case State::Descend:
-            if (!good) {
+            // Low over the truck the camera may lose it; while the sonar still sees the bed below,
+            // the descent goes on with the tracker's prediction, otherwise abort.
+            if (!good && !sonar_says_truck) {
                 enter(State::Abort, in.now_us);
                 break;
             }

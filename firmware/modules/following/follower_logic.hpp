@@ -5,7 +5,8 @@
 namespace following {
 
 // The target follower's state machine (course chapter 5.2):
-//   Search   climb to the search height, sweep the gimbal, wait for a good fresh track
+//   Search   climb to the search height, sweep the gimbal until a detection comes, then keep the
+//            camera on it (automatic) until the track is good enough to follow
 //   Approach fly above the target at the follow height, target velocity as feed-forward
 //   Follow   stay above it until the track has been good and close for follow_time
 //   Descend  lower the height above the target gradually, still following
@@ -19,13 +20,13 @@ public:
     struct Config {
         float search_height_m = 12.f;   // above the take-off level
         float follow_height_m = 5.f;    // above the target
-        float land_height_m = 1.5f;     // below this height above the target: Land (sonar-checked)
+        float land_height_m = 3.0f;     // below this height above the target: Land (sonar-checked)
         float descend_speed_m_s = 0.6f;
-        float land_speed_m_s = 0.4f;
+        float land_speed_m_s = 0.8f;
         float approach_radius_m = 1.5f;
         float follow_time_s = 3.f;
         float stale_time_s = 2.5f;
-        float var_gate_m2 = 2.f;
+        float var_gate_m2 = 10.f;
         float sonar_step_m = 0.5f;      // ground minus reading above which something is below
         float max_speed_m_s = 8.f;
         float sweep_pitch_rad = -0.5f;
@@ -67,6 +68,7 @@ public:
     float height_above_target() const { return height_; }
 
 private:
+    bool fresh(const Inputs& in) const;  // a correction within stale_time
     bool track_good(const Inputs& in) const;
     void enter(State s, uint64_t now_us);
 

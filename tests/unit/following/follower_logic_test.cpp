@@ -135,7 +135,7 @@ TEST(Follower, VarianceGate) {
     f.start(s.now);
     s.last_fix = s.now;
     FollowerLogic::Inputs in = s.inputs();
-    in.target.var_position = Eigen::Vector3f::Constant(10.f);
+    in.target.var_position = Eigen::Vector3f::Constant(20.f);
     f.update(in);
     EXPECT_EQ(f.state(), State::Search);
     in.target.var_position = Eigen::Vector3f::Constant(0.5f);
