@@ -9,6 +9,7 @@ namespace mission {
 namespace {
 const core::ParamDef kParams[] = {
     {"MIS_TKO_HEIGHT", core::ParamType::Float, 5.f, 1.f, 100.f, "m", "take-off height above the starting point"},
+    {"MIS_LAND_DWELL", core::ParamType::Float, 3.f, 0.f, 60.f, "s", "rest on the platform before taking off again"},
 };
 }  // namespace
 
@@ -23,6 +24,7 @@ bool MissionModule::init() { return table_.add(registry_, kParams, handles_); }
 void MissionModule::update() {
     const uint64_t now = clock_.now_us();
     sequencer_.set_takeoff_height(table_.f(handles_[0]));
+    sequencer_.set_retakeoff_delay(table_.f(handles_[1]));
     const msg::VehicleStatus& vs = status_.peek();
     const bool landed = !land_.published() || land_.peek().landed;
     const bool airborne = vs.armed && !landed && vs.mode != msg::VehicleStatus::Mode::Idle;

@@ -56,7 +56,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[1];
+    core::ParamHandle handles_[2];
     MissionSequencer sequencer_;
     float goto_[3] = {};
     bool hold_goto_ = false;

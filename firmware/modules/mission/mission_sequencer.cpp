@@ -57,8 +57,12 @@ MissionSequencer::Outputs MissionSequencer::update(const Inputs& in) {
         case MissionPhase::Done:
         case MissionPhase::Failed:
             break;
-        case MissionPhase::Takeoff:
         case MissionPhase::Retakeoff:
+            // Rest on the platform first: a landing counts once the vehicle has stayed down,
+            // disarmed, for a moment.
+            if (in.now_us - phase_start_us_ < retakeoff_delay_us_) break;
+            // fall through
+        case MissionPhase::Takeoff:
             // Repeated until the control module is in take-off: commands are idempotent, so a
             // lost one costs a cycle, not the mission.
             if (in.takeoff_done && !in.in_takeoff && in.armed && in.now_us > phase_start_us_) {

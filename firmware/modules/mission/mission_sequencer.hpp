@@ -32,6 +32,7 @@ public:
     };
 
     void set_takeoff_height(float h) { takeoff_height_m_ = h; }
+    void set_retakeoff_delay(float s) { retakeoff_delay_us_ = static_cast<uint64_t>(s * 1e6f); }
     void start_full(uint64_t now_us);
     void start_phase(msg::MissionPhase phase, uint64_t now_us, bool airborne);
     void abort(uint64_t now_us);
@@ -52,6 +53,7 @@ private:
     uint32_t seq_ = 0;
     uint64_t phase_start_us_ = 0;
     float takeoff_height_m_ = 5.f;
+    uint64_t retakeoff_delay_us_ = 3000000;
 };
 
 }  // namespace mission

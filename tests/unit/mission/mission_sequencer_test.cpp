@@ -60,7 +60,11 @@ TEST(MissionSequencer, FullMissionHandsOverPhaseByPhase) {
     v.in_offboard = false;
     step(m.phase_seq(), true);
     ASSERT_EQ(m.phase(), MissionPhase::Retakeoff);
-    for (int i = 0; i < 10 && m.phase() == MissionPhase::Retakeoff; ++i) step(0, false);
+    // It rests on the platform (3 s by default) before the take-off command goes out.
+    for (int i = 0; i < 25; ++i) step(0, false);
+    EXPECT_FALSE(v.armed);
+    EXPECT_EQ(m.phase(), MissionPhase::Retakeoff);
+    for (int i = 0; i < 20 && m.phase() == MissionPhase::Retakeoff; ++i) step(0, false);
     ASSERT_EQ(m.phase(), MissionPhase::TargetFollowing);
     EXPECT_TRUE(v.armed);
     step(m.phase_seq(), true);
