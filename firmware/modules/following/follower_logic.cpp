@@ -106,12 +106,13 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 enter(State::Abort, in.now_us);
                 break;
             }
-            if (horizontal > 2.f * config_.approach_radius_m) {
+            if (horizontal > 3.f * config_.approach_radius_m) {
                 enter(State::Follow, in.now_us);
                 break;
             }
-            // Lower the height only while keeping up with the target horizontally.
-            if (horizontal <= config_.approach_radius_m) height_ -= config_.descend_speed_m_s * dt;
+            // Lower the height only while keeping up with the target horizontally (the track is
+            // noisy at the metre level, so the band is twice the approach radius).
+            if (horizontal <= 2.f * config_.approach_radius_m) height_ -= config_.descend_speed_m_s * dt;
             if (height_ <= config_.land_height_m) enter(State::Land, in.now_us);
             break;
         case State::Land:
