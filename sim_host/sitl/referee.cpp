@@ -23,7 +23,9 @@ void Referee::observe(const RefereeInput& in) {
     if (std::isnan(first_time_)) first_time_ = in.t_s;
     last_time_ = in.t_s;
     bool touching = in.touching_ground || in.touching_platform || in.touching_truck_bed || in.touching_truck_cab;
-    if (!touching && !airborne_seen_) {
+    // Airborne: off every surface and half a metre up (a vehicle resting on the ground may be
+    // out of contact for a step or two).
+    if (!touching && !airborne_seen_ && in.position_ned.z() < -0.5) {
         airborne_seen_ = true;
         takeoff_time_ = in.t_s;
     }
@@ -103,7 +105,8 @@ void Referee::fill(RunResult& r, bool timed_out) const {
     double phase_start = takeoff_time_;
 
     if (flies_waypoints) {
-        PhaseResult p{"waypoints", airborne_seen_, next_waypoint_ == config_.waypoints.size(), phase_start, NAN, ""};
+        bool all = !config_.waypoints.empty() && next_waypoint_ == config_.waypoints.size();
+        PhaseResult p{"waypoints", airborne_seen_, all, phase_start, NAN, ""};
         p.detail = std::to_string(next_waypoint_) + "/" + std::to_string(config_.waypoints.size()) + " in order";
         if (next_waypoint_ > 0) p.end_s = waypoint_times_[next_waypoint_ - 1];
         r.phases.push_back(p);

@@ -121,3 +121,22 @@ TEST(Referee, TrackingRmsOverValidSamples) {
     ref.fill(r, false);
     EXPECT_NEAR(r.tracking_rms_m, std::sqrt((9.0 + 16.0) / 2), 1e-12);
 }
+
+TEST(Referee, NoWaypointsConfiguredIsNotASuccess) {
+    sitl::Referee ref(sitl::MissionKind::Waypoints, {});
+    Flight f{ref};
+    f.fly_to({0, 0, -8});
+    sitl::RunResult r;
+    ref.fill(r, true);
+    EXPECT_FALSE(r.success);
+}
+
+TEST(Referee, TakeoffNeedsHalfAMetre) {
+    sitl::Referee ref(sitl::MissionKind::Hover, {});
+    sitl::RefereeInput in;
+    in.position_ned = {0, 0, -0.2};  // out of contact for a moment, but not flying
+    ref.observe(in);
+    sitl::RunResult r;
+    ref.fill(r, true);
+    EXPECT_FALSE(r.phases[0].success);
+}
