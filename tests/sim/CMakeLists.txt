@@ -18,3 +18,26 @@ dc_sitl_usage_test(unwritable_log "cannot write log" --log /nonexistent/dir/x.cs
 add_test(NAME sitl.usage.socketcan_missing
          COMMAND ${EXPECT} 2 "socketcan:" -- ${SITL} --can socketcan:dcnosuch0 --time-limit 1)
 set_tests_properties(sitl.usage.socketcan_missing PROPERTIES LABELS "sim;unit")
+
+# Missions flown to the end; success is judged from the simulator's truth (exit 0).
+function(dc_sitl_mission_test name)
+  add_test(NAME sitl.mission.${name} COMMAND ${SITL} ${ARGN})
+  set_tests_properties(sitl.mission.${name} PROPERTIES LABELS sim TIMEOUT 600)
+endfunction()
+dc_sitl_mission_test(hover --mission hover)  # holds within 0.2 m once settled
+dc_sitl_mission_test(waypoints --mission waypoints)
+# Sonar landing: random platforms on eight seeds, the lowest and the highest platform with
+# centres at opposite corners of the 3 m region, a 20 m region, and the spiral pattern.
+dc_sitl_mission_test(sonar_landing_seeds --mission sonar_landing --seed 1 --batch 8)
+dc_sitl_mission_test(sonar_landing_low_corner --mission sonar_landing --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=1.5 --set SIM_PLAT_Y=101.5 --set SIM_PLAT_HMIN=0.8 --set SIM_PLAT_HMAX=0.8)
+dc_sitl_mission_test(sonar_landing_high_corner --mission sonar_landing --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=-1.5 --set SIM_PLAT_Y=98.5 --set SIM_PLAT_HMIN=1.3 --set SIM_PLAT_HMAX=1.3)
+dc_sitl_mission_test(sonar_landing_20m_region --mission sonar_landing --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20
+  --seed 1 --batch 3)
+dc_sitl_mission_test(sonar_landing_spiral --mission sonar_landing --set SL_PATTERN=1 --seed 1 --batch 3)
+
+add_test(NAME sitl.same_seed_same_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.sh ${SITL} --mission waypoints)
+set_tests_properties(sitl.same_seed_same_log PROPERTIES LABELS sim TIMEOUT 600)
+add_test(NAME sitl.json_summary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/json_summary.sh ${SITL} --mission hover --seed 3 --batch 2)
+set_tests_properties(sitl.json_summary PROPERTIES LABELS sim TIMEOUT 300)
