@@ -1,14 +1,40 @@
 #pragma once
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <unsupported/Eigen/MatrixFunctions>
+#include <Eigen/LU>
 #include <cmath>
 
 namespace tracking {
 
+// Matrix exponential by scaling and squaring with a Taylor series: scale A by 2^-s until its
+// 1-norm is at most 0.5, sum 12 terms (truncation below 1e-13 relative), square s times. Written
+// here instead of Eigen's MatrixFunctions, whose Pade solve pulls a blocked triangular solver with
+// a heap fallback into the image: the boards link without malloc.
+template <int K>
+Eigen::Matrix<float, K, K> matrix_exponential(const Eigen::Matrix<float, K, K>& a) {
+    using Mat = Eigen::Matrix<float, K, K>;
+    const float norm = a.cwiseAbs().colwise().sum().maxCoeff();
+    int squarings = 0;
+    float scale = 1.f;
+    while (norm * scale > 0.5f && squarings < 30) {
+        scale *= 0.5f;
+        ++squarings;
+    }
+    const Mat as = a * scale;
+    Mat term = Mat::Identity();
+    Mat sum = Mat::Identity();
+    for (int k = 1; k <= 12; ++k) {
+        term = (term * as) / static_cast<float>(k);
+        sum += term;
+    }
+    for (int i = 0; i < squarings; ++i) sum = sum * sum;
+    return sum;
+}
+
 // Linear Kalman filter with M states and N measurements on fixed-size Eigen matrices (course
 // chapter 4). The continuous model x' = F x + G u is discretised with Van Loan's method
 // (eq. 4.8-4.12): B = expm([-F, G G^T; 0, F^T] dt), Phi = B22^T, Q = Phi B12.
+// Allocation-free for N <= 4 (the inverse of S is closed-form there).
 template <int M, int N>
 class KalmanFilter {
 public:
@@ -39,7 +65,7 @@ public:
         a.template topRightCorner<M, M>() = g * g.transpose();
         a.template bottomRightCorner<M, M>() = f_.transpose();
         a *= dt_;
-        const Block b = a.exp();
+        const Block b = matrix_exponential<2 * M>(a);
         phi_ = b.template bottomRightCorner<M, M>().transpose();
         q_ = phi_ * b.template topRightCorner<M, M>();
         q_ = 0.5f * (q_ + q_.transpose());  // exact maths is symmetric; float rounding is not
@@ -58,8 +84,9 @@ public:
         const MeasurementMatrix s = h_ * p_ * h_.transpose() + r;
         const Eigen::LLT<MeasurementMatrix> llt(s);
         if (llt.info() != Eigen::Success) return false;
-        // S is symmetric, so K^T = S^-1 H P.
-        const Eigen::Matrix<float, M, N> k = llt.solve(h_ * p_).transpose();
+        // The LLT only proves S positive definite; the gain uses S's fixed-size inverse (closed
+        // form up to 4x4), again so that no blocked solver with a heap fallback is linked.
+        const Eigen::Matrix<float, M, N> k = p_ * h_.transpose() * s.inverse();
         x_ = x_ + k * (z - h_ * x_);
         p_ = (StateMatrix::Identity() - k * h_) * p_;
         p_ = 0.5f * (p_ + p_.transpose());
