@@ -1,5 +1,4 @@
 #pragma once
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <cmath>
@@ -82,14 +81,30 @@ public:
     bool correct(const MeasurementVector& z, const MeasurementMatrix& r) {
         if (!z.allFinite() || !r.allFinite()) return false;
         const MeasurementMatrix s = h_ * p_ * h_.transpose() + r;
-        const Eigen::LLT<MeasurementMatrix> llt(s);
-        if (llt.info() != Eigen::Success) return false;
-        // The LLT only proves S positive definite; the gain uses S's fixed-size inverse (closed
-        // form up to 4x4), again so that no blocked solver with a heap fallback is linked.
+        if (!positive_definite(s)) return false;
+        // The gain uses S's fixed-size inverse (closed form up to 4x4), so that no blocked
+        // solver with a heap fallback is linked.
         const Eigen::Matrix<float, M, N> k = p_ * h_.transpose() * s.inverse();
         x_ = x_ + k * (z - h_ * x_);
         p_ = (StateMatrix::Identity() - k * h_) * p_;
         p_ = 0.5f * (p_ + p_.transpose());
+        return true;
+    }
+
+    // Sylvester's criterion: every leading principal minor positive. Closed-form determinants for
+    // the sizes used; Eigen's LLT would link a blocked solver (and malloc) into board images.
+    static bool positive_definite(const MeasurementMatrix& s) {
+        static_assert(N <= 4, "closed-form minors only up to 4x4");
+        if (!(s(0, 0) > 0.f)) return false;
+        if constexpr (N >= 2) {
+            if (!(s.template topLeftCorner<2, 2>().determinant() > 0.f)) return false;
+        }
+        if constexpr (N >= 3) {
+            if (!(s.template topLeftCorner<3, 3>().determinant() > 0.f)) return false;
+        }
+        if constexpr (N >= 4) {
+            if (!(s.template topLeftCorner<4, 4>().determinant() > 0.f)) return false;
+        }
         return true;
     }
 
