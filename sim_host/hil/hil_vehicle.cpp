@@ -58,6 +58,18 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
         throw std::runtime_error("the board did not restart in lockstep: " + last_lines(board_.console_log()));
     }
     link_ = std::make_unique<FdSerial>(board_.can_fd());
+    // What the board sent before it restarted in lockstep (free-running ticks, as many as wall
+    // time allowed) is not part of the flight: drain it until the link has been quiet for 100 ms.
+    // In lockstep the board sends nothing until the first time message.
+    for (int quiet_ms = 0; quiet_ms < 100;) {
+        uint8_t junk[512];
+        if (link_->read(junk, sizeof junk) > 0) {
+            quiet_ms = 0;
+        } else {
+            link_->wait_readable(10);
+            quiet_ms += 10;
+        }
+    }
     slcan_ = std::make_unique<slcan::SlcanBus>(*link_);
 
     sim_ = std::make_unique<sim::Simulation>(setup.sim_config, setup.seed);
