@@ -6,3 +6,12 @@ if(DC_QEMU_ARM_FLIGHT)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_same_seed.sh $<TARGET_FILE:dronecourse-hil> ${DC_MPS2_ELF} 1.5)
   set_tests_properties(hil.flight.same_seed_same_traffic PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
+if(DC_QEMU_ARM_FLIGHT)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter)
+  # The ARM binary hovers (within the SITL's 0.2 m) and its trajectory matches the SITL's with the
+  # same vehicle bus within 0.5 m.
+  add_test(NAME hil.flight.hover_matches_sitl
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil_vs_sitl.py $<TARGET_FILE:dronecourse-hil>
+                   $<TARGET_FILE:dronecourse-sitl> ${DC_MPS2_ELF} hover 0.5)
+  set_tests_properties(hil.flight.hover_matches_sitl PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

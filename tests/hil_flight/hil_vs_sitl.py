@@ -1,0 +1,56 @@
+#!/usr/bin/env python3
+"""hil_vs_sitl.py HIL SITL ELF MISSION TOLERANCE_M [SECONDS]: flies one mission and seed on the ARM
+flight binary (dronecourse-hil) and in SITL with the same CAN vehicle bus (dronecourse-sitl
+--vehicle-bus), both successfully, and checks that the two true trajectories stay within
+TOLERANCE_M of each other at every common instant. Floating point differs between the Cortex-M4
+and the host build, so the flights are not bit-identical; behaviour must be the same.
+Exit 0 pass, 1 fail, 77 skipped (image not built)."""
+import csv
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+
+def load(path):
+    with open(path, newline="") as f:
+        return {round(float(r["t_s"]), 3): (float(r["x"]), float(r["y"]), float(r["z"])) for r in csv.DictReader(f)}
+
+
+def main():
+    hil, sitl, elf, mission, tol = sys.argv[1:6]
+    seconds = sys.argv[6] if len(sys.argv) > 6 else None
+    tol = float(tol)
+    if not os.path.exists(elf):
+        print("SKIP: %s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % elf)
+        return 77
+    with tempfile.TemporaryDirectory() as d:
+        extra = ["--time-limit", seconds] if seconds else []
+        runs = {
+            "hil": [hil, "--firmware", elf, "--mission", mission, "--seed", "1", "--log", d + "/hil.csv"] + extra,
+            "sitl": [sitl, "--vehicle-bus", "--mission", mission, "--seed", "1", "--log", d + "/sitl.csv"] + extra,
+        }
+        for name, cmd in runs.items():
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            print("%s: exit %d\n%s" % (name, p.returncode, p.stdout.strip()))
+            if p.returncode != 0:
+                print(p.stderr)
+                return 1
+        a, b = load(d + "/hil.csv"), load(d + "/sitl.csv")
+    common = sorted(set(a) & set(b))
+    if len(common) < 1000:
+        print("only %d common samples" % len(common))
+        return 1
+    worst, at = 0.0, 0.0
+    for t in common:
+        e = math.dist(a[t], b[t])
+        if e > worst:
+            worst, at = e, t
+    print("HIL vs SITL over %d samples (%.1f s): largest distance %.3f m at t = %.2f s (tolerance %.2f m)"
+          % (len(common), common[-1], worst, at, tol))
+    return 0 if worst <= tol else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
