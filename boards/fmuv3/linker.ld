@@ -11,6 +11,6 @@ MEMORY
     CCM    (rw)  : ORIGIN = 0x10000000, LENGTH = 64K
 }
 REGION_ALIAS("STACK_REGION", CCM);
-__stack_size = 8K;
+__stack_size = 12K;
 
 INCLUDE sections.ld

@@ -7,6 +7,6 @@ MEMORY
     RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 4M
 }
 REGION_ALIAS("STACK_REGION", RAM);
-__stack_size = 8K;
+__stack_size = 12K;
 
 INCLUDE sections.ld
