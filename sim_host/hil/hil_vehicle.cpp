@@ -8,6 +8,7 @@
 #include "drivers/cyphal/can_id.hpp"
 #include "drivers/cyphal/cyphal_params.hpp"
 #include "firmware/core/params.hpp"
+#include "sim_host/hil/peripheral_configs.hpp"
 
 namespace simhil {
 namespace {
@@ -86,15 +87,9 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     }
     nav_ = std::make_unique<SimNavNode>(bus_->add_endpoint("nav"), can.nav);
     esc_ = std::make_unique<SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
-    simcan::SimSonarNodeConfig sonar_cfg;
-    sonar_cfg.node_id = can.sonar.source_node_id;
-    sonar_cfg.subject_id = can.sonar.subject_id;
-    sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"), sonar_cfg);
-    simcan::SimGimbalNodeConfig gimbal_cfg;
-    gimbal_cfg.node_id = can.gimbal.source_node_id;
-    gimbal_cfg.command_subject_id = can.gimbal.command_subject_id;
-    gimbal_cfg.status_subject_id = can.gimbal.status_subject_id;
-    gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_cfg);
+    sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"),
+                                                    sonar_node_config(can, setup.sim_config.sonar.rate_hz));
+    gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_node_config(can));
     for (const auto& [name, value] : setup.firmware_sets) {
         if (name == "HIL_TIME_SUBJ") time_subject_ = static_cast<uint16_t>(std::stoi(value));
     }

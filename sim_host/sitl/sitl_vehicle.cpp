@@ -6,6 +6,7 @@
 
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/cyphal/cyphal_params.hpp"
+#include "sim_host/hil/peripheral_configs.hpp"
 #include "sim_host/world/sim_params.hpp"
 
 namespace sitl {
@@ -52,16 +53,9 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     apply_sets(boot, setup.firmware_sets, true);
     can_network::CanNetworkConfig can = can_network::read_can_network_config(boot);
 
-    simcan::SimSonarNodeConfig sonar_cfg;
-    sonar_cfg.node_id = can.sonar.source_node_id;
-    sonar_cfg.subject_id = can.sonar.subject_id;
-    sonar_cfg.period_us = static_cast<uint64_t>(1e6 / std::max(1.0, setup.sim_config.sonar.rate_hz));
-    sonar_node_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"), sonar_cfg);
-    simcan::SimGimbalNodeConfig gimbal_cfg;
-    gimbal_cfg.node_id = can.gimbal.source_node_id;
-    gimbal_cfg.command_subject_id = can.gimbal.command_subject_id;
-    gimbal_cfg.status_subject_id = can.gimbal.status_subject_id;
-    gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_cfg);
+    sonar_node_ = std::make_unique<simcan::SimSonarNode>(
+        bus_->add_endpoint("sonar"), simhil::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
+    gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simhil::gimbal_node_config(can));
 
     if (setup.can_backend.rfind("socketcan:", 0) == 0) {
         std::string iface = setup.can_backend.substr(10);
