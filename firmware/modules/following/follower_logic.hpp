@@ -19,7 +19,7 @@ class FollowerLogic {
 public:
     struct Config {
         float search_height_m = 12.f;   // above the take-off level
-        float follow_height_m = 5.f;    // above the target
+        float follow_height_m = 6.f;    // above the target
         float land_height_m = 3.0f;     // below this height above the target: Land (sonar-checked)
         float descend_speed_m_s = 0.6f;
         float land_speed_m_s = 0.8f;
@@ -29,6 +29,19 @@ public:
         float var_gate_m2 = 10.f;
         float sonar_step_m = 0.5f;      // ground minus reading above which something is below
         float max_speed_m_s = 8.f;
+        // The truck drives 2 m/s +-25 %: a faster velocity estimate is a tracker transient (a bad
+        // detection), and following it tilts the vehicle so far that the camera loses the truck.
+        float target_speed_max_m_s = 3.5f;
+        float catch_up_speed_m_s = 2.5f;  // speed above the target's allowed while over it
+        // The reference followed is the track smoothed: the tracker's velocity jumps at each 2 Hz
+        // correction, and stepping the feed-forward made the vehicle rock by +-0.4 rad, which
+        // swung the camera off the truck. The truck turns slowly (50 m radius), so a second-scale
+        // smoothing costs little lag; the reference is predicted with its own velocity meanwhile.
+        float smooth_velocity_s = 1.5f;
+        // Within this height above the tracked bed the landing is committed: in contact the
+        // sonar reads nonsense (0.7 m on a 1 m bed), which looked like "ground, truck gone".
+        float commit_height_m = 0.4f;
+        float smooth_position_s = 1.0f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
     };
@@ -78,6 +91,10 @@ private:
     uint64_t search_start_us_ = 0;
     uint64_t last_update_us_ = 0;
     float height_ = 5.f;  // commanded height above the target
+    void smooth(const Target& target, float dt);
+    Eigen::Vector3f ref_position_ = Eigen::Vector3f::Zero();
+    Eigen::Vector3f ref_velocity_ = Eigen::Vector3f::Zero();
+    bool ref_valid_ = false;
     uint32_t aborts_ = 0;
     uint8_t no_truck_samples_ = 0;
 };

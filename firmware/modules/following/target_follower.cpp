@@ -7,7 +7,7 @@ namespace following {
 namespace {
 const core::ParamDef kParams[] = {
     {"FOL_SEARCH_H", core::ParamType::Float, 12.f, 2.f, 100.f, "m", "search height above the take-off level"},
-    {"FOL_HEIGHT", core::ParamType::Float, 5.f, 1.f, 50.f, "m", "follow height above the target"},
+    {"FOL_HEIGHT", core::ParamType::Float, 6.f, 1.f, 50.f, "m", "follow height above the target"},
     {"FOL_LAND_H", core::ParamType::Float, 3.0f, 0.3f, 4.f, "m", "height above the target where the sonar takes over"},
     {"FOL_DESC_SPEED", core::ParamType::Float, 0.6f, 0.05f, 3.f, "m/s", "descent speed over the target"},
     {"FOL_VAR_GATE", core::ParamType::Float, 10.f, 0.01f, 100.f, "m^2", "largest horizontal position variance followed"},

@@ -46,7 +46,10 @@ void GimbalController::update() {
         if (t.initialised) {
             const Eigen::Vector3f dir = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]) -
                                         Eigen::Vector3f(p.position_m[0], p.position_m[1], p.position_m[2]);
-            const GimbalAngles g = point_at(dir, Eigen::Quaternionf(a.q[0], a.q[1], a.q[2], a.q[3]), yaw_);
+            // Near nadir the yaw is held, so a target passing under the vehicle does not send
+            // the yaw servo half a turn round.
+            const Eigen::Quaternionf q(a.q[0], a.q[1], a.q[2], a.q[3]);
+            const GimbalAngles g = hold_.choose(dir, q, point_at(dir, q, yaw_), yaw_);
             if (std::isfinite(g.pitch_rad) && std::isfinite(g.yaw_rad)) {
                 pitch_ = g.pitch_rad;
                 yaw_ = g.yaw_rad;

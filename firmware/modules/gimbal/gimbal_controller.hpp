@@ -3,6 +3,7 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
+#include "firmware/modules/gimbal/yaw_hold.hpp"
 #include "firmware/modules/param_cache.hpp"
 #include "firmware/msg/gimbal_command.hpp"
 #include "firmware/msg/gimbal_request.hpp"
@@ -44,6 +45,7 @@ private:
     const hal::Clock& clock_;
     modules::ParamTable table_;
     core::ParamHandle handles_[2];
+    YawHold hold_;
     bool automatic_ = false;
     float pitch_ = -0.5f;
     float yaw_ = 0.f;
