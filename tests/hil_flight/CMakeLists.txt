@@ -15,3 +15,10 @@ if(DC_QEMU_ARM_FLIGHT)
                    $<TARGET_FILE:dronecourse-sitl> ${DC_MPS2_ELF} hover 0.5)
   set_tests_properties(hil.flight.hover_matches_sitl PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+if(DC_QEMU_ARM_FLIGHT)
+  # The ARM binary finds the platform with the sonar alone and lands on it (measured: 0.080 m from
+  # the centre, 135 s simulated in about 7-15 min of wall time: the longest test of the suite).
+  add_test(NAME hil.flight.sonar_landing
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_mission.sh $<TARGET_FILE:dronecourse-hil> ${DC_MPS2_ELF} sonar_landing)
+  set_tests_properties(hil.flight.sonar_landing PROPERTIES LABELS "hil;long" SKIP_RETURN_CODE 77 TIMEOUT 2400)
+endif()

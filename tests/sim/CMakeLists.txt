@@ -41,3 +41,7 @@ add_test(NAME sitl.same_seed_same_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_s
 set_tests_properties(sitl.same_seed_same_log PROPERTIES LABELS sim TIMEOUT 600)
 add_test(NAME sitl.json_summary COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/json_summary.sh ${SITL} --mission hover --seed 3 --batch 2)
 set_tests_properties(sitl.json_summary PROPERTIES LABELS sim TIMEOUT 300)
+# Target following: tracked, followed and landed on the moving truck's cargo bed on six seeds;
+# the whole mission (waypoints, sonar landing, re-take-off, following) on five.
+dc_sitl_mission_test(target_following_seeds --mission target_following --seed 1 --batch 6)
+dc_sitl_mission_test(full_mission_seeds --mission full --seed 1 --batch 5)
