@@ -1,7 +1,7 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Turns a dronecourse-sitl --log CSV into PNG pictures.
 
-usage: scripts/plot_log.py RUN.csv [OUT_PREFIX]
+usage: scripts/plot_log.py RUN.csv [OUT_PREFIX]   (Debian python3 with python3-matplotlib)
 
 Writes OUT_PREFIX-topview.png (north up, east right: vehicle truth and estimate, waypoints,
 platform, truck path), OUT_PREFIX-altitude.png (height above the take-off point, truth and
