@@ -18,6 +18,7 @@ struct Scene {
     uint64_t last_fix = 0;
     bool camera = true;
     bool truck_under_sonar_possible = true;
+    bool contact_reads_ground = false;  // in contact the sonar reads about the height above ground
     bool landed = false, armed = true;
 
     FollowerLogic::Inputs inputs() const {
@@ -32,6 +33,10 @@ struct Scene {
         const bool over = (p.head<2>() - truck.head<2>()).norm() < 1.0f && truck_under_sonar_possible;
         in.sonar_distance_m = over ? -p.z() - 1.2f : -p.z();
         in.sonar_valid = in.sonar_distance_m > 0.12f && in.sonar_distance_m < 4.9f;
+        if (contact_reads_ground && over && -p.z() - 1.2f < 0.3f) {
+            in.sonar_distance_m = -p.z() - 0.2f;
+            in.sonar_valid = true;
+        }
         in.landed = landed;
         in.armed = armed;
         return in;
@@ -141,4 +146,67 @@ TEST(Follower, VarianceGate) {
     in.target.var_position = Eigen::Vector3f::Constant(0.5f);
     f.update(in);
     EXPECT_EQ(f.state(), State::Approach);
+}
+
+// In contact with the bed the SITL sonar read nonsense that looked like the ground (0.7 m on a
+// 1 m bed); below the commit height the landing goes on regardless.
+TEST(Follower, LandingCommittedLowOverTheBed) {
+    FollowerLogic f;
+    f.configure(FollowerLogic::Config{});
+    Scene s;
+    s.contact_reads_ground = true;
+    f.start(s.now);
+    bool aborted = false;
+    FollowerLogic::Outputs out;
+    for (int k = 0; k < 50 * 120 && f.state() != State::Done; ++k) {
+        out = f.update(s.inputs());
+        aborted = aborted || f.state() == State::Abort;
+        s.step(out, 0.02f);
+    }
+    EXPECT_FALSE(aborted);
+    EXPECT_EQ(f.state(), State::Done);
+    EXPECT_FALSE(s.armed);
+    // Without the commit the same scene aborts: a commit height of zero never commits.
+    FollowerLogic::Config no_commit;
+    no_commit.commit_height_m = 0.f;
+    FollowerLogic g;
+    g.configure(no_commit);
+    Scene t;
+    t.contact_reads_ground = true;
+    g.start(t.now);
+    for (int k = 0; k < 50 * 120 && g.aborts() == 0; ++k) {
+        out = g.update(t.inputs());
+        t.step(out, 0.02f);
+    }
+    EXPECT_GE(g.aborts(), 1u);
+}
+
+// The feed-forward follows the tracker's velocity smoothly (first order, smooth_velocity_s) and
+// never beyond the truck's plausible speed.
+TEST(Follower, FeedForwardSmoothedAndClamped) {
+    FollowerLogic::Config c;
+    FollowerLogic f;
+    f.configure(c);
+    Scene s;
+    s.last_fix = s.now;
+    f.start(s.now);
+    FollowerLogic::Inputs in = s.inputs();
+    FollowerLogic::Outputs out = f.update(in);  // search -> approach, reference starts at the track
+    ASSERT_EQ(f.state(), State::Approach);
+    in.now_us += 20000;
+    in.target.last_correction_us = in.now_us;
+    out = f.update(in);
+    EXPECT_NEAR(out.velocity_ff.y(), 2.f, 1e-5f);
+    // The estimate jumps to 10 m/s east: clamped to 3.5 m/s, approached with time constant 1.5 s.
+    in.target.velocity = Eigen::Vector3f(0.f, 10.f, 0.f);
+    float expected = 2.f;
+    for (int k = 0; k < 50; ++k) {
+        in.now_us += 20000;
+        in.target.last_correction_us = in.now_us;
+        out = f.update(in);
+        expected += (0.02f / c.smooth_velocity_s) * (c.target_speed_max_m_s - expected);
+    }
+    EXPECT_NEAR(out.velocity_ff.y(), expected, 1e-3f);
+    EXPECT_LT(out.velocity_ff.y(), c.target_speed_max_m_s);
+    EXPECT_GT(out.velocity_ff.y(), 2.f + 0.4f * (c.target_speed_max_m_s - 2.f));  // 1 s of 1.5 s: ~49 %
 }
