@@ -47,6 +47,7 @@ const char* usage_text() {
            "                        [--can virtual|socketcan:IFACE] [--vehicle-bus] [--realtime] [--console] [--json]\n"
            "Flies the mission in the simulator (headless, lockstep, as fast as the CPU allows) and prints\n"
            "a summary. Exit status: 0 mission succeeded, 1 mission failed, 2 bad usage.\n"
+           "--params lists every parameter --set accepts (firmware and SIM_*), with range and unit.\n"
            "--vehicle-bus puts the IMU, position fix and motors on CAN too, as the HIL board has them.\n"
            "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n";
 }
@@ -132,6 +133,8 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
                 return false;
             }
             out.can_backend = v;
+        } else if (std::strcmp(a, "--params") == 0) {
+            out.list_params = true;
         } else if (std::strcmp(a, "--vehicle-bus") == 0) {
             out.vehicle_bus = true;
         } else if (std::strcmp(a, "--realtime") == 0) {

@@ -25,6 +25,7 @@ struct Options {
     bool console = false;
     bool json = false;
     bool help = false;
+    bool list_params = false;  // --params: print the firmware's and the simulator's parameters
 };
 
 // Parses argv; on failure returns false with a one-line message naming the offending word.

@@ -11,9 +11,14 @@
 #include "sim_host/sitl/mission_run.hpp"
 #include "sim_host/sitl/options.hpp"
 #include "sim_host/sitl/run_result.hpp"
+#include "sim_host/sitl/sitl_vehicle.hpp"
 #include "sim_host/world/sim_params.hpp"
 
 namespace {
+
+struct StdoutPrinter : core::Printer {
+    void write(const char* text, size_t len) override { std::fwrite(text, 1, len, stdout); }
+};
 
 int usage_error(const std::string& message) {
     std::fprintf(stderr, "dronecourse-sitl: %s\n", message.c_str());
@@ -44,6 +49,22 @@ int main(int argc, char** argv) {
     }
     std::string invalid = sim::validate(config);
     if (!invalid.empty()) return usage_error(invalid);
+
+    if (options.list_params) {
+        // One namespace: the firmware's table as `param show` prints it, then the simulator's.
+        sitl::VehicleSetup setup;
+        setup.sim_config = config;
+        sitl::SitlVehicle vehicle(setup);
+        StdoutPrinter out;
+        core::ParamRegistry& p = vehicle.firmware().params();
+        for (size_t k = 0; k < p.size(); ++k) p.print(p.at(k), out);
+        for (size_t k = 0; k < sim::sim_param_count(); ++k) {
+            const sim::SimParamDef& d = sim::sim_param_table()[k];
+            std::printf("  %-16s = %-10g [%g .. %g] %s: %s\n", d.name, d.get(config), static_cast<double>(d.min_value),
+                        static_cast<double>(d.max_value), d.unit, d.description);
+        }
+        return 0;
+    }
 
     simcan::CaptureOutput pcap, candump;
     if (!options.capture_path.empty() && !pcap.open(options.capture_path, error)) return usage_error(error);

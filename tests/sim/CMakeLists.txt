@@ -45,3 +45,7 @@ set_tests_properties(sitl.json_summary PROPERTIES LABELS sim TIMEOUT 300)
 # the whole mission (waypoints, sonar landing, re-take-off, following) on five.
 dc_sitl_mission_test(target_following_seeds --mission target_following --seed 1 --batch 6)
 dc_sitl_mission_test(full_mission_seeds --mission full --seed 1 --batch 5)
+# --params: one namespace, the firmware's parameters and the simulator's, each with its range.
+add_test(NAME sitl.params_lists_firmware COMMAND ${EXPECT} 0 "POS_ACCEPT_RAD   = 2          [0.05 .. 50] m" -- ${SITL} --params)
+add_test(NAME sitl.params_lists_simulator COMMAND ${EXPECT} 0 "SIM_TRK_SPEED" -- ${SITL} --params)
+set_tests_properties(sitl.params_lists_firmware sitl.params_lists_simulator PROPERTIES LABELS "sim;unit")
