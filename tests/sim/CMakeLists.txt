@@ -5,7 +5,7 @@ set(EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.sh)
 # Bad command lines exit 2 with a message naming the offending word.
 function(dc_sitl_usage_test name text)
   add_test(NAME sitl.usage.${name} COMMAND ${EXPECT} 2 "${text}" -- ${SITL} ${ARGN})
-  set_tests_properties(sitl.usage.${name} PROPERTIES LABELS "sim;unit")
+  set_tests_properties(sitl.usage.${name} PROPERTIES LABELS sim)
 endfunction()
 dc_sitl_usage_test(unknown_option "unknown option '--fly'" --fly)
 dc_sitl_usage_test(unknown_mission "unknown mission 'moon'" --mission moon)
@@ -17,7 +17,7 @@ dc_sitl_usage_test(unwritable_log "cannot write log" --log /nonexistent/dir/x.cs
 # --can socketcan:IFACE on an interface that is missing (or a kernel without CAN) says which.
 add_test(NAME sitl.usage.socketcan_missing
          COMMAND ${EXPECT} 2 "socketcan:" -- ${SITL} --can socketcan:dcnosuch0 --time-limit 1)
-set_tests_properties(sitl.usage.socketcan_missing PROPERTIES LABELS "sim;unit")
+set_tests_properties(sitl.usage.socketcan_missing PROPERTIES LABELS sim)
 
 # Missions flown to the end; success is judged from the simulator's truth (exit 0).
 function(dc_sitl_mission_test name)
@@ -48,4 +48,4 @@ dc_sitl_mission_test(full_mission_seeds --mission full --seed 1 --batch 5)
 # --params: one namespace, the firmware's parameters and the simulator's, each with its range.
 add_test(NAME sitl.params_lists_firmware COMMAND ${EXPECT} 0 "POS_ACCEPT_RAD   = 2          [0.05 .. 50] m" -- ${SITL} --params)
 add_test(NAME sitl.params_lists_simulator COMMAND ${EXPECT} 0 "SIM_TRK_SPEED" -- ${SITL} --params)
-set_tests_properties(sitl.params_lists_firmware sitl.params_lists_simulator PROPERTIES LABELS "sim;unit")
+set_tests_properties(sitl.params_lists_firmware sitl.params_lists_simulator PROPERTIES LABELS sim)
