@@ -1,5 +1,4 @@
 #pragma once
-#include "hal/camera.hpp"
 #include "hal/board.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
@@ -21,11 +20,6 @@ public:
 class AbsentPositionFix : public hal::PositionFix {
 public:
     bool read(hal::PositionFixSample&) override { return false; }
-};
-
-class AbsentCamera : public hal::Camera {
-public:
-    bool read(hal::CameraDetection&) override { return false; }
 };
 
 class AbsentRangeFinder : public hal::RangeFinder {

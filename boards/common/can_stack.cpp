@@ -9,6 +9,7 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     gimbal::CyphalGimbal& gimbal = gimbal_driver_.emplace(node, config.gimbal);
     nav::CyphalNav& nav = nav_.emplace(node, config.nav);
     esc::CyphalMotors& esc = esc_.emplace(node, config.esc);
+    camera::CyphalCamera& camera = camera_driver_.emplace(node, config.camera);
     io_.add(node);
     io_.add(sonar);
     io_.add(gimbal);
@@ -18,6 +19,7 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     imu_.attach(nav);
     position_fix_.attach(nav);
     motors_.attach(esc);
+    camera_.attach(camera);
     status_.attach(node);
 }
 

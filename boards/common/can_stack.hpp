@@ -1,6 +1,7 @@
 #pragma once
 #include "boards/common/device_slots.hpp"
 #include "boards/common/late.hpp"
+#include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
@@ -14,9 +15,10 @@
 namespace boards {
 
 // The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and on the
-// node the sonar, gimbal, navigation (IMU + position fix) and ESC drivers: everything the board
-// senses or drives crosses the bus, as on a vehicle built from CAN peripherals (and in HIL). The Board refers to the slots and to io() from the
-// start; build() creates the drivers from the parameters once they are loaded and attaches them.
+// node the sonar, gimbal, navigation (IMU + position fix), camera and ESC drivers: everything the
+// board senses or drives crosses the bus, as on a vehicle built from CAN peripherals (and in
+// HIL). The Board refers to the slots and to io() from the start; build() creates the drivers
+// from the parameters once they are loaded and attaches them.
 class CanStack {
 public:
     RangeFinderSlot& range_finder() { return range_finder_; }
@@ -24,6 +26,7 @@ public:
     ImuSlot& imu() { return imu_; }
     PositionFixSlot& position_fix() { return position_fix_; }
     MotorsSlot& motors() { return motors_; }
+    CameraSlot& camera() { return camera_; }
     CanStatusSlot& status() { return status_; }
     hal::IoService& io() { return io_; }
 
@@ -38,6 +41,7 @@ private:
     ImuSlot imu_;
     PositionFixSlot position_fix_;
     MotorsSlot motors_;
+    CameraSlot camera_;
     CanStatusSlot status_;
     // Node first: received transfers reach the drivers before they judge staleness.
     cyphal::IoServiceGroup<4> io_;
@@ -46,6 +50,7 @@ private:
     Late<gimbal::CyphalGimbal> gimbal_driver_;
     Late<nav::CyphalNav> nav_;
     Late<esc::CyphalMotors> esc_;
+    Late<camera::CyphalCamera> camera_driver_;
 };
 
 }  // namespace boards

@@ -2,6 +2,7 @@
 #include <cstddef>
 
 #include "boards/common/absent_devices.hpp"
+#include "hal/camera.hpp"
 #include "hal/can_network.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
@@ -41,6 +42,15 @@ public:
 
 private:
     hal::PositionFix* device_ = nullptr;
+};
+
+class CameraSlot : public hal::Camera {
+public:
+    void attach(hal::Camera& device) { device_ = &device; }
+    bool read(hal::CameraDetection& out) override { return device_ && device_->read(out); }
+
+private:
+    hal::Camera* device_ = nullptr;
 };
 
 // Commands before attach() go nowhere, as to unplugged ESCs.

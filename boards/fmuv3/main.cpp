@@ -1,6 +1,5 @@
 // Pixhawk FMUv3-class flight controller (STM32F427VI): builds the board's hal implementations
 // into a hal::Board and hands it to the flight application. Nothing else belongs here.
-#include "boards/common/absent_devices.hpp"
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
@@ -31,10 +30,9 @@ boards::SysTickClock board_clock(fmuv3::kSysclkHz);
 fmuv3::Stm32FlashSector param_sector;
 boards::SectorParamStore param_store(param_sector);
 fmuv3::Bxcan can1(board_clock);
-// Sonar, gimbal, navigation node (IMU, position fix) and ESCs are Cyphal nodes on CAN1; the
-// stack is built once the parameters are loaded. No camera on this board.
+// Sonar, gimbal, navigation node (IMU, position fix), camera and ESCs are Cyphal nodes on CAN1;
+// the stack is built once the parameters are loaded.
 boards::CanStack can_stack;
-boards::AbsentCamera camera;
 
 hal::Board board{board_clock,
                  console_uart,
@@ -42,7 +40,7 @@ hal::Board board{board_clock,
                  can_stack.imu(),
                  can_stack.position_fix(),
                  can_stack.motors(),
-                 camera,
+                 can_stack.camera(),
                  can_stack.range_finder(),
                  can_stack.gimbal(),
                  can_stack.io(),

@@ -3,7 +3,6 @@
 //
 // UART0: the console. UART1: the CAN link as SLCAN lines (QEMU has no CAN controller for this
 // board), carrying the Cyphal node and every CAN peripheral's driver.
-#include "boards/common/absent_devices.hpp"
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
@@ -35,7 +34,6 @@ __attribute__((section(".noinit"))) boards::RetainedBytes<kParamStoreBytes> reta
 boards::RetainedParamStore<kParamStoreBytes> param_store(retained_params);
 slcan::SlcanBus can_bus(can_uart, &board_clock);
 boards::CanStack can_stack;
-boards::AbsentCamera camera;  // camera detections over CAN are not defined yet
 
 hal::Board board{board_clock,
                  console_uart,
@@ -43,7 +41,7 @@ hal::Board board{board_clock,
                  can_stack.imu(),
                  can_stack.position_fix(),
                  can_stack.motors(),
-                 camera,
+                 can_stack.camera(),
                  can_stack.range_finder(),
                  can_stack.gimbal(),
                  can_stack.io(),

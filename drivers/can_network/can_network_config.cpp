@@ -20,6 +20,8 @@ const core::ParamDef kVehicleBusParams[] = {
     {"CAN_FIX_SUBJ", core::ParamType::Int32, 1302, 0, 6143, "", "subject-ID of dronecourse.nav.LocalFix"},
     {"CAN_ESC_SP_SUBJ", core::ParamType::Int32, 1400, 0, 6143, "", "subject-ID of the ESC setpoints (sp.Vector4)"},
     {"CAN_ESC_RDY_SUBJ", core::ParamType::Int32, 1401, 0, 6143, "", "subject-ID of the ESC readiness"},
+    {"CAN_CAM_NODE", core::ParamType::Int32, 23, 0, 127, "", "node-ID of the camera (target detections)"},
+    {"CAN_CAM_SUBJ", core::ParamType::Int32, 1310, 0, 6143, "", "subject-ID of dronecourse.vision.Detection"},
 };
 const size_t kVehicleBusParamCount = sizeof(kVehicleBusParams) / sizeof(kVehicleBusParams[0]);
 
@@ -42,6 +44,8 @@ CanNetworkConfig read_can_network_config(const core::ParamRegistry& r) {
     get_if_present(r, "CAN_FIX_SUBJ", c.nav.fix_subject_id);
     get_if_present(r, "CAN_ESC_SP_SUBJ", c.esc.setpoint_subject_id);
     get_if_present(r, "CAN_ESC_RDY_SUBJ", c.esc.readiness_subject_id);
+    get_if_present(r, "CAN_CAM_NODE", c.camera.source_node_id);
+    get_if_present(r, "CAN_CAM_SUBJ", c.camera.subject_id);
     return c;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
@@ -18,12 +19,13 @@ struct CanNetworkConfig {
     gimbal::CyphalGimbalConfig gimbal;
     nav::CyphalNavConfig nav;    // IMU and position fix, when they sit on the bus (HIL)
     esc::CyphalMotorsConfig esc;
+    camera::CyphalCameraConfig camera;  // target detections from a camera node (HIL)
 };
 
-// Subject- and node-IDs of the navigation node and the ESCs (a vehicle whose IMU, position fix
-// and ESCs are CAN nodes, as in the HIL set-up):
+// Subject- and node-IDs of the navigation node, the ESCs and the camera (a vehicle whose IMU,
+// position fix, ESCs and camera are CAN nodes, as in the HIL set-up):
 //   CAN_NAV_NODE 22, CAN_GYRO_SUBJ 1300, CAN_ACCEL_SUBJ 1301, CAN_FIX_SUBJ 1302,
-//   CAN_ESC_SP_SUBJ 1400, CAN_ESC_RDY_SUBJ 1401.
+//   CAN_ESC_SP_SUBJ 1400, CAN_ESC_RDY_SUBJ 1401, CAN_CAM_NODE 23, CAN_CAM_SUBJ 1310.
 extern const core::ParamDef kVehicleBusParams[];
 extern const size_t kVehicleBusParamCount;
 

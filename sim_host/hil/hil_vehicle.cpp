@@ -90,6 +90,7 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"),
                                                     sonar_node_config(can, setup.sim_config.sonar.rate_hz));
     gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_node_config(can));
+    camera_ = std::make_unique<SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
     for (const auto& [name, value] : setup.firmware_sets) {
         if (name == "HIL_TIME_SUBJ") time_subject_ = static_cast<uint16_t>(std::stoi(value));
     }
@@ -116,6 +117,7 @@ void HilVehicle::tick() {
         now = sim_->time_us();
         if (sim_->imu().fresh) nav_->publish_imu(sim_->imu().sample, now);
         if (sim_->position_fix().fresh) nav_->publish_fix(sim_->position_fix().sample, now);
+        if (sim_->camera().fresh) camera_->publish(sim_->camera().sample, now);
         if (sim_->sonar().fresh) {
             const hal::RangeSample& s = sim_->sonar().sample;
             sonar_->set_distance(s.valid ? s.distance_m : std::numeric_limits<float>::quiet_NaN());
@@ -127,6 +129,7 @@ void HilVehicle::tick() {
     esc_->service(now);
     sonar_->service(now);
     gimbal_->service(now);
+    camera_->service(now);
 
     // 2. The step's time goes out after its sensors; the wire carries them to the board.
     uint8_t stamp[7];

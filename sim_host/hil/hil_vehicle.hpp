@@ -12,6 +12,7 @@
 #include "sim_host/can/virtual_bus.hpp"
 #include "sim_host/hil/fd_serial.hpp"
 #include "sim_host/hil/qemu_board.hpp"
+#include "sim_host/hil/sim_camera_node.hpp"
 #include "sim_host/hil/sim_esc_node.hpp"
 #include "sim_host/hil/sim_nav_node.hpp"
 #include "sim_host/world/simulation.hpp"
@@ -31,7 +32,7 @@ struct HilSetup {
 
 // The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or
 // drives crosses its CAN link: the simulator is the navigation node (IMU, position fix), the ESCs,
-// the sonar and the gimbal; the board's UART1 SLCAN link is bridged onto the virtual bus. In
+// the sonar, the gimbal and the camera; the board's UART1 SLCAN link is bridged onto the virtual bus. In
 // lockstep: each tick the simulator publishes the sensors and then its time, the board runs one
 // scheduler tick and answers step-done, and only then does physics advance.
 class HilVehicle {
@@ -64,6 +65,7 @@ private:
     std::unique_ptr<SimEscNode> esc_;
     std::unique_ptr<simcan::SimSonarNode> sonar_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_;
+    std::unique_ptr<SimCameraNode> camera_;
     int time_pub_ = -1;
     uint16_t time_subject_ = 1500;
     uint16_t done_subject_ = 1501;

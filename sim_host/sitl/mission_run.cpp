@@ -146,7 +146,8 @@ RunResult fly(const RunSettings& s) {
 
         if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;
         if (finish_at >= 0 && t >= finish_at) break;
-        if (t >= limit && !s.options.console) {
+        // At the console the person flying decides when it ends, unless --time-limit said so.
+        if (t >= limit && (!s.options.console || s.options.time_limit_s > 0)) {
             timed_out = true;
             break;
         }

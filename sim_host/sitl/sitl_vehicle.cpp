@@ -75,8 +75,10 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     if (vehicle_bus_) {
         nav_node_ = std::make_unique<simhil::SimNavNode>(bus_->add_endpoint("nav"), can.nav);
         esc_node_ = std::make_unique<simhil::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
+        camera_node_ = std::make_unique<simhil::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
         nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
         esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);
+        camera_driver_ = std::make_unique<camera::CyphalCamera>(*node_, can.camera);
         io_.add(*esc_);
     }
 
@@ -90,7 +92,8 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     hal::Imu& imu = vehicle_bus_ ? static_cast<hal::Imu&>(*nav_) : imu_;
     hal::PositionFix& fix = vehicle_bus_ ? static_cast<hal::PositionFix&>(*nav_) : fix_;
     hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
-    board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu, fix, motors, camera_, *sonar_,
+    hal::Camera& camera = vehicle_bus_ ? static_cast<hal::Camera&>(*camera_driver_) : camera_;
+    board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu, fix, motors, camera, *sonar_,
                                                         *gimbal_, io_, node_.get(), "sitl"});
     app_ = std::make_unique<app::FlightApp>(*board_);
     app_->params().add(kCyphalParams, kCyphalParamCount);
@@ -124,11 +127,12 @@ void SitlVehicle::tick() {
         if (vehicle_bus_) {
             if (sim_->imu().fresh) nav_node_->publish_imu(sim_->imu().sample, sim_->time_us());
             if (sim_->position_fix().fresh) nav_node_->publish_fix(sim_->position_fix().sample, sim_->time_us());
+            if (sim_->camera().fresh) camera_node_->publish(sim_->camera().sample, sim_->time_us());
         } else {
             if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
             if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
+            if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
         }
-        if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
         if (sim_->sonar().fresh) {
             const hal::RangeSample& s = sim_->sonar().sample;
             // No echo inside the usable range goes out as NaN: the driver reports it invalid.
@@ -146,6 +150,7 @@ void SitlVehicle::tick() {
     if (vehicle_bus_) {
         nav_node_->service(now);
         esc_node_->service(now);
+        camera_node_->service(now);
         // As on the HIL board: the firmware's tick starts once this step's frames are across.
         bus_->advance_to(now + tick_us_ / 2);
     } else {

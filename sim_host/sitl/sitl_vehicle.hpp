@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
@@ -14,6 +15,7 @@
 #include "drivers/socketcan/socketcan_bus.hpp"
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
+#include "sim_host/hil/sim_camera_node.hpp"
 #include "sim_host/hil/sim_esc_node.hpp"
 #include "sim_host/hil/sim_nav_node.hpp"
 #include "sim_host/can/sim_gimbal_node.hpp"
@@ -39,7 +41,7 @@ struct VehicleSetup {
     std::FILE* candump = nullptr;
     // "virtual", or "socketcan:IFACE" to join the virtual bus to a real interface (candump sees it).
     std::string can_backend = "virtual";
-    // IMU, position fix and motors over CAN too, as on the HIL board (else direct).
+    // IMU, position fix, motors and camera over CAN too, as on the HIL board (else direct).
     bool vehicle_bus = false;
 };
 
@@ -78,8 +80,10 @@ private:
     std::unique_ptr<simcan::CanBridge> bridge_;
     std::unique_ptr<simhil::SimNavNode> nav_node_;
     std::unique_ptr<simhil::SimEscNode> esc_node_;
+    std::unique_ptr<simhil::SimCameraNode> camera_node_;
     std::unique_ptr<nav::CyphalNav> nav_;
     std::unique_ptr<esc::CyphalMotors> esc_;
+    std::unique_ptr<camera::CyphalCamera> camera_driver_;
     bool vehicle_bus_ = false;
 
     simhal::SimClock clock_;

@@ -45,7 +45,17 @@ set_tests_properties(sitl.json_summary PROPERTIES LABELS sim TIMEOUT 300)
 # the whole mission (waypoints, sonar landing, re-take-off, following) on five.
 dc_sitl_mission_test(target_following_seeds --mission target_following --seed 1 --batch 6)
 dc_sitl_mission_test(full_mission_seeds --mission full --seed 1 --batch 5)
+# The same with IMU, position fix, motors and camera detections on CAN as well (the HIL board's
+# vehicle bus): the mission cannot succeed unless every one of them crosses the bus.
+dc_sitl_mission_test(full_mission_vehicle_bus --vehicle-bus --mission full --seed 1 --batch 3)
 # --params: one namespace, the firmware's parameters and the simulator's, each with its range.
 add_test(NAME sitl.params_lists_firmware COMMAND ${EXPECT} 0 "POS_ACCEPT_RAD   = 2          [0.05 .. 50] m" -- ${SITL} --params)
 add_test(NAME sitl.params_lists_simulator COMMAND ${EXPECT} 0 "SIM_TRK_SPEED" -- ${SITL} --params)
 set_tests_properties(sitl.params_lists_firmware sitl.params_lists_simulator PROPERTIES LABELS sim)
+# --console: the firmware's console on standard input, in real time; --time-limit still ends the
+# run (exit 1: nobody started the mission), after the typed command took effect.
+add_test(NAME sitl.console_with_time_limit
+         COMMAND ${EXPECT} 1 "* POS_ACCEPT_RAD   = 3.5" --
+                 sh -c "printf 'param set POS_ACCEPT_RAD 3.5\\nparam show POS_ACCEPT_RAD\\n' | \"$0\" --console --time-limit 1"
+                 ${SITL})
+set_tests_properties(sitl.console_with_time_limit PROPERTIES LABELS sim TIMEOUT 60)

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "drivers/cyphal_types/actuator_setpoint.hpp"
+#include "drivers/cyphal_types/detection.hpp"
 #include "drivers/cyphal_types/float16.hpp"
 #include "drivers/cyphal_types/local_fix.hpp"
 #include "drivers/cyphal_types/vector3_sample.hpp"
@@ -113,4 +114,35 @@ TEST(ActuatorSetpoint, Float16PairsAndReadiness) {
     uint8_t reserved = 1;
     EXPECT_EQ(cyphal::deserialize_readiness(&reserved, 1), cyphal::Readiness::Sleep);
     EXPECT_EQ(cyphal::deserialize_readiness(nullptr, 0), cyphal::Readiness::Sleep);
+}
+
+// Golden bytes from Python's struct module ('<fff', '<eee', '<ff' after a 7-byte little-endian
+// uint56), independent of the codec under test.
+TEST(Detection, BytesAsTheDefinitionLaysThemOut) {
+    cyphal::Detection d;
+    d.timestamp_us = 0x0102030405060708ull;
+    d.u_px = 320.5f;
+    d.v_px = -12.25f;
+    d.distance_m = 42.0f;
+    d.var_u_px2 = 16.0f;
+    d.var_v_px2 = 0.5f;
+    d.var_distance_m2 = 17.64f;
+    d.gimbal_pitch_rad = -1.25f;
+    d.gimbal_yaw_rad = 3.0f;
+    uint8_t b[cyphal::Detection::kSize];
+    ASSERT_EQ(cyphal::serialize(d, b, sizeof b), 33u);
+    const uint8_t expect[33] = {0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02, 0x00, 0x40, 0xA0, 0x43,
+                                0x00, 0x00, 0x44, 0xC1, 0x00, 0x00, 0x28, 0x42, 0x00, 0x4C, 0x00,
+                                0x38, 0x69, 0x4C, 0x00, 0x00, 0xA0, 0xBF, 0x00, 0x00, 0x40, 0x40};
+    EXPECT_EQ(std::memcmp(b, expect, sizeof expect), 0);
+    cyphal::Detection back = cyphal::deserialize_detection(b, sizeof b);
+    EXPECT_EQ(back.timestamp_us, 0x02030405060708ull);
+    EXPECT_EQ(back.u_px, 320.5f);
+    EXPECT_EQ(back.v_px, -12.25f);
+    EXPECT_EQ(back.distance_m, 42.0f);
+    EXPECT_EQ(back.var_u_px2, 16.0f);
+    EXPECT_EQ(back.var_distance_m2, 17.640625f);  // the nearest half to 17.64
+    EXPECT_EQ(back.gimbal_pitch_rad, -1.25f);
+    EXPECT_EQ(back.gimbal_yaw_rad, 3.0f);
+    EXPECT_EQ(cyphal::serialize(d, b, 32), 0u);  // refuses a short buffer
 }

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
+#include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
+#include "sim_host/hil/sim_camera_node.hpp"
 #include "sim_host/hil/sim_esc_node.hpp"
 #include "sim_host/hil/sim_nav_node.hpp"
 #include "two_nodes.hpp"
@@ -77,4 +79,41 @@ TEST(VehicleBus, EscsStopWhenTheFlightControllerGoesSilent) {
     }
     EXPECT_FALSE(esc_node.command().armed);
     EXPECT_EQ(esc_node.command().throttle[0], 0.f);
+}
+
+// The camera model's detections reach the flight controller's camera driver as they left the
+// simulator, at the camera's rate, with the node's own ID as source (the driver filters on it).
+TEST(VehicleBus, CameraDetectionsCrossTheBus) {
+    TwoNodes r;
+    camera::CyphalCameraConfig config;  // defaults: node 23, subject 1310, as CAN_CAM_*
+    simhil::SimCameraNode camera_node(r.bus.add_endpoint("camera"), config);
+    camera::CyphalCamera driver(r.a, config);
+    int received = 0;
+    for (int k = 0; k < 10; ++k) {  // 2 Hz for 5 s
+        hal::CameraDetection d;
+        d.timestamp_us = r.now;
+        d.u_px = 100.f + static_cast<float>(k);
+        d.v_px = 240.f;
+        d.distance_m = 30.f - static_cast<float>(k);
+        d.var_u_px2 = d.var_v_px2 = 16.f;
+        d.var_distance_m2 = 9.f;
+        d.gimbal_pitch_rad = -0.5f;
+        d.gimbal_yaw_rad = 0.01f * static_cast<float>(k);
+        camera_node.publish(d, r.now);
+        for (int ms = 0; ms < 500; ++ms) {
+            camera_node.service(r.now);
+            r.run_ms(1);
+        }
+        hal::CameraDetection got;
+        ASSERT_TRUE(driver.read(got)) << k;
+        EXPECT_EQ(got.timestamp_us, d.timestamp_us);
+        EXPECT_EQ(got.u_px, d.u_px);
+        EXPECT_EQ(got.distance_m, d.distance_m);
+        EXPECT_EQ(got.gimbal_yaw_rad, d.gimbal_yaw_rad);
+        ++received;
+    }
+    EXPECT_EQ(received, 10);
+    EXPECT_EQ(camera_node.published(), 10u);
+    EXPECT_EQ(driver.ignored_sources(), 0u);
+    EXPECT_EQ(driver.overwritten(), 0u);
 }
