@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
 # The whole test suite: installs what is missing, builds the host (tests, SITL, tools), the
 # sanitizer build and every board, then runs CTest. Exit status is CTest's.
+#   scripts/test.sh          everything but the tests labelled "long"
+#   scripts/test.sh --long   those too (HIL flights of single mission parts the full one contains)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+exclude=(-LE long)
+case "${1:-}" in
+  "") ;;
+  --long) exclude=() ;;
+  *) echo "usage: scripts/test.sh [--long]" >&2; exit 2 ;;
+esac
 scripts/install-deps.sh
 
 jobs=${DC_JOBS:-2}
@@ -20,5 +28,5 @@ done
 
 echo "=== test host-asan (unit tests under AddressSanitizer and UBSan)"
 ctest --preset host-asan -L unit -j"$jobs"
-echo "=== test host (everything)"
-ctest --preset host -j"$jobs"
+echo "=== test host (everything${exclude:+ but the long tests})"
+ctest --preset host -j"$jobs" "${exclude[@]}"

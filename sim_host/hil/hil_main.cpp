@@ -141,6 +141,17 @@ int main(int argc, char** argv) {
     r.sim_time_s = v.sim().time_s();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     r.ticks = v.steps();
+    if (failure.empty()) {
+        // The board's own measure of its stack (painted at reset), now that every task has run
+        // through the whole flight.
+        std::string answer = v.ask("board", " bytes\n");
+        unsigned high = 0, size = 0;
+        size_t at = answer.find("main stack: high water ");
+        if (at != std::string::npos && std::sscanf(answer.c_str() + at, "main stack: high water %u of %u", &high, &size) == 2) {
+            r.stack_high_water_bytes = high;
+            r.stack_size_bytes = size;
+        }
+    }
     std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
     return r.success ? 0 : 1;
 }

@@ -158,6 +158,16 @@ void HilVehicle::tick() {
     ++steps_;
 }
 
+std::string HilVehicle::ask(const std::string& line, const std::string& until, double timeout_s) {
+    board_.read_console(0.0);
+    size_t from = board_.console_log().size();
+    board_.type(line);
+    if (!board_.expect(until, timeout_s)) return std::string();
+    const std::string& log = board_.console_log();
+    size_t end = log.find(until, from);
+    return end == std::string::npos ? std::string() : log.substr(from, end + until.size() - from);
+}
+
 void HilVehicle::wait_step_done(uint64_t t_us) {
     auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup_.step_timeout_s);
     for (;;) {

@@ -41,6 +41,9 @@ public:
     // refused by the board's console).
     explicit HilVehicle(const HilSetup& setup);
     void command(const std::string& line) { board_.type(line); }
+    // Types a console line and returns what the board printed in answer, up to and including
+    // `until` (empty when that never came within timeout_s of wall time).
+    std::string ask(const std::string& line, const std::string& until, double timeout_s = 5.0);
     void tick();
 
     const sim::Simulation& sim() const { return *sim_; }

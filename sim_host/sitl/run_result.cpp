@@ -63,6 +63,11 @@ std::string format_summary(const RunResult& r) {
     out += line;
     if (std::isfinite(r.hover_max_error_m)) out += "; hover max error " + metric(r.hover_max_error_m, "m");
     out += "\n";
+    if (r.stack_size_bytes > 0) {
+        std::snprintf(line, sizeof(line), "  board main stack: high water %u of %u bytes after the flight\n",
+                      static_cast<unsigned>(r.stack_high_water_bytes), static_cast<unsigned>(r.stack_size_bytes));
+        out += line;
+    }
     std::snprintf(line, sizeof(line), "  simulated %.1f s in %.2f s wall time: real-time factor %.1f (%llu ticks)\n",
                   r.sim_time_s, r.wall_time_s, r.real_time_factor(), static_cast<unsigned long long>(r.ticks));
     out += line;
@@ -88,6 +93,10 @@ std::string format_json(const RunResult& r) {
     out += ",\"truck_touchdown_offset_m\":" + number(r.truck_touchdown_offset_m, 4);
     out += ",\"tracking_rms_m\":" + number(r.tracking_rms_m, 4);
     out += ",\"hover_max_error_m\":" + number(r.hover_max_error_m, 4);
+    if (r.stack_size_bytes > 0) {
+        out += ",\"stack_high_water_bytes\":" + std::to_string(r.stack_high_water_bytes) +
+               ",\"stack_size_bytes\":" + std::to_string(r.stack_size_bytes);
+    }
     out += ",\"sim_time_s\":" + number(r.sim_time_s) + ",\"wall_time_s\":" + number(r.wall_time_s) +
            ",\"real_time_factor\":" + number(r.real_time_factor(), 2) + ",\"ticks\":" + std::to_string(r.ticks);
     out += "}";

@@ -28,6 +28,9 @@ struct RunResult {
     double truck_touchdown_offset_m = NAN;    // touchdown point to cargo-bed centre, horizontal
     double tracking_rms_m = NAN;              // filtered target estimate vs truck truth
     double hover_max_error_m = NAN;           // hover mission: worst distance from the hold point
+    // HIL: the board's main-stack high-water mark after the flight, and the stack's size (0: not known).
+    uint32_t stack_high_water_bytes = 0;
+    uint32_t stack_size_bytes = 0;
     double sim_time_s = 0;
     double wall_time_s = 0;
     uint64_t ticks = 0;

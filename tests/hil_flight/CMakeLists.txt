@@ -16,9 +16,23 @@ if(DC_QEMU_ARM_FLIGHT)
   set_tests_properties(hil.flight.hover_matches_sitl PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 if(DC_QEMU_ARM_FLIGHT)
-  # The ARM binary finds the platform with the sonar alone and lands on it (measured: 0.080 m from
-  # the centre, 135 s simulated in about 7-15 min of wall time: the longest test of the suite).
-  add_test(NAME hil.flight.sonar_landing
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_mission.sh $<TARGET_FILE:dronecourse-hil> ${DC_MPS2_ELF} sonar_landing)
-  set_tests_properties(hil.flight.sonar_landing PROPERTIES LABELS "hil;long" SKIP_RETURN_CODE 77 TIMEOUT 2400)
+  # The whole course mission flown by the ARM binary (waypoints, sonar-only platform landing,
+  # re-take-off, tracking, following and landing on the truck, the camera's detections arriving
+  # over CAN) with the same trajectory as the SITL's on the same vehicle bus. Measured: every
+  # phase succeeds, platform 0.022 m and cargo bed 0.310 m from their centres, trajectories
+  # within 0.099 m of each other over 192 s; 11 min of wall time (QEMU moves the SLCAN link a
+  # byte at a time): the longest test of the suite.
+  add_test(NAME hil.flight.full_mission_matches_sitl
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil_vs_sitl.py $<TARGET_FILE:dronecourse-hil>
+                   $<TARGET_FILE:dronecourse-sitl> ${DC_MPS2_ELF} full 0.5)
+  # COST: started first, so that the rest of the suite runs beside it.
+  set_tests_properties(hil.flight.full_mission_matches_sitl PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 2700
+                       COST 10000)
+  # Longer tests (label "long", run by `scripts/test.sh --long`): each mission part on its own,
+  # which the full mission above already contains.
+  foreach(mission sonar_landing target_following)
+    add_test(NAME hil.flight.${mission}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_mission.sh $<TARGET_FILE:dronecourse-hil> ${DC_MPS2_ELF} ${mission})
+    set_tests_properties(hil.flight.${mission} PROPERTIES LABELS "hil;long" SKIP_RETURN_CODE 77 TIMEOUT 2400)
+  endforeach()
 endif()

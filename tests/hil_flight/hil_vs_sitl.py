@@ -3,11 +3,13 @@
 flight binary (dronecourse-hil) and in SITL with the same CAN vehicle bus (dronecourse-sitl
 --vehicle-bus), both successfully, and checks that the two true trajectories stay within
 TOLERANCE_M of each other at every common instant. Floating point differs between the Cortex-M4
-and the host build, so the flights are not bit-identical; behaviour must be the same.
+and the host build, so the flights are not bit-identical; behaviour must be the same. The board's
+main-stack high-water mark after the flight (its `board` command) must stay below 75 % of the stack.
 Exit 0 pass, 1 fail, 77 skipped (image not built)."""
 import csv
 import math
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -31,12 +33,22 @@ def main():
             "hil": [hil, "--firmware", elf, "--mission", mission, "--seed", "1", "--log", d + "/hil.csv"] + extra,
             "sitl": [sitl, "--vehicle-bus", "--mission", mission, "--seed", "1", "--log", d + "/sitl.csv"] + extra,
         }
+        stack = None
         for name, cmd in runs.items():
             p = subprocess.run(cmd, capture_output=True, text=True)
             print("%s: exit %d\n%s" % (name, p.returncode, p.stdout.strip()))
             if p.returncode != 0:
                 print(p.stderr)
                 return 1
+            if name == "hil":
+                stack = re.search(r"board main stack: high water (\d+) of (\d+) bytes", p.stdout)
+        if stack is None:
+            print("the HIL summary has no stack high-water line")
+            return 1
+        high, size = int(stack.group(1)), int(stack.group(2))
+        if not 0 < high < size * 3 // 4:
+            print("stack high water %d of %d bytes is outside (0, 75 %%)" % (high, size))
+            return 1
         a, b = load(d + "/hil.csv"), load(d + "/sitl.csv")
     common = sorted(set(a) & set(b))
     if len(common) < 1000:
