@@ -10,6 +10,7 @@
 #include "hal/position_fix.hpp"
 #include "hal/range_finder.hpp"
 #include "hal/serial.hpp"
+#include "hal/telemetry.hpp"
 
 namespace hal {
 
@@ -22,7 +23,7 @@ public:
 };
 
 // Everything the firmware may touch, chosen by a board's main() (or the SITL's). can_status may
-// be null on a board without a CAN network.
+// be null on a board without a CAN network, telemetry on one without a downlink.
 struct Board {
     Clock& clock;
     Serial& console;
@@ -35,6 +36,7 @@ struct Board {
     Gimbal& gimbal;
     IoService& io;
     CanNetworkStatus* can_status;
+    Telemetry* telemetry;
     const char* name = "unnamed board";  // printed in the boot banner
 };
 

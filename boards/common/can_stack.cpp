@@ -10,6 +10,7 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     nav::CyphalNav& nav = nav_.emplace(node, config.nav);
     esc::CyphalMotors& esc = esc_.emplace(node, config.esc);
     camera::CyphalCamera& camera = camera_driver_.emplace(node, config.camera);
+    telemetry::CyphalTelemetry& telemetry = telemetry_driver_.emplace(node, config.telemetry);
     io_.add(node);
     io_.add(sonar);
     io_.add(gimbal);
@@ -20,6 +21,7 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     position_fix_.attach(nav);
     motors_.attach(esc);
     camera_.attach(camera);
+    telemetry_.attach(telemetry);
     status_.attach(node);
 }
 

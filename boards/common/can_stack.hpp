@@ -9,14 +9,15 @@
 #include "drivers/gimbal/cyphal_gimbal.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
+#include "drivers/telemetry/cyphal_telemetry.hpp"
 #include "hal/board.hpp"
 #include "hal/can_bus.hpp"
 
 namespace boards {
 
 // The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and on the
-// node the sonar, gimbal, navigation (IMU + position fix), camera and ESC drivers: everything the
-// board senses or drives crosses the bus, as on a vehicle built from CAN peripherals (and in
+// node the sonar, gimbal, navigation (IMU + position fix), camera and ESC drivers and the
+// telemetry downlink: everything the board senses, drives or reports crosses the bus, as on a vehicle built from CAN peripherals (and in
 // HIL). The Board refers to the slots and to io() from the start; build() creates the drivers
 // from the parameters once they are loaded and attaches them.
 class CanStack {
@@ -27,6 +28,7 @@ public:
     PositionFixSlot& position_fix() { return position_fix_; }
     MotorsSlot& motors() { return motors_; }
     CameraSlot& camera() { return camera_; }
+    TelemetrySlot& telemetry() { return telemetry_; }
     CanStatusSlot& status() { return status_; }
     hal::IoService& io() { return io_; }
 
@@ -42,6 +44,7 @@ private:
     PositionFixSlot position_fix_;
     MotorsSlot motors_;
     CameraSlot camera_;
+    TelemetrySlot telemetry_;
     CanStatusSlot status_;
     // Node first: received transfers reach the drivers before they judge staleness.
     cyphal::IoServiceGroup<4> io_;
@@ -51,6 +54,7 @@ private:
     Late<nav::CyphalNav> nav_;
     Late<esc::CyphalMotors> esc_;
     Late<camera::CyphalCamera> camera_driver_;
+    Late<telemetry::CyphalTelemetry> telemetry_driver_;
 };
 
 }  // namespace boards

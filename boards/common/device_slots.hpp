@@ -9,6 +9,7 @@
 #include "hal/motors.hpp"
 #include "hal/position_fix.hpp"
 #include "hal/range_finder.hpp"
+#include "hal/telemetry.hpp"
 
 namespace boards {
 
@@ -51,6 +52,18 @@ public:
 
 private:
     hal::Camera* device_ = nullptr;
+};
+
+// Sends before attach() go nowhere, as with no downlink.
+class TelemetrySlot : public hal::Telemetry {
+public:
+    void attach(hal::Telemetry& device) { device_ = &device; }
+    void send_target(const hal::TargetTelemetry& estimate, uint64_t now_us) override {
+        if (device_) device_->send_target(estimate, now_us);
+    }
+
+private:
+    hal::Telemetry* device_ = nullptr;
 };
 
 // Commands before attach() go nowhere, as to unplugged ESCs.

@@ -45,6 +45,7 @@ hal::Board board{board_clock,
                  can_stack.gimbal(),
                  can_stack.io(),
                  &can_stack.status(),
+                 &can_stack.telemetry(),
                  "fmuv3"};
 app::FlightApp flight_app(board);
 

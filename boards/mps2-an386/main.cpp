@@ -46,6 +46,7 @@ hal::Board board{board_clock,
                  can_stack.gimbal(),
                  can_stack.io(),
                  &can_stack.status(),
+                 &can_stack.telemetry(),
                  "mps2-an386"};
 app::FlightApp flight_app(board);
 

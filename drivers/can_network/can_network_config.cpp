@@ -22,6 +22,7 @@ const core::ParamDef kVehicleBusParams[] = {
     {"CAN_ESC_RDY_SUBJ", core::ParamType::Int32, 1401, 0, 6143, "", "subject-ID of the ESC readiness"},
     {"CAN_CAM_NODE", core::ParamType::Int32, 23, 0, 127, "", "node-ID of the camera (target detections)"},
     {"CAN_CAM_SUBJ", core::ParamType::Int32, 1310, 0, 6143, "", "subject-ID of dronecourse.vision.Detection"},
+    {"CAN_TGT_EST_SUBJ", core::ParamType::Int32, 1600, 0, 6143, "", "subject-ID of the target-estimate telemetry"},
 };
 const size_t kVehicleBusParamCount = sizeof(kVehicleBusParams) / sizeof(kVehicleBusParams[0]);
 
@@ -46,6 +47,7 @@ CanNetworkConfig read_can_network_config(const core::ParamRegistry& r) {
     get_if_present(r, "CAN_ESC_RDY_SUBJ", c.esc.readiness_subject_id);
     get_if_present(r, "CAN_CAM_NODE", c.camera.source_node_id);
     get_if_present(r, "CAN_CAM_SUBJ", c.camera.subject_id);
+    get_if_present(r, "CAN_TGT_EST_SUBJ", c.telemetry.target_subject_id);
     return c;
 }
 

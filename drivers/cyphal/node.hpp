@@ -22,6 +22,13 @@ struct NodeConfig {
     uint64_t node_lost_timeout_us = 3000000;      // a node silent this long is lost
     uint64_t tx_deadline_us = 500000;             // queued frames older than this are dropped
     uint64_t rate_window_us = 1000000;            // per-port rate measurement window
+
+    // This node-ID with every other setting at its default (simulated peripherals, tests).
+    static NodeConfig with_id(uint8_t id) {
+        NodeConfig c;
+        c.node_id = id;
+        return c;
+    }
 };
 
 // A Cyphal/CAN node on one hal::CanBus, static memory only: fixed tables of subscriptions (each

@@ -74,11 +74,29 @@ size_t FlightStack::add_tasks(core::TaskDef* table, size_t capacity) {
         DC_TASK("sonar_landing",    sonar_landing,    &sonar_landing::SonarLandingModule::update, sonar_landing::SonarLandingModule::kRateHz, 200),
         DC_TASK("following",        following,        &following::TargetFollower::update,         following::TargetFollower::kRateHz,       200),
         DC_TASK("mission",          mission,          &mission::MissionModule::update,            mission::MissionModule::kRateHz,          200),
+        DC_TASK("telemetry",        *this,            &FlightStack::send_telemetry,               10,                                       100),
     };
     const size_t n = sizeof(tasks) / sizeof(tasks[0]);
     if (n > capacity) return 0;
     for (size_t k = 0; k < n; ++k) table[k] = tasks[k];
     return n;
+}
+
+void FlightStack::send_telemetry() {
+    if (board_.telemetry == nullptr) return;
+    const msg::TargetPositionNedFiltered& t = topics_.target_position_ned_filtered.latest();
+    const bool track = t.initialised && t.corrections > 0;
+    if (!track && !telemetry_had_track_) return;  // nothing to tell, and nothing was told
+    telemetry_had_track_ = track;
+    hal::TargetTelemetry e;
+    e.timestamp_us = t.timestamp_us;
+    for (int i = 0; i < 3; ++i) {
+        e.position_m[i] = t.position_m[i];
+        e.velocity_m_s[i] = t.velocity_m_s[i];
+        e.var_position_m2[i] = t.var_position_m2[i];
+    }
+    e.valid = track;
+    board_.telemetry->send_target(e, board_.clock.now_us());
 }
 
 void FlightStack::read_sensors() {

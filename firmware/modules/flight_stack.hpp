@@ -47,6 +47,9 @@ public:
     // after control.
     void read_sensors();
     void write_outputs();
+    // The tracked target to the board's downlink (if it has one), 10 Hz while there is a track
+    // and once more when it is lost.
+    void send_telemetry();
 
     uint32_t sensor_rejects() const { return sensor_rejects_; }
 
@@ -70,6 +73,7 @@ public:
 private:
     mission::DronecourseCommand dronecourse_;
     uint32_t sensor_rejects_ = 0;
+    bool telemetry_had_track_ = false;
 };
 
 }  // namespace modules

@@ -2,16 +2,8 @@
 
 namespace simcan {
 
-namespace {
-cyphal::NodeConfig node_config(uint8_t node_id) {
-    cyphal::NodeConfig c;
-    c.node_id = node_id;
-    return c;
-}
-}  // namespace
-
 SimGimbalNode::SimGimbalNode(hal::CanBus& bus, const SimGimbalNodeConfig& config)
-    : config_(config), node_(bus, node_config(config.node_id)) {
+    : config_(config), node_(bus, cyphal::NodeConfig::with_id(config.node_id)) {
     publication_ = node_.advertise(config.status_subject_id, "dronecourse.gimbal.Status.1.0");
     node_.subscribe(config.command_subject_id, gimbal::Angles::kSize, "dronecourse.gimbal.AngularCommand.1.0",
                     &SimGimbalNode::on_command, this);

@@ -4,16 +4,8 @@
 
 namespace simcan {
 
-namespace {
-cyphal::NodeConfig node_config(uint8_t node_id) {
-    cyphal::NodeConfig c;
-    c.node_id = node_id;
-    return c;
-}
-}  // namespace
-
 SimSonarNode::SimSonarNode(hal::CanBus& bus, const SimSonarNodeConfig& config)
-    : config_(config), node_(bus, node_config(config.node_id)) {
+    : config_(config), node_(bus, cyphal::NodeConfig::with_id(config.node_id)) {
     publication_ = node_.advertise(config.subject_id, "uavcan.si.sample.length.Scalar.1.0");
 }
 

@@ -113,6 +113,12 @@ int main(int argc, char** argv) {
             in.platform_centre_ned = sim.platform_top_centre_ned();
             in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
             in.truck_position_ned = sim.truck().position_ned;
+            in.truck_yaw_rad = sim.truck().yaw_rad;
+            cyphal::TargetEstimate track;
+            if (v.target_estimate(track) && track.valid) {
+                in.tracker_valid = true;
+                in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
+            }
             referee.observe(in);
             if (log) {
                 std::fprintf(log, "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", in.t_s, in.armed ? 1 : 0,

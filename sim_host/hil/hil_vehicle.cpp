@@ -13,6 +13,8 @@
 namespace simhil {
 namespace {
 
+constexpr uint8_t kGroundStationNodeId = 100;
+
 std::string last_lines(const std::string& text, size_t n = 6) {
     size_t pos = text.size();
     for (size_t k = 0; k < n && pos > 0; ++k) pos = text.rfind('\n', pos - 1);
@@ -91,6 +93,8 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
                                                     sonar_node_config(can, setup.sim_config.sonar.rate_hz));
     gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_node_config(can));
     camera_ = std::make_unique<SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
+    ground_ = std::make_unique<GroundStationNode>(bus_->add_endpoint("ground_station"), kGroundStationNodeId,
+                                                  board_node_id_, can.telemetry);
     for (const auto& [name, value] : setup.firmware_sets) {
         if (name == "HIL_TIME_SUBJ") time_subject_ = static_cast<uint16_t>(std::stoi(value));
     }
@@ -130,6 +134,7 @@ void HilVehicle::tick() {
     sonar_->service(now);
     gimbal_->service(now);
     camera_->service(now);
+    ground_->service(now);
 
     // 2. The step's time goes out after its sensors; the wire carries them to the board.
     uint8_t stamp[7];

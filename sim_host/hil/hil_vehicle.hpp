@@ -11,6 +11,7 @@
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
 #include "sim_host/hil/fd_serial.hpp"
+#include "sim_host/hil/ground_station_node.hpp"
 #include "sim_host/hil/qemu_board.hpp"
 #include "sim_host/hil/sim_camera_node.hpp"
 #include "sim_host/hil/sim_esc_node.hpp"
@@ -51,6 +52,8 @@ public:
     const std::string& console_log() const { return board_.console_log(); }
     uint64_t steps() const { return steps_; }
     const simcan::VirtualBus& bus() const { return *bus_; }
+    // The board's latest target estimate, as its telemetry reported it (false: none yet).
+    bool target_estimate(cyphal::TargetEstimate& out) const { return ground_->latest_target(out); }
 
 private:
     void wait_step_done(uint64_t t_us);
@@ -69,6 +72,7 @@ private:
     std::unique_ptr<simcan::SimSonarNode> sonar_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_;
     std::unique_ptr<SimCameraNode> camera_;
+    std::unique_ptr<GroundStationNode> ground_;
     int time_pub_ = -1;
     uint16_t time_subject_ = 1500;
     uint16_t done_subject_ = 1501;

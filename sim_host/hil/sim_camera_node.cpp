@@ -3,18 +3,9 @@
 #include "drivers/cyphal_types/detection.hpp"
 
 namespace simhil {
-namespace {
-
-cyphal::NodeConfig node_config(uint8_t id) {
-    cyphal::NodeConfig c;
-    c.node_id = id;
-    return c;
-}
-
-}  // namespace
 
 SimCameraNode::SimCameraNode(hal::CanBus& bus, const camera::CyphalCameraConfig& subject)
-    : node_(bus, node_config(subject.source_node_id)) {
+    : node_(bus, cyphal::NodeConfig::with_id(subject.source_node_id)) {
     pub_ = node_.advertise(subject.subject_id, "dronecourse.vision.Detection.1.0");
 }
 

@@ -3,19 +3,10 @@
 #include "drivers/cyphal_types/actuator_setpoint.hpp"
 
 namespace simhil {
-namespace {
-
-cyphal::NodeConfig node_config(uint8_t id) {
-    cyphal::NodeConfig c;
-    c.node_id = id;
-    return c;
-}
-
-}  // namespace
 
 SimEscNode::SimEscNode(hal::CanBus& bus, uint8_t node_id, const esc::CyphalMotorsConfig& subjects,
                        uint64_t readiness_timeout_us)
-    : node_(bus, node_config(node_id)), timeout_us_(readiness_timeout_us) {
+    : node_(bus, cyphal::NodeConfig::with_id(node_id)), timeout_us_(readiness_timeout_us) {
     node_.subscribe(subjects.setpoint_subject_id, cyphal::ActuatorSetpoint4::kSize,
                     "reg.udral.service.actuator.common.sp.Vector4.0.1", &SimEscNode::on_setpoint, this);
     node_.subscribe(subjects.readiness_subject_id, 1, "reg.udral.service.common.Readiness.0.1", &SimEscNode::on_readiness,

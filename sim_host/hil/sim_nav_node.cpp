@@ -4,18 +4,9 @@
 #include "drivers/cyphal_types/vector3_sample.hpp"
 
 namespace simhil {
-namespace {
-
-cyphal::NodeConfig node_config(uint8_t id) {
-    cyphal::NodeConfig c;
-    c.node_id = id;
-    return c;
-}
-
-}  // namespace
 
 SimNavNode::SimNavNode(hal::CanBus& bus, const nav::CyphalNavConfig& subjects)
-    : node_(bus, node_config(subjects.source_node_id)) {
+    : node_(bus, cyphal::NodeConfig::with_id(subjects.source_node_id)) {
     // The IMU is what the control loop waits for: it goes out ahead of everything else.
     gyro_pub_ = node_.advertise(subjects.gyro_subject_id, "uavcan.si.sample.angular_velocity.Vector3.1.0",
                                 cyphal::Priority::Fast);

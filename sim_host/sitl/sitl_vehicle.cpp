@@ -79,6 +79,7 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
         nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
         esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);
         camera_driver_ = std::make_unique<camera::CyphalCamera>(*node_, can.camera);
+        telemetry_ = std::make_unique<telemetry::CyphalTelemetry>(*node_, can.telemetry);
         io_.add(*esc_);
     }
 
@@ -94,7 +95,7 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
     hal::Camera& camera = vehicle_bus_ ? static_cast<hal::Camera&>(*camera_driver_) : camera_;
     board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu, fix, motors, camera, *sonar_,
-                                                        *gimbal_, io_, node_.get(), "sitl"});
+                                                        *gimbal_, io_, node_.get(), telemetry_.get(), "sitl"});
     app_ = std::make_unique<app::FlightApp>(*board_);
     app_->params().add(kCyphalParams, kCyphalParamCount);
     app_->params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);

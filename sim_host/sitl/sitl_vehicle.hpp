@@ -13,6 +13,7 @@
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/socketcan/socketcan_bus.hpp"
+#include "drivers/telemetry/cyphal_telemetry.hpp"
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
 #include "sim_host/hil/sim_camera_node.hpp"
@@ -84,6 +85,7 @@ private:
     std::unique_ptr<nav::CyphalNav> nav_;
     std::unique_ptr<esc::CyphalMotors> esc_;
     std::unique_ptr<camera::CyphalCamera> camera_driver_;
+    std::unique_ptr<telemetry::CyphalTelemetry> telemetry_;
     bool vehicle_bus_ = false;
 
     simhal::SimClock clock_;

@@ -47,7 +47,7 @@ struct FakeBoard {
     NullRange range;
     NullGimbal gimbal;
     CountingIo io;
-    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, "test board"};
+    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, nullptr, "test board"};
 
     void advance_us(uint64_t us) { clock.now += us; }
 };

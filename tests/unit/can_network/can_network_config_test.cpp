@@ -46,11 +46,13 @@ TEST(CanNetworkConfig, VehicleBusParametersWhenPresent) {
     r.set("CAN_NAV_NODE", 30);
     r.set("CAN_CAM_NODE", 31);
     r.set("CAN_CAM_SUBJ", 999);
+    r.set("CAN_TGT_EST_SUBJ", 1234);
     can_network::CanNetworkConfig with = can_network::read_can_network_config(r);
     EXPECT_EQ(with.nav.fix_subject_id, 777);
     EXPECT_EQ(with.esc.setpoint_subject_id, 888);
     EXPECT_EQ(with.nav.source_node_id, 30);
     EXPECT_EQ(with.camera.source_node_id, 31);
     EXPECT_EQ(with.camera.subject_id, 999);
+    EXPECT_EQ(with.telemetry.target_subject_id, 1234);
     EXPECT_EQ(without.camera.subject_id, camera::CyphalCameraConfig{}.subject_id);
 }

@@ -7,6 +7,7 @@
 #include "drivers/cyphal_types/detection.hpp"
 #include "drivers/cyphal_types/float16.hpp"
 #include "drivers/cyphal_types/local_fix.hpp"
+#include "drivers/cyphal_types/target_estimate.hpp"
 #include "drivers/cyphal_types/vector3_sample.hpp"
 
 using cyphal::float16_from_float;
@@ -145,4 +146,32 @@ TEST(Detection, BytesAsTheDefinitionLaysThemOut) {
     EXPECT_EQ(back.gimbal_pitch_rad, -1.25f);
     EXPECT_EQ(back.gimbal_yaw_rad, 3.0f);
     EXPECT_EQ(cyphal::serialize(d, b, 32), 0u);  // refuses a short buffer
+}
+
+// Golden bytes from Python's struct module (7-byte uint56, '<fff', '<fff', '<eee', bool byte).
+TEST(TargetEstimate, BytesAsTheDefinitionLaysThemOut) {
+    cyphal::TargetEstimate e;
+    e.timestamp_us = 123456789;
+    e.position_m[0] = 12.5f;
+    e.position_m[1] = -40.25f;
+    e.position_m[2] = -1.5f;
+    e.velocity_m_s[0] = 3.0f;
+    e.velocity_m_s[1] = -0.5f;
+    e.var_position_m2[0] = 0.25f;
+    e.var_position_m2[1] = 4.0f;
+    e.var_position_m2[2] = 1.0f;
+    e.valid = true;
+    uint8_t b[cyphal::TargetEstimate::kSize];
+    ASSERT_EQ(cyphal::serialize(e, b, sizeof b), 38u);
+    const uint8_t expect[38] = {0x15, 0xCD, 0x5B, 0x07, 0x00, 0x00, 0x00, 0x00, 0x00, 0x48, 0x41, 0x00, 0x00,
+                                0x21, 0xC2, 0x00, 0x00, 0xC0, 0xBF, 0x00, 0x00, 0x40, 0x40, 0x00, 0x00, 0x00,
+                                0xBF, 0x00, 0x00, 0x00, 0x00, 0x00, 0x34, 0x00, 0x44, 0x00, 0x3C, 0x01};
+    EXPECT_EQ(std::memcmp(b, expect, sizeof expect), 0);
+    cyphal::TargetEstimate back = cyphal::deserialize_target_estimate(b, sizeof b);
+    EXPECT_EQ(back.timestamp_us, 123456789u);
+    EXPECT_EQ(back.position_m[1], -40.25f);
+    EXPECT_EQ(back.velocity_m_s[1], -0.5f);
+    EXPECT_EQ(back.var_position_m2[1], 4.0f);
+    EXPECT_TRUE(back.valid);
+    EXPECT_FALSE(cyphal::deserialize_target_estimate(b, 37).valid);  // truncated: never trusted
 }

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <vector>
 
 #include "firmware/core/scheduler.hpp"
 #include "firmware/modules/flight_stack.hpp"
@@ -84,7 +85,15 @@ struct BodyBoard {
     struct Io : hal::IoService {
         void service(uint64_t) override {}
     } io;
-    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, "body board"};
+    struct Downlink : hal::Telemetry {
+        std::vector<hal::TargetTelemetry> sent;
+        std::vector<uint64_t> sent_at;
+        void send_target(const hal::TargetTelemetry& e, uint64_t now_us) override {
+            sent.push_back(e);
+            sent_at.push_back(now_us);
+        }
+    } downlink;
+    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, &downlink, "body board"};
 
     BodyBoard() {
         imu.b = fix.b = motors.b = range.b = gimbal.b = this;
@@ -161,4 +170,31 @@ TEST_F(FlightStackTest, GimbalCommandsReachTheBoard) {
     EXPECT_FALSE(console("dronecourse pos 1 2"));
     EXPECT_FALSE(console("dronecourse"));
     EXPECT_TRUE(console("dronecourse gimbal auto"));
+}
+
+// The tracked target leaves on the board's downlink at 10 Hz once there is a track, as the
+// filter holds it; before the first detection nothing is sent.
+TEST_F(FlightStackTest, TrackedTargetGoesOutOnTheDownlinkAtTenHertz) {
+    run_s(1.0f);
+    EXPECT_TRUE(b.downlink.sent.empty());
+    msg::TargetPositionNed det;
+    det.timestamp_us = b.clock.now;
+    det.position_m[0] = 10.f;
+    det.position_m[1] = 20.f;
+    det.position_m[2] = -1.f;
+    det.covariance_m2[0] = det.covariance_m2[4] = det.covariance_m2[8] = 1.f;
+    stack.topics().target_position_ned.publish(det);
+    run_s(1.0f);
+    ASSERT_EQ(b.downlink.sent.size(), 10u);
+    EXPECT_EQ(b.downlink.sent_at[1] - b.downlink.sent_at[0], 100000u);
+    const hal::TargetTelemetry& last = b.downlink.sent.back();
+    const msg::TargetPositionNedFiltered& track = stack.topics().target_position_ned_filtered.latest();
+    EXPECT_TRUE(last.valid);
+    EXPECT_NEAR(last.position_m[0], 10.f, 1e-3f);  // initialised at the detection, no velocity yet
+    EXPECT_NEAR(last.position_m[1], 20.f, 1e-3f);
+    EXPECT_NEAR(last.position_m[2], -1.f, 1e-3f);
+    // The estimate of at most 100 ms ago: without corrections its variance only grows since.
+    EXPECT_LE(b.clock.now - last.timestamp_us, 100000u);
+    EXPECT_GT(last.var_position_m2[0], 1.f);
+    EXPECT_LE(last.var_position_m2[0], track.var_position_m2[0]);
 }

@@ -3,6 +3,8 @@
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
+#include "drivers/telemetry/cyphal_telemetry.hpp"
+#include "sim_host/hil/ground_station_node.hpp"
 #include "sim_host/hil/sim_camera_node.hpp"
 #include "sim_host/hil/sim_esc_node.hpp"
 #include "sim_host/hil/sim_nav_node.hpp"
@@ -116,4 +118,42 @@ TEST(VehicleBus, CameraDetectionsCrossTheBus) {
     EXPECT_EQ(camera_node.published(), 10u);
     EXPECT_EQ(driver.ignored_sources(), 0u);
     EXPECT_EQ(driver.overwritten(), 0u);
+}
+
+// The flight controller's telemetry reaches a listener on the bus (the HIL referee's ground
+// station) as it was sent; the listener ignores the same subject from any other node.
+TEST(VehicleBus, TargetTelemetryReachesTheGroundStation) {
+    TwoNodes r;  // a: flight controller (id 1), b: an impostor (id 22)
+    telemetry::CyphalTelemetryConfig config;
+    telemetry::CyphalTelemetry fc(r.a, config);
+    telemetry::CyphalTelemetry impostor(r.b, config);
+    simhil::GroundStationNode ground(r.bus.add_endpoint("ground"), 100, 1, config);
+    ASSERT_TRUE(fc.advertised());
+    cyphal::TargetEstimate got;
+    EXPECT_FALSE(ground.latest_target(got));
+    hal::TargetTelemetry e;
+    e.timestamp_us = 5000;
+    e.position_m[0] = 49.5f;
+    e.position_m[1] = 109.25f;
+    e.velocity_m_s[1] = 2.0f;
+    e.var_position_m2[2] = 0.5f;
+    e.valid = true;
+    fc.send_target(e, r.now);
+    hal::TargetTelemetry wrong = e;
+    wrong.position_m[0] = -1.f;
+    impostor.send_target(wrong, r.now);
+    for (int ms = 0; ms < 5; ++ms) {
+        ground.service(r.now);
+        r.run_ms(1);
+    }
+    ground.service(r.now);
+    ASSERT_TRUE(ground.latest_target(got));
+    EXPECT_EQ(ground.target_estimates(), 1u);
+    EXPECT_EQ(got.timestamp_us, 5000u);
+    EXPECT_EQ(got.position_m[0], 49.5f);
+    EXPECT_EQ(got.position_m[1], 109.25f);
+    EXPECT_EQ(got.velocity_m_s[1], 2.0f);
+    EXPECT_EQ(got.var_position_m2[2], 0.5f);
+    EXPECT_TRUE(got.valid);
+    EXPECT_EQ(fc.sent(), 1u);
 }

@@ -10,15 +10,10 @@ struct TwoNodes {
     simcan::VirtualBus bus{[this] { return std::uniform_real_distribution<double>(0, 1)(rng); }};
     simcan::VirtualBus::Endpoint& a_port = bus.add_endpoint("a");
     simcan::VirtualBus::Endpoint& b_port = bus.add_endpoint("b");
-    cyphal::Node a{a_port, config(1)};
-    cyphal::Node b{b_port, config(22)};
+    cyphal::Node a{a_port, cyphal::NodeConfig::with_id(1)};
+    cyphal::Node b{b_port, cyphal::NodeConfig::with_id(22)};
     uint64_t now = 0;
 
-    static cyphal::NodeConfig config(uint8_t id) {
-        cyphal::NodeConfig c;
-        c.node_id = id;
-        return c;
-    }
     // Lets the wire carry everything queued, then both nodes handle what arrived.
     void run_ms(int ms) {
         for (int k = 0; k < ms; ++k) {

@@ -1,0 +1,3 @@
+add_library(dc_telemetry STATIC cyphal_telemetry.cpp)
+target_link_libraries(dc_telemetry PUBLIC dc_cyphal_types)
+dc_firmware_target(dc_telemetry)
