@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include <Eigen/Geometry>
+
 #include "sim_host/sitl/sitl_vehicle.hpp"
 
 namespace sitl {
@@ -19,7 +21,7 @@ bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& w
         return false;
     }
     waypoints_ = waypoints;
-    std::fputs("t_s,phase,armed,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_vx,est_vy,est_vz,"
+    std::fputs("t_s,phase,armed,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_vx,est_vy,est_vz,est_roll,est_pitch,est_yaw,"
                "sonar_m,gimbal_pitch,gimbal_yaw,m1,m2,m3,m4,"
                "truck_x,truck_y,truck_z,truck_vx,truck_vy,trk_x,trk_y,trk_z,trk_vx,trk_vy,trk_vz,trk_var_x,"
                "platform_x,platform_y,platform_z",
@@ -29,8 +31,8 @@ bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& w
     return true;
 }
 
-void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, const msg::TargetPositionNedFiltered* trk,
-                   const msg::MissionStatus* status) {
+void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, const msg::VehicleAttitude* att,
+                   const msg::TargetPositionNedFiltered* trk, const msg::MissionStatus* status) {
     if (!file_) return;
     const sim::Simulation& s = v.sim();
     sim::VehicleState st = s.vehicle();
@@ -51,6 +53,15 @@ void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, con
                      e->velocity_m_s[0], e->velocity_m_s[1], e->velocity_m_s[2]);
     } else {
         std::fputs(",,,,,,", file_);
+    }
+    if (att) {
+        // The same Z-Y-X angles as the truth's, from the estimator's quaternion.
+        const Eigen::Matrix3d Re =
+            Eigen::Quaterniond(att->q[0], att->q[1], att->q[2], att->q[3]).normalized().toRotationMatrix();
+        std::fprintf(file_, "%.5f,%.5f,%.5f,", std::atan2(Re(2, 1), Re(2, 2)),
+                     std::asin(std::max(-1.0, std::min(1.0, -Re(2, 0)))), std::atan2(Re(1, 0), Re(0, 0)));
+    } else {
+        std::fputs(",,,", file_);
     }
     std::fprintf(file_, "%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,", sonar.valid ? sonar.distance_m : NAN, s.gimbal_pitch(),
                  s.gimbal_yaw(), m.throttle[0], m.throttle[1], m.throttle[2], m.throttle[3]);

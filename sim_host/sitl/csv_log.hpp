@@ -7,6 +7,7 @@
 
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
+#include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 
 namespace sitl {
@@ -20,7 +21,7 @@ class CsvLog {
 public:
     ~CsvLog();
     bool open(const std::string& path, const std::vector<Eigen::Vector3d>& waypoints, std::string& error);
-    void write(const SitlVehicle& v, const msg::VehicleLocalPosition* estimate,
+    void write(const SitlVehicle& v, const msg::VehicleLocalPosition* estimate, const msg::VehicleAttitude* attitude,
                const msg::TargetPositionNedFiltered* track, const msg::MissionStatus* status);
 
 private:

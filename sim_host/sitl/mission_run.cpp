@@ -141,7 +141,8 @@ RunResult fly(const RunSettings& s) {
 
         if (log) {
             const msg::VehicleLocalPosition* est = core::latest_as<msg::VehicleLocalPosition>(topics, "vehicle_local_position");
-            log->write(v, est, track, status);
+            const msg::VehicleAttitude* att = core::latest_as<msg::VehicleAttitude>(topics, "vehicle_attitude");
+            log->write(v, est, att, track, status);
         }
 
         if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;
