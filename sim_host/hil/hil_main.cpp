@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -23,15 +24,25 @@ int usage_error(const std::string& message) {
     return 2;
 }
 
-const char* start_command(sitl::MissionKind m) {
-    switch (m) {
-        case sitl::MissionKind::Full: return "dronecourse mission";
-        case sitl::MissionKind::Waypoints: return "dronecourse waypoint_navigation";
-        case sitl::MissionKind::SonarLanding: return "dronecourse sonar_landing";
-        case sitl::MissionKind::TargetFollowing: return "dronecourse target_following";
-        case sitl::MissionKind::Hover: return "dronecourse pos 0 0 -5";
+// The board's parameters as its console lists them ("* NAME = VALUE [MIN .. MAX] ..."): the
+// referee judges the waypoints the board flies, whatever --set or a saved store made of them.
+std::map<std::string, double> board_params(simhil::HilVehicle& v, const char* pattern) {
+    std::map<std::string, double> out;
+    std::string listing = v.ask(std::string("param show ") + pattern, "parameters (");
+    size_t at = 0;
+    while (at < listing.size()) {
+        size_t end = listing.find('\n', at);
+        if (end == std::string::npos) end = listing.size();
+        std::string line = listing.substr(at, end - at);
+        at = end + 1;
+        char mark = 0;
+        char name[17] = {};
+        double value = 0;
+        if (std::sscanf(line.c_str(), "%c %16s = %lf", &mark, name, &value) == 3 && (mark == ' ' || mark == '*')) {
+            out[name] = value;
+        }
     }
-    return "";
+    return out;
 }
 
 }  // namespace
@@ -85,10 +96,22 @@ int main(int argc, char** argv) {
     }
     simhil::HilVehicle& v = *vehicle;
 
-    sitl::RefereeConfig rc;
-    rc.waypoints = {{35, 60, -8}, {0, 80, -15}, {-35, 55, -13}};
+    std::map<std::string, double> params = board_params(v, "TRJ_*");
+    for (const auto& kv : board_params(v, "POS_ACCEPT_RAD")) params.insert(kv);
+    const sitl::RefereeConfig rc = sitl::referee_config([&params](const char* name, double& value) {
+        auto it = params.find(name);
+        if (it == params.end()) return false;
+        value = it->second;
+        return true;
+    });
+    const bool needs_waypoints =
+        options.mission == sitl::MissionKind::Full || options.mission == sitl::MissionKind::Waypoints;
+    if (rc.waypoints.empty() && needs_waypoints) {
+        std::fprintf(stderr, "dronecourse-hil: the board listed no waypoint parameters (TRJ_WP*)\n");
+        return 2;
+    }
     sitl::Referee referee(options.mission, rc);
-    v.command(start_command(options.mission));
+    v.command(sitl::start_command(options.mission));
     double limit = options.time_limit_s > 0 ? options.time_limit_s : sitl::default_time_limit_s(options.mission);
     double finish_at = -1;
     bool timed_out = false;
@@ -99,21 +122,7 @@ int main(int argc, char** argv) {
         for (;;) {
             v.tick();
             const sim::Simulation& sim = v.sim();
-            sim::VehicleState truth = sim.vehicle();
-            sim::VehicleContact contact = sim.vehicle_contact();
-            sitl::RefereeInput in;
-            in.t_s = sim.time_s();
-            in.position_ned = truth.position_ned;
-            in.velocity_ned = truth.velocity_ned;
-            in.armed = v.armed();
-            in.touching_ground = contact.ground;
-            in.touching_platform = contact.platform;
-            in.touching_truck_bed = contact.truck_bed;
-            in.touching_truck_cab = contact.truck_cab;
-            in.platform_centre_ned = sim.platform_top_centre_ned();
-            in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
-            in.truck_position_ned = sim.truck().position_ned;
-            in.truck_yaw_rad = sim.truck().yaw_rad;
+            sitl::RefereeInput in = sitl::truth_input(sim, v.armed());
             cyphal::TargetEstimate track;
             if (v.target_estimate(track) && track.valid) {
                 in.tracker_valid = true;
@@ -122,8 +131,8 @@ int main(int argc, char** argv) {
             referee.observe(in);
             if (log) {
                 std::fprintf(log, "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", in.t_s, in.armed ? 1 : 0,
-                             truth.position_ned.x(), truth.position_ned.y(), truth.position_ned.z(),
-                             truth.velocity_ned.x(), truth.velocity_ned.y(), truth.velocity_ned.z());
+                             in.position_ned.x(), in.position_ned.y(), in.position_ned.z(), in.velocity_ned.x(),
+                             in.velocity_ned.y(), in.velocity_ned.z());
             }
             if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = in.t_s + 1.0;
             if (finish_at >= 0 && in.t_s >= finish_at) break;

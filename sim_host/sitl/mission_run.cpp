@@ -13,7 +13,6 @@
 #include "sim_host/sitl/sitl_vehicle.hpp"
 
 namespace sitl {
-namespace {
 
 const char* start_command(MissionKind mission) {
     switch (mission) {
@@ -26,30 +25,47 @@ const char* start_command(MissionKind mission) {
     return "";
 }
 
-// The waypoints the firmware flies, read from its parameters so the referee judges what the
-// user configured.
-std::vector<Eigen::Vector3d> firmware_waypoints(const core::ParamRegistry& p) {
-    std::vector<Eigen::Vector3d> w;
+RefereeConfig referee_config(const ParamLookup& param) {
+    RefereeConfig rc;
     for (int i = 1; i <= 9; ++i) {
-        char name[3][17];
         const char axes[3] = {'X', 'Y', 'Z'};
-        bool found = true;
         Eigen::Vector3d v;
-        for (int a = 0; a < 3; ++a) {
-            std::snprintf(name[a], sizeof(name[a]), "TRJ_WP%d_%c", i, axes[a]);
-            core::ParamHandle h = p.find(name[a]);
-            found = found && h.valid();
-            if (found) v[a] = p.get_float(h);
+        bool found = true;
+        for (int a = 0; a < 3 && found; ++a) {
+            char name[17];
+            std::snprintf(name, sizeof(name), "TRJ_WP%d_%c", i, axes[a]);
+            found = param(name, v[a]);
         }
         if (!found) break;
-        w.push_back(v);
+        rc.waypoints.push_back(v);
     }
-    core::ParamHandle count = p.find("TRJ_WP_COUNT");
-    if (count.valid() && static_cast<size_t>(p.get_int(count)) < w.size()) w.resize(static_cast<size_t>(p.get_int(count)));
-    return w;
+    double count = 0, accept = 0;
+    if (param("TRJ_WP_COUNT", count) && count >= 0 && static_cast<size_t>(count) < rc.waypoints.size()) {
+        rc.waypoints.resize(static_cast<size_t>(count));
+    }
+    if (param("POS_ACCEPT_RAD", accept)) rc.acceptance_radius_m = accept;
+    return rc;
 }
 
-}  // namespace
+RefereeInput truth_input(const sim::Simulation& sim, bool armed) {
+    RefereeInput in;
+    const sim::VehicleState truth = sim.vehicle();
+    const sim::VehicleContact contact = sim.vehicle_contact();
+    in.t_s = sim.time_s();
+    in.position_ned = truth.position_ned;
+    in.velocity_ned = truth.velocity_ned;
+    in.armed = armed;
+    in.touching_ground = contact.ground;
+    in.touching_platform = contact.platform;
+    in.touching_truck_bed = contact.truck_bed;
+    in.touching_truck_cab = contact.truck_cab;
+    in.platform_centre_ned = sim.platform_top_centre_ned();
+    in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
+    in.truck_yaw_rad = sim.truck().yaw_rad;
+    in.truck_position_ned = sim.truck().position_ned;
+    return in;
+}
+
 
 double default_time_limit_s(MissionKind mission) {
     switch (mission) {
@@ -84,10 +100,12 @@ RunResult fly(const RunSettings& s) {
     SitlVehicle& v = *vehicle;
     core::ParamRegistry& params = v.firmware().params();
 
-    RefereeConfig rc;
-    rc.waypoints = firmware_waypoints(params);
-    core::ParamHandle accept = params.find("POS_ACCEPT_RAD");
-    if (accept.valid()) rc.acceptance_radius_m = params.get_float(accept);
+    const RefereeConfig rc = referee_config([&params](const char* name, double& value) {
+        core::ParamHandle h = params.find(name);
+        if (!h.valid()) return false;
+        value = params.get_float(h);
+        return true;
+    });
     Referee referee(s.options.mission, rc);
 
     std::unique_ptr<CsvLog> log;
@@ -116,21 +134,7 @@ RunResult fly(const RunSettings& s) {
             last_phase = status->phase;
         }
 
-        sim::VehicleState truth = sim.vehicle();
-        sim::VehicleContact contact = sim.vehicle_contact();
-        RefereeInput in;
-        in.t_s = t;
-        in.position_ned = truth.position_ned;
-        in.velocity_ned = truth.velocity_ned;
-        in.armed = v.motor_command().armed;
-        in.touching_ground = contact.ground;
-        in.touching_platform = contact.platform;
-        in.touching_truck_bed = contact.truck_bed;
-        in.touching_truck_cab = contact.truck_cab;
-        in.platform_centre_ned = sim.platform_top_centre_ned();
-        in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
-        in.truck_yaw_rad = sim.truck().yaw_rad;
-        in.truck_position_ned = sim.truck().position_ned;
+        RefereeInput in = truth_input(sim, v.motor_command().armed);
         const msg::TargetPositionNedFiltered* track =
             core::latest_as<msg::TargetPositionNedFiltered>(topics, "target_position_ned_filtered");
         if (track && track->initialised && track->corrections > 0) {

@@ -1,13 +1,16 @@
 #pragma once
 #include <cstdio>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "sim_host/sitl/options.hpp"
+#include "sim_host/sitl/referee.hpp"
 #include "sim_host/sitl/run_result.hpp"
 #include "sim_host/world/sim_config.hpp"
+#include "sim_host/world/simulation.hpp"
 
 namespace sitl {
 
@@ -33,5 +36,19 @@ RunResult fly(const RunSettings& settings);
 
 // The default time limit of a mission, in simulated seconds.
 double default_time_limit_s(MissionKind mission);
+
+// The console command that starts a mission.
+const char* start_command(MissionKind mission);
+
+// A firmware parameter's value by name; false when the firmware has no such parameter.
+using ParamLookup = std::function<bool(const char* name, double& value)>;
+
+// What the referee judges against, from the firmware's own parameters (waypoints TRJ_WP*,
+// TRJ_WP_COUNT, POS_ACCEPT_RAD), so that it judges what the user configured.
+RefereeConfig referee_config(const ParamLookup& param);
+
+// The referee's view of one instant: the simulator's truth (no tracker: the caller adds what
+// the firmware reports).
+RefereeInput truth_input(const sim::Simulation& sim, bool armed);
 
 }  // namespace sitl

@@ -16,6 +16,14 @@ if(DC_QEMU_ARM_FLIGHT)
   set_tests_properties(hil.flight.hover_matches_sitl PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 if(DC_QEMU_ARM_FLIGHT)
+  # Parameters typed into the board's console take effect in flight: two waypoints instead of
+  # three, the second moved; the referee reads them back from the board's `param show`.
+  add_test(NAME hil.flight.waypoints_set_over_console
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_mission.sh $<TARGET_FILE:dronecourse-hil> ${DC_MPS2_ELF} waypoints
+                   --expect "2/2 in order" --set TRJ_WP_COUNT=2 --set TRJ_WP2_X=10)
+  set_tests_properties(hil.flight.waypoints_set_over_console PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 900)
+endif()
+if(DC_QEMU_ARM_FLIGHT)
   # The whole course mission flown by the ARM binary (waypoints, sonar-only platform landing,
   # re-take-off, tracking, following and landing on the truck, the camera's detections arriving
   # over CAN) with the same trajectory as the SITL's on the same vehicle bus. Measured: every
