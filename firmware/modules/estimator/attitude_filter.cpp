@@ -18,7 +18,6 @@ void AttitudeFilter::reset(const Eigen::Vector3f& accel_body, float yaw_rad) {
          Eigen::AngleAxisf(roll, Eigen::Vector3f::UnitX());
     q_.normalize();
     bias_.setZero();
-    lag_primed_ = false;
     initialised_ = true;
 }
 
@@ -29,18 +28,10 @@ void AttitudeFilter::update(const Eigen::Vector3f& gyro, const Eigen::Vector3f& 
     const float norm = accel.norm();
     // Trust the accelerometer only near 1 g of specific force difference from the reference.
     const Eigen::Vector3f f_ned_expected = accel_ned - Eigen::Vector3f(0.f, 0.f, kGravity);
-    const Eigen::Vector3f f_ned = q_ * accel;
-    if (!lag_primed_) {
-        lagged_f_ned_[0] = lagged_f_ned_[1] = f_ned;
-        lag_primed_ = true;
-    }
-    lagged_f_ned_[0] += (dt / (config_.reference_tau_s + dt)) * (f_ned - lagged_f_ned_[0]);
-    lagged_f_ned_[1] += (dt / (config_.reference_delay_s + dt)) * (lagged_f_ned_[0] - lagged_f_ned_[1]);
-    const Eigen::Vector3f& measured_ned = lagged_f_ned_[1];
-    if (norm > 0.3f * kGravity && norm < 3.f * kGravity && f_ned_expected.norm() > 0.3f * kGravity &&
-        measured_ned.norm() > 0.3f * kGravity) {
-        // Both directions in NED, rotated into the body: measured x expected, as a body rate.
-        correction = q_.conjugate() * measured_ned.normalized().cross(f_ned_expected.normalized());
+    if (norm > 0.3f * kGravity && norm < 3.f * kGravity && f_ned_expected.norm() > 0.3f * kGravity) {
+        const Eigen::Vector3f measured = accel / norm;
+        const Eigen::Vector3f expected = q_.conjugate() * f_ned_expected.normalized();
+        correction = measured.cross(expected);
         bias_ -= config_.ki * correction * dt;
         bias_ = bias_.cwiseMax(-config_.max_bias).cwiseMin(config_.max_bias);
     }

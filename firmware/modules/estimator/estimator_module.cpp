@@ -44,12 +44,11 @@ void EstimatorModule::update() {
         if (fix.valid && p.allFinite()) {
             position_filter_.correct(p, v, v.allFinite());
             // The attitude filter's acceleration reference must not come from the accelerometer it
-            // corrects: differentiate the fix's own velocity, low-passed with the time constant
-            // the filter expects (it lags its accelerometer reading the same way).
+            // corrects: differentiate the fix's own velocity, low-passed (0.5 s).
             if (v.allFinite() && last_fix_us_ != 0 && fix.timestamp_us > last_fix_us_) {
                 const float dtf = static_cast<float>(fix.timestamp_us - last_fix_us_) * 1e-6f;
                 if (dtf < 1.f) {
-                    const float alpha = dtf / (AttitudeFilter::Config{}.reference_tau_s + dtf);
+                    const float alpha = dtf / (0.5f + dtf);
                     fix_accel_ += alpha * ((v - last_fix_v_) / dtf - fix_accel_);
                 }
             }

@@ -35,8 +35,6 @@ TEST(AttitudeFilter, LearnsGyroBiasAndTracksManoeuvringAttitude) {
     const Eigen::Vector3f bias(0.02f, -0.015f, 0.01f);
     AttitudeFilter f;
     AttitudeFilter::Config cfg;
-    cfg.reference_tau_s = 0.f;  // this reference is the true, instantaneous acceleration
-    cfg.reference_delay_s = 0.f;
     f.configure(cfg);
     Eigen::Quaternionf q = Eigen::Quaternionf::Identity();
     f.reset(specific_force(q, Eigen::Vector3f::Zero()), 0.f);
@@ -56,48 +54,6 @@ TEST(AttitudeFilter, LearnsGyroBiasAndTracksManoeuvringAttitude) {
     }
     EXPECT_LT((f.gyro_bias() - bias).norm(), 0.003f);
     EXPECT_LT(worst_late, 0.0175f);
-}
-
-// A hard banked turn (roll 0 -> 0.6 rad in 0.5 s, held 2 s, back), level, so the vehicle
-// accelerates sideways at g tan(roll). The reference acceleration is what the estimator module
-// makes of 10 Hz fix velocities: differenced, low-passed (0.5 s), held between fixes. Brought
-// through the same lag, the accelerometer agrees with it and the attitude stays within 0.03 rad;
-// compared as it is, the lagging reference pulls the attitude by more than 0.1 rad.
-TEST(AttitudeFilter, LaggingAccelerationReferenceDoesNotTiltTheAttitude) {
-    auto roll_at = [](float t) {
-        auto ramp = [](float x) { return std::fmin(1.f, std::fmax(0.f, x)); };
-        return 0.6f * (ramp((t - 1.f) / 0.5f) - ramp((t - 3.5f) / 0.5f));
-    };
-    auto worst_error = [&](const AttitudeFilter::Config& cfg) {
-        AttitudeFilter f;
-        f.configure(cfg);
-        f.reset(specific_force(Eigen::Quaternionf::Identity(), Eigen::Vector3f::Zero()), 0.f);
-        const float dt = 0.004f;
-        Eigen::Vector3f v = Eigen::Vector3f::Zero(), last_fix_v = Eigen::Vector3f::Zero();
-        Eigen::Vector3f reference = Eigen::Vector3f::Zero();
-        float worst = 0.f;
-        for (int k = 1; k <= 250 * 6; ++k) {
-            const float t = k * dt;
-            const float roll = roll_at(t);
-            const float roll_rate = (roll_at(t) - roll_at(t - dt)) / dt;
-            const Eigen::Quaternionf q(Eigen::AngleAxisf(roll, Eigen::Vector3f::UnitX()));
-            const Eigen::Vector3f a_ned(0.f, kG * std::tan(roll), 0.f);
-            v += a_ned * dt;
-            if (k % 25 == 0) {  // a 10 Hz fix
-                reference += (0.1f / (0.5f + 0.1f)) * ((v - last_fix_v) / 0.1f - reference);
-                last_fix_v = v;
-            }
-            f.update(Eigen::Vector3f(roll_rate, 0.f, 0.f), specific_force(q, a_ned), reference, dt);
-            worst = std::fmax(worst, f.attitude().angularDistance(q));
-        }
-        return worst;
-    };
-    const AttitudeFilter::Config matched;  // defaults: the estimator module's reference
-    AttitudeFilter::Config unmatched;
-    unmatched.reference_tau_s = 0.f;
-    unmatched.reference_delay_s = 0.f;
-    EXPECT_LT(worst_error(matched), 0.03f);
-    EXPECT_GT(worst_error(unmatched), 0.1f);
 }
 
 // Position and velocity from a noisy 10 Hz fix and 250 Hz acceleration with a bias: the estimate
