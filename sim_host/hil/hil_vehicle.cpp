@@ -188,11 +188,13 @@ void HilVehicle::wait_step_done(uint64_t t_us) {
             }
         }
         board_.read_console(0.0);
-        if (std::chrono::steady_clock::now() >= deadline || !board_.running()) {
+        // Whether QEMU still runs (a waitpid) is asked only when the link went quiet: it sends
+        // a byte at a time, and asking on every byte cost a system call per byte.
+        const bool quiet = !link_->wait_readable(5);
+        if (std::chrono::steady_clock::now() >= deadline || (quiet && !board_.running())) {
             throw std::runtime_error("the board stopped answering at t = " + std::to_string(t_us * 1e-6) +
                                      " s: " + last_lines(board_.console_log()));
         }
-        link_->wait_readable(5);
     }
 }
 

@@ -10,16 +10,7 @@ SimCameraNode::SimCameraNode(hal::CanBus& bus, const camera::CyphalCameraConfig&
 }
 
 void SimCameraNode::publish(const hal::CameraDetection& d, uint64_t now_us) {
-    cyphal::Detection m;
-    m.timestamp_us = d.timestamp_us;
-    m.u_px = d.u_px;
-    m.v_px = d.v_px;
-    m.distance_m = d.distance_m;
-    m.var_u_px2 = d.var_u_px2;
-    m.var_v_px2 = d.var_v_px2;
-    m.var_distance_m2 = d.var_distance_m2;
-    m.gimbal_pitch_rad = d.gimbal_pitch_rad;
-    m.gimbal_yaw_rad = d.gimbal_yaw_rad;
+    const cyphal::Detection m = camera::to_message(d);
     uint8_t buf[cyphal::Detection::kSize];
     if (node_.publish(pub_, buf, cyphal::serialize(m, buf, sizeof buf), now_us)) ++published_;
 }

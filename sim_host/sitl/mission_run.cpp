@@ -116,7 +116,8 @@ RunResult fly(const RunSettings& s) {
     }
 
     double limit = s.options.time_limit_s > 0 ? s.options.time_limit_s : default_time_limit_s(s.options.mission);
-    const core::TopicList& topics = v.firmware().topics();
+    // The firmware's own topics, typed: no lookup by name on every tick.
+    const modules::FlightTopics& topics = v.firmware().stack().topics();
     if (!s.options.console) v.command(start_command(s.options.mission));
 
     auto wall_start = std::chrono::steady_clock::now();
@@ -128,25 +129,22 @@ RunResult fly(const RunSettings& s) {
         const sim::Simulation& sim = v.sim();
         double t = sim.time_s();
 
-        const msg::MissionStatus* status = core::latest_as<msg::MissionStatus>(topics, "mission_status");
-        if (status && status->phase != last_phase) {
-            if (s.progress) std::fprintf(s.progress, "[%7.1f s] phase %s\n", t, msg::phase_name(status->phase));
-            last_phase = status->phase;
+        const msg::MissionStatus& status = topics.mission_status.latest();
+        if (status.phase != last_phase) {
+            if (s.progress) std::fprintf(s.progress, "[%7.1f s] phase %s\n", t, msg::phase_name(status.phase));
+            last_phase = status.phase;
         }
 
         RefereeInput in = truth_input(sim, v.motor_command().armed);
-        const msg::TargetPositionNedFiltered* track =
-            core::latest_as<msg::TargetPositionNedFiltered>(topics, "target_position_ned_filtered");
-        if (track && track->initialised && track->corrections > 0) {
+        const msg::TargetPositionNedFiltered& track = topics.target_position_ned_filtered.latest();
+        if (track.initialised && track.corrections > 0) {
             in.tracker_valid = true;
-            in.tracker_position_ned = Eigen::Vector3d(track->position_m[0], track->position_m[1], track->position_m[2]);
+            in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
         }
         referee.observe(in);
 
         if (log) {
-            const msg::VehicleLocalPosition* est = core::latest_as<msg::VehicleLocalPosition>(topics, "vehicle_local_position");
-            const msg::VehicleAttitude* att = core::latest_as<msg::VehicleAttitude>(topics, "vehicle_attitude");
-            log->write(v, est, att, track, status);
+            log->write(v, &topics.vehicle_local_position.latest(), &topics.vehicle_attitude.latest(), &track, &status);
         }
 
         if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;
