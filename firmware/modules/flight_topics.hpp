@@ -4,6 +4,7 @@
 #include "firmware/msg/actuator_outputs.hpp"
 #include "firmware/msg/attitude_setpoint.hpp"
 #include "firmware/msg/distance_sensor.hpp"
+#include "firmware/msg/estimator_status.hpp"
 #include "firmware/msg/gimbal_command.hpp"
 #include "firmware/msg/gimbal_request.hpp"
 #include "firmware/msg/gimbal_status.hpp"
@@ -14,6 +15,7 @@
 #include "firmware/msg/position_setpoint.hpp"
 #include "firmware/msg/rates_setpoint.hpp"
 #include "firmware/msg/sensor_imu.hpp"
+#include "firmware/msg/sensor_mag.hpp"
 #include "firmware/msg/sensor_position_fix.hpp"
 #include "firmware/msg/target_position_image.hpp"
 #include "firmware/msg/target_position_ned.hpp"
@@ -33,12 +35,14 @@ struct FlightTopics {
     // Sensors, published by the application from the board's HAL.
     core::Topic<msg::SensorImu> sensor_imu{"sensor_imu"};
     core::Topic<msg::SensorPositionFix> sensor_position_fix{"sensor_position_fix"};
+    core::Topic<msg::SensorMag> sensor_mag{"sensor_mag"};
     core::Topic<msg::DistanceSensor> distance_sensor{"distance_sensor"};
     core::Topic<msg::TargetPositionImage> target_position_image{"target_position_image"};
     core::Topic<msg::GimbalStatus> gimbal_status{"gimbal_status"};
     // Estimation and control.
     core::Topic<msg::VehicleAttitude> vehicle_attitude{"vehicle_attitude"};
     core::Topic<msg::VehicleLocalPosition> vehicle_local_position{"vehicle_local_position"};
+    core::Topic<msg::EstimatorStatus> estimator_status{"estimator_status"};
     core::Topic<msg::VehicleLandDetected> vehicle_land_detected{"vehicle_land_detected"};
     core::Topic<msg::VehicleCommand, 8> vehicle_command{"vehicle_command"};
     core::Topic<msg::VehicleStatus> vehicle_status{"vehicle_status"};
@@ -63,8 +67,8 @@ struct FlightTopics {
 
     // Joins every topic to the list `listener` walks.
     void add_to(core::TopicList& list) {
-        core::TopicBase* all[] = {&sensor_imu, &sensor_position_fix, &distance_sensor, &target_position_image,
-                                  &gimbal_status, &vehicle_attitude, &vehicle_local_position,
+        core::TopicBase* all[] = {&sensor_imu, &sensor_position_fix, &sensor_mag, &distance_sensor, &target_position_image,
+                                  &gimbal_status, &vehicle_attitude, &vehicle_local_position, &estimator_status,
                                   &vehicle_land_detected, &vehicle_command, &vehicle_status, &position_setpoint,
                                   &position_control_status, &velocity_setpoint, &attitude_setpoint, &rates_setpoint,
                                   &actuator_controls, &actuator_outputs, &target_position_ned,
