@@ -8,8 +8,10 @@ namespace modules {
 
 FlightStack::FlightStack(hal::Board& board, core::ParamRegistry& params)
     : board_(board),
-      estimator(topics_.sensor_imu, topics_.sensor_position_fix, topics_.vehicle_attitude,
-                topics_.vehicle_local_position, params, board.clock),
+      estimator(estimator::EstimatorModule::Topics{topics_.sensor_imu, topics_.sensor_position_fix,
+                                                   topics_.sensor_mag, topics_.vehicle_attitude,
+                                                   topics_.vehicle_local_position, topics_.estimator_status},
+                params, board.clock),
       control(control::ControlModule::Topics{topics_.vehicle_command, topics_.velocity_setpoint,
                                              topics_.vehicle_local_position, topics_.vehicle_attitude,
                                              topics_.vehicle_land_detected, topics_.vehicle_status,

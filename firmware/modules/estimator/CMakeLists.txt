@@ -1,4 +1,4 @@
-add_library(dc_estimator_algo STATIC attitude_filter.cpp position_filter.cpp)
+add_library(dc_estimator_algo STATIC nav_filter.cpp nav_estimator.cpp)
 target_link_libraries(dc_estimator_algo PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_estimator_algo)
 

@@ -1,1 +1,1 @@
-dc_add_test(test_estimator SOURCES estimator_test.cpp LIBS dc_estimator_algo)
+dc_add_test(test_estimator SOURCES nav_filter_test.cpp LIBS dc_estimator_algo)

@@ -1,0 +1,255 @@
+#include "firmware/modules/estimator/nav_estimator.hpp"
+
+#include <cmath>
+
+namespace estimator {
+
+namespace {
+
+void store_block(const NavFilter::Matrix& P, int i, float out[6]) {
+    out[0] = P(i, i);
+    out[1] = P(i, i + 1);
+    out[2] = P(i, i + 2);
+    out[3] = P(i + 1, i + 1);
+    out[4] = P(i + 1, i + 2);
+    out[5] = P(i + 2, i + 2);
+}
+
+void store_diag(const NavFilter::Matrix& P, int i, float out[3]) {
+    for (int k = 0; k < 3; ++k) out[k] = P(i + k, i + k);
+}
+
+void store_vec(const Eigen::Vector3f& v, float out[3]) {
+    for (int k = 0; k < 3; ++k) out[k] = v(k);
+}
+
+// Roll and pitch from a specific force at rest, yaw zero: at rest f = R^T (0, 0, -g), so "down"
+// seen in the body is d = -f/|f| = (-sin(pitch), sin(roll) cos(pitch), cos(roll) cos(pitch)).
+Eigen::Quaternionf tilt_from_accel(const Eigen::Vector3f& f) {
+    const Eigen::Vector3f d = -f.normalized();
+    const float roll = std::atan2(d.y(), d.z());
+    const float pitch = std::asin(std::fmax(-1.f, std::fmin(1.f, -d.x())));
+    return (Eigen::AngleAxisf(pitch, Eigen::Vector3f::UnitY()) * Eigen::AngleAxisf(roll, Eigen::Vector3f::UnitX()))
+        .normalized();
+}
+
+}  // namespace
+
+void NavEstimator::configure(const NavEstimatorConfig& c) {
+    config_ = c;
+    filter_.configure(c.filter);
+}
+
+void NavEstimator::add_fix(const FixMeasurement& m) { fixes_.push(m); }
+
+void NavEstimator::add_mag(const MagMeasurement& m) {
+    if (config_.use_mag) mags_.push(m);
+}
+
+void NavEstimator::add_imu(uint64_t time_us, const Eigen::Vector3f& gyro, const Eigen::Vector3f& accel, float dt) {
+    if (!tilt_aligned_) {
+        align(accel, dt, time_us);
+        return;
+    }
+    ImuDelta d;
+    d.time_us = time_us;
+    d.dt = dt;
+    d.delta_angle = gyro * dt;
+    d.delta_velocity = accel * dt;
+    imu_.push(d);
+    if (advance_horizon(time_us)) {
+        repredict_output();
+    } else {
+        propagate(output_, d);
+    }
+    if (!mag_used_ && !yaw_aligned_) {
+        // Without a heading reference, yaw becomes observable through the fix's velocity once
+        // the vehicle accelerates horizontally; it counts as aligned when its variance says so.
+        const float sd = config_.yaw_aligned_sd;
+        yaw_aligned_ = filter_.covariance()(NavFilter::kAtt + 2, NavFilter::kAtt + 2) < sd * sd;
+    }
+    const NavState& h = filter_.state();
+    rates_ = gyro - h.gyro_bias;
+    accel_ned_ = output_.q * (accel - h.accel_bias) + Eigen::Vector3f(0.f, 0.f, kGravity);
+}
+
+void NavEstimator::align(const Eigen::Vector3f& accel, float dt, uint64_t time_us) {
+    accel_sum_ += accel;
+    ++align_samples_;
+    align_elapsed_ += dt;
+    output_.q = tilt_from_accel(accel_sum_);
+    output_.time_us = time_us;
+    rates_.setZero();
+    accel_ned_.setZero();
+    if (align_elapsed_ < config_.align_time_s) return;
+    NavState s;
+    s.time_us = time_us;
+    s.q = output_.q;
+    filter_.reset(s, 0.f, false);
+    // The newest magnetometer sample, if any arrived during alignment, gives the heading.
+    if (!mags_.empty()) {
+        const float r = config_.heading_noise_rad * config_.heading_noise_rad;
+        filter_.reset_yaw(filter_.heading_innovation(mags_.back().field, config_.declination_rad), r);
+        mags_.clear();
+        yaw_aligned_ = mag_used_ = true;
+    }
+    output_ = filter_.state();
+    imu_.clear();
+    tilt_aligned_ = true;
+}
+
+bool NavEstimator::advance_horizon(uint64_t newest_us) {
+    const uint64_t delay_us = static_cast<uint64_t>(std::fmax(0.f, config_.fix_delay_s) * 1e6f + 0.5f);
+    const uint64_t horizon_us = newest_us > delay_us ? newest_us - delay_us : 0;
+    bool changed = false;
+    // A full history means the delay is longer than it holds: the horizon is as late as it can be.
+    while (!imu_.empty() && (imu_.front().time_us <= horizon_us || imu_.full())) {
+        filter_.predict(imu_.front());
+        imu_.pop();
+        const uint64_t t = filter_.state().time_us;
+        while (!fixes_.empty() && fixes_.front().time_us <= t) {
+            fuse_fix(fixes_.front());
+            fixes_.pop();
+            changed = true;
+        }
+        while (!mags_.empty() && mags_.front().time_us <= t) {
+            fuse_mag(mags_.front());
+            mags_.pop();
+            changed = true;
+        }
+    }
+    return changed;
+}
+
+void NavEstimator::repredict_output() {
+    output_ = filter_.state();
+    for (size_t i = 0; i < imu_.size(); ++i) propagate(output_, imu_[i]);
+}
+
+void NavEstimator::fuse_fix(const FixMeasurement& m) {
+    const float pos_sd = std::fmax(m.position_sd, config_.pos_noise_m);
+    const float vel_sd = std::fmax(m.velocity_sd, config_.vel_noise_m_s);
+    if (!have_fix_) {
+        // The first fix places the vehicle; there is nothing yet to gate it against.
+        filter_.reset_position(m.position, pos_sd * pos_sd);
+        if (m.has_velocity) filter_.reset_velocity(m.velocity, vel_sd * vel_sd);
+        have_fix_ = true;
+        return;
+    }
+    fuse_group(pos_, false, m.position, pos_sd * pos_sd, m.time_us);
+    if (m.has_velocity) fuse_group(vel_, true, m.velocity, vel_sd * vel_sd, m.time_us);
+}
+
+void NavEstimator::fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z, float r, uint64_t time_us) {
+    // The three axes pass or fail the gate together (tested on the covariance before any of
+    // them is fused), so a jump is rejected whole rather than half-fused.
+    filter_.flush_covariance();
+    const int base = velocity ? NavFilter::kVel : NavFilter::kPos;
+    const Eigen::Vector3f& x = velocity ? filter_.state().velocity : filter_.state().position;
+    const float gate = velocity ? config_.vel_gate : config_.pos_gate;
+    g.innovation = z - x;
+    g.test_ratio = 0.f;
+    g.nis = 0.f;
+    for (int k = 0; k < 3; ++k) {
+        const float s = filter_.covariance()(base + k, base + k) + r;
+        const float y2 = g.innovation(k) * g.innovation(k);
+        g.nis += y2 / s;
+        g.test_ratio = std::fmax(g.test_ratio, y2 / (gate * gate * s));
+    }
+    if (g.test_ratio > 1.f) {
+        ++g.rejected;
+        if (!g.rejecting) g.rejecting_since_us = time_us;
+        g.rejecting = true;
+        if (time_us - g.rejecting_since_us >= static_cast<uint64_t>(config_.reset_timeout_s * 1e6f)) {
+            if (velocity) {
+                filter_.reset_velocity(z, r);
+            } else {
+                filter_.reset_position(z, r);
+            }
+            ++g.resets;
+            g.rejecting = false;
+        }
+        return;
+    }
+    for (int k = 0; k < 3; ++k) {
+        if (velocity) {
+            filter_.fuse_velocity(k, z(k), r, 0.f);
+        } else {
+            filter_.fuse_position(k, z(k), r, 0.f);
+        }
+    }
+    ++g.fused;
+    g.rejecting = false;
+}
+
+void NavEstimator::fuse_mag(const MagMeasurement& m) {
+    const float r = config_.heading_noise_rad * config_.heading_noise_rad;
+    if (!mag_used_) {
+        // The first heading reference after alignment without one: take its heading outright.
+        filter_.reset_yaw(filter_.heading_innovation(m.field, config_.declination_rad), r);
+        yaw_aligned_ = mag_used_ = true;
+        return;
+    }
+    const FusionResult res = filter_.fuse_heading(m.field, config_.declination_rad, r, config_.heading_gate);
+    if (!(res.variance > 0.f)) return;  // field vertical or unusable: nothing measured
+    hdg_.innovation.setZero();
+    hdg_.innovation.x() = res.innovation;
+    hdg_.test_ratio = res.test_ratio;
+    hdg_.nis = res.innovation * res.innovation / res.variance;
+    if (res.fused) {
+        ++hdg_.fused;
+        hdg_.rejecting = false;
+        return;
+    }
+    ++hdg_.rejected;
+    if (!hdg_.rejecting) hdg_.rejecting_since_us = m.time_us;
+    hdg_.rejecting = true;
+    if (m.time_us - hdg_.rejecting_since_us >= static_cast<uint64_t>(config_.reset_timeout_s * 1e6f)) {
+        filter_.reset_yaw(res.innovation, r);
+        ++hdg_.resets;
+        hdg_.rejecting = false;
+    }
+}
+
+void NavEstimator::fill_status(msg::EstimatorStatus& s) const {
+    const NavState& h = filter_.state();
+    const NavFilter::Matrix& P = filter_.covariance();
+    s.horizon_time_us = h.time_us;
+    s.horizon_q[0] = h.q.w();
+    s.horizon_q[1] = h.q.x();
+    s.horizon_q[2] = h.q.y();
+    s.horizon_q[3] = h.q.z();
+    store_vec(h.velocity, s.horizon_velocity_m_s);
+    store_vec(h.position, s.horizon_position_m);
+    store_block(P, NavFilter::kAtt, s.cov_attitude);
+    store_block(P, NavFilter::kVel, s.cov_velocity);
+    store_block(P, NavFilter::kPos, s.cov_position);
+    store_diag(P, NavFilter::kGyroBias, s.var_gyro_bias);
+    store_diag(P, NavFilter::kAccelBias, s.var_accel_bias);
+    store_vec(h.gyro_bias, s.gyro_bias_rad_s);
+    store_vec(h.accel_bias, s.accel_bias_m_s2);
+    store_vec(pos_.innovation, s.innov_position_m);
+    store_vec(vel_.innovation, s.innov_velocity_m_s);
+    s.innov_heading_rad = hdg_.innovation.x();
+    s.test_ratio_position = pos_.test_ratio;
+    s.test_ratio_velocity = vel_.test_ratio;
+    s.test_ratio_heading = hdg_.test_ratio;
+    s.nis_position = pos_.nis;
+    s.nis_velocity = vel_.nis;
+    s.nis_heading = hdg_.nis;
+    s.fused_position = pos_.fused;
+    s.fused_velocity = vel_.fused;
+    s.fused_heading = hdg_.fused;
+    s.rejected_position = pos_.rejected;
+    s.rejected_velocity = vel_.rejected;
+    s.rejected_heading = hdg_.rejected;
+    s.resets_position = pos_.resets;
+    s.resets_velocity = vel_.resets;
+    s.resets_heading = hdg_.resets;
+    s.tilt_aligned = tilt_aligned_;
+    s.yaw_aligned = yaw_aligned_;
+    s.mag_used = mag_used_;
+    s.healthy = tilt_aligned_ && yaw_aligned_ && have_fix_ && !pos_.rejecting && !vel_.rejecting;
+}
+
+}  // namespace estimator

@@ -1,0 +1,110 @@
+#pragma once
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "firmware/core/ring_buffer.hpp"
+#include "firmware/modules/estimator/nav_filter.hpp"
+#include "firmware/msg/estimator_status.hpp"
+
+namespace estimator {
+
+struct NavEstimatorConfig {
+    NavFilterConfig filter;
+    float fix_delay_s = 0.1f;      // the fix's age when it arrives: the fusion horizon's delay
+    float pos_noise_m = 0.05f;     // floors under the fix's own reported standard deviations
+    float vel_noise_m_s = 0.05f;
+    float heading_noise_rad = 0.05f;
+    float declination_rad = 0.f;   // of the Earth's field at the flying site
+    float pos_gate = 5.f;          // standard deviations
+    float vel_gate = 5.f;
+    float heading_gate = 5.f;
+    float reset_timeout_s = 5.f;   // a measurement rejected this long resets its state group
+    float align_time_s = 0.2f;     // accelerometer averaged this long at start for roll and pitch
+    float yaw_aligned_sd = 0.1f;   // without a magnetometer: yaw counts as aligned below this
+    bool use_mag = true;
+};
+
+struct FixMeasurement {
+    uint64_t time_us = 0;  // when it was measured
+    Eigen::Vector3f position = Eigen::Vector3f::Zero();
+    Eigen::Vector3f velocity = Eigen::Vector3f::Zero();
+    float position_sd = 0.f;
+    float velocity_sd = 0.f;
+    bool has_velocity = false;
+};
+
+struct MagMeasurement {
+    uint64_t time_us = 0;
+    Eigen::Vector3f field = Eigen::Vector3f::Zero();  // body FRD, calibration offsets removed
+};
+
+// The navigation filter behind a delayed fusion horizon, as PX4's EKF2 runs it: IMU deltas wait
+// in a buffer as long as the position fix is late (fix_delay_s), the filter advances on the
+// oldest ones and fuses each measurement at the instant it was measured, and an output
+// predictor brings the horizon state forward to now by integrating the newer deltas again (only
+// after a fusion changed the horizon; otherwise it advances by the newest delta alone, which
+// gives the same numbers). Before the first fix, and during alignment, it says so.
+class NavEstimator {
+public:
+    static constexpr size_t kImuHistory = 96;  // 384 ms at 250 Hz: covers EST_FIX_DELAY's range
+
+    // Innovation bookkeeping, per group: position, velocity, heading.
+    struct Group {
+        Eigen::Vector3f innovation = Eigen::Vector3f::Zero();
+        float test_ratio = 0.f;
+        float nis = 0.f;
+        uint32_t fused = 0;
+        uint32_t rejected = 0;
+        uint32_t resets = 0;
+        uint64_t rejecting_since_us = 0;
+        bool rejecting = false;  // the last one was rejected
+    };
+
+    void configure(const NavEstimatorConfig& c);
+    void add_fix(const FixMeasurement& m);
+    void add_mag(const MagMeasurement& m);
+    // One IMU sample: mean rate (rad/s) and mean specific force (m/s^2) over dt ending at time_us.
+    void add_imu(uint64_t time_us, const Eigen::Vector3f& gyro, const Eigen::Vector3f& accel, float dt);
+
+    const NavState& output() const { return output_; }
+    const Eigen::Vector3f& rates() const { return rates_; }
+    const Eigen::Vector3f& acceleration_ned() const { return accel_ned_; }
+    bool tilt_aligned() const { return tilt_aligned_; }
+    bool position_valid() const { return have_fix_; }
+    const NavFilter& filter() const { return filter_; }
+    const Group& position_group() const { return pos_; }
+    const Group& velocity_group() const { return vel_; }
+    const Group& heading_group() const { return hdg_; }
+    // Fills everything but timestamp_us and rejected_samples.
+    void fill_status(msg::EstimatorStatus& s) const;
+
+private:
+    void align(const Eigen::Vector3f& accel, float dt, uint64_t time_us);
+    // Moves the filter up to the horizon, fusing what is due; true when a fusion changed it.
+    bool advance_horizon(uint64_t newest_us);
+    void fuse_fix(const FixMeasurement& m);
+    void fuse_mag(const MagMeasurement& m);
+    void fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z, float r, uint64_t time_us);
+    void repredict_output();
+
+    NavEstimatorConfig config_;
+    NavFilter filter_;
+    core::RingBuffer<ImuDelta, kImuHistory> imu_;     // newer than the horizon
+    core::RingBuffer<FixMeasurement, 8> fixes_;       // not yet fused
+    core::RingBuffer<MagMeasurement, 16> mags_;
+    NavState output_;
+    Eigen::Vector3f rates_ = Eigen::Vector3f::Zero();
+    Eigen::Vector3f accel_ned_ = Eigen::Vector3f::Zero();
+    // Alignment.
+    Eigen::Vector3f accel_sum_ = Eigen::Vector3f::Zero();
+    float align_elapsed_ = 0.f;
+    int align_samples_ = 0;
+    bool tilt_aligned_ = false;
+    bool yaw_aligned_ = false;
+    bool mag_used_ = false;
+    bool have_fix_ = false;
+    Group pos_, vel_, hdg_;
+};
+
+}  // namespace estimator

@@ -1,0 +1,194 @@
+#include "firmware/modules/estimator/nav_filter.hpp"
+
+#include <cmath>
+
+namespace estimator {
+
+namespace {
+
+Eigen::Matrix3f skew(const Eigen::Vector3f& v) {
+    Eigen::Matrix3f m;
+    m << 0.f, -v.z(), v.y(), v.z(), 0.f, -v.x(), -v.y(), v.x(), 0.f;
+    return m;
+}
+
+float wrap_pi(float a) {
+    constexpr float kPi = 3.14159265358979f;
+    while (a > kPi) a -= 2.f * kPi;
+    while (a < -kPi) a += 2.f * kPi;
+    return a;
+}
+
+// Variances are kept inside bounds so float rounding can neither make one negative nor let an
+// unobserved one (yaw without a heading reference) grow until the linearisation is meaningless.
+constexpr float kMinVariance = 1e-12f;
+constexpr float kMaxVariance[5] = {1.f, 1e4f, 1e6f, 0.01f, 1.f};  // att, vel, pos, gyro bias, accel bias
+
+}  // namespace
+
+void NavFilter::reset(const NavState& state, float yaw_sd, bool yaw_known) {
+    state_ = state;
+    P_.setZero();
+    const float tilt = config_.init_tilt_sd * config_.init_tilt_sd;
+    const float yaw = yaw_known ? yaw_sd * yaw_sd : config_.init_yaw_sd * config_.init_yaw_sd;
+    const float vel = config_.init_velocity_sd * config_.init_velocity_sd;
+    const float pos = config_.init_position_sd * config_.init_position_sd;
+    const float gb = config_.init_gyro_bias_sd * config_.init_gyro_bias_sd;
+    const float ab = config_.init_accel_bias_sd * config_.init_accel_bias_sd;
+    const float diag[kStates] = {tilt, tilt, yaw, vel, vel, vel, pos, pos, pos, gb, gb, gb, ab, ab, ab};
+    for (int i = 0; i < kStates; ++i) P_(i, i) = diag[i];
+    acc_dt_ = 0.f;
+    acc_dvel_ned_.setZero();
+    acc_dangle_var_ = 0.f;
+    acc_dvel_var_ = 0.f;
+    initialised_ = true;
+}
+
+void NavFilter::predict(const ImuDelta& d) {
+    const Eigen::Vector3f dvel_ned = propagate(state_, d);
+    acc_dt_ += d.dt;
+    acc_dvel_ned_ += dvel_ned - Eigen::Vector3f(0.f, 0.f, kGravity * d.dt);
+    const float da = config_.gyro_noise * d.dt;
+    const float dv = config_.accel_noise * d.dt;
+    acc_dangle_var_ += da * da;
+    acc_dvel_var_ += dv * dv;
+    if (acc_dt_ >= config_.cov_interval_s) flush_covariance();
+}
+
+void NavFilter::flush_covariance() {
+    const float T = acc_dt_;
+    if (!(T > 0.f)) return;
+    // Error dynamics (NED attitude error): dtheta' = -R dbg, dv' = -[f]x dtheta - R dba,
+    // dp' = dv, biases random walks. The transition to second order in T, on the interval's mean
+    // specific force and the attitude at its end.
+    const Eigen::Matrix3f R = state_.q.toRotationMatrix();
+    const Eigen::Vector3f f = acc_dvel_ned_ / T;
+    Matrix A = Matrix::Zero();
+    A.block<3, 3>(kAtt, kGyroBias) = -R * T;
+    A.block<3, 3>(kVel, kAtt) = -skew(f) * T;
+    A.block<3, 3>(kVel, kAccelBias) = -R * T;
+    A.block<3, 3>(kPos, kVel) = Eigen::Matrix3f::Identity() * T;
+    Matrix phi = A * A;
+    phi *= 0.5f;
+    phi += A;
+    phi += Matrix::Identity();
+    const Matrix phiP = phi * P_;
+    P_.noalias() = phiP * phi.transpose();
+    const float gb = config_.gyro_bias_noise * config_.gyro_bias_noise * T;
+    const float ab = config_.accel_bias_noise * config_.accel_bias_noise * T;
+    for (int i = 0; i < 3; ++i) {
+        P_(kAtt + i, kAtt + i) += acc_dangle_var_;
+        P_(kVel + i, kVel + i) += acc_dvel_var_;
+        P_(kPos + i, kPos + i) += acc_dvel_var_ * T * T * 0.25f;
+        P_(kGyroBias + i, kGyroBias + i) += gb;
+        P_(kAccelBias + i, kAccelBias + i) += ab;
+    }
+    condition();
+    acc_dt_ = 0.f;
+    acc_dvel_ned_.setZero();
+    acc_dangle_var_ = 0.f;
+    acc_dvel_var_ = 0.f;
+}
+
+FusionResult NavFilter::fuse(const Vector& ph, float hph, float innovation, float r, float gate) {
+    FusionResult res;
+    res.innovation = innovation;
+    res.variance = hph + r;
+    if (!(res.variance > 0.f) || !std::isfinite(innovation)) return res;
+    res.test_ratio = gate > 0.f ? innovation * innovation / (gate * gate * res.variance) : 0.f;
+    if (gate > 0.f && res.test_ratio > 1.f) return res;
+    const Vector k = ph / res.variance;
+    P_.noalias() -= k * ph.transpose();
+    inject(k * innovation);
+    condition();
+    res.fused = true;
+    return res;
+}
+
+FusionResult NavFilter::fuse_position(int axis, float measured, float r, float gate) {
+    flush_covariance();
+    const int i = kPos + axis;
+    return fuse(P_.col(i), P_(i, i), measured - state_.position(axis), r, gate);
+}
+
+FusionResult NavFilter::fuse_velocity(int axis, float measured, float r, float gate) {
+    flush_covariance();
+    const int i = kVel + axis;
+    return fuse(P_.col(i), P_(i, i), measured - state_.velocity(axis), r, gate);
+}
+
+float NavFilter::heading_innovation(const Eigen::Vector3f& field_body, float declination) const {
+    const Eigen::Vector3f m = state_.q * field_body;
+    return wrap_pi(declination - std::atan2(m.y(), m.x()));
+}
+
+FusionResult NavFilter::fuse_heading(const Eigen::Vector3f& field_body, float declination, float r, float gate) {
+    flush_covariance();
+    const Eigen::Vector3f m = state_.q * field_body;
+    const float horizontal = std::hypot(m.x(), m.y());
+    if (!(horizontal > 1e-3f)) return FusionResult{};
+    // A tilt error leaks the field's vertical part into the horizontal plane, so the heading
+    // measurement depends on roll and pitch too: d(innovation)/d(dtheta) =
+    // (-(Z/H) cos(psi), -(Z/H) sin(psi), 1), psi the field's heading, Z/H its vertical to
+    // horizontal ratio. psi is taken where the model predicts it (the declination), not as
+    // measured: a Jacobian built from the noisy measurement correlates with the innovation's
+    // noise and drives roll and pitch away on average.
+    const float psi = std::atan2(m.y(), m.x());
+    const float zh = m.z() / horizontal;
+    const Eigen::Vector3f h(-zh * std::cos(declination), -zh * std::sin(declination), 1.f);
+    const Vector ph = P_.leftCols<3>() * h;
+    const float hph = h.dot(ph.head<3>());
+    return fuse(ph, hph, wrap_pi(declination - psi), r, gate);
+}
+
+void NavFilter::inject(const Vector& dx) {
+    state_.q = (rotation_vector_to_quaternion(dx.segment<3>(kAtt)) * state_.q).normalized();
+    state_.velocity += dx.segment<3>(kVel);
+    state_.position += dx.segment<3>(kPos);
+    state_.gyro_bias += dx.segment<3>(kGyroBias);
+    state_.accel_bias += dx.segment<3>(kAccelBias);
+}
+
+void NavFilter::clear_correlations(int index) {
+    const float keep = P_(index, index);
+    P_.row(index).setZero();
+    P_.col(index).setZero();
+    P_(index, index) = keep;
+}
+
+void NavFilter::reset_position(const Eigen::Vector3f& p, float variance) {
+    flush_covariance();
+    state_.position = p;
+    for (int i = 0; i < 3; ++i) {
+        clear_correlations(kPos + i);
+        P_(kPos + i, kPos + i) = variance;
+    }
+}
+
+void NavFilter::reset_velocity(const Eigen::Vector3f& v, float variance) {
+    flush_covariance();
+    state_.velocity = v;
+    for (int i = 0; i < 3; ++i) {
+        clear_correlations(kVel + i);
+        P_(kVel + i, kVel + i) = variance;
+    }
+}
+
+void NavFilter::reset_yaw(float yaw_change, float variance) {
+    flush_covariance();
+    state_.q = (Eigen::Quaternionf(Eigen::AngleAxisf(yaw_change, Eigen::Vector3f::UnitZ())) * state_.q).normalized();
+    clear_correlations(kAtt + 2);
+    P_(kAtt + 2, kAtt + 2) = variance;
+}
+
+void NavFilter::condition() {
+    const Matrix sym = 0.5f * (P_ + P_.transpose());
+    P_ = sym;
+    for (int i = 0; i < kStates; ++i) {
+        const float hi = kMaxVariance[i / 3];
+        if (!(P_(i, i) > kMinVariance)) P_(i, i) = kMinVariance;
+        if (P_(i, i) > hi) P_(i, i) = hi;
+    }
+}
+
+}  // namespace estimator

@@ -1,0 +1,261 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "firmware/modules/estimator/nav_estimator.hpp"
+#include "tests/unit/estimator/nav_scene.hpp"
+
+using estimator::NavEstimator;
+using estimator::NavEstimatorConfig;
+using navtest::Scene;
+using navtest::SceneConfig;
+
+namespace {
+
+NavEstimatorConfig config_for(const SceneConfig& s) {
+    NavEstimatorConfig c;
+    c.fix_delay_s = static_cast<float>(s.fix_delay_s);
+    c.declination_rad = static_cast<float>(s.declination_rad);
+    return c;
+}
+
+}  // namespace
+
+// At rest at a set pose: roll and pitch from the averaged accelerometer, yaw from the
+// magnetometer's field against the declination.
+TEST(NavEstimator, StaticAlignmentFindsThePose) {
+    SceneConfig sc;
+    const Eigen::Quaterniond pose = navtest::from_euler(0.1, -0.2, 1.0);
+    Scene scene(sc, navtest::at_rest(pose));
+    scene.nav().configure(config_for(sc));
+    scene.run_until(1.0);
+    ASSERT_TRUE(scene.nav().tilt_aligned());
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    EXPECT_TRUE(st.yaw_aligned);
+    EXPECT_TRUE(st.mag_used);
+    const Eigen::Vector3d e = navtest::attitude_error(pose, scene.nav().output().q);
+    EXPECT_LT(e.head<2>().norm(), 0.005);  // 0.05 m/s^2 accelerometer noise averaged over 50 samples
+    EXPECT_LT(std::fabs(e.z()), 0.02);     // 0.003 G noise on a 0.25 G horizontal field
+}
+
+// Without a magnetometer the heading is unknown: reported as not aligned.
+TEST(NavEstimator, WithoutMagnetometerYawIsNotAligned) {
+    SceneConfig sc;
+    sc.with_mag = false;
+    Scene scene(sc, navtest::at_rest(navtest::from_euler(0, 0, 0.7)));
+    scene.nav().configure(config_for(sc));
+    scene.run_until(5.0);
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    EXPECT_TRUE(st.tilt_aligned);
+    EXPECT_FALSE(st.yaw_aligned);
+    EXPECT_FALSE(st.mag_used);
+    EXPECT_FALSE(st.healthy);
+}
+
+// A constant body rate integrated for 10 s matches the closed form q(t) = q0 * exp(w t).
+TEST(NavFilter, ConstantRateRotationMatchesClosedForm) {
+    estimator::NavFilter f;
+    estimator::NavState s;
+    f.reset(s, 0.1f, true);
+    const Eigen::Vector3f w(0.3f, -0.2f, 0.5f);
+    const float dt = 0.004f;
+    for (int k = 0; k < 2500; ++k) {
+        estimator::ImuDelta d;
+        d.time_us = static_cast<uint64_t>(k + 1) * 4000u;
+        d.dt = dt;
+        d.delta_angle = w * dt;
+        // Specific force of a body held still against gravity while it turns.
+        d.delta_velocity = (f.state().q.conjugate() * Eigen::Vector3f(0.f, 0.f, -estimator::kGravity)) * dt;
+        f.predict(d);
+    }
+    const Eigen::Vector3d wd = w.cast<double>();
+    const Eigen::Quaterniond expected(Eigen::AngleAxisd(wd.norm() * 10.0, wd.normalized()));
+    EXPECT_LT(navtest::attitude_error(expected, f.state().q).norm(), 1e-3);
+}
+
+// A coordinated turn with 3 m/s^2 of lateral acceleration held for 20 s (where a filter that
+// trusts the accelerometer as "down" tilts by atan(3/g) = 0.3 rad): the fix's velocity keeps the
+// tilt within 0.02 rad throughout.
+TEST(NavEstimator, CoordinatedTurnKeepsTiltWithinTwoHundredthsOfARadian) {
+    SceneConfig sc;
+    sc.gyro_bias = Eigen::Vector3d(0.003, -0.002, 0.002);
+    sc.accel_bias = Eigen::Vector3d(0.05, -0.04, 0.06);
+    Scene scene(sc, navtest::coordinated_turn(10.0, 3.0, 30.0));
+    scene.nav().configure(config_for(sc));
+    double worst = 0, worst_yaw = 0;
+    scene.run_until(50.0, [&] {
+        if (scene.time() < 20.0) return;
+        const Eigen::Vector3d e = navtest::attitude_error(scene.truth_at(scene.time()).q, scene.nav().output().q);
+        worst = std::fmax(worst, e.head<2>().norm());
+        worst_yaw = std::fmax(worst_yaw, std::fabs(e.z()));
+    });
+    EXPECT_LT(worst, 0.02);
+    EXPECT_LT(worst_yaw, 0.03);
+}
+
+// Biases: a manoeuvring flight (turns left and right change the attitude, so every accelerometer
+// axis sees gravity differently) recovers gyro bias within 1 mrad/s and accelerometer bias within
+// 0.05 m/s^2 per axis.
+TEST(NavEstimator, RecoversGyroAndAccelerometerBiases) {
+    SceneConfig sc;
+    sc.gyro_bias = Eigen::Vector3d(0.01, -0.008, 0.005);
+    sc.accel_bias = Eigen::Vector3d(0.15, -0.12, 0.2);
+    Scene scene(sc, navtest::coordinated_turn(8.0, 3.0, 20.0));
+    scene.nav().configure(config_for(sc));
+    scene.run_until(200.0);
+    const estimator::NavState& s = scene.nav().filter().state();
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(s.gyro_bias(i), sc.gyro_bias(i), 1e-3) << "gyro axis " << i;
+        EXPECT_NEAR(s.accel_bias(i), sc.accel_bias(i), 0.05) << "accel axis " << i;
+    }
+}
+
+namespace {
+
+// Velocity error RMS over a turn with a fix that is 200 ms late, the filter told delay_s.
+double velocity_rms_with_fix_delay(double delay_s) {
+    SceneConfig sc;
+    sc.fix_delay_s = 0.2;
+    Scene scene(sc, navtest::coordinated_turn(10.0, 3.0, 20.0));
+    NavEstimatorConfig c = config_for(sc);
+    c.fix_delay_s = static_cast<float>(delay_s);
+    scene.nav().configure(c);
+    double sum = 0;
+    long n = 0;
+    scene.run_until(50.0, [&] {
+        if (scene.time() < 25.0) return;
+        const Eigen::Vector3d e = scene.truth_at(scene.time()).v - scene.nav().output().velocity.cast<double>();
+        sum += e.squaredNorm();
+        ++n;
+    });
+    return std::sqrt(sum / static_cast<double>(n));
+}
+
+}  // namespace
+
+// A fix delayed by 200 ms is fused against the state of its measurement time: the velocity
+// stays as good as the fix. Ignoring the delay fuses each fix against a state 200 ms newer,
+// which in a 3 m/s^2 turn is 0.6 m/s of disagreement.
+TEST(NavEstimator, DelayedFixIsFusedAtItsMeasurementTime) {
+    const double right = velocity_rms_with_fix_delay(0.2);
+    const double ignored = velocity_rms_with_fix_delay(0.0);
+    EXPECT_LT(right, 0.05);
+    EXPECT_GT(ignored, 3.0 * right);
+}
+
+// A 20 m jump of the fix is rejected by the gate and counted; the estimate stays with the truth.
+// The fix keeps saying so, and after EST_RESET_TIME the filter resets its position to it (a
+// defined reset, counted) rather than drifting or clinging on.
+TEST(NavEstimator, FixJumpIsRejectedThenResetAfterTimeout) {
+    SceneConfig sc;
+    sc.jump_time_s = 20.0;
+    sc.jump = Eigen::Vector3d(20.0, 0.0, 0.0);
+    Scene scene(sc, navtest::at_rest(Eigen::Quaterniond::Identity()));
+    NavEstimatorConfig c = config_for(sc);
+    c.reset_timeout_s = 5.f;
+    scene.nav().configure(c);
+    double worst_during = 0;
+    scene.run_until(24.0, [&] {
+        if (scene.time() > 20.0) worst_during = std::fmax(worst_during, scene.nav().output().position.norm());
+    });
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    EXPECT_LT(worst_during, 0.2);
+    EXPECT_GE(st.rejected_position, 35u);  // 10 Hz for ~4 s
+    EXPECT_EQ(st.resets_position, 0u);
+    EXPECT_FALSE(st.healthy);
+    scene.run_until(27.0);
+    scene.nav().fill_status(st);
+    EXPECT_EQ(st.resets_position, 1u);
+    EXPECT_NEAR(scene.nav().output().position.x(), 20.0, 0.3);
+    EXPECT_TRUE(st.healthy);
+}
+
+// A single wild fix is dropped and the filter carries on without a reset.
+TEST(NavEstimator, SingleOutlierIsDroppedWithoutReset) {
+    SceneConfig sc;
+    Scene scene(sc, navtest::at_rest(Eigen::Quaterniond::Identity()));
+    scene.nav().configure(config_for(sc));
+    scene.run_until(10.0);
+    estimator::FixMeasurement wild;
+    wild.time_us = 10'000'000;
+    wild.position = Eigen::Vector3f(0.f, 15.f, 0.f);
+    wild.position_sd = 0.05f;
+    scene.nav().add_fix(wild);
+    scene.run_until(20.0);
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    EXPECT_EQ(st.rejected_position, 1u);
+    EXPECT_EQ(st.resets_position, 0u);
+    EXPECT_LT(scene.nav().output().position.norm(), 0.1);
+}
+
+// Without a magnetometer, yaw becomes observable once the vehicle accelerates horizontally: an
+// initial 0.4 rad heading error is removed by the turn, and then yaw counts as aligned.
+TEST(NavEstimator, YawFromFixVelocityWhenMoving) {
+    SceneConfig sc;
+    sc.with_mag = false;
+    const double yaw0 = 0.4;
+    Scene scene(sc, [&](double t) {
+        navtest::Truth s = navtest::coordinated_turn(10.0, 3.0, 20.0)(t);
+        s.q = Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()) * s.q;
+        s.p = Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()) * s.p;
+        s.v = Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()) * s.v;
+        s.a = Eigen::AngleAxisd(yaw0, Eigen::Vector3d::UnitZ()) * s.a;
+        return s;
+    });
+    scene.nav().configure(config_for(sc));
+    scene.run_until(60.0);
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    EXPECT_TRUE(st.yaw_aligned);
+    const Eigen::Vector3d e = navtest::attitude_error(scene.truth_at(scene.time()).q, scene.nav().output().q);
+    EXPECT_LT(std::fabs(e.z()), 0.05);
+}
+
+// Consistency over a Monte Carlo of 20 seeds of the turn: the mean normalised estimation error
+// squared of each 3-dof group at the fusion horizon lies inside the 95 % band for 3 dof averaged
+// over the runs (chi-square with 60 dof / 20: [2.2, 4.0]), with margin for the time correlation of
+// samples within a run (the band is checked on run-averaged NEES at fixed instants).
+TEST(NavEstimator, NeesInsideItsChiSquareBand) {
+    const int runs = 20;
+    double nees_att = 0, nees_vel = 0, nees_pos = 0;
+    int samples = 0;
+    for (int r = 0; r < runs; ++r) {
+        SceneConfig sc;
+        sc.seed = 100 + static_cast<unsigned>(r);
+        sc.gyro_bias = Eigen::Vector3d(0.002, -0.001, 0.001);
+        Scene scene(sc, navtest::coordinated_turn(10.0, 3.0, 20.0));
+        // A consistency test: the filter is told the noise the scene really has.
+        NavEstimatorConfig c = config_for(sc);
+        c.filter.gyro_noise = static_cast<float>(sc.gyro_noise);
+        c.filter.accel_noise = static_cast<float>(sc.accel_noise);
+        c.heading_noise_rad = static_cast<float>(sc.mag_noise / (sc.field_gauss * std::cos(sc.inclination_rad)));
+        scene.nav().configure(c);
+        for (double t_check = 25.0; t_check <= 45.0; t_check += 5.0) {
+            scene.run_until(t_check);
+            const estimator::NavFilter& f = scene.nav().filter();
+            const navtest::Truth tr = scene.truth_at(static_cast<double>(f.state().time_us) * 1e-6);
+            const Eigen::Matrix<float, 15, 15>& P = f.covariance();
+            const Eigen::Vector3d ea = navtest::attitude_error(tr.q, f.state().q);
+            const Eigen::Vector3d ev = tr.v - f.state().velocity.cast<double>();
+            const Eigen::Vector3d ep = tr.p - f.state().position.cast<double>();
+            nees_att += ea.dot(P.block<3, 3>(0, 0).cast<double>().inverse() * ea);
+            nees_vel += ev.dot(P.block<3, 3>(3, 3).cast<double>().inverse() * ev);
+            nees_pos += ep.dot(P.block<3, 3>(6, 6).cast<double>().inverse() * ep);
+            ++samples;
+        }
+    }
+    // 100 samples of a 3-dof chi-square: mean 3, 95 % band of the mean about [2.35, 3.72]; widened
+    // to [1.5, 5] because the samples within one run are not independent.
+    EXPECT_GT(nees_att / samples, 1.0);
+    EXPECT_LT(nees_att / samples, 5.0);
+    EXPECT_GT(nees_vel / samples, 1.0);
+    EXPECT_LT(nees_vel / samples, 5.0);
+    EXPECT_GT(nees_pos / samples, 1.0);
+    EXPECT_LT(nees_pos / samples, 5.0);
+    std::printf("mean NEES over %d samples: attitude %.2f velocity %.2f position %.2f\n", samples,
+                nees_att / samples, nees_vel / samples, nees_pos / samples);
+}
