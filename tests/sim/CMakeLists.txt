@@ -59,3 +59,13 @@ add_test(NAME sitl.console_with_time_limit
                  sh -c "printf 'param set POS_ACCEPT_RAD 3.5\\nparam show POS_ACCEPT_RAD\\n' | \"$0\" --console --time-limit 1"
                  ${SITL})
 set_tests_properties(sitl.console_with_time_limit PROPERTIES LABELS sim TIMEOUT 60)
+
+# scripts/campaign.sh: the aggregator's arithmetic (Wilson interval, median, p90) by hand, and one
+# short campaign end to end (one seed of one condition) through the real executable.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME campaign.report_arithmetic
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/campaign_report_test.py)
+set_tests_properties(campaign.report_arithmetic PROPERTIES LABELS unit)
+add_test(NAME campaign.one_seed
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_one_seed.sh ${PROJECT_SOURCE_DIR}/scripts/campaign.sh ${SITL})
+set_tests_properties(campaign.one_seed PROPERTIES LABELS sim TIMEOUT 300)

@@ -1,0 +1,97 @@
+#!/usr/bin/env bash
+# campaign.sh [--seeds N] [--start S] [--jobs J] [--only NAME] [--sitl PATH] [--raw FILE]
+#
+# A Monte Carlo campaign anyone can rerun: the standard conditions, N seeds each from S, flown by
+# an already built dronecourse-sitl (nothing is rebuilt, so the numbers belong to that binary),
+# J runs at a time. Prints one Markdown report (scripts/campaign_report.py) on stdout; the runs'
+# JSON lines, one per run with its condition, go to --raw FILE (default: a temporary file whose
+# name is printed on stderr) so the report can be remade or read further without flying again.
+set -euo pipefail
+
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+seeds=100
+start=1
+jobs=2
+only=""
+sitl="$root/build/host/sim_host/dronecourse-sitl"
+raw=""
+
+die() { echo "campaign.sh: $*" >&2; exit 2; }
+is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
+
+while [ $# -gt 0 ]; do
+    case $1 in
+        --seeds) [ $# -ge 2 ] && is_uint "$2" && [ "$2" -gt 0 ] || die "--seeds takes a positive integer"; seeds=$2; shift 2 ;;
+        --start) [ $# -ge 2 ] && is_uint "$2" || die "--start takes a non-negative integer"; start=$2; shift 2 ;;
+        --jobs) [ $# -ge 2 ] && is_uint "$2" && [ "$2" -gt 0 ] || die "--jobs takes a positive integer"; jobs=$2; shift 2 ;;
+        --only) [ $# -ge 2 ] || die "--only takes a condition name"; only=$2; shift 2 ;;
+        --sitl) [ $# -ge 2 ] || die "--sitl takes a path"; sitl=$2; shift 2 ;;
+        --raw) [ $# -ge 2 ] || die "--raw takes a file name"; raw=$2; shift 2 ;;
+        -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        *) die "unknown option '$1'" ;;
+    esac
+done
+[ -x "$sitl" ] || die "no SITL executable at $sitl (build it: cmake --preset host && cmake --build --preset host)"
+
+# The standard set: NAME, then the arguments that make it. The truck speeds bracket the nominal
+# 4.2 m/s; the sonar landing is flown in the course's 3 m region and in a 20 m one.
+conditions=(
+    "full_truck_2|--mission full --set SIM_TRK_SPEED=2"
+    "full_truck_4.2|--mission full --set SIM_TRK_SPEED=4.2"
+    "full_truck_6|--mission full --set SIM_TRK_SPEED=6"
+    "following_truck_2|--mission target_following --set SIM_TRK_SPEED=2"
+    "following_truck_4.2|--mission target_following --set SIM_TRK_SPEED=4.2"
+    "following_truck_6|--mission target_following --set SIM_TRK_SPEED=6"
+    "sonar_landing_3m|--mission sonar_landing"
+    "sonar_landing_20m|--mission sonar_landing --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20"
+)
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+selected=()
+for c in "${conditions[@]}"; do
+    name=${c%%|*}
+    if [ -z "$only" ] || [ "$only" = "$name" ]; then selected+=("$c"); fi
+done
+if [ ${#selected[@]} -eq 0 ]; then
+    die "no condition named '$only' (one of: $(printf '%s ' "${conditions[@]%%|*}"))"
+fi
+
+# One job a line: condition, seed, arguments. Each run writes its own file, so parallel runs
+# never share an output and the report reads them back in a fixed order.
+for c in "${selected[@]}"; do
+    name=${c%%|*}
+    args=${c#*|}
+    for ((s = start; s < start + seeds; ++s)); do echo "$name $s $args"; done
+done > "$work/jobs"
+
+# The worker: the run's JSON line with the condition and exit status put in front; a run that
+# printed none (a crash, a setup error) still gets a line, failed, with the tail of its stderr.
+worker='
+name=$1; seed=$2; shift 2
+out=$("$SITL" "$@" --seed "$seed" --json 2>"$WORK/$name.$seed.err") && rc=0 || rc=$?
+line=$(printf "%s\n" "$out" | grep "^{" | head -n 1 || true)
+if [ -n "$line" ]; then
+    printf "{\"condition\":\"%s\",\"exit_code\":%d,%s\n" "$name" "$rc" "${line#\{}"
+else
+    why=$(tail -n 1 "$WORK/$name.$seed.err" | tr -d "\"\\\\" | tr -cd "[:print:]" | cut -c1-200)
+    printf "{\"condition\":\"%s\",\"exit_code\":%d,\"seed\":%d,\"success\":false,\"failure_reason\":\"no result (exit %d): %s\"}\n" \
+        "$name" "$rc" "$seed" "$rc" "$why"
+fi > "$WORK/$name.$seed.json"
+'
+total=$(wc -l < "$work/jobs")
+echo "campaign.sh: $total runs, $jobs at a time, with $sitl" >&2
+SITL=$sitl WORK=$work xargs -P "$jobs" -L 1 bash -c "$worker" worker < "$work/jobs"
+
+[ -n "$raw" ] || raw=$(mktemp "${TMPDIR:-/tmp}/campaign.XXXXXX.jsonl")
+: > "$raw"
+while read -r name seed _; do cat "$work/$name.$seed.json" >> "$raw"; done < "$work/jobs"
+echo "campaign.sh: runs' JSON lines in $raw" >&2
+
+commit=$(git -C "$root" describe --always --dirty 2>/dev/null || echo "unknown")
+echo "## Campaign: seeds $start-$((start + seeds - 1)), $total runs"
+echo
+echo "SITL \`$sitl\` (source tree at $commit when the campaign ran; the binary is not rebuilt)."
+echo
+python3 "$here/campaign_report.py" "$raw"
