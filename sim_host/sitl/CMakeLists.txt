@@ -1,13 +1,14 @@
 # Pieces of the SITL that need neither the simulator nor the firmware: command line, results,
-# the truth-based referee.
-add_library(dc_sitl_support STATIC options.cpp referee.cpp run_result.cpp)
+# the truth-based referee and its scoring of the navigation estimate.
+add_library(dc_sitl_support STATIC estimation_math.cpp estimation_score.cpp options.cpp referee.cpp run_result.cpp
+            truth_history.cpp)
 target_include_directories(dc_sitl_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dc_sitl_support PUBLIC Eigen3::Eigen)
 dc_host_target(dc_sitl_support)
 
 # The SITL executable: the simulator, the virtual CAN bus and its peripherals, the host HAL and
 # the flight firmware in one process.
-add_library(dc_sitl STATIC csv_log.cpp mission_run.cpp sitl_vehicle.cpp)
+add_library(dc_sitl STATIC csv_log.cpp estimate_input.cpp mission_run.cpp sitl_vehicle.cpp)
 target_link_libraries(dc_sitl PUBLIC dc_sitl_support dc_sim_world dc_sim_can dc_sim_hal dc_sim_hil dc_socketcan dc_app dc_can_network dc_msg)
 dc_host_target(dc_sitl)
 add_executable(dronecourse-sitl sitl_main.cpp)

@@ -24,15 +24,36 @@ bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& w
     std::fputs("t_s,phase,armed,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_vx,est_vy,est_vz,est_roll,est_pitch,est_yaw,"
                "sonar_m,gimbal_pitch,gimbal_yaw,m1,m2,m3,m4,"
                "truck_x,truck_y,truck_z,truck_vx,truck_vy,trk_x,trk_y,trk_z,trk_vx,trk_vy,trk_vz,trk_var_x,"
-               "platform_x,platform_y,platform_z",
+               "platform_x,platform_y,platform_z,"
+               "q_w,q_x,q_y,q_z,est_q_w,est_q_x,est_q_y,est_q_z,"
+               "err_tilt,err_yaw,err_pos,err_vel,nees_att,nees_vel,nees_pos,"
+               "imu_t_us,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,"
+               "fix_t_us,fix_valid,fix_x,fix_y,fix_z,fix_vx,fix_vy,fix_vz,fix_pos_std,fix_vel_std,"
+               "mag_t_us,mag_x,mag_y,mag_z",
                file_);
     for (size_t k = 0; k < waypoints_.size(); ++k) std::fprintf(file_, ",wp%zu_x,wp%zu_y,wp%zu_z", k + 1, k + 1, k + 1);
     std::fputc('\n', file_);
     return true;
 }
 
+namespace {
+
+// "%.9g," of each float: nine significant digits give back the very float that was printed.
+void floats(std::FILE* f, const float* v, int n) {
+    for (int i = 0; i < n; ++i) std::fprintf(f, "%.9g,", static_cast<double>(v[i]));
+}
+
+// An empty field for NaN ("nothing judged"), else fixed decimals.
+void optional(std::FILE* f, double v, const char* sep) {
+    if (std::isfinite(v)) std::fprintf(f, "%.6f", v);
+    std::fputs(sep, f);
+}
+
+}  // namespace
+
 void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, const msg::VehicleAttitude* att,
-                   const msg::TargetPositionNedFiltered* trk, const msg::MissionStatus* status) {
+                   const msg::TargetPositionNedFiltered* trk, const msg::MissionStatus* status,
+                   const EstimationErrors& err, const SensorInputs& in) {
     if (!file_) return;
     const sim::Simulation& s = v.sim();
     sim::VehicleState st = s.vehicle();
@@ -74,7 +95,44 @@ void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, con
     } else {
         std::fputs(",,,,,,,", file_);
     }
-    std::fprintf(file_, "%.4f,%.4f,%.4f", plat.x(), plat.y(), plat.z());
+    std::fprintf(file_, "%.4f,%.4f,%.4f,", plat.x(), plat.y(), plat.z());
+    const Eigen::Quaterniond q(R);
+    std::fprintf(file_, "%.9g,%.9g,%.9g,%.9g,", q.w(), q.x(), q.y(), q.z());
+    if (att) {
+        floats(file_, att->q, 4);
+    } else {
+        std::fputs(",,,,", file_);
+    }
+    optional(file_, err.tilt_rad, ",");
+    optional(file_, err.yaw_rad, ",");
+    optional(file_, err.position_m, ",");
+    optional(file_, err.velocity_m_s, ",");
+    optional(file_, err.nees_attitude, ",");
+    optional(file_, err.nees_velocity, ",");
+    optional(file_, err.nees_position, ",");
+    if (in.imu) {
+        std::fprintf(file_, "%llu,", static_cast<unsigned long long>(in.imu->timestamp_us));
+        floats(file_, in.imu->gyro_rad_s, 3);
+        floats(file_, in.imu->accel_m_s2, 3);
+    } else {
+        std::fputs(",,,,,,,", file_);
+    }
+    if (in.fix) {
+        std::fprintf(file_, "%llu,%d,", static_cast<unsigned long long>(in.fix->timestamp_us), in.fix->valid ? 1 : 0);
+        floats(file_, in.fix->position_m, 3);
+        floats(file_, in.fix->velocity_m_s, 3);
+        floats(file_, &in.fix->position_std_m, 1);
+        floats(file_, &in.fix->velocity_std_m_s, 1);
+    } else {
+        std::fputs(",,,,,,,,,,", file_);
+    }
+    if (in.mag) {
+        std::fprintf(file_, "%llu,%.9g,%.9g,%.9g", static_cast<unsigned long long>(in.mag->timestamp_us),
+                     static_cast<double>(in.mag->field_gauss[0]), static_cast<double>(in.mag->field_gauss[1]),
+                     static_cast<double>(in.mag->field_gauss[2]));
+    } else {
+        std::fputs(",,,", file_);
+    }
     for (const Eigen::Vector3d& w : waypoints_) std::fprintf(file_, ",%.2f,%.2f,%.2f", w.x(), w.y(), w.z());
     std::fputc('\n', file_);
 }

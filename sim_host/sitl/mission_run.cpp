@@ -9,6 +9,7 @@
 #include "firmware/msg/target_position_ned_filtered.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "sim_host/sitl/csv_log.hpp"
+#include "sim_host/sitl/estimate_input.hpp"
 #include "sim_host/sitl/referee.hpp"
 #include "sim_host/sitl/sitl_vehicle.hpp"
 
@@ -54,6 +55,7 @@ RefereeInput truth_input(const sim::Simulation& sim, bool armed) {
     in.t_s = sim.time_s();
     in.position_ned = truth.position_ned;
     in.velocity_ned = truth.velocity_ned;
+    in.attitude_ned = Eigen::Quaterniond(truth.attitude);
     in.armed = armed;
     in.touching_ground = contact.ground;
     in.touching_platform = contact.platform;
@@ -122,6 +124,7 @@ RunResult fly(const RunSettings& s) {
 
     auto wall_start = std::chrono::steady_clock::now();
     msg::MissionPhase last_phase = msg::MissionPhase::Idle;
+    HorizonWatch horizon;
     double finish_at = -1;
     bool timed_out = false;
     for (;;) {
@@ -141,10 +144,20 @@ RunResult fly(const RunSettings& s) {
             in.tracker_valid = true;
             in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
         }
+        in.estimate = navigation_estimate(topics);
+        if (horizon.fresh(topics)) {
+            in.horizon_fresh = true;
+            in.horizon = horizon_estimate(topics.estimator_status.latest());
+        }
         referee.observe(in);
 
         if (log) {
-            log->write(v, &topics.vehicle_local_position.latest(), &topics.vehicle_attitude.latest(), &track, &status);
+            SensorInputs sensors;
+            if (topics.sensor_imu.generation() > 0) sensors.imu = &topics.sensor_imu.latest();
+            if (topics.sensor_position_fix.generation() > 0) sensors.fix = &topics.sensor_position_fix.latest();
+            if (topics.sensor_mag.generation() > 0) sensors.mag = &topics.sensor_mag.latest();
+            log->write(v, &topics.vehicle_local_position.latest(), &topics.vehicle_attitude.latest(), &track, &status,
+                       referee.estimation_errors(), sensors);
         }
 
         if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;

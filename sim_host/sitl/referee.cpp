@@ -41,6 +41,13 @@ void Referee::observe(const RefereeInput& in) {
 
     if (platform_landed_ && std::isnan(leave_platform_time_) && !in.touching_platform) leave_platform_time_ = in.t_s;
 
+    TruthSample truth;
+    truth.time_us = static_cast<uint64_t>(std::llround(in.t_s * 1e6));
+    truth.attitude = in.attitude_ned;
+    truth.position_ned = in.position_ned;
+    truth.velocity_ned = in.velocity_ned;
+    estimation_.observe(truth, in.estimate, in.horizon_fresh ? &in.horizon : nullptr);
+
     if (in.tracker_valid) {
         double e = (in.tracker_position_ned - in.truck_position_ned).norm();
         tracking_sq_sum_ += e * e;
@@ -136,6 +143,7 @@ void Referee::fill(RunResult& r, bool timed_out) const {
     r.truck_touchdown_offset_m = truck_offset_;
     r.tracking_rms_m = tracking_samples_ > 0 ? std::sqrt(tracking_sq_sum_ / static_cast<double>(tracking_samples_)) : NAN;
     r.hover_max_error_m = hover_max_error_;
+    estimation_.fill(r);
 
     bool all_ok = true;
     for (const PhaseResult& p : r.phases) all_ok = all_ok && p.success;

@@ -4,16 +4,18 @@
 
 #include <Eigen/Core>
 
+#include "sim_host/sitl/estimation_score.hpp"
 #include "sim_host/sitl/run_result.hpp"
 
 namespace sitl {
 
 // What the referee sees each tick: the simulator's truth, never the firmware's beliefs, plus the
-// firmware's own tracker output (to score it against the truth).
+// firmware's own tracker output and navigation estimate (to score them against the truth).
 struct RefereeInput {
     double t_s = 0;
     Eigen::Vector3d position_ned = Eigen::Vector3d::Zero();
     Eigen::Vector3d velocity_ned = Eigen::Vector3d::Zero();
+    Eigen::Quaterniond attitude_ned = Eigen::Quaterniond::Identity();  // body FRD -> NED
     bool armed = false;
     bool touching_ground = false;
     bool touching_platform = false;
@@ -25,6 +27,9 @@ struct RefereeInput {
     bool tracker_valid = false;  // the firmware has a filtered estimate worth scoring
     Eigen::Vector3d tracker_position_ned = Eigen::Vector3d::Zero();
     Eigen::Vector3d truck_position_ned = Eigen::Vector3d::Zero();  // the point the tracker estimates
+    NavigationEstimate estimate;  // both flags false where the firmware's estimate is not known (HIL)
+    bool horizon_fresh = false;   // an estimator_status was published since the previous tick
+    HorizonEstimate horizon;
 };
 
 struct RefereeConfig {
@@ -52,6 +57,8 @@ public:
     void fill(RunResult& result, bool timed_out) const;
 
     size_t waypoints_passed() const { return next_waypoint_; }
+    // The navigation errors of the latest observed instant (for the CSV log).
+    const EstimationErrors& estimation_errors() const { return estimation_.last(); }
 
 private:
     enum class Surface { None, Ground, Platform, TruckBed, TruckCab };
@@ -79,6 +86,7 @@ private:
     Eigen::Vector3d hover_point_ = Eigen::Vector3d::Zero();
     bool hover_point_set_ = false;
     double hover_max_error_ = NAN;
+    EstimationScore estimation_;
     bool finished_ = false;
     bool failed_ = false;
     std::string failure_;

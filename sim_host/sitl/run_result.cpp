@@ -18,6 +18,29 @@ std::string metric(double v, const char* unit) {
     return number(v, 3) + " " + unit;
 }
 
+// "RMS (max ...)" of one error, or n/a when the run had no estimate to judge.
+std::string rms_max(double rms, double max, const char* unit, int decimals) {
+    if (!std::isfinite(rms)) return "n/a";
+    return number(rms, decimals) + " " + unit + " (max " + number(max, decimals) + ")";
+}
+
+std::string nees(double mean, uint64_t samples) {
+    if (!std::isfinite(mean)) return "n/a";
+    return number(mean, 2) + " (" + std::to_string(samples) + " samples)";
+}
+
+// The two lines on the navigation estimate, judged from the truth.
+std::string format_estimation(const RunResult& r) {
+    std::string out = "  estimate vs truth: tilt RMS " + rms_max(r.est_tilt_rms_rad, r.est_tilt_max_rad, "rad", 4) +
+                      "; yaw RMS " + rms_max(r.est_yaw_rms_rad, r.est_yaw_max_rad, "rad", 4) + "; position RMS " +
+                      rms_max(r.est_pos_rms_m, r.est_pos_max_m, "m", 3) + "; velocity RMS " +
+                      rms_max(r.est_vel_rms_m_s, r.est_vel_max_m_s, "m/s", 3) + "\n";
+    out += "  mean NEES (3 dof): attitude " + nees(r.nees_attitude_mean, r.nees_attitude_samples) + "; velocity " +
+           nees(r.nees_velocity_mean, r.nees_velocity_samples) + "; position " +
+           nees(r.nees_position_mean, r.nees_position_samples) + "\n";
+    return out;
+}
+
 }  // namespace
 
 std::string json_string(const std::string& s) {
@@ -63,6 +86,7 @@ std::string format_summary(const RunResult& r) {
     out += line;
     if (std::isfinite(r.hover_max_error_m)) out += "; hover max error " + metric(r.hover_max_error_m, "m");
     out += "\n";
+    out += format_estimation(r);
     if (r.stack_size_bytes > 0) {
         std::snprintf(line, sizeof(line), "  board main stack: high water %u of %u bytes after the flight\n",
                       static_cast<unsigned>(r.stack_high_water_bytes), static_cast<unsigned>(r.stack_size_bytes));
@@ -93,6 +117,16 @@ std::string format_json(const RunResult& r) {
     out += ",\"truck_touchdown_offset_m\":" + number(r.truck_touchdown_offset_m, 4);
     out += ",\"tracking_rms_m\":" + number(r.tracking_rms_m, 4);
     out += ",\"hover_max_error_m\":" + number(r.hover_max_error_m, 4);
+    out += ",\"est_tilt_rms_rad\":" + number(r.est_tilt_rms_rad, 5) + ",\"est_tilt_max_rad\":" + number(r.est_tilt_max_rad, 5);
+    out += ",\"est_yaw_rms_rad\":" + number(r.est_yaw_rms_rad, 5) + ",\"est_yaw_max_rad\":" + number(r.est_yaw_max_rad, 5);
+    out += ",\"est_pos_rms_m\":" + number(r.est_pos_rms_m, 4) + ",\"est_pos_max_m\":" + number(r.est_pos_max_m, 4);
+    out += ",\"est_vel_rms_m_s\":" + number(r.est_vel_rms_m_s, 4) + ",\"est_vel_max_m_s\":" + number(r.est_vel_max_m_s, 4);
+    out += ",\"nees_attitude_mean\":" + number(r.nees_attitude_mean, 4) +
+           ",\"nees_attitude_samples\":" + std::to_string(r.nees_attitude_samples);
+    out += ",\"nees_velocity_mean\":" + number(r.nees_velocity_mean, 4) +
+           ",\"nees_velocity_samples\":" + std::to_string(r.nees_velocity_samples);
+    out += ",\"nees_position_mean\":" + number(r.nees_position_mean, 4) +
+           ",\"nees_position_samples\":" + std::to_string(r.nees_position_samples);
     if (r.stack_size_bytes > 0) {
         out += ",\"stack_high_water_bytes\":" + std::to_string(r.stack_high_water_bytes) +
                ",\"stack_size_bytes\":" + std::to_string(r.stack_size_bytes);

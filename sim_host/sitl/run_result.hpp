@@ -28,6 +28,23 @@ struct RunResult {
     double truck_touchdown_offset_m = NAN;    // touchdown point to cargo-bed centre, horizontal
     double tracking_rms_m = NAN;              // filtered target estimate vs truck truth
     double hover_max_error_m = NAN;           // hover mission: worst distance from the hold point
+    // The navigation estimate the controller flew on against the truth (NaN: not known, as in HIL).
+    // Attitude error: rotation vector in NED, q_true = exp(dtheta) * q_est; tilt its N, E part.
+    double est_tilt_rms_rad = NAN;
+    double est_tilt_max_rad = NAN;
+    double est_yaw_rms_rad = NAN;
+    double est_yaw_max_rad = NAN;
+    double est_pos_rms_m = NAN;
+    double est_pos_max_m = NAN;
+    double est_vel_rms_m_s = NAN;
+    double est_vel_max_m_s = NAN;
+    // Mean NEES (e^T P^-1 e, 3 dof) of the estimator_status horizon state; NaN when never published.
+    double nees_attitude_mean = NAN;
+    double nees_velocity_mean = NAN;
+    double nees_position_mean = NAN;
+    uint64_t nees_attitude_samples = 0;
+    uint64_t nees_velocity_samples = 0;
+    uint64_t nees_position_samples = 0;
     // HIL: the board's main-stack high-water mark after the flight, and the stack's size (0: not known).
     uint32_t stack_high_water_bytes = 0;
     uint32_t stack_size_bytes = 0;

@@ -1,1 +1,1 @@
-dc_add_test(sitl_support_tests SOURCES options_test.cpp referee_test.cpp LIBS dc_sitl_support)
+dc_add_test(sitl_support_tests SOURCES estimation_score_test.cpp options_test.cpp referee_test.cpp LIBS dc_sitl_support)
