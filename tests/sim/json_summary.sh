@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # json_summary.sh SITL ARGS...: --json prints one JSON object per run that python's json module
-# parses, with the fields the summary promises.
+# parses, with the fields the summary promises (the estimation errors among them).
 set -u
 sitl=$1
 shift
@@ -11,8 +11,15 @@ assert lines, "no output"
 for l in lines:
     r = json.loads(l)
     for key in ("mission", "seed", "success", "phases", "platform_touchdown_error_m", "tracking_rms_m",
-                "sim_time_s", "wall_time_s", "real_time_factor"):
+                "sim_time_s", "wall_time_s", "real_time_factor",
+                "est_tilt_rms_rad", "est_tilt_max_rad", "est_yaw_rms_rad", "est_yaw_max_rad",
+                "est_pos_rms_m", "est_vel_rms_m_s", "nees_attitude_mean", "nees_attitude_samples",
+                "nees_velocity_mean", "nees_position_mean"):
         assert key in r, "missing " + key
+    # The SITL sees the firmware estimate, so its errors are numbers, not null.
+    assert isinstance(r["est_tilt_rms_rad"], float) and r["est_pos_rms_m"] is not None, l
+    # NEES exists exactly when the estimator published estimator_status.
+    assert (r["nees_attitude_mean"] is None) == (r["nees_attitude_samples"] == 0), l
     assert r["success"] is True, r["failure_reason"]
 print("ok: %d JSON runs, seeds %s" % (len(lines), [json.loads(l)["seed"] for l in lines]))
 '
