@@ -89,9 +89,15 @@ SITL=$sitl WORK=$work xargs -P "$jobs" -L 1 bash -c "$worker" worker < "$work/jo
 while read -r name seed _; do cat "$work/$name.$seed.json" >> "$raw"; done < "$work/jobs"
 echo "campaign.sh: runs' JSON lines in $raw" >&2
 
-commit=$(git -C "$root" describe --always --dirty 2>/dev/null || echo "unknown")
+# Which binary flew: its checksum always; the source tree's commit only for the tree's own build,
+# since a --sitl binary may have been built from anything.
+sum=$(sha256sum "$sitl" | cut -c1-12)
+origin=""
+if [ "$(cd "$(dirname "$sitl")" && pwd)/$(basename "$sitl")" = "$root/build/host/sim_host/dronecourse-sitl" ]; then
+    origin="; built in this tree, at $(git -C "$root" describe --always --dirty 2>/dev/null || echo "unknown") when the campaign ran"
+fi
 echo "## Campaign: seeds $start-$((start + seeds - 1)), $total runs"
 echo
-echo "SITL \`$sitl\` (source tree at $commit when the campaign ran; the binary is not rebuilt)."
+echo "SITL \`$sitl\` (sha256 $sum$origin)."
 echo
 python3 "$here/campaign_report.py" "$raw"

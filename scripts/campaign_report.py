@@ -134,13 +134,33 @@ def figures_table(groups):
     return "\n".join(rows)
 
 
+def seed_ranges(seeds):
+    """[1, 2, 3, 7, 9, 10] -> "1-3, 7, 9-10": a hundred seeds that failed alike fit on one line."""
+    out, run = [], []
+    for s in sorted(seeds):
+        if run and s == run[-1] + 1:
+            run.append(s)
+            continue
+        if run:
+            out.append(str(run[0]) if len(run) == 1 else "%d-%d" % (run[0], run[-1]))
+        run = [s]
+    if run:
+        out.append(str(run[0]) if len(run) == 1 else "%d-%d" % (run[0], run[-1]))
+    return ", ".join(out)
+
+
 def failures_list(groups):
+    """Each failed run with its seed and reason; runs of one condition that failed for the very same
+    reason share a line."""
     out = []
     for name, runs in groups.items():
+        by_reason = {}
         for r in runs:
             if r.get("success") is not True:
-                reason = r.get("failure_reason") or "no reason given"
-                out.append("- %s, seed %s: %s" % (name, r.get("seed"), reason))
+                by_reason.setdefault(r.get("failure_reason") or "no reason given", []).append(r.get("seed", 0))
+        for reason, seeds in by_reason.items():
+            label = "seed" if len(seeds) == 1 else "seeds"
+            out.append("- %s, %s %s: %s" % (name, label, seed_ranges(seeds), reason))
     return "\n".join(out) if out else "none"
 
 

@@ -39,6 +39,18 @@ class Quantiles(unittest.TestCase):
         self.assertIsNone(cr.quantile([], 0.5))
 
 
+class Failures(unittest.TestCase):
+    def test_seed_ranges(self):
+        self.assertEqual(cr.seed_ranges([10, 1, 2, 3, 7, 9]), "1-3, 7, 9-10")
+        self.assertEqual(cr.seed_ranges([4]), "4")
+
+    def test_same_reason_shares_a_line(self):
+        runs = [{"condition": "c", "seed": s, "success": False, "failure_reason": why}
+                for s, why in ((1, "timed out"), (2, "timed out"), (4, "timed out"), (3, "crashed"))]
+        self.assertEqual(cr.failures_list(cr.load(json.dumps(r) for r in runs)),
+                         "- c, seeds 1-2, 4: timed out\n- c, seed 3: crashed")
+
+
 class Report(unittest.TestCase):
     def runs(self):
         phases = [{"name": "takeoff", "success": True, "start_s": 0.0, "end_s": 2.0},
