@@ -139,8 +139,11 @@ struct FlightStackTest : ::testing::Test {
 }  // namespace
 
 TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
-    EXPECT_EQ(list.size(), 26u);
+    EXPECT_EQ(list.size(), 28u);
     EXPECT_NE(list.find("vehicle_local_position"), nullptr);
+    EXPECT_NE(list.find("estimator_status"), nullptr);
+    EXPECT_NE(list.find("sensor_mag"), nullptr);
+    EXPECT_NE(params.find("EST_FIX_DELAY").index, core::ParamHandle::kInvalid);
     EXPECT_NE(list.find("target_position_ned_filtered"), nullptr);
     EXPECT_NE(params.find("POS_GAIN").index, core::ParamHandle::kInvalid);
     EXPECT_NE(params.find("TRK_SIG_VX").index, core::ParamHandle::kInvalid);
