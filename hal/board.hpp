@@ -5,6 +5,7 @@
 #include "hal/clock.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
+#include "hal/magnetometer.hpp"
 #include "hal/motors.hpp"
 #include "hal/param_store.hpp"
 #include "hal/position_fix.hpp"
@@ -23,7 +24,9 @@ public:
 };
 
 // Everything the firmware may touch, chosen by a board's main() (or the SITL's). can_status may
-// be null on a board without a CAN network, telemetry on one without a downlink.
+// be null on a board without a CAN network, telemetry on one without a downlink, magnetometer on
+// one without a compass (the estimator then has no heading reference). The magnetometer comes
+// last so that a board without one can leave it out of its initialiser.
 struct Board {
     Clock& clock;
     Serial& console;
@@ -38,6 +41,7 @@ struct Board {
     CanNetworkStatus* can_status;
     Telemetry* telemetry;
     const char* name = "unnamed board";  // printed in the boot banner
+    Magnetometer* magnetometer = nullptr;
 };
 
 }  // namespace hal

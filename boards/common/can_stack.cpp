@@ -8,6 +8,7 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     sonar::CyphalSonar& sonar = sonar_.emplace(node, config.sonar);
     gimbal::CyphalGimbal& gimbal = gimbal_driver_.emplace(node, config.gimbal);
     nav::CyphalNav& nav = nav_.emplace(node, config.nav);
+    mag::CyphalMag& mag = mag_.emplace(node, config.mag);
     esc::CyphalMotors& esc = esc_.emplace(node, config.esc);
     camera::CyphalCamera& camera = camera_driver_.emplace(node, config.camera);
     telemetry::CyphalTelemetry& telemetry = telemetry_driver_.emplace(node, config.telemetry);
@@ -19,6 +20,7 @@ void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& conf
     gimbal_.attach(gimbal);
     imu_.attach(nav);
     position_fix_.attach(nav);
+    magnetometer_.attach(mag);
     motors_.attach(esc);
     camera_.attach(camera);
     telemetry_.attach(telemetry);

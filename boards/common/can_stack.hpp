@@ -7,6 +7,7 @@
 #include "drivers/cyphal/node.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
+#include "drivers/mag/cyphal_mag.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "drivers/telemetry/cyphal_telemetry.hpp"
@@ -16,7 +17,7 @@
 namespace boards {
 
 // The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and on the
-// node the sonar, gimbal, navigation (IMU + position fix), camera and ESC drivers and the
+// node the sonar, gimbal, navigation (IMU + position fix), magnetometer, camera and ESC drivers and the
 // telemetry downlink: everything the board senses, drives or reports crosses the bus, as on a vehicle built from CAN peripherals (and in
 // HIL). The Board refers to the slots and to io() from the start; build() creates the drivers
 // from the parameters once they are loaded and attaches them.
@@ -26,6 +27,7 @@ public:
     GimbalSlot& gimbal() { return gimbal_; }
     ImuSlot& imu() { return imu_; }
     PositionFixSlot& position_fix() { return position_fix_; }
+    MagnetometerSlot& magnetometer() { return magnetometer_; }
     MotorsSlot& motors() { return motors_; }
     CameraSlot& camera() { return camera_; }
     TelemetrySlot& telemetry() { return telemetry_; }
@@ -42,6 +44,7 @@ private:
     GimbalSlot gimbal_;
     ImuSlot imu_;
     PositionFixSlot position_fix_;
+    MagnetometerSlot magnetometer_;
     MotorsSlot motors_;
     CameraSlot camera_;
     TelemetrySlot telemetry_;
@@ -52,6 +55,7 @@ private:
     Late<sonar::CyphalSonar> sonar_;
     Late<gimbal::CyphalGimbal> gimbal_driver_;
     Late<nav::CyphalNav> nav_;
+    Late<mag::CyphalMag> mag_;
     Late<esc::CyphalMotors> esc_;
     Late<camera::CyphalCamera> camera_driver_;
     Late<telemetry::CyphalTelemetry> telemetry_driver_;

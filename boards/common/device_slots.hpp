@@ -6,6 +6,7 @@
 #include "hal/can_network.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
+#include "hal/magnetometer.hpp"
 #include "hal/motors.hpp"
 #include "hal/position_fix.hpp"
 #include "hal/range_finder.hpp"
@@ -43,6 +44,15 @@ public:
 
 private:
     hal::PositionFix* device_ = nullptr;
+};
+
+class MagnetometerSlot : public hal::Magnetometer {
+public:
+    void attach(hal::Magnetometer& device) { device_ = &device; }
+    bool read(hal::MagSample& out) override { return device_ && device_->read(out); }
+
+private:
+    hal::Magnetometer* device_ = nullptr;
 };
 
 class CameraSlot : public hal::Camera {

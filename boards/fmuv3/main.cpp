@@ -30,7 +30,7 @@ boards::SysTickClock board_clock(fmuv3::kSysclkHz);
 fmuv3::Stm32FlashSector param_sector;
 boards::SectorParamStore param_store(param_sector);
 fmuv3::Bxcan can1(board_clock);
-// Sonar, gimbal, navigation node (IMU, position fix), camera and ESCs are Cyphal nodes on CAN1;
+// Sonar, gimbal, navigation node (IMU, position fix, magnetometer), camera and ESCs are Cyphal nodes on CAN1;
 // the stack is built once the parameters are loaded.
 boards::CanStack can_stack;
 
@@ -46,7 +46,8 @@ hal::Board board{board_clock,
                  can_stack.io(),
                  &can_stack.status(),
                  &can_stack.telemetry(),
-                 "fmuv3"};
+                 "fmuv3",
+                 &can_stack.magnetometer()};
 app::FlightApp flight_app(board);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }

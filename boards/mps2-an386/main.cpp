@@ -47,7 +47,8 @@ hal::Board board{board_clock,
                  can_stack.io(),
                  &can_stack.status(),
                  &can_stack.telemetry(),
-                 "mps2-an386"};
+                 "mps2-an386",
+                 &can_stack.magnetometer()};
 app::FlightApp flight_app(board);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }

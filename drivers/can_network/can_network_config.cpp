@@ -18,6 +18,7 @@ const core::ParamDef kVehicleBusParams[] = {
     {"CAN_GYRO_SUBJ", core::ParamType::Int32, 1300, 0, 6143, "", "subject-ID of angular_velocity.Vector3"},
     {"CAN_ACCEL_SUBJ", core::ParamType::Int32, 1301, 0, 6143, "", "subject-ID of acceleration.Vector3"},
     {"CAN_FIX_SUBJ", core::ParamType::Int32, 1302, 0, 6143, "", "subject-ID of dronecourse.nav.LocalFix"},
+    {"CAN_MAG_SUBJ", core::ParamType::Int32, 1303, 0, 6143, "", "subject-ID of magnetic_field_strength.Vector3"},
     {"CAN_ESC_SP_SUBJ", core::ParamType::Int32, 1400, 0, 6143, "", "subject-ID of the ESC setpoints (sp.Vector4)"},
     {"CAN_ESC_RDY_SUBJ", core::ParamType::Int32, 1401, 0, 6143, "", "subject-ID of the ESC readiness"},
     {"CAN_CAM_NODE", core::ParamType::Int32, 23, 0, 127, "", "node-ID of the camera (target detections)"},
@@ -43,6 +44,9 @@ CanNetworkConfig read_can_network_config(const core::ParamRegistry& r) {
     get_if_present(r, "CAN_GYRO_SUBJ", c.nav.gyro_subject_id);
     get_if_present(r, "CAN_ACCEL_SUBJ", c.nav.accel_subject_id);
     get_if_present(r, "CAN_FIX_SUBJ", c.nav.fix_subject_id);
+    // The magnetometer is a sensor of the navigation node: it speaks with that node's ID.
+    c.mag.source_node_id = c.nav.source_node_id;
+    get_if_present(r, "CAN_MAG_SUBJ", c.mag.subject_id);
     get_if_present(r, "CAN_ESC_SP_SUBJ", c.esc.setpoint_subject_id);
     get_if_present(r, "CAN_ESC_RDY_SUBJ", c.esc.readiness_subject_id);
     get_if_present(r, "CAN_CAM_NODE", c.camera.source_node_id);

@@ -5,6 +5,7 @@
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
+#include "drivers/mag/cyphal_mag.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "drivers/telemetry/cyphal_telemetry.hpp"
 #include "firmware/core/params.hpp"
@@ -19,6 +20,7 @@ struct CanNetworkConfig {
     sonar::CyphalSonarConfig sonar;
     gimbal::CyphalGimbalConfig gimbal;
     nav::CyphalNavConfig nav;    // IMU and position fix, when they sit on the bus (HIL)
+    mag::CyphalMagConfig mag;    // the magnetometer, on the navigation node
     esc::CyphalMotorsConfig esc;
     camera::CyphalCameraConfig camera;  // target detections from a camera node (HIL)
     telemetry::CyphalTelemetryConfig telemetry;  // what the flight controller reports
@@ -26,7 +28,7 @@ struct CanNetworkConfig {
 
 // Subject- and node-IDs of the navigation node, the ESCs and the camera (a vehicle whose IMU,
 // position fix, ESCs and camera are CAN nodes, as in the HIL set-up):
-//   CAN_NAV_NODE 22, CAN_GYRO_SUBJ 1300, CAN_ACCEL_SUBJ 1301, CAN_FIX_SUBJ 1302,
+//   CAN_NAV_NODE 22, CAN_GYRO_SUBJ 1300, CAN_ACCEL_SUBJ 1301, CAN_FIX_SUBJ 1302, CAN_MAG_SUBJ 1303,
 //   CAN_ESC_SP_SUBJ 1400, CAN_ESC_RDY_SUBJ 1401, CAN_CAM_NODE 23, CAN_CAM_SUBJ 1310,
 // and the flight controller's own telemetry: CAN_TGT_EST_SUBJ 1600.
 extern const core::ParamDef kVehicleBusParams[];

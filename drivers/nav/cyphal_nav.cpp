@@ -1,5 +1,7 @@
 #include "drivers/nav/cyphal_nav.hpp"
 
+#include "drivers/cyphal_types/sample_time.hpp"
+
 namespace nav {
 
 CyphalNav::CyphalNav(cyphal::Node& node, const CyphalNavConfig& config) : config_(config) {
@@ -64,7 +66,9 @@ void CyphalNav::on_fix(void* context, const cyphal::Transfer& t) {
     if (!self->accept(t)) return;
     cyphal::LocalFix f = cyphal::deserialize_local_fix(t.payload, t.size);
     hal::PositionFixSample& s = self->fix_;
-    s.timestamp_us = t.timestamp_us;
+    // When the fix was measured, not when it arrived: a receiver's solution is tens of
+    // milliseconds old by the time it is on the bus, and a filter must fuse it at its own time.
+    s.timestamp_us = cyphal::measurement_time_us(f.timestamp_us, t.timestamp_us);
     for (int i = 0; i < 3; ++i) {
         s.position_m[i] = f.position_m[i];
         s.velocity_m_s[i] = f.velocity_m_s[i];

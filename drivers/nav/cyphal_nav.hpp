@@ -20,7 +20,9 @@ struct CyphalNavConfig {
 // hal::Imu and hal::PositionFix over Cyphal, for a vehicle whose inertial and navigation sensors
 // are CAN nodes (and for the HIL set-up, where the simulator is that node). An IMU sample is
 // complete when a gyro and an accelerometer transfer carrying the same sample timestamp have
-// both arrived; a lone half never reaches the firmware.
+// both arrived; a lone half never reaches the firmware. The IMU sample is stamped with its
+// arrival (it is a few hundred microseconds old); the position fix with its measurement time,
+// which can be a tenth of a second earlier.
 class CyphalNav : public hal::Imu, public hal::PositionFix {
 public:
     CyphalNav(cyphal::Node& node, const CyphalNavConfig& config);

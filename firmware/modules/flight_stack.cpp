@@ -125,6 +125,13 @@ void FlightStack::read_sensors() {
         m.valid = fix.valid;
         topics_.sensor_position_fix.publish(m);
     }
+    hal::MagSample mag;
+    if (board_.magnetometer != nullptr && board_.magnetometer->read(mag)) {
+        msg::SensorMag m;
+        m.timestamp_us = mag.timestamp_us;
+        for (int i = 0; i < 3; ++i) m.field_gauss[i] = mag.field_gauss[i];
+        topics_.sensor_mag.publish(m);
+    }
     hal::RangeSample range;
     if (board_.range_finder.read(range)) {
         msg::DistanceSensor m;

@@ -1,6 +1,7 @@
 #pragma once
 #include "hal/camera.hpp"
 #include "hal/imu.hpp"
+#include "hal/magnetometer.hpp"
 #include "hal/motors.hpp"
 #include "hal/position_fix.hpp"
 
@@ -46,6 +47,15 @@ public:
 
 private:
     Latch<hal::PositionFixSample> latch_;
+};
+
+class SimMagnetometer : public hal::Magnetometer {
+public:
+    void push(const hal::MagSample& s) { latch_.push(s); }
+    bool read(hal::MagSample& out) override { return latch_.take(out); }
+
+private:
+    Latch<hal::MagSample> latch_;
 };
 
 class SimCamera : public hal::Camera {

@@ -1,8 +1,8 @@
-# The simulator's side of the vehicle bus for HIL: the navigation node (IMU, position fix) and
+# The simulator's side of the vehicle bus for HIL: the navigation node (IMU, position fix, magnetometer) and
 # the ESC and camera nodes the flight binary talks to over CAN, and a ground station listening
 # to its telemetry.
 add_library(dc_sim_hil STATIC ground_station_node.cpp sim_camera_node.cpp sim_esc_node.cpp sim_nav_node.cpp)
-target_link_libraries(dc_sim_hil PUBLIC dc_nav dc_esc dc_camera dc_telemetry dc_cyphal_types)
+target_link_libraries(dc_sim_hil PUBLIC dc_nav dc_mag dc_esc dc_camera dc_telemetry dc_cyphal_types)
 dc_host_target(dc_sim_hil)
 
 # The HIL executable: the mps2-an386 flight binary under QEMU, in lockstep with the simulator.

@@ -87,7 +87,7 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
         candump_ = std::make_unique<simcan::CandumpWriter>(setup.candump, "vcan0");
         bus_->add_tap(*candump_);
     }
-    nav_ = std::make_unique<SimNavNode>(bus_->add_endpoint("nav"), can.nav);
+    nav_ = std::make_unique<SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
     esc_ = std::make_unique<SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
     sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"),
                                                     sonar_node_config(can, setup.sim_config.sonar.rate_hz));
@@ -121,6 +121,7 @@ void HilVehicle::tick() {
         now = sim_->time_us();
         if (sim_->imu().fresh) nav_->publish_imu(sim_->imu().sample, now);
         if (sim_->position_fix().fresh) nav_->publish_fix(sim_->position_fix().sample, now);
+        if (sim_->magnetometer().fresh) nav_->publish_mag(sim_->magnetometer().sample, now);
         if (sim_->camera().fresh) camera_->publish(sim_->camera().sample, now);
         if (sim_->sonar().fresh) {
             const hal::RangeSample& s = sim_->sonar().sample;

@@ -5,7 +5,7 @@
 
 namespace simhil {
 
-SimNavNode::SimNavNode(hal::CanBus& bus, const nav::CyphalNavConfig& subjects)
+SimNavNode::SimNavNode(hal::CanBus& bus, const nav::CyphalNavConfig& subjects, const mag::CyphalMagConfig& mag_config)
     : node_(bus, cyphal::NodeConfig::with_id(subjects.source_node_id)) {
     // The IMU is what the control loop waits for: it goes out ahead of everything else.
     gyro_pub_ = node_.advertise(subjects.gyro_subject_id, "uavcan.si.sample.angular_velocity.Vector3.1.0",
@@ -13,6 +13,7 @@ SimNavNode::SimNavNode(hal::CanBus& bus, const nav::CyphalNavConfig& subjects)
     accel_pub_ = node_.advertise(subjects.accel_subject_id, "uavcan.si.sample.acceleration.Vector3.1.0",
                                  cyphal::Priority::Fast);
     fix_pub_ = node_.advertise(subjects.fix_subject_id, "dronecourse.nav.LocalFix.1.0");
+    mag_pub_ = node_.advertise(mag_config.subject_id, "uavcan.si.sample.magnetic_field_strength.Vector3.1.0");
 }
 
 void SimNavNode::publish_imu(const hal::ImuSample& s, uint64_t now_us) {
@@ -40,6 +41,11 @@ void SimNavNode::publish_fix(const hal::PositionFixSample& s, uint64_t now_us) {
     f.valid = s.valid;
     uint8_t buf[cyphal::LocalFix::kSize];
     node_.publish(fix_pub_, buf, cyphal::serialize(f, buf, sizeof buf), now_us);
+}
+
+void SimNavNode::publish_mag(const hal::MagSample& s, uint64_t now_us) {
+    uint8_t buf[cyphal::Vector3Sample::kSize];
+    node_.publish(mag_pub_, buf, cyphal::serialize(mag::to_message(s), buf, sizeof buf), now_us);
 }
 
 }  // namespace simhil

@@ -73,10 +73,11 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     io_.add(*gimbal_);
     vehicle_bus_ = setup.vehicle_bus;
     if (vehicle_bus_) {
-        nav_node_ = std::make_unique<simhil::SimNavNode>(bus_->add_endpoint("nav"), can.nav);
+        nav_node_ = std::make_unique<simhil::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
         esc_node_ = std::make_unique<simhil::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
         camera_node_ = std::make_unique<simhil::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
         nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
+        mag_driver_ = std::make_unique<mag::CyphalMag>(*node_, can.mag);
         esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);
         camera_driver_ = std::make_unique<camera::CyphalCamera>(*node_, can.camera);
         telemetry_ = std::make_unique<telemetry::CyphalTelemetry>(*node_, can.telemetry);
@@ -94,8 +95,9 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     hal::PositionFix& fix = vehicle_bus_ ? static_cast<hal::PositionFix&>(*nav_) : fix_;
     hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
     hal::Camera& camera = vehicle_bus_ ? static_cast<hal::Camera&>(*camera_driver_) : camera_;
+    hal::Magnetometer* mag = vehicle_bus_ ? static_cast<hal::Magnetometer*>(mag_driver_.get()) : &mag_;
     board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu, fix, motors, camera, *sonar_,
-                                                        *gimbal_, io_, node_.get(), telemetry_.get(), "sitl"});
+                                                        *gimbal_, io_, node_.get(), telemetry_.get(), "sitl", mag});
     app_ = std::make_unique<app::FlightApp>(*board_);
     app_->params().add(kCyphalParams, kCyphalParamCount);
     app_->params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
@@ -128,10 +130,12 @@ void SitlVehicle::tick() {
         if (vehicle_bus_) {
             if (sim_->imu().fresh) nav_node_->publish_imu(sim_->imu().sample, sim_->time_us());
             if (sim_->position_fix().fresh) nav_node_->publish_fix(sim_->position_fix().sample, sim_->time_us());
+            if (sim_->magnetometer().fresh) nav_node_->publish_mag(sim_->magnetometer().sample, sim_->time_us());
             if (sim_->camera().fresh) camera_node_->publish(sim_->camera().sample, sim_->time_us());
         } else {
             if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
             if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
+            if (sim_->magnetometer().fresh) mag_.push(sim_->magnetometer().sample);
             if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
         }
         if (sim_->sonar().fresh) {

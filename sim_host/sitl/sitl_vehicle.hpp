@@ -8,6 +8,7 @@
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
+#include "drivers/mag/cyphal_mag.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "firmware/app/flight_app.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
@@ -42,7 +43,8 @@ struct VehicleSetup {
     std::FILE* candump = nullptr;
     // "virtual", or "socketcan:IFACE" to join the virtual bus to a real interface (candump sees it).
     std::string can_backend = "virtual";
-    // IMU, position fix, motors and camera over CAN too, as on the HIL board (else direct).
+    // IMU, position fix, magnetometer, motors and camera over CAN too, as on the HIL board (else
+    // direct).
     bool vehicle_bus = false;
 };
 
@@ -83,6 +85,7 @@ private:
     std::unique_ptr<simhil::SimEscNode> esc_node_;
     std::unique_ptr<simhil::SimCameraNode> camera_node_;
     std::unique_ptr<nav::CyphalNav> nav_;
+    std::unique_ptr<mag::CyphalMag> mag_driver_;
     std::unique_ptr<esc::CyphalMotors> esc_;
     std::unique_ptr<camera::CyphalCamera> camera_driver_;
     std::unique_ptr<telemetry::CyphalTelemetry> telemetry_;
@@ -94,6 +97,7 @@ private:
     simhal::RamParamStore store_;
     simhal::SimImu imu_;
     simhal::SimPositionFix fix_;
+    simhal::SimMagnetometer mag_;
     simhal::SimMotors motors_;
     simhal::SimCamera camera_;
     std::unique_ptr<cyphal::Node> node_;

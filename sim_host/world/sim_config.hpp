@@ -4,6 +4,7 @@
 #include "sim_host/world/camera_model.hpp"
 #include "sim_host/world/gimbal_model.hpp"
 #include "sim_host/world/imu_model.hpp"
+#include "sim_host/world/magnetometer_model.hpp"
 #include "sim_host/world/platform.hpp"
 #include "sim_host/world/position_fix_model.hpp"
 #include "sim_host/world/quadrotor.hpp"
@@ -34,6 +35,7 @@ struct SimConfig {
     SonarConfig sonar;
     CameraConfig camera;
     GimbalConfig gimbal;
+    MagnetometerConfig magnetometer;
 };
 
 // Checks what single ranges cannot: pairs that must be ordered. Empty when the config is usable,

@@ -11,7 +11,8 @@ const SimConfig& Simulation::checked(const SimConfig& config) {
 }
 
 // Members are built in declaration order, and with them the random draws: platform (height,
-// north, east), truck (speed and lateral variations), IMU biases. Changing that order changes
+// north, east), truck (speed and lateral variations), IMU biases (the magnetometer draws
+// nothing at start: its hard iron is a parameter). Changing that order changes
 // every seed's world.
 Simulation::Simulation(const SimConfig& config, uint64_t seed)
     : config_(checked(config)),
@@ -24,7 +25,8 @@ Simulation::Simulation(const SimConfig& config, uint64_t seed)
       fix_(config_.position_fix, rng_),
       sonar_(config_.sonar, rng_),
       camera_(config_.camera, rng_),
-      gimbal_(config_.gimbal) {
+      gimbal_(config_.gimbal),
+      mag_(config_.magnetometer, rng_) {
     sonar_.add_target(world_.ground());
     sonar_.add_target(platform_.geom());
     sonar_.add_target(truck_.bed_geom());
@@ -52,7 +54,7 @@ VehicleContact Simulation::vehicle_contact() const {
 
 void Simulation::step() {
     const double dt = world_.dt();
-    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = false;
+    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = false;
 
     gimbal_.step(dt);
     quad_.apply_forces(dt);
@@ -82,6 +84,12 @@ void Simulation::step() {
                      truck_.state().bed_top_centre_ned, camera_out_.sample)) {
         camera_out_.fresh = true;
         ++camera_out_.count;
+    }
+    // Height of the airframe's underside above the ground plane, as SIM_HOME_ALT counts it.
+    const double height_m = -v.position_ned.z() - 0.5 * config_.vehicle.box_size_m.z();
+    if (mag_.step(now, v.attitude, height_m, mag_out_.sample)) {
+        mag_out_.fresh = true;
+        ++mag_out_.count;
     }
 }
 

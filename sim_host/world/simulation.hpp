@@ -5,12 +5,14 @@
 #include "hal/camera.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
+#include "hal/magnetometer.hpp"
 #include "hal/motors.hpp"
 #include "hal/position_fix.hpp"
 #include "hal/range_finder.hpp"
 #include "sim_host/world/camera_model.hpp"
 #include "sim_host/world/gimbal_model.hpp"
 #include "sim_host/world/imu_model.hpp"
+#include "sim_host/world/magnetometer_model.hpp"
 #include "sim_host/world/platform.hpp"
 #include "sim_host/world/position_fix_model.hpp"
 #include "sim_host/world/quadrotor.hpp"
@@ -74,6 +76,7 @@ public:
     const SensorOutput<hal::PositionFixSample>& position_fix() const { return fix_out_; }
     const SensorOutput<hal::RangeSample>& sonar() const { return sonar_out_; }
     const SensorOutput<hal::CameraDetection>& camera() const { return camera_out_; }
+    const SensorOutput<hal::MagSample>& magnetometer() const { return mag_out_; }
     hal::GimbalStatus gimbal_status() const { return gimbal_.status(time_us()); }
     uint32_t camera_captures() const { return camera_.captures(); }
 
@@ -92,6 +95,7 @@ public:
     const SonarModel& sonar_model() const { return sonar_; }
     const CameraModel& camera_model() const { return camera_; }
     const ImuModel& imu_model() const { return imu_; }
+    const MagnetometerModel& magnetometer_model() const { return mag_; }
     Rng& rng() { return rng_; }
 
 private:
@@ -108,10 +112,12 @@ private:
     SonarModel sonar_;
     CameraModel camera_;
     GimbalModel gimbal_;
+    MagnetometerModel mag_;
     SensorOutput<hal::ImuSample> imu_out_;
     SensorOutput<hal::PositionFixSample> fix_out_;
     SensorOutput<hal::RangeSample> sonar_out_;
     SensorOutput<hal::CameraDetection> camera_out_;
+    SensorOutput<hal::MagSample> mag_out_;
     bool diverged_ = false;
 };
 

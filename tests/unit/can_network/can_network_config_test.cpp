@@ -47,6 +47,7 @@ TEST(CanNetworkConfig, VehicleBusParametersWhenPresent) {
     r.set("CAN_CAM_NODE", 31);
     r.set("CAN_CAM_SUBJ", 999);
     r.set("CAN_TGT_EST_SUBJ", 1234);
+    r.set("CAN_MAG_SUBJ", 1444);
     can_network::CanNetworkConfig with = can_network::read_can_network_config(r);
     EXPECT_EQ(with.nav.fix_subject_id, 777);
     EXPECT_EQ(with.esc.setpoint_subject_id, 888);
@@ -54,5 +55,8 @@ TEST(CanNetworkConfig, VehicleBusParametersWhenPresent) {
     EXPECT_EQ(with.camera.source_node_id, 31);
     EXPECT_EQ(with.camera.subject_id, 999);
     EXPECT_EQ(with.telemetry.target_subject_id, 1234);
+    EXPECT_EQ(with.mag.subject_id, 1444);
+    EXPECT_EQ(with.mag.source_node_id, 30);  // the magnetometer speaks as the navigation node
+    EXPECT_EQ(without.mag.subject_id, mag::CyphalMagConfig{}.subject_id);
     EXPECT_EQ(without.camera.subject_id, camera::CyphalCameraConfig{}.subject_id);
 }

@@ -55,6 +55,19 @@ struct BodyBoard {
             return true;
         }
     } fix;
+    // A magnetometer at 50 Hz (every fifth tick) reading a fixed field; wired only by the tests
+    // that want one (board.magnetometer is null otherwise, as on a board without a compass).
+    struct Mag : hal::Magnetometer {
+        BodyBoard* b;
+        bool read(hal::MagSample& s) override {
+            if (b->ticks % 5 != 0) return false;
+            s.timestamp_us = b->clock.now - 1000;  // measured a millisecond before it is read
+            s.field_gauss[0] = 0.21f;
+            s.field_gauss[1] = -0.02f;
+            s.field_gauss[2] = 0.45f;
+            return true;
+        }
+    } mag;
     struct Motors : hal::Motors {
         BodyBoard* b;
         void write(const hal::MotorCommand& c) override { b->motors_cmd = c; }
@@ -96,7 +109,7 @@ struct BodyBoard {
     hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, &downlink, "body board"};
 
     BodyBoard() {
-        imu.b = fix.b = motors.b = range.b = gimbal.b = this;
+        imu.b = fix.b = mag.b = motors.b = range.b = gimbal.b = this;
         body.on_ground = true;
     }
 };
@@ -139,7 +152,7 @@ struct FlightStackTest : ::testing::Test {
 }  // namespace
 
 TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
-    EXPECT_EQ(list.size(), 26u);
+    EXPECT_EQ(list.size(), 28u);  // with sensor_mag and estimator_status
     EXPECT_NE(list.find("vehicle_local_position"), nullptr);
     EXPECT_NE(list.find("target_position_ned_filtered"), nullptr);
     EXPECT_NE(params.find("POS_GAIN").index, core::ParamHandle::kInvalid);
@@ -159,6 +172,23 @@ TEST_F(FlightStackTest, DronecoursePosFliesThereFromTheGround) {
     EXPECT_LT((Eigen::Vector3f(lp.position_m[0], lp.position_m[1], lp.position_m[2]) - b.body.p).norm(), 0.2f);
     EXPECT_EQ(stack.topics().mission_status.latest().phase, msg::MissionPhase::Done);
     EXPECT_EQ(scheduler.stats(0).runs, scheduler.stats(2).runs);  // sensors and control at the base rate
+}
+
+TEST_F(FlightStackTest, NoMagnetometerNoSensorMag) {
+    run_s(1.f);
+    EXPECT_EQ(stack.topics().sensor_mag.generation(), 0u);
+    EXPECT_GT(stack.topics().sensor_imu.generation(), 200u);
+}
+
+TEST_F(FlightStackTest, MagnetometerSamplesArePublishedOnSensorMag) {
+    b.board.magnetometer = &b.mag;
+    run_s(1.f);
+    EXPECT_EQ(stack.topics().sensor_mag.generation(), 50u);
+    const msg::SensorMag& m = stack.topics().sensor_mag.latest();
+    EXPECT_EQ(m.timestamp_us, b.clock.now - 1000);  // the sample's own time, not the tick's
+    EXPECT_FLOAT_EQ(m.field_gauss[0], 0.21f);
+    EXPECT_FLOAT_EQ(m.field_gauss[1], -0.02f);
+    EXPECT_FLOAT_EQ(m.field_gauss[2], 0.45f);
 }
 
 TEST_F(FlightStackTest, GimbalCommandsReachTheBoard) {

@@ -2,6 +2,7 @@
 
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
+#include "drivers/mag/cyphal_mag.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/telemetry/cyphal_telemetry.hpp"
 #include "sim_host/hil/ground_station_node.hpp"
@@ -14,7 +15,7 @@
 // on one side, the flight controller's drivers on the other.
 TEST(VehicleBus, ImuFixAndMotorsCrossTheBus) {
     TwoNodes r;  // node a: flight controller (id 1); b is unused here
-    simhil::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{});
+    simhil::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{}, mag::CyphalMagConfig{});
     simhil::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{});
     nav::CyphalNav nav(r.a, nav::CyphalNavConfig{});
     esc::CyphalMotors motors(r.a, esc::CyphalMotorsConfig{});
@@ -59,6 +60,38 @@ TEST(VehicleBus, ImuFixAndMotorsCrossTheBus) {
     // At 250 Hz this traffic loads a 1 Mbit/s bus by about a fifth.
     EXPECT_GT(r.bus.stats().load, 0.10);
     EXPECT_LT(r.bus.stats().load, 0.40);
+}
+
+// The navigation node sends each sample when the simulator hands it over; the drivers see the
+// time it was measured: a fix 100 ms old, a magnetometer sample of this instant.
+TEST(VehicleBus, MagnetometerAndDelayedFixKeepTheirMeasurementTimes) {
+    TwoNodes r;
+    simhil::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{}, mag::CyphalMagConfig{});
+    nav::CyphalNav nav(r.a, nav::CyphalNavConfig{});
+    mag::CyphalMag mag(r.a, mag::CyphalMagConfig{});
+    ASSERT_TRUE(mag.subscribed());
+    r.run_ms(200);
+    hal::PositionFixSample f;
+    f.timestamp_us = r.now - 100000;
+    f.position_m[2] = -3.f;
+    f.valid = true;
+    nav_node.publish_fix(f, r.now);
+    hal::MagSample m;
+    m.timestamp_us = r.now;
+    m.field_gauss[0] = 0.2496f;
+    m.field_gauss[1] = 0.0131f;
+    m.field_gauss[2] = 0.4330f;
+    nav_node.publish_mag(m, r.now);
+    r.run_ms(3);
+    hal::PositionFixSample got_fix;
+    ASSERT_TRUE(nav.read(got_fix));
+    EXPECT_EQ(got_fix.timestamp_us, f.timestamp_us);
+    EXPECT_FLOAT_EQ(got_fix.position_m[2], -3.f);
+    hal::MagSample got_mag;
+    ASSERT_TRUE(mag.read(got_mag));
+    EXPECT_EQ(got_mag.timestamp_us, m.timestamp_us);
+    for (int i = 0; i < 3; ++i) EXPECT_FLOAT_EQ(got_mag.field_gauss[i], m.field_gauss[i]);
+    EXPECT_EQ(mag.truncated(), 0u);
 }
 
 TEST(VehicleBus, EscsStopWhenTheFlightControllerGoesSilent) {

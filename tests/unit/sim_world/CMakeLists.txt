@@ -8,5 +8,7 @@ dc_add_test(sim_world_tests
     truck_test.cpp
     simulation_test.cpp
     params_test.cpp
+    magnetometer_test.cpp
+    position_fix_delay_test.cpp
     closed_loop_test.cpp
   LIBS dc_sim_world)

@@ -114,8 +114,9 @@ TEST(SimSimulation, SensorRatesOverOneSecond) {
         sonar += sim.sonar().fresh;
     }
     // Each schedule fires at the first step, then every period: t = 0.002 s, then k * period.
+    // The fix is delivered SIM_POS_DELAY (0.1 s) after it is measured: the one of 1 s is not in.
     EXPECT_EQ(imu, 1 + 250);
-    EXPECT_EQ(fix, 1 + 10);
+    EXPECT_EQ(fix, 1 + 9);
     EXPECT_EQ(sonar, 1 + 20);
     EXPECT_EQ(sim.imu().count, 251u);
     EXPECT_EQ(sim.time_us(), 1000000u);

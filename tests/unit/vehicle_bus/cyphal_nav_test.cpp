@@ -77,6 +77,27 @@ TEST(CyphalNav, PositionFixRoundTrip) {
     EXPECT_NEAR(s.position_std_m, 0.05f, 1e-4f);
 }
 
+// A fix keeps the time it was measured, however late it arrives; one without a timestamp
+// (0: unknown) gets its arrival time.
+TEST(CyphalNav, PositionFixCarriesItsMeasurementTime) {
+    NavRig r;
+    r.run_ms(150);
+    cyphal::LocalFix f;
+    f.timestamp_us = 50000;  // measured 100 ms before it is sent
+    f.valid = true;
+    uint8_t buf[cyphal::LocalFix::kSize];
+    ASSERT_TRUE(r.b.publish(r.fix_pub, buf, cyphal::serialize(f, buf, sizeof buf), r.now));
+    r.run_ms(3);
+    hal::PositionFixSample s;
+    ASSERT_TRUE(r.nav.read(s));
+    EXPECT_EQ(s.timestamp_us, 50000u);
+    f.timestamp_us = 0;
+    ASSERT_TRUE(r.b.publish(r.fix_pub, buf, cyphal::serialize(f, buf, sizeof buf), r.now));
+    r.run_ms(3);
+    ASSERT_TRUE(r.nav.read(s));
+    EXPECT_GE(s.timestamp_us, 150000u);
+}
+
 TEST(CyphalNav, OtherSourcesAreIgnored) {
     TwoNodes r;
     nav::CyphalNavConfig c;
