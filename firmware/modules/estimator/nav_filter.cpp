@@ -68,12 +68,14 @@ void NavFilter::flush_covariance() {
     A.block<3, 3>(kVel, kAtt) = -skew(f) * T;
     A.block<3, 3>(kVel, kAccelBias) = -R * T;
     A.block<3, 3>(kPos, kVel) = Eigen::Matrix3f::Identity() * T;
-    Matrix phi = A * A;
+    // Coefficient-wise (lazy) products: Eigen's blocked GEMM path would want a heap workspace
+    // on the board, and at 15x15 it buys nothing.
+    Matrix phi = A.lazyProduct(A);
     phi *= 0.5f;
     phi += A;
     phi += Matrix::Identity();
-    const Matrix phiP = phi * P_;
-    P_.noalias() = phiP * phi.transpose();
+    const Matrix phiP = phi.lazyProduct(P_);
+    P_ = phiP.lazyProduct(phi.transpose());
     const float gb = config_.gyro_bias_noise * config_.gyro_bias_noise * T;
     const float ab = config_.accel_bias_noise * config_.accel_bias_noise * T;
     for (int i = 0; i < 3; ++i) {
