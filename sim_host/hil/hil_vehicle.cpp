@@ -9,6 +9,7 @@
 #include "drivers/cyphal/cyphal_params.hpp"
 #include "firmware/core/params.hpp"
 #include "sim_host/hil/peripheral_configs.hpp"
+#include "sim_host/world/compass_calibration.hpp"
 
 namespace simhil {
 namespace {
@@ -52,7 +53,9 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
             throw std::runtime_error("board: " + tail.substr(0, tail.find('\n')));
         }
     };
-    for (const auto& [name, value] : setup.firmware_sets) set(name, value);
+    for (const auto& [name, value] : sim::with_compass_calibration(setup.sim_config.magnetometer, setup.firmware_sets)) {
+        set(name, value);
+    }
     set("HIL_LOCKSTEP", "1");
     board_.type("param save");
     if (!board_.expect("parameters saved", 5.0)) throw std::runtime_error("the board could not save its parameters");

@@ -7,6 +7,7 @@
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/cyphal/cyphal_params.hpp"
 #include "sim_host/hil/peripheral_configs.hpp"
+#include "sim_host/world/compass_calibration.hpp"
 #include "sim_host/world/sim_params.hpp"
 
 namespace sitl {
@@ -102,7 +103,7 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     app_->params().add(kCyphalParams, kCyphalParamCount);
     app_->params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
     if (!app_->init()) throw std::runtime_error("firmware init failed: " + console_tail());
-    apply_sets(app_->params(), setup.firmware_sets, false);
+    apply_sets(app_->params(), sim::with_compass_calibration(setup.sim_config.magnetometer, setup.firmware_sets), false);
 
     uint64_t dt_us = sim_->config().world.step_us;
     tick_us_ = 1000000u / app_->base_rate_hz();

@@ -132,9 +132,10 @@ FusionResult NavFilter::fuse_heading(const Eigen::Vector3f& field_body, float de
     // A tilt error leaks the field's vertical part into the horizontal plane, so the heading
     // measurement depends on roll and pitch too: d(innovation)/d(dtheta) =
     // (-(Z/H) cos(psi), -(Z/H) sin(psi), 1), psi the field's heading, Z/H its vertical to
-    // horizontal ratio. psi is taken where the model predicts it (the declination), not as
-    // measured: a Jacobian built from the noisy measurement correlates with the innovation's
-    // noise and drives roll and pitch away on average.
+    // horizontal ratio (about 1.7 here). psi is taken where the model predicts it (the
+    // declination), not as measured: a Jacobian built from the noisy measurement correlates with
+    // the innovation's noise and drives roll and pitch away on average. This needs a calibrated
+    // magnetometer (CAL_MAG_*OFF): an uncompensated hard iron would be explained partly as tilt.
     const float psi = std::atan2(m.y(), m.x());
     const float zh = m.z() / horizontal;
     const Eigen::Vector3f h(-zh * std::cos(declination), -zh * std::sin(declination), 1.f);
