@@ -21,7 +21,7 @@ const core::ParamDef kParams[] = {
     {"EST_AB_NOISE", core::ParamType::Float, 3e-3f, 0.f, 0.1f, "m/s^3", "accel bias random walk (per sqrt s)"},
     {"EST_POS_NOISE", core::ParamType::Float, 0.05f, 0.001f, 50.f, "m", "position fix noise floor"},
     {"EST_VEL_NOISE", core::ParamType::Float, 0.05f, 0.001f, 10.f, "m/s", "fix velocity noise floor"},
-    {"EST_HDG_NOISE", core::ParamType::Float, 0.05f, 0.001f, 1.f, "rad", "magnetometer heading noise"},
+    {"EST_HDG_NOISE", core::ParamType::Float, 0.02f, 0.001f, 1.f, "rad", "magnetometer heading noise"},
     {"EST_POS_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "position innovation gate"},
     {"EST_VEL_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "velocity innovation gate"},
     {"EST_HDG_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "heading innovation gate"},

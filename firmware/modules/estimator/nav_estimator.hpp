@@ -14,7 +14,7 @@ struct NavEstimatorConfig {
     float fix_delay_s = 0.1f;      // the fix's age when it arrives: the fusion horizon's delay
     float pos_noise_m = 0.05f;     // floors under the fix's own reported standard deviations
     float vel_noise_m_s = 0.05f;
-    float heading_noise_rad = 0.05f;
+    float heading_noise_rad = 0.02f;
     float declination_rad = 0.f;   // of the Earth's field at the flying site
     float pos_gate = 5.f;          // standard deviations
     float vel_gate = 5.f;

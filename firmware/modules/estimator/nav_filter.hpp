@@ -16,7 +16,7 @@ struct NavFilterConfig {
     float gyro_bias_noise = 1e-4f;    // rad/s^2
     float accel_bias_noise = 3e-3f;   // m/s^3
     float cov_interval_s = 0.02f;     // covariance prediction period (decimated)
-    float init_tilt_sd = 0.05f;       // rad
+    float init_tilt_sd = 0.01f;       // rad, after averaging the accelerometer at rest
     float init_yaw_sd = 0.5f;         // rad, when no heading reference aligned it
     float init_velocity_sd = 0.5f;    // m/s
     float init_position_sd = 0.5f;    // m

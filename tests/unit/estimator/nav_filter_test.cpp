@@ -35,7 +35,10 @@ TEST(NavEstimator, StaticAlignmentFindsThePose) {
     EXPECT_TRUE(st.yaw_aligned);
     EXPECT_TRUE(st.mag_used);
     const Eigen::Vector3d e = navtest::attitude_error(pose, scene.nav().output().q);
-    EXPECT_LT(e.head<2>().norm(), 0.005);  // 0.05 m/s^2 accelerometer noise averaged over 50 samples
+    // 0.05 m/s^2 accelerometer noise averaged over 50 samples is 1 mrad; the heading fusion at
+    // rest then shares its noise between yaw and the tilt about north (the field's vertical part
+    // leaks into the heading), within the 0.01 rad prior the alignment starts from.
+    EXPECT_LT(e.head<2>().norm(), 0.01);
     EXPECT_LT(std::fabs(e.z()), 0.02);     // 0.003 G noise on a 0.25 G horizontal field
 }
 
