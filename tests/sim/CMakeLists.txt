@@ -69,3 +69,14 @@ set_tests_properties(campaign.report_arithmetic PROPERTIES LABELS unit)
 add_test(NAME campaign.one_seed
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/campaign_one_seed.sh ${PROJECT_SOURCE_DIR}/scripts/campaign.sh ${SITL})
 set_tests_properties(campaign.one_seed PROPERTIES LABELS sim TIMEOUT 300)
+
+# The navigation filter judged from the truth on five full missions (the follower's turns
+# included): per-run tilt and yaw bounds, and its NEES over the seeds.
+add_test(NAME sitl.estimation_figures
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/estimation_figures.sh ${SITL} --mission full --seed 1 --batch 5)
+set_tests_properties(sitl.estimation_figures PROPERTIES LABELS sim TIMEOUT 600)
+# A flight's log replayed through the estimator reproduces its estimates bit for bit.
+add_test(NAME sitl.replay_reproduces_estimates
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/replay.sh ${SITL} $<TARGET_FILE:dronecourse-replay>
+                 --mission target_following --seed 2)
+set_tests_properties(sitl.replay_reproduces_estimates PROPERTIES LABELS sim TIMEOUT 600)
