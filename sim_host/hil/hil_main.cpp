@@ -50,8 +50,11 @@ std::map<std::string, double> board_params(simhil::HilVehicle& v, const char* pa
 int main(int argc, char** argv) {
     simhil::HilSetup setup;
     std::vector<const char*> rest{argv[0]};
+    bool print_top = false;
     for (int i = 1; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--firmware") == 0 || std::strcmp(argv[i], "--qemu") == 0) {
+        if (std::strcmp(argv[i], "--top") == 0) {
+            print_top = true;
+        } else if (std::strcmp(argv[i], "--firmware") == 0 || std::strcmp(argv[i], "--qemu") == 0) {
             if (i + 1 >= argc) return usage_error(std::string(argv[i]) + " needs a value");
             (std::strcmp(argv[i], "--firmware") == 0 ? setup.firmware : setup.qemu) = argv[i + 1];
             ++i;
@@ -63,7 +66,8 @@ int main(int argc, char** argv) {
     std::string error;
     if (!sitl::parse_options(static_cast<int>(rest.size()), rest.data(), options, error)) return usage_error(error);
     if (options.help) {
-        std::printf("usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [the options of dronecourse-sitl]\n%s",
+        std::printf("usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
+                    "--top prints the board's task timing (its `top`) after the flight, on stderr.\n%s",
                     sitl::usage_text());
         return 0;
     }
@@ -166,6 +170,8 @@ int main(int argc, char** argv) {
             r.stack_high_water_bytes = high;
             r.stack_size_bytes = size;
         }
+        // Every task's mean and worst run time over the flight, as the board measured them.
+        if (print_top) std::fputs(v.ask("top", "nsh> ", 10.0).c_str(), stderr);
     }
     std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
     return r.success ? 0 : 1;

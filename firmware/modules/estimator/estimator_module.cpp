@@ -11,7 +11,7 @@ constexpr float kDegToRad = 0.0174532925f;
 enum Param : int {
     kGyroNoise, kAccelNoise, kGyroBiasNoise, kAccelBiasNoise, kPosNoise, kVelNoise, kHeadingNoise,
     kPosGate, kVelGate, kHeadingGate, kFixDelay, kResetTime, kCovInterval, kMagEnable, kMagDecl,
-    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kParamCount
+    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kGyroBiasInit, kAccelBiasInit, kParamCount
 };
 
 const core::ParamDef kParams[] = {
@@ -34,6 +34,8 @@ const core::ParamDef kParams[] = {
     {"CAL_MAG_YOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset y (hard iron)"},
     {"CAL_MAG_ZOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset z (hard iron)"},
     {"EST_ALIGN_TIME", core::ParamType::Float, 0.2f, 0.004f, 5.f, "s", "accelerometer averaged to align tilt"},
+    {"EST_GB_INIT", core::ParamType::Float, 0.01f, 1e-4f, 0.1f, "rad/s", "gyro bias uncertainty at start (SD)"},
+    {"EST_AB_INIT", core::ParamType::Float, 0.2f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"},
 };
 static_assert(sizeof(kParams) / sizeof(kParams[0]) == kParamCount, "one definition per parameter index");
 
@@ -78,6 +80,8 @@ void EstimatorModule::configure() {
     c.use_mag = table_.i(handles_[kMagEnable]) != 0;
     c.declination_rad = table_.f(handles_[kMagDecl]) * kDegToRad;
     c.align_time_s = table_.f(handles_[kAlignTime]);
+    c.filter.init_gyro_bias_sd = table_.f(handles_[kGyroBiasInit]);
+    c.filter.init_accel_bias_sd = table_.f(handles_[kAccelBiasInit]);
     nav_.configure(c);
     mag_offset_ = Eigen::Vector3f(table_.f(handles_[kMagOffsetX]), table_.f(handles_[kMagOffsetY]),
                                   table_.f(handles_[kMagOffsetZ]));
