@@ -35,7 +35,8 @@ done
 [ -x "$sitl" ] || die "no SITL executable at $sitl (build it: cmake --preset host && cmake --build --preset host)"
 
 # The standard set: NAME, then the arguments that make it. The truck speeds bracket the nominal
-# 4.2 m/s; the sonar landing is flown in the course's 3 m region and in a 20 m one.
+# 4.2 m/s; the sonar landing is flown in the course's 3 m region and in a 20 m one; the last is
+# the full mission on a non-RTK fix (0.5 m position and 0.1 m/s velocity noise).
 conditions=(
     "full_truck_2|--mission full --set SIM_TRK_SPEED=2"
     "full_truck_4.2|--mission full --set SIM_TRK_SPEED=4.2"
@@ -45,6 +46,7 @@ conditions=(
     "following_truck_6|--mission target_following --set SIM_TRK_SPEED=6"
     "sonar_landing_3m|--mission sonar_landing"
     "sonar_landing_20m|--mission sonar_landing --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20"
+    "full_truck_4.2_fix_0.5m|--mission full --set SIM_TRK_SPEED=4.2 --set SIM_POS_NOISE=0.5 --set SIM_VEL_NOISE=0.1"
 )
 
 work=$(mktemp -d)
