@@ -6,14 +6,19 @@
 namespace msg {
 
 // The tracker's estimate: position and velocity in local NED with their variances (the diagonal
-// of the Kalman covariance). Published every tick, corrected or not: last_correction_us says how
-// old the newest detection in it is.
+// of the Kalman covariance) and each axis' position-velocity covariance, with the model noise, so
+// that a reader can predict the track to any instant (tracking::predict_track). Published every
+// tick, corrected or not: timestamp_us is the instant the state is for, last_correction_us says
+// how old the newest detection in it is.
 struct TargetPositionNedFiltered {
     uint64_t timestamp_us = 0;
     float position_m[3] = {};
     float velocity_m_s[3] = {};
     float var_position_m2[3] = {};
     float var_velocity_m2_s2[3] = {};
+    float cov_pos_vel_m2_s[3] = {};
+    float sigma_pos[3] = {};  // model noise, m/sqrt(s)
+    float sigma_vel[3] = {};  // model noise, m/s/sqrt(s)
     uint64_t last_correction_us = 0;
     uint32_t corrections = 0;
     uint32_t rejected = 0;  // detections refused (non-finite or non-positive-definite covariance)
@@ -25,6 +30,7 @@ inline void print_fields(const TargetPositionNedFiltered& m, core::Printer& out)
     print_vec3(out, "velocity_m_s", m.velocity_m_s);
     print_vec3(out, "var_position", m.var_position_m2);
     print_vec3(out, "var_velocity", m.var_velocity_m2_s2);
+    print_vec3(out, "cov_pos_vel", m.cov_pos_vel_m2_s);
     out.printf("  %-14s %.3f s\n", "last_correct", static_cast<double>(m.last_correction_us) * 1e-6);
     print_uint(out, "corrections", m.corrections);
     print_uint(out, "rejected", m.rejected);

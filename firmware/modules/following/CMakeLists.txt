@@ -1,5 +1,5 @@
-add_library(dc_following_algo STATIC follower_logic.cpp)
-target_link_libraries(dc_following_algo PUBLIC dc_hal Eigen3::Eigen)
+add_library(dc_following_algo STATIC follower_logic.cpp intercept_guidance.cpp descent_gate.cpp)
+target_link_libraries(dc_following_algo PUBLIC dc_hal dc_tracking_algo Eigen3::Eigen)
 dc_firmware_target(dc_following_algo)
 
 add_library(dc_mod_following STATIC target_follower.cpp)

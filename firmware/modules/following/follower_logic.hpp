@@ -2,59 +2,60 @@
 #include <Eigen/Core>
 #include <cstdint>
 
+#include "firmware/modules/following/descent_gate.hpp"
+#include "firmware/modules/following/intercept_guidance.hpp"
+#include "firmware/modules/tracking/track_prediction.hpp"
+
 namespace following {
 
 // The target follower's state machine (course chapter 5.2):
 //   Search   climb to the search height, sweep the gimbal until a detection comes, then keep the
 //            camera on it (automatic) until the track is good enough to follow
-//   Approach fly above the target at the follow height, target velocity as feed-forward
-//   Follow   stay above it until the track has been good and close for follow_time
-//   Descend  lower the height above the target gradually, still following
-//   Land     the last metres: keep descending, the sonar must see the truck below
-//   Abort    the sonar saw no truck (or the track went stale) low down: climb, then search
+//   Approach intercept: fly a collision course onto the track at the follow height
+//   Follow   hold the follow height over the bed until the descent gate opens
+//   Descend  lower the height above the bed while the gate is open, hold it while it is closed
+//   Land     the last metres: the same, slower, and the sonar must see the truck below; in the
+//            final metre a closed gate is an abort, not a hold (no time left to correct)
+//   Abort    climb back to the follow height, still over the track, and try again (counted)
 //   Done     landed (land detector) and disarmed
-// The track is "good" when its newest correction is fresh and its position variance is under the
-// gate; low down the camera is unreliable (the truck fills the image), so there the sonar decides.
+// The horizontal guidance (InterceptGuidance) flies onto where the track says the bed will be
+// when the setpoint is used, with the track's velocity as feed-forward; it assumes nothing about
+// the truck's speed or path, only the vehicle's own limits.
 class FollowerLogic {
 public:
     struct Config {
         float search_height_m = 12.f;   // above the take-off level
         float follow_height_m = 6.f;    // above the target
         float land_height_m = 3.0f;     // below this height above the target: Land (sonar-checked)
+        float final_height_m = 1.0f;    // below this, a closed gate aborts
         float descend_speed_m_s = 0.6f;
         float land_speed_m_s = 0.8f;
         float approach_radius_m = 1.5f;
-        float follow_time_s = 3.f;
         float stale_time_s = 2.5f;
-        float var_gate_m2 = 10.f;
+        float var_gate_m2 = 10.f;       // largest horizontal variance followed at all
         float sonar_step_m = 0.5f;      // ground minus reading above which something is below
-        float max_speed_m_s = 8.f;
-        // The truck drives 2 m/s +-25 %: a faster velocity estimate is a tracker transient (a bad
-        // detection), and following it tilts the vehicle so far that the camera loses the truck.
-        float target_speed_max_m_s = 3.5f;
-        float catch_up_speed_m_s = 2.5f;  // speed above the target's allowed while over it
-        // The reference followed is the track smoothed: the tracker's velocity jumps at each 2 Hz
-        // correction, and stepping the feed-forward made the vehicle rock by +-0.4 rad, which
-        // swung the camera off the truck. The truck turns slowly (50 m radius), so a second-scale
-        // smoothing costs little lag; the reference is predicted with its own velocity meanwhile.
-        float smooth_velocity_s = 1.5f;
+        // The setpoint is used by the position controller until the next run (it runs before
+        // the follower in the tick), so the track is predicted that far ahead.
+        float lead_time_s = 0.02f;
         // Within this height above the tracked bed the landing is committed: in contact the
         // sonar reads nonsense (0.7 m on a 1 m bed), which looked like "ground, truck gone".
         float commit_height_m = 0.4f;
-        float smooth_position_s = 1.0f;
+        float abort_gate_time_s = 0.2f;  // closed this long in the final metre: abort
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
+        InterceptGuidance::Config guidance;
+        DescentGate::Config gate;
     };
     struct Target {
-        Eigen::Vector3f position = Eigen::Vector3f::Zero();
-        Eigen::Vector3f velocity = Eigen::Vector3f::Zero();
-        Eigen::Vector3f var_position = Eigen::Vector3f::Constant(1e6f);
+        tracking::TrackState track;
+        uint64_t timestamp_us = 0;  // the instant the track's state is for
         uint64_t last_correction_us = 0;
         bool initialised = false;
     };
     struct Inputs {
         uint64_t now_us = 0;
         Eigen::Vector3f position = Eigen::Vector3f::Zero();
+        Eigen::Vector3f velocity = Eigen::Vector3f::Zero();
         Target target;
         float sonar_distance_m = 0.f;
         bool sonar_valid = false;
@@ -69,10 +70,11 @@ public:
         float gimbal_pitch_rad = 0.f;
         float gimbal_yaw_rad = 0.f;
         bool request_disarm = false;
+        DescentGate::Verdict gate = DescentGate::Verdict::Lost;
     };
     enum class State : uint8_t { Search, Approach, Follow, Descend, Land, Abort, Done };
 
-    void configure(const Config& c) { config_ = c; }
+    void configure(const Config& c);
     void start(uint64_t now_us);
     Outputs update(const Inputs& in);
     State state() const { return state_; }
@@ -84,17 +86,15 @@ private:
     bool fresh(const Inputs& in) const;  // a correction within stale_time
     bool track_good(const Inputs& in) const;
     void enter(State s, uint64_t now_us);
+    void abort(uint64_t now_us);
 
     Config config_;
+    InterceptGuidance guidance_;
+    DescentGate gate_;
     State state_ = State::Search;
-    uint64_t state_since_us_ = 0;
     uint64_t search_start_us_ = 0;
     uint64_t last_update_us_ = 0;
-    float height_ = 5.f;  // commanded height above the target
-    void smooth(const Target& target, float dt);
-    Eigen::Vector3f ref_position_ = Eigen::Vector3f::Zero();
-    Eigen::Vector3f ref_velocity_ = Eigen::Vector3f::Zero();
-    bool ref_valid_ = false;
+    float height_ = 6.f;  // commanded height above the target
     uint32_t aborts_ = 0;
     uint8_t no_truck_samples_ = 0;
 };

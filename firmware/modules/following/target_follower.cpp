@@ -13,8 +13,15 @@ const core::ParamDef kParams[] = {
     {"FOL_VAR_GATE", core::ParamType::Float, 10.f, 0.01f, 100.f, "m^2", "largest horizontal position variance followed"},
     {"FOL_STALE_TIME", core::ParamType::Float, 2.5f, 0.2f, 30.f, "s", "track older than this is lost"},
     {"FOL_SONAR_STEP", core::ParamType::Float, 0.5f, 0.05f, 3.f, "m", "sonar step that means truck below"},
-    {"FOL_FOLLOW_TIME", core::ParamType::Float, 3.f, 0.f, 60.f, "s", "steady following before descending"},
-    {"FOL_MAX_SPEED", core::ParamType::Float, 8.f, 0.5f, 20.f, "m/s", "speed limit while following"},
+    {"FOL_FOLLOW_TIME", core::ParamType::Float, 0.5f, 0.f, 60.f, "s", "inside the descent gate this long before descending"},
+    {"FOL_MAX_SPEED", core::ParamType::Float, 12.f, 0.5f, 20.f, "m/s", "the vehicle's speed limit while following"},
+    {"FOL_MAX_ACCEL", core::ParamType::Float, 3.f, 0.2f, 10.f, "m/s^2", "acceleration spent closing on the target"},
+    {"FOL_LEAD_TIME", core::ParamType::Float, 0.02f, 0.f, 2.f, "s", "track predicted this far past now"},
+    {"FOL_GATE_R_HI", core::ParamType::Float, 1.0f, 0.05f, 10.f, "m", "descent gate offset at the follow height"},
+    {"FOL_GATE_R_LO", core::ParamType::Float, 0.35f, 0.05f, 2.f, "m", "descent gate offset in the final metre"},
+    {"FOL_GATE_V_HI", core::ParamType::Float, 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"},
+    {"FOL_GATE_V_LO", core::ParamType::Float, 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"},
+    {"FOL_GATE_VAR", core::ParamType::Float, 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"},
 };
 }  // namespace
 
@@ -23,7 +30,12 @@ TargetFollower::TargetFollower(const Topics& t, core::ParamRegistry& params, con
       status_(t.status), setpoint_(t.setpoint), gimbal_(t.gimbal), command_(t.command), report_(t.report),
       registry_(params), clock_(clock) {}
 
-bool TargetFollower::init() { return table_.add(registry_, kParams, handles_); }
+bool TargetFollower::init() {
+    if (!table_.add(registry_, kParams, handles_)) return false;
+    // The guidance turns its correction into a setpoint through the position controller's gain.
+    position_gain_ = registry_.find("POS_GAIN");
+    return true;
+}
 
 void TargetFollower::update() {
     const msg::MissionStatus& ms = mission_.peek();
@@ -42,8 +54,18 @@ void TargetFollower::update() {
         c.var_gate_m2 = table_.f(handles_[4]);
         c.stale_time_s = table_.f(handles_[5]);
         c.sonar_step_m = table_.f(handles_[6]);
-        c.follow_time_s = table_.f(handles_[7]);
-        c.max_speed_m_s = table_.f(handles_[8]);
+        c.gate.dwell_s = table_.f(handles_[7]);
+        c.guidance.max_speed_m_s = table_.f(handles_[8]);
+        c.guidance.max_accel_m_s2 = table_.f(handles_[9]);
+        c.lead_time_s = table_.f(handles_[10]);
+        c.gate.radius_high_m = table_.f(handles_[11]);
+        c.gate.radius_low_m = table_.f(handles_[12]);
+        c.gate.speed_high_m_s = table_.f(handles_[13]);
+        c.gate.speed_low_m_s = table_.f(handles_[14]);
+        c.gate.var_max_m2 = table_.f(handles_[15]);
+        c.gate.height_high_m = c.follow_height_m;
+        c.gate.height_low_m = c.final_height_m;
+        if (position_gain_.valid()) c.guidance.position_gain_1_s = registry_.get_float(position_gain_);
         logic_.configure(c);
     }
     if (!active_ || ms.phase_seq != active_seq_) {
@@ -57,10 +79,17 @@ void TargetFollower::update() {
     in.now_us = now;
     const msg::VehicleLocalPosition& lp = position_.peek();
     in.position = Eigen::Vector3f(lp.position_m[0], lp.position_m[1], lp.position_m[2]);
+    in.velocity = Eigen::Vector3f(lp.velocity_m_s[0], lp.velocity_m_s[1], lp.velocity_m_s[2]);
     const msg::TargetPositionNedFiltered& t = target_.peek();
-    in.target.position = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]);
-    in.target.velocity = Eigen::Vector3f(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]);
-    in.target.var_position = Eigen::Vector3f(t.var_position_m2[0], t.var_position_m2[1], t.var_position_m2[2]);
+    tracking::TrackState& tr = in.target.track;
+    tr.position = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]);
+    tr.velocity = Eigen::Vector3f(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]);
+    tr.var_position = Eigen::Vector3f(t.var_position_m2[0], t.var_position_m2[1], t.var_position_m2[2]);
+    tr.var_velocity = Eigen::Vector3f(t.var_velocity_m2_s2[0], t.var_velocity_m2_s2[1], t.var_velocity_m2_s2[2]);
+    tr.cov_position_velocity = Eigen::Vector3f(t.cov_pos_vel_m2_s[0], t.cov_pos_vel_m2_s[1], t.cov_pos_vel_m2_s[2]);
+    tr.sigma_position = Eigen::Vector3f(t.sigma_pos[0], t.sigma_pos[1], t.sigma_pos[2]);
+    tr.sigma_velocity = Eigen::Vector3f(t.sigma_vel[0], t.sigma_vel[1], t.sigma_vel[2]);
+    in.target.timestamp_us = t.timestamp_us != 0 ? t.timestamp_us : now;
     in.target.last_correction_us = t.last_correction_us;
     in.target.initialised = target_.published() && t.initialised;
     const msg::DistanceSensor& ds = sonar_.peek();

@@ -88,6 +88,9 @@ void TargetTracker::update() {
         out.velocity_m_s[i] = x(i + 3);
         out.var_position_m2[i] = initialised_ ? var(i) : 1e6f;
         out.var_velocity_m2_s2[i] = initialised_ ? var(i + 3) : 1e6f;
+        out.cov_pos_vel_m2_s[i] = initialised_ ? filter_.covariance()(i, i + 3) : 0.f;
+        out.sigma_pos[i] = noise_(i);
+        out.sigma_vel[i] = noise_(i + 3);
     }
     out.last_correction_us = last_correction_us_;
     out.corrections = corrections_;

@@ -1,1 +1,1 @@
-dc_add_test(test_following SOURCES follower_logic_test.cpp LIBS dc_following_algo)
+dc_add_test(test_following SOURCES follower_logic_test.cpp descent_gate_test.cpp intercept_guidance_test.cpp LIBS dc_following_algo)

@@ -1,39 +1,56 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "firmware/modules/following/follower_logic.hpp"
 
+using following::DescentGate;
 using following::FollowerLogic;
 using State = FollowerLogic::State;
 
 namespace {
 
-// A truck driving east at 2 m/s with a bed 1.2 m high; the vehicle follows the setpoint with a P
-// controller plus the feed-forward (a point mass), the tracker's estimate is the truth with a
-// small variance while "visible", the sonar sees the bed when the vehicle is over the truck.
+// A truck with a bed 1.2 m high, driving straight or round a circle at a chosen speed; the vehicle
+// is a point mass whose velocity follows the position controller's command (gain 0.8 plus the
+// feed-forward, speed-limited) with a 0.3 s lag; the tracker's estimate is the truth with a small
+// variance while "visible"; the sonar sees the bed when the vehicle is over the truck.
 struct Scene {
     Eigen::Vector3f truck = Eigen::Vector3f(0.f, -50.f, -1.2f);
     Eigen::Vector3f truck_v = Eigen::Vector3f(0.f, 2.f, 0.f);
+    float turn_rate = 0.f;  // rad/s, the truck's velocity turns at this rate
     Eigen::Vector3f p = Eigen::Vector3f(10.f, -40.f, -12.f);
+    Eigen::Vector3f v = Eigen::Vector3f::Zero();
+    Eigen::Vector3f seen_offset = Eigen::Vector3f::Zero();  // the follower sees the vehicle here
     uint64_t now = 1000000;
     uint64_t last_fix = 0;
     bool camera = true;
     bool truck_under_sonar_possible = true;
     bool contact_reads_ground = false;  // in contact the sonar reads about the height above ground
     bool landed = false, armed = true;
+    bool touched_ground = false;
+    float lowest_off_bed = 100.f;  // lowest height above the ground while not over the bed
+
+    bool over() const { return (p.head<2>() - truck.head<2>()).norm() < 1.0f; }
 
     FollowerLogic::Inputs inputs() const {
         FollowerLogic::Inputs in;
         in.now_us = now;
-        in.position = p;
-        in.target.position = truck;
-        in.target.velocity = truck_v;
-        in.target.var_position = Eigen::Vector3f::Constant(0.3f);
+        in.position = p + seen_offset;
+        in.velocity = v;
+        in.target.track.position = truck;
+        in.target.track.velocity = truck_v;
+        // The variance grows between detections, as the tracker's does.
+        const float age = last_fix == 0 ? 0.f : static_cast<float>(now - last_fix) * 1e-6f;
+        in.target.track.var_position = Eigen::Vector3f::Constant(0.3f + 0.2f * age * age);
+        in.target.track.var_velocity = Eigen::Vector3f::Constant(0.05f);
+        in.target.track.sigma_velocity = Eigen::Vector3f::Constant(0.2f);
+        in.target.timestamp_us = now;
         in.target.last_correction_us = last_fix;
         in.target.initialised = last_fix != 0;
-        const bool over = (p.head<2>() - truck.head<2>()).norm() < 1.0f && truck_under_sonar_possible;
-        in.sonar_distance_m = over ? -p.z() - 1.2f : -p.z();
+        const bool below = over() && truck_under_sonar_possible;
+        in.sonar_distance_m = below ? -p.z() - 1.2f : -p.z();
         in.sonar_valid = in.sonar_distance_m > 0.12f && in.sonar_distance_m < 4.9f;
-        if (contact_reads_ground && over && -p.z() - 1.2f < 0.3f) {
+        if (contact_reads_ground && below && -p.z() - 1.2f < 0.3f) {
             in.sonar_distance_m = -p.z() - 0.2f;
             in.sonar_valid = true;
         }
@@ -44,19 +61,50 @@ struct Scene {
 
     void step(const FollowerLogic::Outputs& out, float dt) {
         now += static_cast<uint64_t>(dt * 1e6f);
+        if (turn_rate != 0.f) {
+            const float c = std::cos(turn_rate * dt), s = std::sin(turn_rate * dt);
+            truck_v = Eigen::Vector3f(c * truck_v.x() - s * truck_v.y(), s * truck_v.x() + c * truck_v.y(), 0.f);
+        }
         truck += truck_v * dt;
         if (camera && now - last_fix >= 500000) last_fix = now;  // 2 Hz detections
-        Eigen::Vector3f v = 1.2f * (out.setpoint - p) + out.velocity_ff;
-        if (v.norm() > 8.f) v *= 8.f / v.norm();
-        p += v * dt;
+        if (landed) {
+            p += truck_v * dt;
+        } else {
+            Eigen::Vector3f cmd = 0.8f * (out.setpoint - p) + out.velocity_ff;
+            if (out.speed_limit_m_s > 0.f && cmd.norm() > out.speed_limit_m_s) cmd *= out.speed_limit_m_s / cmd.norm();
+            v += (dt / 0.3f) * (cmd - v);
+            p += v * dt;
+        }
+        if (!over()) lowest_off_bed = std::fmin(lowest_off_bed, -p.z());
+        if (p.z() >= 0.f) touched_ground = true;
         // Contact with the bed: moves with the truck.
-        if ((p.head<2>() - truck.head<2>()).norm() < 1.0f && p.z() > truck.z()) {
+        if (over() && p.z() > truck.z()) {
             p.z() = truck.z();
             landed = true;
         }
         if (out.request_disarm) armed = false;
     }
 };
+
+// Flies the scene until Done or the time runs out; returns the states seen.
+struct Seen {
+    bool state[7] = {};
+    bool has(State s) const { return state[static_cast<int>(s)]; }
+};
+Seen fly(FollowerLogic& f, Scene& s, float seconds) {
+    Seen seen;
+    for (int k = 0; k < static_cast<int>(50 * seconds) && f.state() != State::Done; ++k) {
+        const FollowerLogic::Outputs out = f.update(s.inputs());
+        seen.state[static_cast<int>(f.state())] = true;
+        s.step(out, 0.02f);
+    }
+    return seen;
+}
+
+// Runs until the follower is in the given state (or the time runs out).
+void fly_until(FollowerLogic& f, Scene& s, State st, float seconds) {
+    for (int k = 0; k < static_cast<int>(50 * seconds) && f.state() != st; ++k) s.step(f.update(s.inputs()), 0.02f);
+}
 
 }  // namespace
 
@@ -66,7 +114,6 @@ TEST(Follower, SearchApproachFollowDescendLandDone) {
     Scene s;
     s.camera = false;
     f.start(s.now);
-    bool seen[7] = {};
     FollowerLogic::Outputs out;
     for (int k = 0; k < 50 * 5; ++k) {  // 5 s without a track: searching with the gimbal sweeping
         out = f.update(s.inputs());
@@ -76,16 +123,30 @@ TEST(Follower, SearchApproachFollowDescendLandDone) {
     EXPECT_FALSE(out.gimbal_automatic);
     EXPECT_NEAR(s.p.z(), -12.f, 0.2f);
     s.camera = true;
-    for (int k = 0; k < 50 * 120 && f.state() != State::Done; ++k) {
-        out = f.update(s.inputs());
-        seen[static_cast<int>(f.state())] = true;
-        s.step(out, 0.02f);
-    }
+    const Seen seen = fly(f, s, 120.f);
     EXPECT_EQ(f.state(), State::Done);
-    for (State st : {State::Approach, State::Follow, State::Descend, State::Land}) EXPECT_TRUE(seen[static_cast<int>(st)]);
-    EXPECT_FALSE(seen[static_cast<int>(State::Abort)]);
-    EXPECT_LT((s.p.head<2>() - s.truck.head<2>()).norm(), 1.0f);
+    for (State st : {State::Approach, State::Follow, State::Descend, State::Land}) EXPECT_TRUE(seen.has(st));
+    EXPECT_FALSE(seen.has(State::Abort));
+    EXPECT_LT((s.p.head<2>() - s.truck.head<2>()).norm(), 0.4f);
     EXPECT_FALSE(s.armed);
+}
+
+// Nothing assumes the truck's speed: at 6 m/s, and at 6 m/s round a 50 m circle, the vehicle
+// catches up and lands near the bed's centre, without an abort and without going near the ground.
+TEST(Follower, LandsOnAFastTurningTruck) {
+    for (float turn : {0.f, 6.f / 50.f}) {
+        FollowerLogic f;
+        f.configure(FollowerLogic::Config{});
+        Scene s;
+        s.truck_v = Eigen::Vector3f(0.f, 6.f, 0.f);
+        s.turn_rate = turn;
+        f.start(s.now);
+        const Seen seen = fly(f, s, 120.f);
+        EXPECT_EQ(f.state(), State::Done) << "turn " << turn;
+        EXPECT_FALSE(seen.has(State::Abort)) << "turn " << turn;
+        EXPECT_LT((s.p.head<2>() - s.truck.head<2>()).norm(), 0.5f) << "turn " << turn;
+        EXPECT_GT(s.lowest_off_bed, 4.f) << "turn " << turn;
+    }
 }
 
 // In the last metres the sonar sees the ground instead of the bed (the estimate is wrong): abort,
@@ -109,6 +170,7 @@ TEST(Follower, AbortsWhenSonarSeesNoTruckBelow) {
     EXPECT_TRUE(aborted);
     EXPECT_GE(f.aborts(), 1u);
     EXPECT_FALSE(s.landed);
+    EXPECT_FALSE(s.touched_ground);
     EXPECT_GT(highest_after_abort, 1.2f + 4.f);  // climbed back near the follow height
 }
 
@@ -118,17 +180,10 @@ TEST(Follower, StaleTrackReturnsToSearch) {
     f.configure(FollowerLogic::Config{});
     Scene s;
     f.start(s.now);
-    FollowerLogic::Outputs out;
-    for (int k = 0; k < 50 * 8 && f.state() != State::Follow; ++k) {
-        out = f.update(s.inputs());
-        s.step(out, 0.02f);
-    }
+    fly_until(f, s, State::Follow, 8.f);
     ASSERT_EQ(f.state(), State::Follow);
     s.camera = false;
-    for (int k = 0; k < 50 * 4; ++k) {
-        out = f.update(s.inputs());
-        s.step(out, 0.02f);
-    }
+    fly_until(f, s, State::Search, 4.f);
     EXPECT_EQ(f.state(), State::Search);
 }
 
@@ -140,12 +195,107 @@ TEST(Follower, VarianceGate) {
     f.start(s.now);
     s.last_fix = s.now;
     FollowerLogic::Inputs in = s.inputs();
-    in.target.var_position = Eigen::Vector3f::Constant(20.f);
+    in.target.track.var_position = Eigen::Vector3f::Constant(20.f);
     f.update(in);
     EXPECT_EQ(f.state(), State::Search);
-    in.target.var_position = Eigen::Vector3f::Constant(0.5f);
+    in.target.track.var_position = Eigen::Vector3f::Constant(0.5f);
     f.update(in);
     EXPECT_EQ(f.state(), State::Approach);
+}
+
+// Descent gate, scene "inside": over the bed and matching its speed, the height goes down at the
+// descent speed. Scene "outside": the vehicle 1.5 m off the bed (the gate allows 1 m at 6 m), or
+// matching position but 1.5 m/s faster than the truck: the height is held. Scene "lost": the
+// camera stops; once the track's variance is past the gate's the height is held, and once the
+// track is stale the vehicle climbs away.
+TEST(Follower, DescendsInsideTheGateHoldsOutsideAbortsWhenLost) {
+    FollowerLogic::Config c;
+    FollowerLogic f;
+    f.configure(c);
+    Scene s;
+    s.truck_v = Eigen::Vector3f(0.f, 4.2f, 0.f);
+    f.start(s.now);
+    fly_until(f, s, State::Descend, 60.f);
+    ASSERT_EQ(f.state(), State::Descend);
+    for (int k = 0; k < 50; ++k) s.step(f.update(s.inputs()), 0.02f);
+    const float h0 = f.height_above_target();
+    FollowerLogic::Outputs out;
+    for (int k = 0; k < 50; ++k) {
+        out = f.update(s.inputs());
+        s.step(out, 0.02f);
+    }
+    EXPECT_EQ(out.gate, DescentGate::Verdict::Open);
+    EXPECT_NEAR(f.height_above_target(), h0 - c.descend_speed_m_s, 0.05f);
+
+    // Outside by position: the follower is shown the vehicle 2.5 m to the side.
+    s.seen_offset = Eigen::Vector3f(2.5f, 0.f, 0.f);
+    const float h1 = f.height_above_target();
+    for (int k = 0; k < 50; ++k) {
+        out = f.update(s.inputs());
+        EXPECT_NE(out.gate, DescentGate::Verdict::Open);
+        s.step(out, 0.02f);
+    }
+    EXPECT_FLOAT_EQ(f.height_above_target(), h1);
+    EXPECT_EQ(f.state(), State::Descend);
+    // Outside by speed: in place but 1.5 m/s faster than the truck.
+    s.seen_offset.setZero();
+    for (int k = 0; k < 50; ++k) {
+        FollowerLogic::Inputs in = s.inputs();
+        in.velocity += Eigen::Vector3f(0.f, 1.5f, 0.f);
+        out = f.update(in);
+        EXPECT_NE(out.gate, DescentGate::Verdict::Open);
+        s.step(out, 0.02f);
+    }
+    EXPECT_FLOAT_EQ(f.height_above_target(), h1);
+    // Lost: no detections; the height is held, then the track goes stale: abort (climb).
+    FollowerLogic g;
+    g.configure(c);
+    Scene t;
+    g.start(t.now);
+    fly_until(g, t, State::Descend, 60.f);
+    ASSERT_EQ(g.state(), State::Descend);
+    t.camera = false;
+    const uint64_t lost_at = t.last_fix;
+    bool held = true;
+    float h = g.height_above_target();
+    while (g.state() == State::Descend && t.now < lost_at + 5000000u) {
+        out = g.update(t.inputs());
+        if (t.now > lost_at + 1200000u && g.height_above_target() < h) held = false;
+        h = g.height_above_target();
+        t.step(out, 0.02f);
+    }
+    EXPECT_TRUE(held);
+    EXPECT_EQ(g.state(), State::Abort);
+    EXPECT_EQ(g.aborts(), 1u);
+}
+
+// In the final metre a closed gate is an abort, not a hold: a gust puts the vehicle 0.8 m off the
+// bed at 0.8 m above it; it climbs back to the follow height, counts the attempt, and the next
+// attempt lands. The ground beside the truck is never approached.
+TEST(Follower, FinalMetreGateFailureAbortsAndRetries) {
+    FollowerLogic::Config c;
+    FollowerLogic f;
+    f.configure(c);
+    Scene s;
+    s.truck_v = Eigen::Vector3f(0.f, 4.2f, 0.f);
+    f.start(s.now);
+    FollowerLogic::Outputs out;
+    for (int k = 0; k < 50 * 80 && !(f.state() == State::Land && -s.p.z() - 1.2f < 0.8f); ++k) {
+        out = f.update(s.inputs());
+        s.step(out, 0.02f);
+    }
+    ASSERT_EQ(f.state(), State::Land);
+    s.p.x() += 0.8f;  // the gust
+    fly_until(f, s, State::Abort, 1.f);
+    EXPECT_EQ(f.state(), State::Abort);
+    EXPECT_EQ(f.aborts(), 1u);
+    EXPECT_FALSE(s.landed);
+    const Seen seen = fly(f, s, 60.f);
+    EXPECT_TRUE(seen.has(State::Follow));
+    EXPECT_EQ(f.state(), State::Done);
+    EXPECT_EQ(f.aborts(), 1u);
+    EXPECT_LT((s.p.head<2>() - s.truck.head<2>()).norm(), 0.4f);
+    EXPECT_GT(s.lowest_off_bed, 1.5f);
 }
 
 // In contact with the bed the SITL sonar read nonsense that looked like the ground (0.7 m on a
@@ -156,14 +306,8 @@ TEST(Follower, LandingCommittedLowOverTheBed) {
     Scene s;
     s.contact_reads_ground = true;
     f.start(s.now);
-    bool aborted = false;
-    FollowerLogic::Outputs out;
-    for (int k = 0; k < 50 * 120 && f.state() != State::Done; ++k) {
-        out = f.update(s.inputs());
-        aborted = aborted || f.state() == State::Abort;
-        s.step(out, 0.02f);
-    }
-    EXPECT_FALSE(aborted);
+    const Seen seen = fly(f, s, 120.f);
+    EXPECT_FALSE(seen.has(State::Abort));
     EXPECT_EQ(f.state(), State::Done);
     EXPECT_FALSE(s.armed);
     // Without the commit the same scene aborts: a commit height of zero never commits.
@@ -174,39 +318,25 @@ TEST(Follower, LandingCommittedLowOverTheBed) {
     Scene t;
     t.contact_reads_ground = true;
     g.start(t.now);
-    for (int k = 0; k < 50 * 120 && g.aborts() == 0; ++k) {
-        out = g.update(t.inputs());
-        t.step(out, 0.02f);
-    }
+    for (int k = 0; k < 50 * 120 && g.aborts() == 0; ++k) t.step(g.update(t.inputs()), 0.02f);
     EXPECT_GE(g.aborts(), 1u);
 }
 
-// The feed-forward follows the tracker's velocity smoothly (first order, smooth_velocity_s) and
-// never beyond the truck's plausible speed.
-TEST(Follower, FeedForwardSmoothedAndClamped) {
+// The feed-forward is the track's velocity as it is, however fast (no clamp on the truck's speed),
+// and the speed limit is the vehicle's own.
+TEST(Follower, FeedForwardIsTheTracksVelocity) {
     FollowerLogic::Config c;
     FollowerLogic f;
     f.configure(c);
     Scene s;
+    s.truck_v = Eigen::Vector3f(3.f, 9.f, 0.f);
     s.last_fix = s.now;
     f.start(s.now);
-    FollowerLogic::Inputs in = s.inputs();
-    FollowerLogic::Outputs out = f.update(in);  // search -> approach, reference starts at the track
+    FollowerLogic::Outputs out = f.update(s.inputs());
     ASSERT_EQ(f.state(), State::Approach);
-    in.now_us += 20000;
-    in.target.last_correction_us = in.now_us;
-    out = f.update(in);
-    EXPECT_NEAR(out.velocity_ff.y(), 2.f, 1e-5f);
-    // The estimate jumps to 10 m/s east: clamped to 3.5 m/s, approached with time constant 1.5 s.
-    in.target.velocity = Eigen::Vector3f(0.f, 10.f, 0.f);
-    float expected = 2.f;
-    for (int k = 0; k < 50; ++k) {
-        in.now_us += 20000;
-        in.target.last_correction_us = in.now_us;
-        out = f.update(in);
-        expected += (0.02f / c.smooth_velocity_s) * (c.target_speed_max_m_s - expected);
-    }
-    EXPECT_NEAR(out.velocity_ff.y(), expected, 1e-3f);
-    EXPECT_LT(out.velocity_ff.y(), c.target_speed_max_m_s);
-    EXPECT_GT(out.velocity_ff.y(), 2.f + 0.4f * (c.target_speed_max_m_s - 2.f));  // 1 s of 1.5 s: ~49 %
+    s.now += 20000;
+    out = f.update(s.inputs());
+    EXPECT_NEAR(out.velocity_ff.x(), 3.f, 1e-5f);
+    EXPECT_NEAR(out.velocity_ff.y(), 9.f, 1e-5f);
+    EXPECT_FLOAT_EQ(out.speed_limit_m_s, c.guidance.max_speed_m_s);
 }

@@ -1,0 +1,42 @@
+#include "firmware/modules/following/intercept_guidance.hpp"
+
+#include <cmath>
+
+namespace following {
+
+float InterceptGuidance::closing_speed(float distance_m, float target_speed_m_s) const {
+    const float brakeable = std::sqrt(2.f * config_.max_accel_m_s2 * std::fmax(0.f, distance_m));
+    const float left_over = std::fmax(0.f, config_.max_speed_m_s - target_speed_m_s);
+    return std::fmin(brakeable, left_over);
+}
+
+InterceptGuidance::Outputs InterceptGuidance::update(const Eigen::Vector2f& vehicle,
+                                                     const Eigen::Vector2f& target_position,
+                                                     const Eigen::Vector2f& target_velocity, float dt) {
+    Outputs out;
+    const float k = std::fmax(1e-3f, config_.position_gain_1_s);
+    const Eigen::Vector2f gap = target_position - vehicle;
+    const float distance = gap.norm();
+    // The correction the position controller would make on its own, held to the closing speed.
+    Eigen::Vector2f wanted = k * gap;
+    const float allowed = closing_speed(distance, target_velocity.norm());
+    if (wanted.norm() > allowed) wanted *= allowed / wanted.norm();
+    // Its changes limited to the acceleration budget, so a new track or a jump of the estimate
+    // does not tip the vehicle over (and the camera off the truck); small changes pass unchanged.
+    if (correction_valid_ && dt > 0.f) {
+        const Eigen::Vector2f step = wanted - correction_;
+        const float max_step = config_.max_accel_m_s2 * dt;
+        correction_ += step.norm() > max_step ? Eigen::Vector2f(step * (max_step / step.norm())) : step;
+    } else {
+        correction_ = wanted;
+        correction_valid_ = true;
+    }
+    // As a setpoint: where the position controller's gain turns into that correction. Unlimited,
+    // that is the target itself, so the result does not depend on when the vehicle was sampled.
+    out.setpoint = (correction_ - k * gap).norm() < 1e-4f ? target_position : Eigen::Vector2f(vehicle + correction_ / k);
+    out.velocity_ff = target_velocity;
+    out.speed_limit_m_s = config_.max_speed_m_s;
+    return out;
+}
+
+}  // namespace following
