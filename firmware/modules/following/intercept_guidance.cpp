@@ -17,10 +17,17 @@ InterceptGuidance::Outputs InterceptGuidance::update(const Eigen::Vector2f& vehi
     const float k = std::fmax(1e-3f, config_.position_gain_1_s);
     const Eigen::Vector2f gap = target_position - vehicle;
     const float distance = gap.norm();
-    // The correction the position controller would make on its own, held to the closing speed.
+    if (distance <= config_.integral_radius_m) {
+        integral_ += config_.integral_gain_1_s2 * dt * gap;
+        const float n = integral_.norm();
+        if (n > config_.integral_max_m_s) integral_ *= config_.integral_max_m_s / n;
+    }
+    // The correction the position controller would make on its own, held to the closing speed,
+    // plus the integral's (which makes up for what the vehicle falls short by, not a closing).
     Eigen::Vector2f wanted = k * gap;
     const float allowed = closing_speed(distance, target_velocity.norm());
     if (wanted.norm() > allowed) wanted *= allowed / wanted.norm();
+    wanted += integral_;
     // Its changes limited to the acceleration budget, so a new track or a jump of the estimate
     // does not tip the vehicle over (and the camera off the truck); small changes pass unchanged.
     if (correction_valid_ && dt > 0.f) {
@@ -31,9 +38,10 @@ InterceptGuidance::Outputs InterceptGuidance::update(const Eigen::Vector2f& vehi
         correction_ = wanted;
         correction_valid_ = true;
     }
-    // As a setpoint: where the position controller's gain turns into that correction. Unlimited,
-    // that is the target itself, so the result does not depend on when the vehicle was sampled.
-    out.setpoint = (correction_ - k * gap).norm() < 1e-4f ? target_position : Eigen::Vector2f(vehicle + correction_ / k);
+    // As a setpoint: where the position controller's gain turns into that correction, written
+    // relative to the target. Unlimited, that is the target shifted by the integral's part, so
+    // the controller's newer sample of the vehicle changes its command as it should.
+    out.setpoint = target_position + (correction_ - k * gap) / k;
     out.velocity_ff = target_velocity;
     out.speed_limit_m_s = config_.max_speed_m_s;
     return out;
