@@ -38,6 +38,7 @@ void FollowerLogic::enter(State s, uint64_t now_us) {
     if (s == State::Approach || s == State::Search || s == State::Abort) height_ = config_.follow_height_m;
     gate_.reset();
     no_truck_samples_ = 0;
+    committed_ = false;
     state_ = s;
 }
 
@@ -122,7 +123,16 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             if (height_ <= config_.land_height_m) enter(State::Land, in.now_us);
             break;
         case State::Land: {
-            const bool committed = height < config_.commit_height_m;
+            if (!committed_ && height < config_.commit_height_m) {
+                committed_ = true;
+                committed_at_us_ = in.now_us;
+            }
+            const bool committed = committed_;
+            if (committed && !in.landed &&
+                static_cast<float>(in.now_us - committed_at_us_) * 1e-6f > config_.commit_timeout_s) {
+                abort(in.now_us);
+                break;
+            }
             const bool final_metre = height < config_.final_height_m;
             if (!committed) {
                 // Ground below where the bed should be: the truck is not under the vehicle.
@@ -168,6 +178,14 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
     } else if (state_ == State::Done) {
         out.setpoint = in.position;
         out.velocity_ff.setZero();
+        out.speed_limit_m_s = config_.guidance.max_speed_m_s;
+    } else if (state_ == State::Land && committed_) {
+        // Committed, touching down or on the bed: the camera is too close to see the bed and the
+        // track drifts off it, so the vehicle stops steering by it; it keeps its own horizontal
+        // velocity (the truck's, once on the bed, friction does the rest) and pushes down, so
+        // the thrust drops and the land detector can tell.
+        out.setpoint = Eigen::Vector3f(in.position.x(), in.position.y(), bed.position.z() - height_);
+        out.velocity_ff = Eigen::Vector3f(in.velocity.x(), in.velocity.y(), descent_rate);
         out.speed_limit_m_s = config_.guidance.max_speed_m_s;
     } else {
         const InterceptGuidance::Outputs g =

@@ -41,6 +41,8 @@ public:
         // sonar reads nonsense (0.7 m on a 1 m bed), which looked like "ground, truck gone".
         float commit_height_m = 0.4f;
         float abort_gate_time_s = 0.2f;  // closed this long in the final metre: abort
+        // Committed this long without the land detector's word: something is wrong, go up.
+        float commit_timeout_s = 5.f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
         InterceptGuidance::Config guidance;
@@ -97,6 +99,8 @@ private:
     float height_ = 6.f;  // commanded height above the target
     uint32_t aborts_ = 0;
     uint8_t no_truck_samples_ = 0;
+    bool committed_ = false;
+    uint64_t committed_at_us_ = 0;
 };
 
 }  // namespace following
