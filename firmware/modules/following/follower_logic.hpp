@@ -34,9 +34,11 @@ public:
         float stale_time_s = 2.5f;
         float var_gate_m2 = 10.f;       // largest horizontal variance followed at all
         float sonar_step_m = 0.5f;      // ground minus reading above which something is below
-        // The setpoint is used by the position controller until the next run (it runs before
-        // the follower in the tick), so the track is predicted that far ahead.
-        float lead_time_s = 0.02f;
+        // The track is predicted to now (the published state may be older) plus this lead.
+        // One follower period (0.02 s, the setpoint's life) looked right but measured worse at
+        // 6 m/s (touchdown median 0.21 vs 0.14 m over 20 seeds, with the integral): the
+        // vehicle already sits slightly ahead of the bed, so no lead by default.
+        float lead_time_s = 0.f;
         // Within this height above the tracked bed the landing is committed: in contact the
         // sonar reads nonsense (0.7 m on a 1 m bed), which looked like "ground, truck gone".
         float commit_height_m = 0.4f;

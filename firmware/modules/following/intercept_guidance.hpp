@@ -23,7 +23,10 @@ public:
         float max_speed_m_s = 12.f;     // the vehicle's horizontal speed limit
         float max_accel_m_s2 = 3.f;     // acceleration spent on closing the gap
         float position_gain_1_s = 0.8f; // the position controller's gain (POS_GAIN)
-        float integral_gain_1_s2 = 0.2f;  // with the gain 0.8: critically damped, 0.45 rad/s
+        // With the gain 0.8: 0.63 rad/s, damping 0.63. 0.2 (critically damped) was too slow for
+        // the truck's speed changes (6 m/s: touchdown median 0.21 m, 0.4: 0.12, 0.8: 0.29 and a
+        // timeout; 20 seeds each).
+        float integral_gain_1_s2 = 0.4f;
         float integral_radius_m = 3.f;
         float integral_max_m_s = 2.f;     // largest velocity the integral may add
     };

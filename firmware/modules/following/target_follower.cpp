@@ -16,11 +16,12 @@ const core::ParamDef kParams[] = {
     {"FOL_FOLLOW_TIME", core::ParamType::Float, 0.5f, 0.f, 60.f, "s", "inside the descent gate this long before descending"},
     {"FOL_MAX_SPEED", core::ParamType::Float, 12.f, 0.5f, 20.f, "m/s", "the vehicle's speed limit while following"},
     {"FOL_MAX_ACCEL", core::ParamType::Float, 3.f, 0.2f, 10.f, "m/s^2", "acceleration spent closing on the target"},
-    {"FOL_LEAD_TIME", core::ParamType::Float, 0.02f, 0.f, 2.f, "s", "track predicted this far past now"},
+    {"FOL_LEAD_TIME", core::ParamType::Float, 0.f, 0.f, 2.f, "s", "track predicted this far past now"},
     {"FOL_GATE_R_HI", core::ParamType::Float, 1.0f, 0.05f, 10.f, "m", "descent gate offset at the follow height"},
     {"FOL_GATE_R_LO", core::ParamType::Float, 0.35f, 0.05f, 2.f, "m", "descent gate offset in the final metre"},
     {"FOL_GATE_V_HI", core::ParamType::Float, 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"},
     {"FOL_GATE_V_LO", core::ParamType::Float, 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"},
+    {"FOL_INT_GAIN", core::ParamType::Float, 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"},
     {"FOL_GATE_VAR", core::ParamType::Float, 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"},
 };
 }  // namespace
@@ -62,7 +63,8 @@ void TargetFollower::update() {
         c.gate.radius_low_m = table_.f(handles_[12]);
         c.gate.speed_high_m_s = table_.f(handles_[13]);
         c.gate.speed_low_m_s = table_.f(handles_[14]);
-        c.gate.var_max_m2 = table_.f(handles_[15]);
+        c.guidance.integral_gain_1_s2 = table_.f(handles_[15]);
+        c.gate.var_max_m2 = table_.f(handles_[16]);
         c.gate.height_high_m = c.follow_height_m;
         c.gate.height_low_m = c.final_height_m;
         if (position_gain_.valid()) c.guidance.position_gain_1_s = registry_.get_float(position_gain_);

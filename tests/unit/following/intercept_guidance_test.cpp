@@ -51,7 +51,7 @@ TEST(InterceptGuidance, CorrectionChangesWithinTheAccelerationBudget) {
 // integrator catches up) settles behind a 6 m/s target by the proportional part alone; the
 // integral takes that offset away. Its contribution stays within its bound.
 TEST(InterceptGuidance, IntegralRemovesTheSteadyLag) {
-    for (float ki : {0.f, 0.2f}) {
+    for (float ki : {0.f, 0.4f}) {
         InterceptGuidance::Config c;
         c.integral_gain_1_s2 = ki;
         InterceptGuidance g;
