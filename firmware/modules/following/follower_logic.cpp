@@ -57,6 +57,10 @@ bool FollowerLogic::track_good(const Inputs& in) const {
     return fresh(in) && in.target.track.var_position.head<2>().maxCoeff() <= config_.var_gate_m2;
 }
 
+bool FollowerLogic::velocity_known(const Inputs& in) const {
+    return in.target.track.var_velocity.head<2>().maxCoeff() <= config_.var_velocity_gate_m2_s2;
+}
+
 FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
     Outputs out;
     // Step since the previous call, bounded so a long gap cannot drop the vehicle at once.
@@ -100,7 +104,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 const float phase = std::fmod(t, period) / period;
                 out.gimbal_yaw_rad = 3.14159265f * (phase < 0.5f ? 4.f * phase - 1.f : 3.f - 4.f * phase);
             }
-            if (good) enter(State::Approach, in.now_us);
+            if (good && velocity_known(in)) enter(State::Approach, in.now_us);
             break;
         }
         case State::Approach:

@@ -33,6 +33,11 @@ public:
         float approach_radius_m = 1.5f;
         float stale_time_s = 2.5f;
         float var_gate_m2 = 10.f;       // largest horizontal variance followed at all
+        // Largest horizontal velocity variance an approach starts on. A young track seen from
+        // 50 m (distance noise 10 %: 5 m) had its velocity 7-11 m/s off; flying a 12 m/s
+        // intercept on it lost the truck, and the search (which holds its place) waited 350 s
+        // for it to come back (6 m/s, seed 25). Until then the camera stays on the truck.
+        float var_velocity_gate_m2_s2 = 1.f;
         float sonar_step_m = 0.5f;      // ground minus reading above which something is below
         // The track is predicted to now (the published state may be older) plus this lead.
         // One follower period (0.02 s, the setpoint's life) looked right but measured worse at
@@ -89,6 +94,7 @@ public:
 private:
     bool fresh(const Inputs& in) const;  // a correction within stale_time
     bool track_good(const Inputs& in) const;
+    bool velocity_known(const Inputs& in) const;
     void enter(State s, uint64_t now_us);
     void abort(uint64_t now_us);
 

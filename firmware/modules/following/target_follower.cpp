@@ -22,6 +22,7 @@ const core::ParamDef kParams[] = {
     {"FOL_GATE_V_HI", core::ParamType::Float, 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"},
     {"FOL_GATE_V_LO", core::ParamType::Float, 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"},
     {"FOL_INT_GAIN", core::ParamType::Float, 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"},
+    {"FOL_VAR_V_GATE", core::ParamType::Float, 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"},
     {"FOL_GATE_VAR", core::ParamType::Float, 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"},
 };
 }  // namespace
@@ -64,7 +65,8 @@ void TargetFollower::update() {
         c.gate.speed_high_m_s = table_.f(handles_[13]);
         c.gate.speed_low_m_s = table_.f(handles_[14]);
         c.guidance.integral_gain_1_s2 = table_.f(handles_[15]);
-        c.gate.var_max_m2 = table_.f(handles_[16]);
+        c.var_velocity_gate_m2_s2 = table_.f(handles_[16]);
+        c.gate.var_max_m2 = table_.f(handles_[17]);
         c.gate.height_high_m = c.follow_height_m;
         c.gate.height_low_m = c.final_height_m;
         if (position_gain_.valid()) c.guidance.position_gain_1_s = registry_.get_float(position_gain_);

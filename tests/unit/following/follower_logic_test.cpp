@@ -187,7 +187,8 @@ TEST(Follower, StaleTrackReturnsToSearch) {
     EXPECT_EQ(f.state(), State::Search);
 }
 
-// A track whose variance is above the gate is not followed.
+// A track whose position variance is above the gate is not followed, nor one whose velocity is
+// still too uncertain to intercept on: the camera stays on it (automatic) meanwhile.
 TEST(Follower, VarianceGate) {
     FollowerLogic f;
     f.configure(FollowerLogic::Config{});
@@ -199,6 +200,11 @@ TEST(Follower, VarianceGate) {
     f.update(in);
     EXPECT_EQ(f.state(), State::Search);
     in.target.track.var_position = Eigen::Vector3f::Constant(0.5f);
+    in.target.track.var_velocity = Eigen::Vector3f::Constant(9.f);
+    const FollowerLogic::Outputs out = f.update(in);
+    EXPECT_EQ(f.state(), State::Search);
+    EXPECT_TRUE(out.gimbal_automatic);
+    in.target.track.var_velocity = Eigen::Vector3f::Constant(0.5f);
     f.update(in);
     EXPECT_EQ(f.state(), State::Approach);
 }
