@@ -55,10 +55,16 @@ def main():
         print("only %d common samples" % len(common))
         return 1
     worst, at = 0.0, 0.0
+    first = {}  # when the two first drift apart by each of these distances (where it starts)
     for t in common:
         e = math.dist(a[t], b[t])
+        for level in (0.05, 0.1, 0.25, 0.5):
+            if e > level and level not in first:
+                first[level] = t
         if e > worst:
             worst, at = e, t
+    if first:
+        print("first apart by " + ", ".join("%.2f m at t = %.2f s" % (k, v) for k, v in sorted(first.items())))
     print("HIL vs SITL over %d samples (%.1f s): largest distance %.3f m at t = %.2f s (tolerance %.2f m)"
           % (len(common), common[-1], worst, at, tol))
     return 0 if worst <= tol else 1
