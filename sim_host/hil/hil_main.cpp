@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
             r.stack_size_bytes = size;
         }
         // Every task's mean and worst run time over the flight, as the board measured them.
-        if (print_top) std::fputs(v.ask("top", "nsh> ", 10.0).c_str(), stderr);
+        if (print_top) std::fputs(v.ask("top", "of mission time\n", 10.0).c_str(), stderr);
     }
     std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
     return r.success ? 0 : 1;
