@@ -157,17 +157,11 @@ void NavEstimator::fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z,
         g.test_ratio = std::fmax(g.test_ratio, y2 / (gate * gate * s));
     }
     if (g.test_ratio > 1.f) {
-        ++g.rejected;
-        if (!g.rejecting) g.rejecting_since_us = time_us;
-        g.rejecting = true;
-        if (time_us - g.rejecting_since_us >= static_cast<uint64_t>(config_.reset_timeout_s * 1e6f)) {
-            if (velocity) {
-                filter_.reset_velocity(z, r);
-            } else {
-                filter_.reset_position(z, r);
-            }
-            ++g.resets;
-            g.rejecting = false;
+        if (!reject(g, time_us)) return;
+        if (velocity) {
+            filter_.reset_velocity(z, r);
+        } else {
+            filter_.reset_position(z, r);
         }
         return;
     }
@@ -201,14 +195,17 @@ void NavEstimator::fuse_mag(const MagMeasurement& m) {
         hdg_.rejecting = false;
         return;
     }
-    ++hdg_.rejected;
-    if (!hdg_.rejecting) hdg_.rejecting_since_us = m.time_us;
-    hdg_.rejecting = true;
-    if (m.time_us - hdg_.rejecting_since_us >= static_cast<uint64_t>(config_.reset_timeout_s * 1e6f)) {
-        filter_.reset_yaw(res.innovation, r);
-        ++hdg_.resets;
-        hdg_.rejecting = false;
-    }
+    if (reject(hdg_, m.time_us)) filter_.reset_yaw(res.innovation, r);
+}
+
+bool NavEstimator::reject(Group& g, uint64_t time_us) {
+    ++g.rejected;
+    if (!g.rejecting) g.rejecting_since_us = time_us;
+    g.rejecting = true;
+    if (time_us - g.rejecting_since_us < static_cast<uint64_t>(config_.reset_timeout_s * 1e6f)) return false;
+    ++g.resets;
+    g.rejecting = false;
+    return true;
 }
 
 void NavEstimator::fill_status(msg::EstimatorStatus& s) const {

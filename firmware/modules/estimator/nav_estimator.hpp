@@ -87,6 +87,9 @@ private:
     void fuse_mag(const MagMeasurement& m);
     void fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z, float r, uint64_t time_us);
     void repredict_output();
+    // Counts a rejection; true when the group has now been rejected for the reset timeout (the
+    // caller resets the state to the measurement; the count of resets is kept here).
+    bool reject(Group& g, uint64_t time_us);
 
     NavEstimatorConfig config_;
     NavFilter filter_;
