@@ -74,14 +74,7 @@ int main(int argc, char** argv) {
     if (setup.firmware.empty()) return usage_error("--firmware FILE.elf is required (the mps2-an386 flight binary)");
     if (options.batch > 1) return usage_error("--batch is not supported by the HIL (one board, one flight)");
 
-    for (const auto& [name, value] : options.sets) {
-        if (name.rfind("SIM_", 0) == 0) {
-            sim::SimParamResult r = sim::set_sim_param_from_text(setup.sim_config, name.c_str(), value.c_str());
-            if (r != sim::SimParamResult::Ok) return usage_error(sim::explain_sim_param(r, name.c_str(), value.c_str()));
-        } else {
-            setup.firmware_sets.emplace_back(name, value);
-        }
-    }
+    if (!sim::split_sets(options.sets, setup.sim_config, setup.firmware_sets, error)) return usage_error(error);
     simcan::CaptureOutput pcap, candump;
     if (!options.capture_path.empty() && !pcap.open(options.capture_path, error)) return usage_error(error);
     if (!options.candump_path.empty() && !candump.open(options.candump_path, error)) return usage_error(error);

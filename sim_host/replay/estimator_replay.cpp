@@ -64,17 +64,7 @@ bool apply_sets(core::ParamRegistry& params, const std::vector<std::pair<std::st
                 std::string& error) {
     sim::SimConfig config;
     std::vector<std::pair<std::string, std::string>> firmware;
-    for (const auto& [name, value] : sets) {
-        if (name.rfind("SIM_", 0) == 0) {
-            sim::SimParamResult r = sim::set_sim_param_from_text(config, name.c_str(), value.c_str());
-            if (r != sim::SimParamResult::Ok) {
-                error = sim::explain_sim_param(r, name.c_str(), value.c_str());
-                return false;
-            }
-        } else {
-            firmware.emplace_back(name, value);
-        }
-    }
+    if (!sim::split_sets(sets, config, firmware, error)) return false;
     // The flight's own settings, the compass calibration the SITL applied first; parameters of
     // other modules are none of the estimator's business and are skipped.
     for (const auto& [name, value] : sim::with_compass_calibration(config.magnetometer, firmware)) {

@@ -39,14 +39,7 @@ int main(int argc, char** argv) {
     // --set: SIM_* names go to the simulator now, the rest to the firmware after boot.
     sim::SimConfig config;
     std::vector<std::pair<std::string, std::string>> firmware_sets;
-    for (const auto& [name, value] : options.sets) {
-        if (name.rfind("SIM_", 0) == 0) {
-            sim::SimParamResult r = sim::set_sim_param_from_text(config, name.c_str(), value.c_str());
-            if (r != sim::SimParamResult::Ok) return usage_error(sim::explain_sim_param(r, name.c_str(), value.c_str()));
-        } else {
-            firmware_sets.emplace_back(name, value);
-        }
-    }
+    if (!sim::split_sets(options.sets, config, firmware_sets, error)) return usage_error(error);
     std::string invalid = sim::validate(config);
     if (!invalid.empty()) return usage_error(invalid);
 

@@ -160,4 +160,20 @@ std::string validate(const SimConfig& c) {
     return {};
 }
 
+bool split_sets(const std::vector<std::pair<std::string, std::string>>& sets, SimConfig& config,
+                std::vector<std::pair<std::string, std::string>>& firmware_sets, std::string& error) {
+    for (const auto& [name, value] : sets) {
+        if (name.rfind("SIM_", 0) != 0) {
+            firmware_sets.emplace_back(name, value);
+            continue;
+        }
+        const SimParamResult r = set_sim_param_from_text(config, name.c_str(), value.c_str());
+        if (r != SimParamResult::Ok) {
+            error = explain_sim_param(r, name.c_str(), value.c_str());
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace sim

@@ -1,6 +1,8 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "sim_host/world/sim_config.hpp"
 
@@ -33,5 +35,11 @@ SimParamResult set_sim_param(SimConfig& config, const char* name, double value);
 SimParamResult set_sim_param_from_text(SimConfig& config, const char* name, const char* text);
 // A one-line reason for a refused set, naming the allowed range.
 std::string explain_sim_param(SimParamResult result, const char* name, const char* text);
+
+// A --set list split in one namespace: SIM_* names are set on config now, the rest are appended
+// to firmware_sets (for the firmware after boot). False, with the reason in error, at the first
+// refused simulator value.
+bool split_sets(const std::vector<std::pair<std::string, std::string>>& sets, SimConfig& config,
+                std::vector<std::pair<std::string, std::string>>& firmware_sets, std::string& error);
 
 }  // namespace sim

@@ -38,6 +38,7 @@ Eigen::Quaternionf tilt_from_accel(const Eigen::Vector3f& f) {
 void NavEstimator::configure(const NavEstimatorConfig& c) {
     config_ = c;
     filter_.configure(c.filter);
+    delay_us_ = static_cast<uint64_t>(std::fmax(0.f, c.fix_delay_s) * 1e6f + 0.5f);
 }
 
 void NavEstimator::add_fix(const FixMeasurement& m) { fixes_.push(m); }
@@ -99,8 +100,7 @@ void NavEstimator::align(const Eigen::Vector3f& accel, float dt, uint64_t time_u
 }
 
 bool NavEstimator::advance_horizon(uint64_t newest_us) {
-    const uint64_t delay_us = static_cast<uint64_t>(std::fmax(0.f, config_.fix_delay_s) * 1e6f + 0.5f);
-    const uint64_t horizon_us = newest_us > delay_us ? newest_us - delay_us : 0;
+    const uint64_t horizon_us = newest_us > delay_us_ ? newest_us - delay_us_ : 0;
     bool changed = false;
     // A full history means the delay is longer than it holds: the horizon is as late as it can be.
     while (!imu_.empty() && (imu_.front().time_us <= horizon_us || imu_.full())) {
@@ -157,21 +157,11 @@ void NavEstimator::fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z,
         g.test_ratio = std::fmax(g.test_ratio, y2 / (gate * gate * s));
     }
     if (g.test_ratio > 1.f) {
-        if (!reject(g, time_us)) return;
-        if (velocity) {
-            filter_.reset_velocity(z, r);
-        } else {
-            filter_.reset_position(z, r);
-        }
+        if (reject(g, time_us)) (filter_.*(velocity ? &NavFilter::reset_velocity : &NavFilter::reset_position))(z, r);
         return;
     }
-    for (int k = 0; k < 3; ++k) {
-        if (velocity) {
-            filter_.fuse_velocity(k, z(k), r, 0.f);
-        } else {
-            filter_.fuse_position(k, z(k), r, 0.f);
-        }
-    }
+    const auto fuse_axis = velocity ? &NavFilter::fuse_velocity : &NavFilter::fuse_position;
+    for (int k = 0; k < 3; ++k) (filter_.*fuse_axis)(k, z(k), r, 0.f);
     ++g.fused;
     g.rejecting = false;
 }

@@ -92,6 +92,7 @@ private:
     bool reject(Group& g, uint64_t time_us);
 
     NavEstimatorConfig config_;
+    uint64_t delay_us_ = 100000;  // config_.fix_delay_s, in the IMU's time unit
     NavFilter filter_;
     core::RingBuffer<ImuDelta, kImuHistory> imu_;     // newer than the horizon
     core::RingBuffer<FixMeasurement, 8> fixes_;       // not yet fused
