@@ -22,7 +22,16 @@ struct TargetPositionNedFiltered {
     uint64_t last_correction_us = 0;
     uint32_t corrections = 0;
     uint32_t rejected = 0;  // detections refused (non-finite or non-positive-definite covariance)
+    uint32_t gated = 0;     // detections refused by the innovation gate (NIS above TRK_NIS_GATE)
+    float nis = 0.f;        // normalised innovation squared of the newest detection (3 dof)
+    float accel_m_s2[3] = {};       // the model's acceleration now (zero for constant velocity)
+    float turn_rate_rad_s = 0.f;    // the model's horizontal turn rate (zero for constant velocity)
+    float var_turn_rate = 0.f;      // its variance, (rad/s)^2
+    uint8_t model = 0;              // TRK_MODEL: 0 constant velocity, 1 constant turn rate
     bool initialised = false;
+    // Initialised and corrected within TRK_LOST_TIME: a track that is only being coasted for
+    // longer than that is lost, and the next detection starts a new one.
+    bool valid = false;
 };
 
 inline void print_fields(const TargetPositionNedFiltered& m, core::Printer& out) {
@@ -34,7 +43,14 @@ inline void print_fields(const TargetPositionNedFiltered& m, core::Printer& out)
     out.printf("  %-14s %.3f s\n", "last_correct", static_cast<double>(m.last_correction_us) * 1e-6);
     print_uint(out, "corrections", m.corrections);
     print_uint(out, "rejected", m.rejected);
+    print_uint(out, "gated", m.gated);
+    print_float(out, "nis", m.nis);
+    print_vec3(out, "accel_m_s2", m.accel_m_s2);
+    print_float(out, "turn_rate", m.turn_rate_rad_s);
+    print_float(out, "var_turn_rate", m.var_turn_rate);
+    print_uint(out, "model", m.model);
     print_bool(out, "initialised", m.initialised);
+    print_bool(out, "valid", m.valid);
 }
 
 }  // namespace msg

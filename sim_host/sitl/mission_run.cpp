@@ -140,7 +140,7 @@ RunResult fly(const RunSettings& s) {
 
         RefereeInput in = truth_input(sim, v.motor_command().armed);
         const msg::TargetPositionNedFiltered& track = topics.target_position_ned_filtered.latest();
-        if (track.initialised && track.corrections > 0) {
+        if (track.valid) {  // a lost track that is only coasted is not scored
             in.tracker_valid = true;
             in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
         }

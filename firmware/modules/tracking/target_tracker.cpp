@@ -15,6 +15,7 @@ const core::ParamDef kParams[] = {
     {"TRK_SIG_VZ", core::ParamType::Float, 0.1f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"},
     {"TRK_INIT_VAR_P", core::ParamType::Float, 25.f, 0.01f, 1e4f, "m^2", "initial position variance"},
     {"TRK_INIT_VAR_V", core::ParamType::Float, 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"},
+    {"TRK_LOST_TIME", core::ParamType::Float, 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"},
 };
 }  // namespace
 
@@ -56,6 +57,11 @@ void TargetTracker::initialise_at(const Eigen::Vector3f& position) {
     initialised_ = true;
 }
 
+bool TargetTracker::fresh(uint64_t now_us) const {
+    if (last_correction_us_ == 0 || now_us < last_correction_us_) return last_correction_us_ != 0;
+    return static_cast<float>(now_us - last_correction_us_) * 1e-6f <= table_.f(handles_[8]);
+}
+
 void TargetTracker::update() {
     refresh_params();
     if (initialised_) filter_.predict();
@@ -66,7 +72,8 @@ void TargetTracker::update() {
         const Eigen::Matrix3f r = Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(det.covariance_m2);
         if (!z.allFinite() || !r.allFinite()) {
             ++rejected_;
-        } else if (!initialised_) {
+        } else if (!initialised_ || !fresh(det.timestamp_us)) {
+            // A coasted track older than TRK_LOST_TIME says nothing any more: start again here.
             initialise_at(z);
             last_correction_us_ = det.timestamp_us;
             ++corrections_;
@@ -96,6 +103,7 @@ void TargetTracker::update() {
     out.corrections = corrections_;
     out.rejected = rejected_;
     out.initialised = initialised_;
+    out.valid = initialised_ && fresh(out.timestamp_us);
     estimate_.publish(out);
 }
 

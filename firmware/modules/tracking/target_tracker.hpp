@@ -34,13 +34,14 @@ public:
 private:
     void refresh_params();
     void initialise_at(const Eigen::Vector3f& position);
+    bool fresh(uint64_t now_us) const;  // corrected within TRK_LOST_TIME of now_us
 
     core::Subscription<msg::TargetPositionNed> detections_;
     core::Topic<msg::TargetPositionNedFiltered>& estimate_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[8];
+    core::ParamHandle handles_[9];
 
     TargetFilter filter_;
     TargetFilter::StateVector noise_ = TargetFilter::StateVector::Zero();
