@@ -1,12 +1,16 @@
 #include "sim_host/world/camera_model.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 namespace sim {
 
 CameraModel::CameraModel(const CameraConfig& config, Rng& rng)
     : config_(config),
       pinhole_{config.hfov_rad, config.width_px, config.height_px},
       rng_(rng),
-      schedule_(config.rate_hz) {}
+      schedule_(config.rate_hz),
+      delay_us_(static_cast<uint64_t>(std::llround(std::max(0.0, config.delay_s) * 1e6))) {}
 
 bool CameraModel::observe(const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
                           double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
@@ -22,8 +26,18 @@ bool CameraModel::observe(const Vec3& vehicle_position_ned, const Mat3& vehicle_
 bool CameraModel::step(uint64_t now_us, const Vec3& vehicle_position_ned,
                        const Mat3& vehicle_attitude, double gimbal_pitch, double gimbal_yaw,
                        const Vec3& target_ned, hal::CameraDetection& out) {
-    if (!schedule_.due(now_us)) return false;
-    ++captures_;
+    if (schedule_.due(now_us)) {
+        ++captures_;
+        hal::CameraDetection det;
+        if (capture(now_us, vehicle_position_ned, vehicle_attitude, gimbal_pitch, gimbal_yaw, target_ned, det))
+            pending_.push(now_us + delay_us_, det);
+    }
+    return pending_.pop_due(now_us, out);
+}
+
+bool CameraModel::capture(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
+                          double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
+                          hal::CameraDetection& out) {
     double u = 0, v = 0, d = 0;
     if (!observe(vehicle_position_ned, vehicle_attitude, gimbal_pitch, gimbal_yaw, target_ned, u,
                  v, d))

@@ -2,6 +2,7 @@
 #include <cstdint>
 
 #include "hal/camera.hpp"
+#include "sim_host/world/delay_line.hpp"
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/pinhole.hpp"
 #include "sim_host/world/rng.hpp"
@@ -18,12 +19,14 @@ struct CameraConfig {
     double distance_noise = 0.1;        // standard deviation as a fraction of the distance
     double min_range_m = 0.3;
     double max_range_m = 80.0;
+    double delay_s = 0.1;               // exposure to delivery: image processing and transport
 };
 
 // The course's "vision pipeline": at each capture, if the target point projects inside the image
 // and lies within range, a detection with Gaussian noise on u, v and distance, the variances of
 // that noise (the distance variance from the true distance), and the gimbal angles at capture.
-// The camera sits at the vehicle's centre (as the course assumes).
+// The camera sits at the vehicle's centre (as the course assumes). A detection is handed out
+// delay_s after its exposure, stamped with the exposure time, as a real pipeline delivers it.
 class CameraModel {
 public:
     CameraModel(const CameraConfig& config, Rng& rng);
@@ -33,7 +36,8 @@ public:
                  double gimbal_yaw, const Vec3& target_ned, double& u, double& v,
                  double& distance) const;
 
-    // True when a capture fell in this step and saw the target (out then holds the detection).
+    // True when a detection falls due in this step (out then holds it); captures are taken on
+    // the schedule and seen with the pose and gimbal angles of their exposure.
     bool step(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
               double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
               hal::CameraDetection& out);
@@ -42,11 +46,18 @@ public:
     uint32_t captures() const { return captures_; }
 
 private:
+    // One exposure: the noisy detection, false when the target is not in view.
+    bool capture(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
+                 double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned, hal::CameraDetection& out);
+
     CameraConfig config_;
     PinholeCamera pinhole_;
     Rng& rng_;
     Schedule schedule_;
     uint32_t captures_ = 0;
+    uint64_t delay_us_ = 0;
+    // Enough for the largest delay (SIM_CAM_DELAY 0.5 s) at the highest rate (SIM_CAM_RATE 30 Hz).
+    DelayLine<hal::CameraDetection, 16> pending_;
 };
 
 }  // namespace sim

@@ -89,6 +89,7 @@ const SimParamDef kTable[] = {
     SIM_PARAM("SIM_CAM_D_NOISE", camera.distance_noise, 0.1f, 0.0f, 1.0f, "", "distance noise as a fraction of distance (std)"),
     SIM_PARAM("SIM_CAM_MIN", camera.min_range_m, 0.3f, 0.0f, 10.0f, "m", "nearest detectable target"),
     SIM_PARAM("SIM_CAM_MAX", camera.max_range_m, 80.0f, 1.0f, 1000.0f, "m", "farthest detectable target"),
+    SIM_PARAM("SIM_CAM_DELAY", camera.delay_s, 0.1f, 0.0f, 0.5f, "s", "detection latency: delivered this long after the exposure (timestamp = exposure)"),
     SIM_PARAM("SIM_GMB_RATE", gimbal.rate_rad_s, 2.0f, 0.01f, 20.0f, "rad/s", "gimbal slew rate per axis"),
     SIM_PARAM("SIM_GMB_PMIN", gimbal.pitch_min_rad, -1.57079633f, -3.1416f, 0.0f, "rad", "lowest gimbal pitch (-pi/2 = down)"),
     SIM_PARAM("SIM_GMB_PMAX", gimbal.pitch_max_rad, 0.5f, -1.5708f, 3.1416f, "rad", "highest gimbal pitch"),

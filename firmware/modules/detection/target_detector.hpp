@@ -4,6 +4,7 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/detection/pinhole.hpp"
+#include "firmware/modules/detection/pose_history.hpp"
 #include "firmware/modules/param_cache.hpp"
 #include "firmware/msg/target_position_image.hpp"
 #include "firmware/msg/target_position_ned.hpp"
@@ -14,9 +15,10 @@
 namespace detection {
 
 // The target detector task: each new target_position_image becomes a target_position_ned through
-// the pinhole model, the gimbal angles of the capture and the vehicle's attitude and position,
-// with its covariance. Implausible detections (non-finite, non-positive distance) and detections
-// before the vehicle has a position are counted and dropped.
+// the pinhole model, the gimbal angles of the capture and the vehicle's attitude and position at
+// the exposure (PoseHistory: the detection arrives the camera's latency later), with its
+// covariance, stamped with the exposure time. Implausible detections (non-finite, non-positive
+// distance) and detections with no pose for their exposure are counted and dropped.
 class TargetDetector {
 public:
     static constexpr uint16_t kRateHz = 20;
@@ -33,7 +35,11 @@ public:
     uint32_t rejected() const { return rejected_; }
     const CameraModel& camera() const { return camera_; }
 
+    const PoseHistory& history() const { return history_; }
+
 private:
+    void record_pose();
+
     core::Subscription<msg::TargetPositionImage> image_;
     core::Subscription<msg::VehicleAttitude> attitude_;
     core::Subscription<msg::VehicleLocalPosition> position_;
@@ -43,6 +49,7 @@ private:
     modules::ParamTable table_;
     core::ParamHandle handles_[3];
     CameraModel camera_;
+    PoseHistory history_;
     uint32_t published_ = 0;
     uint32_t rejected_ = 0;
 };

@@ -93,6 +93,8 @@ void TargetFollower::update() {
     tr.cov_position_velocity = Eigen::Vector3f(t.cov_pos_vel_m2_s[0], t.cov_pos_vel_m2_s[1], t.cov_pos_vel_m2_s[2]);
     tr.sigma_position = Eigen::Vector3f(t.sigma_pos[0], t.sigma_pos[1], t.sigma_pos[2]);
     tr.sigma_velocity = Eigen::Vector3f(t.sigma_vel[0], t.sigma_vel[1], t.sigma_vel[2]);
+    tr.turn_rate = t.turn_rate_rad_s;
+    tr.var_turn_rate = t.var_turn_rate;
     in.target.timestamp_us = t.timestamp_us != 0 ? t.timestamp_us : now;
     in.target.last_correction_us = t.last_correction_us;
     in.target.initialised = target_.published() && t.initialised;

@@ -1,7 +1,8 @@
-# Kalman filter and the target model: header-only maths.
-add_library(dc_tracking_algo INTERFACE)
-target_link_libraries(dc_tracking_algo INTERFACE dc_hal Eigen3::Eigen)
-target_compile_definitions(dc_tracking_algo INTERFACE EIGEN_NO_MALLOC)
+# Kalman filter and the target models: the maths, no tasks.
+add_library(dc_tracking_algo STATIC turn_model.cpp)
+target_link_libraries(dc_tracking_algo PUBLIC dc_hal Eigen3::Eigen)
+target_compile_definitions(dc_tracking_algo PUBLIC EIGEN_NO_MALLOC)
+dc_firmware_target(dc_tracking_algo)
 
 # The tracker task.
 add_library(dc_mod_tracking STATIC target_tracker.cpp)

@@ -76,6 +76,29 @@ public:
         p_ = phi_ * p_ * phi_.transpose() + q_;
     }
 
+    // The extended filter's prediction, for a model whose transition is nonlinear (the turn
+    // model): the mean moved by the model itself, the covariance by its Jacobian and the step's
+    // noise. Leaves the Van Loan Phi and Q of the linear model alone.
+    void predict(const StateVector& x_next, const StateMatrix& jacobian, const StateMatrix& q) {
+        x_ = x_next;
+        p_ = jacobian * p_ * jacobian.transpose() + q;
+        p_ = 0.5f * (p_ + p_.transpose());
+    }
+
+    void set_measurement_model(const MeasurementModel& h) { h_ = h; }
+
+    // The innovation z - H x and its normalised square y^T S^-1 y against S = H P H^T + R, the
+    // statistic a gate compares with a chi-square quantile of N degrees of freedom. False (and
+    // nis untouched) when S is not positive definite.
+    bool normalised_innovation(const MeasurementVector& z, const MeasurementMatrix& r, float& nis) const {
+        if (!z.allFinite() || !r.allFinite()) return false;
+        const MeasurementMatrix s = h_ * p_ * h_.transpose() + r;
+        if (!positive_definite(s)) return false;
+        const MeasurementVector y = z - h_ * x_;
+        nis = y.dot(s.inverse() * y);
+        return std::isfinite(nis);
+    }
+
     // K = P H^T (H P H^T + R)^-1, x += K (z - H x), P = (I - K H) P. Refuses (false, nothing
     // changed) a non-finite z or R, or an innovation covariance that is not positive definite.
     bool correct(const MeasurementVector& z, const MeasurementMatrix& r) {

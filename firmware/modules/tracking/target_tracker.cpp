@@ -1,11 +1,17 @@
 #include "firmware/modules/tracking/target_tracker.hpp"
 
+#include <cmath>
+
 #include "firmware/core/log.hpp"
 #include "firmware/modules/tracking/noise_change.hpp"
 
 namespace tracking {
 
 namespace {
+enum Param : int {
+    kSigPx, kSigPy, kSigPz, kSigVx, kSigVy, kSigVz, kInitVarP, kInitVarV, kLostTime, kModel, kSigW, kInitVarW,
+    kCamDelay, kNisGate, kGateReset
+};
 const core::ParamDef kParams[] = {
     {"TRK_SIG_PX", core::ParamType::Float, 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on north position"},
     {"TRK_SIG_PY", core::ParamType::Float, 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on east position"},
@@ -16,7 +22,17 @@ const core::ParamDef kParams[] = {
     {"TRK_INIT_VAR_P", core::ParamType::Float, 25.f, 0.01f, 1e4f, "m^2", "initial position variance"},
     {"TRK_INIT_VAR_V", core::ParamType::Float, 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"},
     {"TRK_LOST_TIME", core::ParamType::Float, 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"},
+    {"TRK_MODEL", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"},
+    {"TRK_SIG_W", core::ParamType::Float, 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"},
+    {"TRK_INIT_VAR_W", core::ParamType::Float, 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"},
+    {"TRK_CAM_DELAY", core::ParamType::Float, 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"},
+    {"TRK_NIS_GATE", core::ParamType::Float, 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"},
+    {"TRK_GATE_RESET", core::ParamType::Int32, 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"},
 };
+static_assert(sizeof(kParams) / sizeof(kParams[0]) == kGateReset + 1, "one handle per parameter");
+
+uint64_t seconds_to_us(float s) { return static_cast<uint64_t>(std::lround(std::fmax(0.f, s) * 1e6f)); }
+float us_to_seconds(int64_t us) { return static_cast<float>(us) * 1e-6f; }
 }  // namespace
 
 TargetTracker::TargetTracker(const core::Topic<msg::TargetPositionNed>& detections,
@@ -26,6 +42,7 @@ TargetTracker::TargetTracker(const core::Topic<msg::TargetPositionNed>& detectio
 
 bool TargetTracker::init() {
     if (!table_.add(registry_, kParams, handles_)) return false;
+    ct_.set_measurement_model(Eigen::Matrix<float, 3, kTurnStates>::Identity());
     refresh_params();
     return true;
 }
@@ -33,77 +50,200 @@ bool TargetTracker::init() {
 void TargetTracker::refresh_params() {
     if (!table_.changed()) return;
     TargetFilter::StateVector w;
-    for (int i = 0; i < 6; ++i) w(i) = table_.f(handles_[i]);
+    for (int i = 0; i < 6; ++i) w(i) = table_.f(handles_[kSigPx + i]);
     if (!configured_) {
-        filter_.init(constant_velocity_f(), position_measurement_h(), 1.f / kRateHz, TargetFilter::StateVector::Zero(),
-                     TargetFilter::StateVector::Ones(), w);
+        cv_.init(constant_velocity_f(), position_measurement_h(), 1.f / kRateHz, TargetFilter::StateVector::Zero(),
+                 TargetFilter::StateVector::Ones(), w);
         noise_ = w;
         configured_ = true;
     } else if (noise_changed<6>(noise_, w, kNoiseTolerance)) {
-        filter_.set_system_noise(w);
+        cv_.set_system_noise(w);
         noise_ = w;
         DC_LOG_INFO("tracking", "system noise changed: re-discretised");
     }
+    turn_noise_.sigma_position = w.head<3>();
+    turn_noise_.sigma_velocity = w.tail<3>();
+    turn_noise_.sigma_turn_rate = table_.f(handles_[kSigW]);
+    const Model m = table_.i(handles_[kModel]) == 0 ? Model::ConstantVelocity : Model::ConstantTurn;
+    if (m != model_) {
+        model_ = m;
+        initialised_ = false;  // the other filter has no track: start one on the next detection
+        queue_.clear();
+        DC_LOG_INFO("tracking", "model %s", m == Model::ConstantTurn ? "coordinated turn" : "constant velocity");
+    }
 }
 
-void TargetTracker::initialise_at(const Eigen::Vector3f& position) {
-    TargetFilter::StateVector x = TargetFilter::StateVector::Zero();
-    x.head<3>() = position;
-    filter_.set_state(x);
-    TargetFilter::StateVector var;
-    var.head<3>().setConstant(table_.f(handles_[6]));
-    var.tail<3>().setConstant(table_.f(handles_[7]));
-    filter_.set_covariance(var.asDiagonal());
-    initialised_ = true;
+uint64_t TargetTracker::latency_us() const {
+    return seconds_to_us(table_.f(handles_[kCamDelay]) + kDetectorLatencyS);
 }
 
 bool TargetTracker::fresh(uint64_t now_us) const {
     if (last_correction_us_ == 0 || now_us < last_correction_us_) return last_correction_us_ != 0;
-    return static_cast<float>(now_us - last_correction_us_) * 1e-6f <= table_.f(handles_[8]);
+    return us_to_seconds(static_cast<int64_t>(now_us - last_correction_us_)) <= table_.f(handles_[kLostTime]);
+}
+
+void TargetTracker::start_track(const PendingDetection& d) {
+    const float var_p = table_.f(handles_[kInitVarP]);
+    const float var_v = table_.f(handles_[kInitVarV]);
+    if (model_ == Model::ConstantVelocity) {
+        TargetFilter::StateVector x = TargetFilter::StateVector::Zero();
+        x.head<3>() = d.position;
+        cv_.set_state(x);
+        TargetFilter::StateVector var;
+        var << var_p, var_p, var_p, var_v, var_v, var_v;
+        cv_.set_covariance(var.asDiagonal());
+    } else {
+        TurnVector x = TurnVector::Zero();
+        x.head<3>() = d.position;
+        ct_.set_state(x);
+        TurnVector var;
+        var << var_p, var_p, var_p, var_v, var_v, var_v, table_.f(handles_[kInitVarW]);
+        ct_.set_covariance(var.asDiagonal());
+    }
+    queue_.clear();
+    filter_time_us_ = d.exposure_us;
+    last_correction_us_ = d.exposure_us;
+    gated_in_a_row_ = 0;
+    initialised_ = true;
+    ++corrections_;
+}
+
+void TargetTracker::advance_to(uint64_t horizon_us) {
+    if (horizon_us <= filter_time_us_) return;
+    if (model_ == Model::ConstantVelocity) {
+        cv_.predict();  // the Van Loan step of one task period, which is how far the horizon moves
+    } else {
+        const float tau = us_to_seconds(static_cast<int64_t>(horizon_us - filter_time_us_));
+        const TurnVector& x = ct_.state();
+        ct_.predict(turn_transition(x, tau), turn_jacobian(x, tau), turn_process_noise(turn_noise_, tau));
+    }
+    filter_time_us_ = horizon_us;
+}
+
+void TargetTracker::fuse(const PendingDetection& d) {
+    // The horizon moves in task periods, so it is up to one past the exposure: the measurement is
+    // carried that far along the track's velocity, its covariance grown by the velocity's
+    // uncertainty over the gap. A detection later than the horizon (a full queue) is carried the
+    // same way, and it is the exposure time that makes that honest.
+    TurnVector x;
+    TurnMatrix p;
+    horizon_state(x, p);
+    const float gap = us_to_seconds(static_cast<int64_t>(filter_time_us_) - static_cast<int64_t>(d.exposure_us));
+    const Eigen::Vector3f z = d.position + x.segment<3>(3) * gap;
+    const Eigen::Matrix3f r = d.covariance + gap * gap * p.block<3, 3>(3, 3);
+    float nis = 0.f;
+    const bool ok = model_ == Model::ConstantVelocity ? cv_.normalised_innovation(z, r, nis)
+                                                       : ct_.normalised_innovation(z, r, nis);
+    if (!ok) {
+        ++rejected_;
+        DC_LOG_WARN("tracking", "detection refused: covariance not positive definite");
+        return;
+    }
+    last_nis_ = nis;
+    if (nis > table_.f(handles_[kNisGate])) {
+        ++gated_;
+        if (++gated_in_a_row_ >= static_cast<uint32_t>(table_.i(handles_[kGateReset]))) {
+            ++resets_;
+            DC_LOG_WARN("tracking", "%lu detections gated in a row: new track", static_cast<unsigned long>(gated_in_a_row_));
+            start_track(d);
+        }
+        return;
+    }
+    const bool corrected = model_ == Model::ConstantVelocity ? cv_.correct(z, r) : ct_.correct(z, r);
+    if (!corrected) {
+        ++rejected_;
+        return;
+    }
+    gated_in_a_row_ = 0;
+    if (d.exposure_us > last_correction_us_) last_correction_us_ = d.exposure_us;
+    ++corrections_;
+}
+
+void TargetTracker::horizon_state(TurnVector& x, TurnMatrix& p) const {
+    if (model_ == Model::ConstantTurn) {
+        x = ct_.state();
+        p = ct_.covariance();
+        return;
+    }
+    x.setZero();
+    x.head<6>() = cv_.state();
+    p.setZero();
+    p.topLeftCorner<6, 6>() = cv_.covariance();
 }
 
 void TargetTracker::update() {
     refresh_params();
-    if (initialised_) filter_.predict();
+    const uint64_t now = clock_.now_us();
 
     msg::TargetPositionNed det;
     if (detections_.update(det)) {
-        const Eigen::Vector3f z(det.position_m[0], det.position_m[1], det.position_m[2]);
-        const Eigen::Matrix3f r = Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(det.covariance_m2);
-        if (!z.allFinite() || !r.allFinite()) {
+        PendingDetection d;
+        d.exposure_us = det.timestamp_us != 0 && det.timestamp_us <= now ? det.timestamp_us : now;
+        d.position = Eigen::Vector3f(det.position_m[0], det.position_m[1], det.position_m[2]);
+        d.covariance = Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(det.covariance_m2);
+        if (!d.position.allFinite() || !d.covariance.allFinite()) {
             ++rejected_;
-        } else if (!initialised_ || !fresh(det.timestamp_us)) {
-            // A coasted track older than TRK_LOST_TIME says nothing any more: start again here.
-            initialise_at(z);
-            last_correction_us_ = det.timestamp_us;
-            ++corrections_;
-        } else if (filter_.correct(z, r)) {
-            last_correction_us_ = det.timestamp_us;
-            ++corrections_;
+        } else if (!initialised_ || !fresh(d.exposure_us)) {
+            // No track, or one only coasted for longer than TRK_LOST_TIME: start again here.
+            start_track(d);
         } else {
-            ++rejected_;
-            DC_LOG_WARN("tracking", "detection refused: covariance not positive definite");
+            PendingDetection evicted;
+            if (!queue_.push(d, evicted)) fuse(evicted);
         }
     }
 
+    if (initialised_) {
+        const uint64_t latency = latency_us();
+        advance_to(now > latency ? now - latency : 0);
+        PendingDetection due;
+        while (queue_.pop_due(filter_time_us_, due)) fuse(due);
+    }
+    publish(now);
+}
+
+void TargetTracker::publish(uint64_t now_us) {
     msg::TargetPositionNedFiltered out;
-    out.timestamp_us = clock_.now_us();
-    const TargetFilter::StateVector x = filter_.state();
-    const TargetFilter::StateVector var = filter_.variances();
+    out.timestamp_us = now_us;
+    out.model = static_cast<uint8_t>(model_);
+    if (initialised_) {
+        // The horizon's state carried to now: the instant the readers act on.
+        TurnVector x;
+        TurnMatrix p;
+        horizon_state(x, p);
+        TurnNoise noise = turn_noise_;
+        if (model_ == Model::ConstantVelocity) noise.sigma_turn_rate = 0.f;
+        const float tau = us_to_seconds(static_cast<int64_t>(now_us) - static_cast<int64_t>(filter_time_us_));
+        const TurnMatrix f = turn_jacobian(x, tau);
+        const TurnMatrix pn = f * p * f.transpose() + turn_process_noise(noise, tau);
+        x = turn_transition(x, tau);
+        const Eigen::Vector3f a = turn_acceleration(x);
+        for (int i = 0; i < 3; ++i) {
+            out.position_m[i] = x(i);
+            out.velocity_m_s[i] = x(i + 3);
+            out.accel_m_s2[i] = a(i);
+            out.var_position_m2[i] = pn(i, i);
+            out.var_velocity_m2_s2[i] = pn(i + 3, i + 3);
+            out.cov_pos_vel_m2_s[i] = pn(i, i + 3);
+        }
+        out.turn_rate_rad_s = x(6);
+        out.var_turn_rate = pn(6, 6);
+    } else {
+        for (int i = 0; i < 3; ++i) {
+            out.var_position_m2[i] = 1e6f;
+            out.var_velocity_m2_s2[i] = 1e6f;
+        }
+    }
     for (int i = 0; i < 3; ++i) {
-        out.position_m[i] = x(i);
-        out.velocity_m_s[i] = x(i + 3);
-        out.var_position_m2[i] = initialised_ ? var(i) : 1e6f;
-        out.var_velocity_m2_s2[i] = initialised_ ? var(i + 3) : 1e6f;
-        out.cov_pos_vel_m2_s[i] = initialised_ ? filter_.covariance()(i, i + 3) : 0.f;
         out.sigma_pos[i] = noise_(i);
         out.sigma_vel[i] = noise_(i + 3);
     }
     out.last_correction_us = last_correction_us_;
     out.corrections = corrections_;
     out.rejected = rejected_;
+    out.gated = gated_;
+    out.nis = last_nis_;
     out.initialised = initialised_;
-    out.valid = initialised_ && fresh(out.timestamp_us);
+    out.valid = initialised_ && fresh(now_us);
     estimate_.publish(out);
 }
 

@@ -5,20 +5,35 @@
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/param_cache.hpp"
 #include "firmware/modules/tracking/constant_velocity_model.hpp"
+#include "firmware/modules/tracking/detection_queue.hpp"
+#include "firmware/modules/tracking/turn_model.hpp"
 #include "firmware/msg/target_position_ned.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
 #include "hal/clock.hpp"
 
 namespace tracking {
 
-// The target tracker task: predicts the 6-state constant-velocity filter every run, corrects it
-// on each new target_position_ned with that detection's covariance, and publishes the estimate
-// on target_position_ned_filtered. The system noise comes from the TRK_SIG_* parameters; the
-// filter is re-discretised (Van Loan) only when one of them really changes.
+// The target tracker task. Two motion models in the one Kalman framework, TRK_MODEL choosing:
+// the course's 6-state constant-velocity filter (Van Loan, re-discretised only when a TRK_SIG_*
+// value really changes) and a road vehicle's coordinated turn (7 states, the turn rate added;
+// extended filter), the default, because the truck drives bends and a straight-line model lags
+// every one of them.
+//
+// Detections carry their exposure time and reach the tracker TRK_CAM_DELAY (plus up to one
+// detector period) later. The filter therefore runs at a delayed horizon, now minus that latency
+// (the scheme of the navigation filter's fix fusion): a detection waits in a small queue until
+// the horizon reaches its exposure and is fused against the state of that instant; what is
+// published is the horizon's state carried forward to now by the model, with its covariance.
+// Each detection passes an innovation gate first (NIS against TRK_NIS_GATE, 3 degrees of
+// freedom); TRK_GATE_RESET gated in a row means the track is wrong, and the next starts a new one.
 class TargetTracker {
 public:
     static constexpr uint16_t kRateHz = 50;
     static constexpr float kNoiseTolerance = 1e-5f;  // relative, see noise_changed()
+    // The detector runs at 20 Hz: a detection waits up to one of its periods to be published.
+    static constexpr float kDetectorLatencyS = 0.05f;
+    enum class Model : uint8_t { ConstantVelocity = 0, ConstantTurn = 1 };
+    using TurnFilter = KalmanFilter<kTurnStates, 3>;
 
     TargetTracker(const core::Topic<msg::TargetPositionNed>& detections,
                   core::Topic<msg::TargetPositionNedFiltered>& estimate, core::ParamRegistry& params,
@@ -27,29 +42,51 @@ public:
     bool init();
     void update();
 
-    const TargetFilter& filter() const { return filter_; }
-    unsigned discretisations() const { return filter_.discretisations(); }
+    const TargetFilter& filter() const { return cv_; }
+    const TurnFilter& turn_filter() const { return ct_; }
+    Model model() const { return model_; }
+    unsigned discretisations() const { return cv_.discretisations(); }
     uint32_t rejected() const { return rejected_; }
+    uint32_t gated() const { return gated_; }
+    uint32_t resets() const { return resets_; }
+    // The instant the filter's state is for (the delayed horizon).
+    uint64_t filter_time_us() const { return filter_time_us_; }
 
 private:
     void refresh_params();
-    void initialise_at(const Eigen::Vector3f& position);
+    void start_track(const PendingDetection& d);
+    void advance_to(uint64_t horizon_us);
+    void fuse(const PendingDetection& d);
     bool fresh(uint64_t now_us) const;  // corrected within TRK_LOST_TIME of now_us
+    uint64_t latency_us() const;
+    // The active filter's state and covariance in the turn model's 7 states (turn rate 0 and
+    // certain for the constant-velocity model, which is the turn model with omega = 0).
+    void horizon_state(TurnVector& x, TurnMatrix& p) const;
+    void publish(uint64_t now_us);
 
     core::Subscription<msg::TargetPositionNed> detections_;
     core::Topic<msg::TargetPositionNedFiltered>& estimate_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[9];
+    core::ParamHandle handles_[15];
 
-    TargetFilter filter_;
+    TargetFilter cv_;
+    TurnFilter ct_;
+    TurnNoise turn_noise_;
+    DetectionQueue queue_;
+    Model model_ = Model::ConstantTurn;
     TargetFilter::StateVector noise_ = TargetFilter::StateVector::Zero();
     bool initialised_ = false;
     bool configured_ = false;
+    uint64_t filter_time_us_ = 0;
     uint64_t last_correction_us_ = 0;
     uint32_t corrections_ = 0;
     uint32_t rejected_ = 0;
+    uint32_t gated_ = 0;
+    uint32_t gated_in_a_row_ = 0;
+    uint32_t resets_ = 0;
+    float last_nis_ = 0.f;
 };
 
 }  // namespace tracking

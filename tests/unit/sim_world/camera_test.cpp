@@ -72,7 +72,9 @@ TEST(SimCamera, RangeLimits) {
 
 TEST(SimCamera, DetectionNoiseVariancesAndGimbalAngles) {
     sim::Rng rng(5);
-    sim::CameraModel cam(sim::CameraConfig{}, rng);
+    sim::CameraConfig config;
+    config.delay_s = 0;  // each detection comes out of the step that took it
+    sim::CameraModel cam(config, rng);
     const Vec3 target(0, 0, 0);
     const double pitch = -M_PI / 2, yaw = 0.3;
     double u0, v0, d0;
@@ -129,9 +131,41 @@ TEST(SimCamera, SimulationDetectsParkedTruckBelowAtTwoHertz) {
         }
     }
     // Captures at the first step (t = 0.002 s), then t = 0.5 s .. 5 s; the gimbal (2 rad/s)
-    // points down after 0.79 s, before which the truck is out of view.
+    // points down after 0.79 s, before which the truck is out of view. The one of 5 s is still
+    // on its way (SIM_CAM_DELAY, 0.1 s).
     EXPECT_EQ(sim.camera_captures(), 11u);
-    EXPECT_EQ(detections, 9);
+    EXPECT_EQ(detections, 8);
+}
+
+// An exposure at t reaches the reader at t + delay, stamped t, seen with the pose of time t: the
+// vehicle moves 1 m north per second past a target 10 m below, so the pixel row says when.
+TEST(SimCamera, ExposureAtTArrivesAtTPlusDelayStampedTWithThePoseOfT) {
+    sim::Rng rng(1);
+    sim::CameraConfig config;
+    config.pixel_noise_px = 0;
+    config.distance_noise = 0;
+    config.rate_hz = 10;
+    config.delay_s = 0.25;
+    sim::CameraModel cam(config, rng);
+    const Vec3 target(0, 0, 0);
+    int delivered = 0;
+    for (uint64_t now = 2000; now <= 2000000; now += 2000) {
+        const double t = static_cast<double>(now) * 1e-6;
+        const Vec3 vehicle(t - 1.0, 0, -10);  // over the target at t = 1 s
+        hal::CameraDetection det;
+        if (!cam.step(now, vehicle, Mat3::Identity(), -M_PI / 2, 0, target, det)) continue;
+        ++delivered;
+        EXPECT_EQ(now, det.timestamp_us + 250000u);
+        double u, v, d;
+        const Vec3 then(static_cast<double>(det.timestamp_us) * 1e-6 - 1.0, 0, -10);
+        ASSERT_TRUE(cam.observe(then, Mat3::Identity(), -M_PI / 2, 0, target, u, v, d));
+        EXPECT_NEAR(det.u_px, u, 1e-3);
+        EXPECT_NEAR(det.v_px, v, 1e-3);
+        EXPECT_NEAR(det.distance_m, d, 1e-4);
+    }
+    // Exposures at 2 ms, 100 ms, ..., 1.9 s, 2 s (21) of which those after 1.75 s are on their
+    // way; every exposure sees the target (within 1 m of nadir at 10 m, inside the field).
+    EXPECT_EQ(delivered, 18);
 }
 
 }  // namespace

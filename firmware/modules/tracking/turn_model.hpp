@@ -1,0 +1,43 @@
+#pragma once
+#include <Eigen/Core>
+
+namespace tracking {
+
+// A road vehicle's motion: the coordinated-turn model (constant speed and turn rate in the
+// horizontal plane, constant climb), state (pn, pe, pd, vn, ve, vd, omega). The velocity turns at
+// omega about the down axis, so a car on a bend keeps its speed and the model keeps the curve;
+// omega = 0 is the course's constant-velocity model exactly. Nonlinear in omega, so the filter
+// is an extended one: the mean moves by the closed-form transition, the covariance by its
+// Jacobian, both for any step, so the tracker can run its filter at a delayed horizon and its
+// readers can ask about any instant.
+constexpr int kTurnStates = 7;
+using TurnVector = Eigen::Matrix<float, kTurnStates, 1>;
+using TurnMatrix = Eigen::Matrix<float, kTurnStates, kTurnStates>;
+
+// The model's noise: white acceleration per axis (m/s/sqrt(s)), white position noise per axis
+// (m/sqrt(s)) and a random walk of the turn rate (rad/s/sqrt(s)).
+struct TurnNoise {
+    Eigen::Vector3f sigma_position = Eigen::Vector3f::Zero();
+    Eigen::Vector3f sigma_velocity = Eigen::Vector3f::Zero();
+    float sigma_turn_rate = 0.f;
+};
+
+// The state tau_s later (tau may be negative: back along the same curve).
+TurnVector turn_transition(const TurnVector& x, float tau_s);
+
+// d(turn_transition)/dx at x.
+TurnMatrix turn_jacobian(const TurnVector& x, float tau_s);
+
+// The process noise of a step of tau_s: per axis the constant-velocity integral
+// (Q_pp = sp^2 t + sv^2 t^3/3, Q_pv = sv^2 t^2/2, Q_vv = sv^2 t), and sw^2 t on the turn rate.
+// The acceleration noise is added in the north/east axes, not along and across the path: the
+// parameters are per NED axis, as the constant-velocity model's are.
+TurnMatrix turn_process_noise(const TurnNoise& noise, float tau_s);
+
+// The horizontal acceleration the model implies: omega x v (centripetal, towards the bend's
+// centre).
+inline Eigen::Vector3f turn_acceleration(const TurnVector& x) {
+    return Eigen::Vector3f(-x(6) * x(4), x(6) * x(3), 0.f);
+}
+
+}  // namespace tracking
