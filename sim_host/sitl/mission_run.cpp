@@ -64,7 +64,8 @@ RefereeInput truth_input(const sim::Simulation& sim, bool armed) {
     in.platform_centre_ned = sim.platform_top_centre_ned();
     in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
     in.truck_yaw_rad = sim.truck().yaw_rad;
-    in.truck_position_ned = sim.truck().position_ned;
+    // The tracker estimates what the camera sees: the bed's top centre, not the road under it.
+    in.truck_position_ned = sim.truck().bed_top_centre_ned;
     return in;
 }
 

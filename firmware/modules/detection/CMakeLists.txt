@@ -1,4 +1,4 @@
-add_library(dc_detection_algo STATIC pinhole.cpp)
+add_library(dc_detection_algo STATIC pinhole.cpp ray_plane.cpp bed_plane.cpp)
 target_link_libraries(dc_detection_algo PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_detection_algo)
 

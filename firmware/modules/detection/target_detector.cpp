@@ -1,29 +1,49 @@
 #include "firmware/modules/detection/target_detector.hpp"
 
 #include "firmware/core/log.hpp"
+#include "firmware/modules/detection/ray_plane.hpp"
 
 namespace detection {
 
 namespace {
+enum Param : int { kHfov, kWidth, kHeight, kPlaneEnable, kBedRadius, kPlaneSd };
 const core::ParamDef kParams[] = {
     {"CAM_HFOV", core::ParamType::Float, 1.0f, 0.1f, 3.f, "rad", "camera horizontal field of view"},
     {"CAM_WIDTH", core::ParamType::Float, 640.f, 16.f, 8192.f, "px", "image width"},
     {"CAM_HEIGHT", core::ParamType::Float, 480.f, 16.f, 8192.f, "px", "image height"},
+    {"DET_PLANE_EN", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "intersect rays with the sonar-measured bed plane (0 off)"},
+    {"DET_BED_RADIUS", core::ParamType::Float, 0.5f, 0.05f, 2.f, "m", "sonar reads the bed within this of the track's centre"},
+    {"DET_PLANE_SD", core::ParamType::Float, 0.05f, 0.005f, 2.f, "m", "uncertainty of the measured bed height"},
 };
+static_assert(sizeof(kParams) / sizeof(kParams[0]) == kPlaneSd + 1, "one handle per parameter");
 }  // namespace
 
-TargetDetector::TargetDetector(const core::Topic<msg::TargetPositionImage>& image,
-                               const core::Topic<msg::VehicleAttitude>& attitude,
-                               const core::Topic<msg::VehicleLocalPosition>& position,
-                               core::Topic<msg::TargetPositionNed>& out, core::ParamRegistry& params,
-                               const hal::Clock& clock)
-    : image_(image), attitude_(attitude), position_(position), out_(out), registry_(params), clock_(clock) {}
+TargetDetector::TargetDetector(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
+    : image_(t.image),
+      attitude_(t.attitude),
+      position_(t.position),
+      sonar_(t.sonar),
+      track_(t.track),
+      out_(t.out),
+      registry_(params),
+      clock_(clock) {}
 
 bool TargetDetector::init() { return table_.add(registry_, kParams, handles_); }
 
+void TargetDetector::refresh_params() {
+    if (!table_.changed()) return;
+    camera_ = make_camera(table_.f(handles_[kHfov]), table_.f(handles_[kWidth]), table_.f(handles_[kHeight]));
+    plane_enabled_ = table_.i(handles_[kPlaneEnable]) != 0;
+    BedPlane::Config c;
+    c.radius_m = table_.f(handles_[kBedRadius]);
+    c.sd_m = table_.f(handles_[kPlaneSd]);
+    plane_.configure(c);
+}
+
 void TargetDetector::update() {
-    if (table_.changed()) camera_ = make_camera(table_.f(handles_[0]), table_.f(handles_[1]), table_.f(handles_[2]));
+    refresh_params();
     record_pose();
+    observe_bed();
     msg::TargetPositionImage img;
     if (!image_.update(img)) return;
     const ImageMeasurement m{img.u_px, img.v_px, img.distance_m, img.var_u_px2, img.var_v_px2, img.var_distance_m2};
@@ -41,7 +61,14 @@ void TargetDetector::update() {
     pose.vehicle_position_ned = at_exposure.position_ned;
     pose.gimbal_pitch_rad = img.gimbal_pitch_rad;
     pose.gimbal_yaw_rad = img.gimbal_yaw_rad;
-    const PointEstimate est = image_to_ned(camera_, m, pose);
+    PointEstimate est = image_to_ned(camera_, m, pose);
+    if (plane_enabled_ && plane_.known()) {
+        PointEstimate on_plane;
+        if (intersect_with_plane(camera_, m, pose, plane_.down_m(), plane_.var_m2(), on_plane)) {
+            est = on_plane;
+            ++on_plane_;
+        }
+    }
 
     msg::TargetPositionNed out;
     out.timestamp_us = exposure_us;
@@ -64,6 +91,27 @@ void TargetDetector::record_pose() {
     p.q_body_to_ned = Eigen::Quaternionf(att.q[0], att.q[1], att.q[2], att.q[3]).normalized();
     p.position_ned = Eigen::Vector3f(pos.position_m[0], pos.position_m[1], pos.position_m[2]);
     if (p.q_body_to_ned.coeffs().allFinite() && p.position_ned.allFinite()) history_.push(p);
+}
+
+void TargetDetector::observe_bed() {
+    msg::DistanceSensor ds;
+    if (!sonar_.update(ds) || !position_.published() || !attitude_.published() || !track_.published()) return;
+    const msg::VehicleLocalPosition& pos = position_.peek();
+    const msg::VehicleAttitude& att = attitude_.peek();
+    const msg::TargetPositionNedFiltered& t = track_.peek();
+    if (!pos.valid) return;
+    const Eigen::Quaternionf q = Eigen::Quaternionf(att.q[0], att.q[1], att.q[2], att.q[3]).normalized();
+    BedPlane::Reading r;
+    r.sonar_valid = ds.valid;
+    r.sonar_distance_m = ds.current_distance_m;
+    r.cos_tilt = q.toRotationMatrix()(2, 2);
+    r.vehicle_down_m = pos.position_m[2];
+    r.track_valid = t.valid;
+    r.track_offset_m = std::hypot(pos.position_m[0] - t.position_m[0], pos.position_m[1] - t.position_m[1]);
+    r.track_down_m = t.position_m[2];
+    r.track_var_down_m2 = t.var_position_m2[2];
+    const bool first = !plane_.known();
+    if (plane_.observe(r) && first) DC_LOG_INFO("detection", "bed plane measured: %.2f m down", static_cast<double>(plane_.down_m()));
 }
 
 }  // namespace detection

@@ -3,11 +3,14 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
+#include "firmware/modules/detection/bed_plane.hpp"
 #include "firmware/modules/detection/pinhole.hpp"
 #include "firmware/modules/detection/pose_history.hpp"
 #include "firmware/modules/param_cache.hpp"
+#include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/target_position_image.hpp"
 #include "firmware/msg/target_position_ned.hpp"
+#include "firmware/msg/target_position_ned_filtered.hpp"
 #include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "hal/clock.hpp"
@@ -16,42 +19,58 @@ namespace detection {
 
 // The target detector task: each new target_position_image becomes a target_position_ned through
 // the pinhole model, the gimbal angles of the capture and the vehicle's attitude and position at
-// the exposure (PoseHistory: the detection arrives the camera's latency later), with its
-// covariance, stamped with the exposure time. Implausible detections (non-finite, non-positive
+// the exposure (PoseHistory: the detection arrives the camera's latency after it), with its
+// covariance, stamped with the exposure time. Once the sonar has measured the cargo bed's height
+// (BedPlane), the ray is intersected with the bed's plane and combined with the distance by
+// their variances (intersect_with_plane). Implausible detections (non-finite, non-positive
 // distance) and detections with no pose for their exposure are counted and dropped.
 class TargetDetector {
 public:
     static constexpr uint16_t kRateHz = 20;
 
-    TargetDetector(const core::Topic<msg::TargetPositionImage>& image,
-                   const core::Topic<msg::VehicleAttitude>& attitude,
-                   const core::Topic<msg::VehicleLocalPosition>& position, core::Topic<msg::TargetPositionNed>& out,
-                   core::ParamRegistry& params, const hal::Clock& clock);
+    struct Topics {
+        const core::Topic<msg::TargetPositionImage>& image;
+        const core::Topic<msg::VehicleAttitude>& attitude;
+        const core::Topic<msg::VehicleLocalPosition>& position;
+        const core::Topic<msg::DistanceSensor>& sonar;
+        const core::Topic<msg::TargetPositionNedFiltered>& track;  // to tell the bed from the cab
+        core::Topic<msg::TargetPositionNed>& out;
+    };
+
+    TargetDetector(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
 
     bool init();
     void update();
 
     uint32_t published() const { return published_; }
     uint32_t rejected() const { return rejected_; }
+    uint32_t on_plane() const { return on_plane_; }  // published as ray-plane intersections
     const CameraModel& camera() const { return camera_; }
-
     const PoseHistory& history() const { return history_; }
+    const BedPlane& bed_plane() const { return plane_; }
 
 private:
+    void refresh_params();
     void record_pose();
+    void observe_bed();
 
     core::Subscription<msg::TargetPositionImage> image_;
     core::Subscription<msg::VehicleAttitude> attitude_;
     core::Subscription<msg::VehicleLocalPosition> position_;
+    core::Subscription<msg::DistanceSensor> sonar_;
+    core::Subscription<msg::TargetPositionNedFiltered> track_;
     core::Topic<msg::TargetPositionNed>& out_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[3];
+    core::ParamHandle handles_[6];
     CameraModel camera_;
     PoseHistory history_;
+    BedPlane plane_;
+    bool plane_enabled_ = true;
     uint32_t published_ = 0;
     uint32_t rejected_ = 0;
+    uint32_t on_plane_ = 0;
 };
 
 }  // namespace detection

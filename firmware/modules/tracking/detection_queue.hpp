@@ -13,11 +13,12 @@ struct PendingDetection {
 
 // Detections in arrival order (which is exposure order: one camera, one latency), held until the
 // horizon passes them. Fixed capacity: at 30 Hz with 0.5 s of delay no more than a few are ever
-// waiting, since the horizon trails now by the configured delay, not by the worst one; a full
-// queue hands its oldest back to be fused at once rather than lose it.
+// waiting (a detection waits out one detector period and one tracker tick past the camera's
+// latency: 0.07 s, three at 30 Hz); a full queue hands its oldest back to be fused at once rather
+// than lose it. Four, because the board's RAM is counted in bytes.
 class DetectionQueue {
 public:
-    static constexpr int kCapacity = 8;
+    static constexpr int kCapacity = 4;
 
     // False when the queue was full: evicted then holds the oldest, which the caller fuses now.
     bool push(const PendingDetection& d, PendingDetection& evicted) {

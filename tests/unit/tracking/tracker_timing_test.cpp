@@ -60,9 +60,14 @@ struct TimingTest : ::testing::Test, test_support::ModuleFixture {
 double mean_nis_on_a_bend(TimingTest& t, int model, int& samples) {
     EXPECT_EQ(t.params.set("TRK_MODEL", static_cast<int32_t>(model)), core::ParamSetResult::Ok);
     EXPECT_EQ(t.params.set("TRK_CAM_DELAY", 0.1f), core::ParamSetResult::Ok);
+    StochasticTruck truck;
+    // The filter told the truth's own noise (whatever the defaults are).
+    EXPECT_EQ(t.params.set("TRK_SIG_VX", static_cast<float>(truck.sigma_v)), core::ParamSetResult::Ok);
+    EXPECT_EQ(t.params.set("TRK_SIG_VY", static_cast<float>(truck.sigma_v)), core::ParamSetResult::Ok);
+    EXPECT_EQ(t.params.set("TRK_SIG_VZ", static_cast<float>(truck.sigma_vz)), core::ParamSetResult::Ok);
+    EXPECT_EQ(t.params.set("TRK_SIG_W", static_cast<float>(truck.sigma_w)), core::ParamSetResult::Ok);
     std::mt19937 rng(11);
     std::normal_distribution<float> n(0.f, 1.f);
-    StochasticTruck truck;
     Eigen::Matrix3f r;
     r << 1.0f, 0.3f, 0.f, 0.3f, 0.8f, 0.1f, 0.f, 0.1f, 0.25f;
     const Eigen::Matrix3f l = r.llt().matrixL();
