@@ -12,6 +12,7 @@ struct PositionSetpoint {
     uint64_t timestamp_us = 0;
     float position_m[3] = {};
     float velocity_ff_m_s[3] = {};
+    float accel_ff_m_s2[3] = {};  // acceleration to feed forward (a turning target's), NED
     float max_speed_m_s = 0.f;
     float yaw_rad = 0.f;
 };

@@ -9,11 +9,13 @@ namespace msg {
 struct VelocitySetpoint {
     uint64_t timestamp_us = 0;
     float velocity_m_s[3] = {};
+    float accel_ff_m_s2[3] = {};  // fed forward past the velocity loop's PID (a turning target's)
     float yaw_rad = 0.f;
 };
 
 inline void print_fields(const VelocitySetpoint& m, core::Printer& out) {
     print_vec3(out, "velocity_m_s", m.velocity_m_s);
+    print_vec3(out, "accel_ff", m.accel_ff_m_s2);
     print_float(out, "yaw_rad", m.yaw_rad);
 }
 

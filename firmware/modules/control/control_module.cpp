@@ -178,6 +178,7 @@ void ControlModule::update() {
     // Flying without an estimate is not possible: land in place as well as we can (hold the
     // last setpoint, descend slowly) until it returns.
     Eigen::Vector3f v_sp = Eigen::Vector3f::Zero();
+    Eigen::Vector3f a_ff = Eigen::Vector3f::Zero();  // only an offboard setpoint brings one
     float yaw_sp = hold_yaw_;
     switch (mode_) {
         case Mode::Disarmed:
@@ -208,6 +209,7 @@ void ControlModule::update() {
                 v_sp = hold_velocity(hold_);
             } else {
                 v_sp = v;
+                a_ff = Eigen::Vector3f(last.accel_ff_m_s2[0], last.accel_ff_m_s2[1], last.accel_ff_m_s2[2]);
                 yaw_sp = std::isfinite(last.yaw_rad) ? last.yaw_rad : hold_yaw_;
             }
             break;
@@ -230,7 +232,7 @@ void ControlModule::update() {
     rsp.timestamp_us = now;
 
     if (airborne()) {
-        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, accel, dt);
+        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, accel, dt, a_ff);
         const Eigen::Quaternionf q_sp = attitude_from_thrust(thrust, yaw_sp);
         const Eigen::Vector3f rates_sp = attitude_ctrl_.update(q, q_sp);
         rate_derivative_ += 0.3f * ((rates - last_rates_) / dt - rate_derivative_);

@@ -20,8 +20,10 @@ void VelocityController::configure(const Config& config) {
 }
 
 Eigen::Vector3f VelocityController::update(const Eigen::Vector3f& velocity_setpoint, const Eigen::Vector3f& velocity,
-                                           const Eigen::Vector3f& acceleration, float dt) {
-    const Eigen::Vector3f a_sp = pid_.update(velocity_setpoint - velocity, -acceleration, dt);
+                                           const Eigen::Vector3f& acceleration, float dt,
+                                           const Eigen::Vector3f& accel_ff) {
+    Eigen::Vector3f a_sp = pid_.update(velocity_setpoint - velocity, -acceleration, dt);
+    if (accel_ff.allFinite()) a_sp += accel_ff.cwiseMax(-config_.max_accel_m_s2).cwiseMin(config_.max_accel_m_s2);
     const float k = config_.hover_throttle / kGravity;
 
     // Vertical: upward thrust between the limits (NED, so thrust z is negative).

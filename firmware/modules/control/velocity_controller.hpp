@@ -25,9 +25,12 @@ public:
     void configure(const Config& config);
     void reset() { pid_.reset(); }
 
-    // velocity, acceleration: estimates in NED. Returns the thrust vector (NED, normalised).
+    // velocity, acceleration: estimates in NED; accel_ff: acceleration wanted on top of the PID's
+    // (a turning target's centripetal one, so the integrator need not learn each bend). Returns
+    // the thrust vector (NED, normalised).
     Eigen::Vector3f update(const Eigen::Vector3f& velocity_setpoint, const Eigen::Vector3f& velocity,
-                           const Eigen::Vector3f& acceleration, float dt);
+                           const Eigen::Vector3f& acceleration, float dt,
+                           const Eigen::Vector3f& accel_ff = Eigen::Vector3f::Zero());
 
     const Pid3& pid() const { return pid_; }
 

@@ -5,16 +5,20 @@ namespace detection {
 
 // The height of the truck's cargo bed, measured by the downward sonar when the vehicle is over
 // it: the vehicle's estimated height plus the sonar's reading turned vertical. A reading counts
-// as one of the bed only when the vehicle is within radius_m of the track's centre (the sonar's
-// cone then sits inside the bed's outline at the ranges it is taken from, so the cab in front
-// of the bed is not what echoes), the sonar sees something above the ground, and the height it
-// gives agrees with the track's own within gate_sigmas. The bed's height does not change on a
+// as one of the bed only when the vehicle is within radius_m of the track's centre and the
+// reading is no longer than max_range_m (so the sonar's cone, which echoes from the nearest
+// thing in it, sits inside the bed's outline: at 5 m its 1.3 m radius reaches the cab in front
+// of the bed, 1.2 m higher, and a plane taken there put every later ray 1.4 m high), the sonar
+// sees something above the ground, and the height it gives agrees with the track's own within
+// gate_sigmas and never by more than max_step_m. The bed's height does not change on a
 // flat road, so the readings are averaged; the plane's variance is sd_m^2, what the estimator's
 // height and the sonar leave uncertain, however many readings went in.
 class BedPlane {
 public:
     struct Config {
         float radius_m = 0.5f;
+        float max_range_m = 3.f;
+        float max_step_m = 0.5f;
         float sd_m = 0.05f;
         float gate_sigmas = 3.f;
         float ground_step_m = 0.5f;  // ground minus reading above which something is below

@@ -6,7 +6,7 @@
 namespace detection {
 
 namespace {
-enum Param : int { kHfov, kWidth, kHeight, kPlaneEnable, kBedRadius, kPlaneSd };
+enum Param : int { kHfov, kWidth, kHeight, kPlaneEnable, kBedRadius, kPlaneSd, kPlaneRange };
 const core::ParamDef kParams[] = {
     {"CAM_HFOV", core::ParamType::Float, 1.0f, 0.1f, 3.f, "rad", "camera horizontal field of view"},
     {"CAM_WIDTH", core::ParamType::Float, 640.f, 16.f, 8192.f, "px", "image width"},
@@ -14,8 +14,9 @@ const core::ParamDef kParams[] = {
     {"DET_PLANE_EN", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "intersect rays with the sonar-measured bed plane (0 off)"},
     {"DET_BED_RADIUS", core::ParamType::Float, 0.5f, 0.05f, 2.f, "m", "sonar reads the bed within this of the track's centre"},
     {"DET_PLANE_SD", core::ParamType::Float, 0.05f, 0.005f, 2.f, "m", "uncertainty of the measured bed height"},
+    {"DET_PLANE_RNG", core::ParamType::Float, 3.f, 0.1f, 10.f, "m", "longest sonar reading taken as one of the bed"},
 };
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kPlaneSd + 1, "one handle per parameter");
+static_assert(sizeof(kParams) / sizeof(kParams[0]) == kPlaneRange + 1, "one handle per parameter");
 }  // namespace
 
 TargetDetector::TargetDetector(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
@@ -37,6 +38,7 @@ void TargetDetector::refresh_params() {
     BedPlane::Config c;
     c.radius_m = table_.f(handles_[kBedRadius]);
     c.sd_m = table_.f(handles_[kPlaneSd]);
+    c.max_range_m = table_.f(handles_[kPlaneRange]);
     plane_.configure(c);
 }
 

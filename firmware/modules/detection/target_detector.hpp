@@ -63,7 +63,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[6];
+    core::ParamHandle handles_[7];
     CameraModel camera_;
     PoseHistory history_;
     BedPlane plane_;

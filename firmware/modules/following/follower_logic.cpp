@@ -196,6 +196,9 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             guidance_.update(in.position.head<2>(), bed.position.head<2>(), bed.velocity.head<2>(), dt);
         out.setpoint = Eigen::Vector3f(g.setpoint.x(), g.setpoint.y(), bed.position.z() - height_);
         out.velocity_ff = Eigen::Vector3f(g.velocity_ff.x(), g.velocity_ff.y(), bed.velocity.z() + descent_rate);
+        if (config_.accel_feed_forward && in.target.initialised) {
+            out.accel_ff = Eigen::Vector3f(-bed.turn_rate * bed.velocity.y(), bed.turn_rate * bed.velocity.x(), 0.f);
+        }
         out.speed_limit_m_s = g.speed_limit_m_s;
     }
     return out;

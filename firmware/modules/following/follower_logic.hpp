@@ -52,6 +52,9 @@ public:
         float commit_timeout_s = 5.f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
+        // Feed the track's acceleration (omega x v of the turn model) forward, so the vehicle
+        // turns with the truck instead of waiting for its velocity loop to find the bend.
+        bool accel_feed_forward = true;
         InterceptGuidance::Config guidance;
         DescentGate::Config gate;
     };
@@ -74,6 +77,7 @@ public:
     struct Outputs {
         Eigen::Vector3f setpoint = Eigen::Vector3f::Zero();
         Eigen::Vector3f velocity_ff = Eigen::Vector3f::Zero();
+        Eigen::Vector3f accel_ff = Eigen::Vector3f::Zero();  // the bed's, in a bend
         float speed_limit_m_s = 0.f;
         bool gimbal_automatic = true;
         float gimbal_pitch_rad = 0.f;

@@ -24,6 +24,7 @@ const core::ParamDef kParams[] = {
     {"FOL_INT_GAIN", core::ParamType::Float, 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"},
     {"FOL_VAR_V_GATE", core::ParamType::Float, 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"},
     {"FOL_GATE_VAR", core::ParamType::Float, 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"},
+    {"FOL_ACC_FF", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"},
 };
 }  // namespace
 
@@ -67,6 +68,7 @@ void TargetFollower::update() {
         c.guidance.integral_gain_1_s2 = table_.f(handles_[15]);
         c.var_velocity_gate_m2_s2 = table_.f(handles_[16]);
         c.gate.var_max_m2 = table_.f(handles_[17]);
+        c.accel_feed_forward = table_.i(handles_[18]) != 0;
         c.gate.height_high_m = c.follow_height_m;
         c.gate.height_low_m = c.final_height_m;
         if (position_gain_.valid()) c.guidance.position_gain_1_s = registry_.get_float(position_gain_);
@@ -129,6 +131,7 @@ void TargetFollower::update() {
         for (int i = 0; i < 3; ++i) {
             sp.position_m[i] = out.setpoint(i);
             sp.velocity_ff_m_s[i] = out.velocity_ff(i);
+            sp.accel_ff_m_s2[i] = out.accel_ff(i);
         }
         sp.max_speed_m_s = out.speed_limit_m_s;
         setpoint_.publish(sp);

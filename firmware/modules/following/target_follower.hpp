@@ -59,7 +59,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[18];
+    core::ParamHandle handles_[19];
     core::ParamHandle position_gain_;
     FollowerLogic logic_;
     uint32_t active_seq_ = 0;

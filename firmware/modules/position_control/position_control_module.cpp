@@ -50,6 +50,8 @@ void PositionControlModule::update() {
     msg::VelocitySetpoint out;
     out.timestamp_us = now;
     for (int i = 0; i < 3; ++i) out.velocity_m_s[i] = v(i);
+    // The target's acceleration passes straight on: the position loop has nothing to add to it.
+    for (int i = 0; i < 3; ++i) out.accel_ff_m_s2[i] = std::isfinite(last.accel_ff_m_s2[i]) ? last.accel_ff_m_s2[i] : 0.f;
     out.yaw_rad = last.yaw_rad;
     velocity_.publish(out);
 

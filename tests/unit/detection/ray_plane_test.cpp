@@ -110,15 +110,15 @@ TEST(BedPlane, TakesOnlyReadingsOfTheBed) {
     BedPlane::Reading r;
     r.sonar_valid = true;
     r.cos_tilt = std::cos(0.1f);
-    r.vehicle_down_m = -5.f;               // 5 m above the ground
-    r.sonar_distance_m = 4.f / r.cos_tilt;  // 4 m down to the bed: bed top at -1 m
+    r.vehicle_down_m = -3.f;               // 3 m above the ground
+    r.sonar_distance_m = 2.f / r.cos_tilt;  // 2 m down to the bed: bed top at -1 m
     r.track_valid = true;
     r.track_offset_m = 0.2f;
     r.track_down_m = -1.2f;
     r.track_var_down_m2 = 0.04f;
     EXPECT_TRUE(plane.observe(r));
     EXPECT_NEAR(plane.down_m(), -1.f, 1e-5f);
-    r.sonar_distance_m = 4.2f / r.cos_tilt;
+    r.sonar_distance_m = 2.2f / r.cos_tilt;
     EXPECT_TRUE(plane.observe(r));
     EXPECT_NEAR(plane.down_m(), -0.9f, 1e-5f);  // the mean of -1 and -0.8
     EXPECT_EQ(plane.samples(), 2u);
@@ -126,12 +126,20 @@ TEST(BedPlane, TakesOnlyReadingsOfTheBed) {
     off.track_offset_m = 0.8f;  // beside the centre: the cone may hold the cab
     EXPECT_FALSE(plane.observe(off));
     BedPlane::Reading ground = r;
-    ground.sonar_distance_m = 4.8f / r.cos_tilt;  // within the step of the ground
+    ground.sonar_distance_m = 2.8f / r.cos_tilt;  // within the step of the ground
     EXPECT_FALSE(plane.observe(ground));
     BedPlane::Reading cab = r;
-    cab.sonar_distance_m = 2.8f / r.cos_tilt;  // 1.2 m above the track's bed height: the cab
+    cab.sonar_distance_m = 0.8f / r.cos_tilt;  // 1.2 m above the track's bed height: the cab
     EXPECT_FALSE(plane.observe(cab));
     EXPECT_EQ(plane.refused(), 1u);
+    // Even with a track unsure of its height, no step of more than 0.5 m from it is taken.
+    cab.track_var_down_m2 = 1.f;
+    EXPECT_FALSE(plane.observe(cab));
+    EXPECT_EQ(plane.refused(), 2u);
+    BedPlane::Reading far = r;
+    far.vehicle_down_m = -6.f;
+    far.sonar_distance_m = 4.8f;  // the cone too wide to be sure it holds only the bed
+    EXPECT_FALSE(plane.observe(far));
     BedPlane::Reading lost = r;
     lost.track_valid = false;
     EXPECT_FALSE(plane.observe(lost));
