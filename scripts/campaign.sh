@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # campaign.sh [--seeds N] [--start S] [--jobs J] [--only NAME] [--sitl PATH] [--raw FILE]
+#             [--set NAME=VALUE]...
 #
 # A Monte Carlo campaign anyone can rerun: the standard conditions, N seeds each from S, flown by
 # an already built dronecourse-sitl (nothing is rebuilt, so the numbers belong to that binary),
 # J runs at a time. Prints one Markdown report (scripts/campaign_report.py) on stdout; the runs'
 # JSON lines, one per run with its condition, go to --raw FILE (default: a temporary file whose
 # name is printed on stderr) so the report can be remade or read further without flying again.
+# --set adds a parameter to every run (after the condition's own), to judge a change of setting
+# on the standard set: --set TRK_MODEL=0 flies it all with the constant-velocity tracker.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -16,6 +19,7 @@ jobs=2
 only=""
 sitl="$root/build/host/sim_host/dronecourse-sitl"
 raw=""
+extra=()
 
 die() { echo "campaign.sh: $*" >&2; exit 2; }
 is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
@@ -28,7 +32,9 @@ while [ $# -gt 0 ]; do
         --only) [ $# -ge 2 ] || die "--only takes a condition name"; only=$2; shift 2 ;;
         --sitl) [ $# -ge 2 ] || die "--sitl takes a path"; sitl=$2; shift 2 ;;
         --raw) [ $# -ge 2 ] || die "--raw takes a file name"; raw=$2; shift 2 ;;
-        -h|--help) sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --set) [ $# -ge 2 ] && [[ $2 =~ ^[A-Z][A-Z0-9_]*=[^[:space:]]+$ ]] || die "--set takes NAME=VALUE"
+               extra+=(--set "$2"); shift 2 ;;
+        -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1'" ;;
     esac
 done
@@ -65,7 +71,7 @@ fi
 for c in "${selected[@]}"; do
     name=${c%%|*}
     args=${c#*|}
-    for ((s = start; s < start + seeds; ++s)); do echo "$name $s $args"; done
+    for ((s = start; s < start + seeds; ++s)); do echo "$name $s $args ${extra[*]}"; done
 done > "$work/jobs"
 
 # The worker: the run's JSON line with the condition and exit status put in front; a run that
@@ -101,5 +107,6 @@ fi
 echo "## Campaign: seeds $start-$((start + seeds - 1)), $total runs"
 echo
 echo "SITL \`$sitl\` (sha256 $sum$origin)."
+[ ${#extra[@]} -eq 0 ] || { echo; echo "Every run with: ${extra[*]}"; }
 echo
 python3 "$here/campaign_report.py" "$raw"
