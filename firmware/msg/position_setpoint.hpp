@@ -14,7 +14,7 @@ struct PositionSetpoint {
     float velocity_ff_m_s[3] = {};
     float accel_ff_m_s2[3] = {};  // acceleration to feed forward (a turning target's), NED
     float max_speed_m_s = 0.f;
-    float yaw_rad = 0.f;
+    float yaw_rad = 0.f;  // NaN: yaw left free (held where it is, whatever turns the vehicle)
 };
 
 inline void print_fields(const PositionSetpoint& m, core::Printer& out) {

@@ -210,7 +210,9 @@ void ControlModule::update() {
             } else {
                 v_sp = v;
                 a_ff = Eigen::Vector3f(last.accel_ff_m_s2[0], last.accel_ff_m_s2[1], last.accel_ff_m_s2[2]);
-                yaw_sp = std::isfinite(last.yaw_rad) ? last.yaw_rad : hold_yaw_;
+                // NaN leaves the yaw free: the setpoint is where the vehicle points now, so
+                // nothing fights what turns it (a truck's bed in a bend, under a landed vehicle).
+                yaw_sp = std::isfinite(last.yaw_rad) ? last.yaw_rad : yaw_;
             }
             break;
         }

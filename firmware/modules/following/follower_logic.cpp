@@ -191,6 +191,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         out.setpoint = Eigen::Vector3f(in.position.x(), in.position.y(), bed.position.z() - height_);
         out.velocity_ff = Eigen::Vector3f(in.velocity.x(), in.velocity.y(), descent_rate);
         out.speed_limit_m_s = config_.guidance.max_speed_m_s;
+        out.yaw_free = true;
     } else {
         const InterceptGuidance::Outputs g =
             guidance_.update(in.position.head<2>(), bed.position.head<2>(), bed.velocity.head<2>(), dt);

@@ -78,6 +78,9 @@ public:
         Eigen::Vector3f setpoint = Eigen::Vector3f::Zero();
         Eigen::Vector3f velocity_ff = Eigen::Vector3f::Zero();
         Eigen::Vector3f accel_ff = Eigen::Vector3f::Zero();  // the bed's, in a bend
+        // Committed to the touchdown: the bed turns the vehicle with it, so the yaw is left free
+        // (a held yaw fought the turning bed, saturated the motors and lifted it off the edge).
+        bool yaw_free = false;
         float speed_limit_m_s = 0.f;
         bool gimbal_automatic = true;
         float gimbal_pitch_rad = 0.f;

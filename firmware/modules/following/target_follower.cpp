@@ -1,5 +1,7 @@
 #include "firmware/modules/following/target_follower.hpp"
 
+#include <cmath>
+
 #include "firmware/core/log.hpp"
 
 namespace following {
@@ -134,6 +136,7 @@ void TargetFollower::update() {
             sp.accel_ff_m_s2[i] = out.accel_ff(i);
         }
         sp.max_speed_m_s = out.speed_limit_m_s;
+        sp.yaw_rad = out.yaw_free ? NAN : 0.f;
         setpoint_.publish(sp);
     }
 

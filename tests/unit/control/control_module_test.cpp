@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/modules/control/attitude_controller.hpp"
 #include "firmware/modules/control/control_module.hpp"
 #include "firmware/modules/land_detector/land_detector_module.hpp"
 #include "module_fixture.hpp"
@@ -81,12 +82,14 @@ struct ControlLoop : ::testing::Test, test_support::ModuleFixture {
     void run_s(float s) {
         for (int k = 0; k < static_cast<int>(s * 250); ++k) tick();
     }
-    void velocity(const Eigen::Vector3f& v) {
+    void velocity(const Eigen::Vector3f& v, float yaw = 0.f) {
         msg::VelocitySetpoint sp;
         sp.timestamp_us = clock.now;
         for (int i = 0; i < 3; ++i) sp.velocity_m_s[i] = v(i);
+        sp.yaw_rad = yaw;
         topics.velocity_setpoint.publish(sp);
     }
+    float body_yaw() const { return control::yaw_of(body.q); }
 };
 
 }  // namespace
@@ -141,4 +144,25 @@ TEST_F(ControlLoop, RefusesCommandsThatDoNotFitTheMode) {
     run_s(0.1f);
     EXPECT_EQ(control.commands_rejected(), 3u);
     EXPECT_TRUE(topics.actuator_outputs.latest().armed);
+}
+
+// A NaN yaw leaves the yaw free: the vehicle keeps pointing where it points (here 1 rad, where an
+// earlier setpoint turned it), not where the last hold had it (0).
+TEST_F(ControlLoop, NanYawLeavesTheYawWhereItIs) {
+    run_s(0.5f);
+    command(Command::Takeoff, 5.f);
+    run_s(10.f);
+    ASSERT_EQ(control.mode(), Mode::Hold);
+    command(Command::Offboard);
+    for (int k = 0; k < 250 * 5; ++k) {
+        velocity(Eigen::Vector3f::Zero(), 1.f);
+        tick();
+    }
+    ASSERT_NEAR(body_yaw(), 1.f, 0.05f);
+    for (int k = 0; k < 250 * 3; ++k) {
+        velocity(Eigen::Vector3f::Zero(), NAN);
+        tick();
+    }
+    EXPECT_EQ(control.mode(), Mode::Offboard);
+    EXPECT_NEAR(body_yaw(), 1.f, 0.05f);
 }

@@ -346,3 +346,57 @@ TEST(Follower, FeedForwardIsTheTracksVelocity) {
     EXPECT_NEAR(out.velocity_ff.y(), 9.f, 1e-5f);
     EXPECT_FLOAT_EQ(out.speed_limit_m_s, c.guidance.max_speed_m_s);
 }
+
+// Only a committed touchdown leaves the yaw free (the turning bed turns the vehicle with it);
+// everywhere before, the setpoint holds the yaw.
+TEST(Follower, YawLeftFreeOnlyOnceCommitted) {
+    FollowerLogic::Config c;
+    FollowerLogic f;
+    f.configure(c);
+    Scene s;
+    f.start(s.now);
+    int free_ticks = 0, held_in_land = 0;
+    for (int k = 0; k < 50 * 120 && f.state() != State::Done; ++k) {
+        const FollowerLogic::Inputs in = s.inputs();
+        const FollowerLogic::Outputs out = f.update(in);
+        const float height = in.target.track.position.z() - in.position.z();
+        if (out.yaw_free) {
+            ++free_ticks;
+            EXPECT_EQ(f.state(), State::Land);
+            EXPECT_LT(height, c.commit_height_m + 0.05f);
+        } else if (f.state() == State::Land && height > c.commit_height_m + 0.05f) {
+            ++held_in_land;
+        }
+        s.step(out, 0.02f);
+    }
+    EXPECT_EQ(f.state(), State::Done);
+    EXPECT_GT(free_ticks, 0);
+    EXPECT_GT(held_in_land, 0);
+}
+
+// In a bend the track's centripetal acceleration omega x v is fed forward (with FOL_ACC_FF),
+// nothing without it.
+TEST(Follower, FeedsTheTurnAccelerationForward) {
+    for (bool on : {true, false}) {
+        FollowerLogic::Config c;
+        c.accel_feed_forward = on;
+        FollowerLogic f;
+        f.configure(c);
+        Scene s;
+        s.truck_v = Eigen::Vector3f(4.2f, 0.f, 0.f);
+        s.last_fix = s.now;
+        f.start(s.now);
+        FollowerLogic::Inputs in = s.inputs();
+        in.target.track.turn_rate = 0.084f;  // a 50 m bend at 4.2 m/s
+        f.update(in);
+        ASSERT_EQ(f.state(), State::Approach);
+        s.now += 20000;
+        in = s.inputs();
+        in.target.track.turn_rate = 0.084f;
+        const FollowerLogic::Outputs out = f.update(in);
+        // Predicted to now along the bend (0 s ahead): v = (4.2, 0), a = omega x v = (0, 0.353).
+        EXPECT_NEAR(out.accel_ff.x(), 0.f, 1e-3f);
+        EXPECT_NEAR(out.accel_ff.y(), on ? 4.2f * 4.2f / 50.f : 0.f, 2e-3f);
+        EXPECT_FLOAT_EQ(out.accel_ff.z(), 0.f);
+    }
+}
