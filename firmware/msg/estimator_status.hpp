@@ -34,6 +34,11 @@ struct EstimatorStatus {
     float nis_position = 0.f;
     float nis_velocity = 0.f;
     float nis_heading = 0.f;
+    // Mean of those over every fused measurement since start: 3, 3 and 1 for a consistent filter
+    // (chi-square with 3, 3 and 1 degrees of freedom).
+    float nis_position_mean = 0.f;
+    float nis_velocity_mean = 0.f;
+    float nis_heading_mean = 0.f;
     uint32_t fused_position = 0;
     uint32_t fused_velocity = 0;
     uint32_t fused_heading = 0;
@@ -43,6 +48,7 @@ struct EstimatorStatus {
     uint32_t resets_position = 0;
     uint32_t resets_velocity = 0;
     uint32_t resets_heading = 0;
+    uint32_t accel_clipped = 0;     // IMU samples with an accelerometer axis at its range
     uint32_t rejected_samples = 0;  // IMU/fix/mag samples with non-finite values or bad time steps
     bool tilt_aligned = false;
     bool yaw_aligned = false;
@@ -75,12 +81,15 @@ inline void print_fields(const EstimatorStatus& m, core::Printer& out) {
     print_float(out, "nis_pos", m.nis_position);
     print_float(out, "nis_vel", m.nis_velocity);
     print_float(out, "nis_heading", m.nis_heading);
+    const float nis_mean[3] = {m.nis_position_mean, m.nis_velocity_mean, m.nis_heading_mean};
+    print_vec3(out, "nis_mean", nis_mean);  // position, velocity (3 if consistent), heading (1)
     out.printf("  %-14s pos %lu vel %lu hdg %lu\n", "fused", static_cast<unsigned long>(m.fused_position),
                static_cast<unsigned long>(m.fused_velocity), static_cast<unsigned long>(m.fused_heading));
     out.printf("  %-14s pos %lu vel %lu hdg %lu\n", "rejected", static_cast<unsigned long>(m.rejected_position),
                static_cast<unsigned long>(m.rejected_velocity), static_cast<unsigned long>(m.rejected_heading));
     out.printf("  %-14s pos %lu vel %lu hdg %lu\n", "resets", static_cast<unsigned long>(m.resets_position),
                static_cast<unsigned long>(m.resets_velocity), static_cast<unsigned long>(m.resets_heading));
+    print_uint(out, "accel_clipped", static_cast<unsigned long>(m.accel_clipped));
     print_uint(out, "bad_samples", static_cast<unsigned long>(m.rejected_samples));
 }
 

@@ -21,16 +21,23 @@ for r in runs:
     if not r["success"]: bad.append("seed %d failed: %s" % (s, r["failure_reason"]))
 def mean(key):
     return sum(r[key] for r in runs) / len(runs)
-# Consistency over the seeds: the mean NEES of velocity and position inside [1.5, 5] around 3
-# (3 dof; wider than the chi-square band of the mean because samples 4 ms apart are not
-# independent). Attitude is reported conservative (its covariance larger than its error): held
-# below the 3-dof 95 % point 7.8 (over-confidence is the failure that diverges) and above 0.1.
+# Consistency over the seeds, each group alike: the N-run band of Bar-Shalom. The time-averaged NEES of each run
+# counts as one chi-square draw with 3 dof (the samples within a run, 4 ms apart, are far
+# from independent; the average of a run varies less than one draw, so this is the conservative
+# side), and the mean of N of them times N is chi-square with 3N dof: the 95 % band of the mean
+# is [chi2inv(0.025, 3N), chi2inv(0.975, 3N)] / N, [1.25, 5.50] for N = 5 ([2.54, 3.50] for the
+# 100-seed campaigns). Wilson-Hilferty gives chi2inv to 0.3 % here without scipy.
+def chi2inv(p, k):
+    z = {0.025: -1.959964, 0.975: 1.959964}[p]
+    return k * (1 - 2 / (9 * k) + z * (2 / (9 * k)) ** 0.5) ** 3
+n = len(runs)
+lo, hi = chi2inv(0.025, 3 * n) / n, chi2inv(0.975, 3 * n) / n
 nv, np_, na = mean("nees_velocity_mean"), mean("nees_position_mean"), mean("nees_attitude_mean")
-if not 1.5 <= nv <= 5: bad.append("mean velocity NEES %.2f" % nv)
-if not 1.5 <= np_ <= 5: bad.append("mean position NEES %.2f" % np_)
-if not 0.1 <= na <= 7.8: bad.append("mean attitude NEES %.2f" % na)
+for name, v in (("attitude", na), ("velocity", nv), ("position", np_)):
+    if not lo <= v <= hi: bad.append("mean %s NEES %.2f outside [%.2f, %.2f]" % (name, v, lo, hi))
 if bad:
     print("\n".join(bad)); sys.exit(1)
 print("ok: %d runs; worst tilt max %.4f rad, worst yaw RMS %.4f rad; mean NEES attitude %.2f velocity %.2f position %.2f"
-      % (len(runs), max(r["est_tilt_max_rad"] for r in runs), max(r["est_yaw_rms_rad"] for r in runs), na, nv, np_))
+      " (band [%.2f, %.2f])" % (n, max(r["est_tilt_max_rad"] for r in runs), max(r["est_yaw_rms_rad"] for r in runs),
+                                na, nv, np_, lo, hi))
 '

@@ -11,17 +11,17 @@ constexpr float kDegToRad = 0.0174532925f;
 enum Param : int {
     kGyroNoise, kAccelNoise, kGyroBiasNoise, kAccelBiasNoise, kPosNoise, kVelNoise, kHeadingNoise,
     kPosGate, kVelGate, kHeadingGate, kFixDelay, kResetTime, kCovInterval, kMagEnable, kMagDecl,
-    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kGyroBiasInit, kAccelBiasInit, kParamCount
+    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kGyroBiasInit, kAccelBiasInit, kAccelClip, kClipNoise, kParamCount
 };
 
 const core::ParamDef kParams[] = {
-    {"EST_GYR_NOISE", core::ParamType::Float, 0.015f, 1e-4f, 1.f, "rad/s", "gyro noise per IMU sample"},
-    {"EST_ACC_NOISE", core::ParamType::Float, 0.35f, 0.01f, 10.f, "m/s^2", "accelerometer noise per IMU sample"},
-    {"EST_GB_NOISE", core::ParamType::Float, 1e-4f, 0.f, 0.01f, "rad/s^2", "gyro bias random walk (per sqrt s)"},
-    {"EST_AB_NOISE", core::ParamType::Float, 3e-3f, 0.f, 0.1f, "m/s^3", "accel bias random walk (per sqrt s)"},
+    {"EST_GYR_NOISE", core::ParamType::Float, 0.003f, 1e-4f, 1.f, "rad/s", "gyro noise per IMU sample"},
+    {"EST_ACC_NOISE", core::ParamType::Float, 0.05f, 0.01f, 10.f, "m/s^2", "accelerometer noise per IMU sample"},
+    {"EST_GB_NOISE", core::ParamType::Float, 1e-6f, 0.f, 0.01f, "rad/s^2", "gyro bias random walk (per sqrt s)"},
+    {"EST_AB_NOISE", core::ParamType::Float, 3e-5f, 0.f, 0.1f, "m/s^3", "accel bias random walk (per sqrt s)"},
     {"EST_POS_NOISE", core::ParamType::Float, 0.05f, 0.001f, 50.f, "m", "position fix noise floor"},
     {"EST_VEL_NOISE", core::ParamType::Float, 0.05f, 0.001f, 10.f, "m/s", "fix velocity noise floor"},
-    {"EST_HDG_NOISE", core::ParamType::Float, 0.02f, 0.001f, 1.f, "rad", "magnetometer heading noise"},
+    {"EST_HDG_NOISE", core::ParamType::Float, 0.012f, 0.001f, 1.f, "rad", "magnetometer heading noise"},
     {"EST_POS_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "position innovation gate"},
     {"EST_VEL_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "velocity innovation gate"},
     {"EST_HDG_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "heading innovation gate"},
@@ -34,8 +34,10 @@ const core::ParamDef kParams[] = {
     {"CAL_MAG_YOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset y (hard iron)"},
     {"CAL_MAG_ZOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset z (hard iron)"},
     {"EST_ALIGN_TIME", core::ParamType::Float, 0.2f, 0.004f, 5.f, "s", "accelerometer averaged to align tilt"},
-    {"EST_GB_INIT", core::ParamType::Float, 0.01f, 1e-4f, 0.1f, "rad/s", "gyro bias uncertainty at start (SD)"},
-    {"EST_AB_INIT", core::ParamType::Float, 0.2f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"},
+    {"EST_GB_INIT", core::ParamType::Float, 0.002f, 1e-4f, 0.1f, "rad/s", "gyro bias uncertainty at start (SD)"},
+    {"EST_AB_INIT", core::ParamType::Float, 0.05f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"},
+    {"EST_ACC_CLIP", core::ParamType::Float, 150.f, 10.f, 1000.f, "m/s^2", "accel axis at this counts as clipped"},
+    {"EST_CLIP_NOISE", core::ParamType::Float, 0.5f, 0.f, 10.f, "m/s", "velocity uncertainty per clipped sample"},
 };
 static_assert(sizeof(kParams) / sizeof(kParams[0]) == kParamCount, "one definition per parameter index");
 
@@ -82,6 +84,8 @@ void EstimatorModule::configure() {
     c.align_time_s = table_.f(handles_[kAlignTime]);
     c.filter.init_gyro_bias_sd = table_.f(handles_[kGyroBiasInit]);
     c.filter.init_accel_bias_sd = table_.f(handles_[kAccelBiasInit]);
+    c.accel_clip_m_s2 = table_.f(handles_[kAccelClip]);
+    c.filter.clip_velocity_sd = table_.f(handles_[kClipNoise]);
     nav_.configure(c);
     mag_offset_ = Eigen::Vector3f(table_.f(handles_[kMagOffsetX]), table_.f(handles_[kMagOffsetY]),
                                   table_.f(handles_[kMagOffsetZ]));

@@ -19,6 +19,10 @@ void store_diag(const NavFilter::Matrix& P, int i, float out[3]) {
     for (int k = 0; k < 3; ++k) out[k] = P(i + k, i + k);
 }
 
+float mean_nis(const NavEstimator::Group& g) {
+    return g.fused > 0 ? g.nis_sum / static_cast<float>(g.fused) : 0.f;
+}
+
 void store_vec(const Eigen::Vector3f& v, float out[3]) {
     for (int k = 0; k < 3; ++k) out[k] = v(k);
 }
@@ -57,6 +61,8 @@ void NavEstimator::add_imu(uint64_t time_us, const Eigen::Vector3f& gyro, const 
     d.dt = dt;
     d.delta_angle = gyro * dt;
     d.delta_velocity = accel * dt;
+    d.clipped = accel.cwiseAbs().maxCoeff() >= config_.accel_clip_m_s2;
+    if (d.clipped) ++clipped_;
     imu_.push(d);
     if (advance_horizon(time_us)) {
         repredict_output();
@@ -104,7 +110,8 @@ bool NavEstimator::advance_horizon(uint64_t newest_us) {
     bool changed = false;
     // A full history means the delay is longer than it holds: the horizon is as late as it can be.
     while (!imu_.empty() && (imu_.front().time_us <= horizon_us || imu_.full())) {
-        filter_.predict(imu_.front());
+        horizon_imu_ = imu_.front();
+        filter_.predict(horizon_imu_);
         imu_.pop();
         const uint64_t t = filter_.state().time_us;
         while (!fixes_.empty() && fixes_.front().time_us <= t) {
@@ -136,8 +143,14 @@ void NavEstimator::fuse_fix(const FixMeasurement& m) {
         have_fix_ = true;
         return;
     }
-    fuse_group(pos_, false, m.position, pos_sd * pos_sd, m.time_us);
-    if (m.has_velocity) fuse_group(vel_, true, m.velocity, vel_sd * vel_sd, m.time_us);
+    // The fix was measured up to one IMU interval before the horizon state it is fused with (the
+    // sensors are not sampled in step): brought forward by the estimated rates over that gap,
+    // which at 4 m/s and 3 m/s^2 is 8 mm and 6 mm/s in 2 ms, a bias as large as the estimate's
+    // own uncertainty.
+    const float gap = measurement_gap_s(m.time_us);
+    const NavState& h = filter_.state();
+    fuse_group(pos_, false, m.position + h.velocity * gap, pos_sd * pos_sd, m.time_us);
+    if (m.has_velocity) fuse_group(vel_, true, m.velocity + horizon_accel_ned() * gap, vel_sd * vel_sd, m.time_us);
 }
 
 void NavEstimator::fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z, float r, uint64_t time_us) {
@@ -163,18 +176,43 @@ void NavEstimator::fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z,
     const auto fuse_axis = velocity ? &NavFilter::fuse_velocity : &NavFilter::fuse_position;
     for (int k = 0; k < 3; ++k) (filter_.*fuse_axis)(k, z(k), r, 0.f);
     ++g.fused;
+    g.nis_sum += g.nis;
     g.rejecting = false;
+}
+
+float NavEstimator::measurement_gap_s(uint64_t time_us) const {
+    // Only within the interval that ends at the horizon: a measurement older than that came too
+    // late for the horizon (EST_FIX_DELAY shorter than its delay) and is fused as it is.
+    const uint64_t t = filter_.state().time_us;
+    if (!(t > time_us)) return 0.f;
+    const float gap = static_cast<float>(t - time_us) * 1e-6f;
+    return gap <= horizon_imu_.dt ? gap : 0.f;
+}
+
+Eigen::Vector3f NavEstimator::horizon_accel_ned() const {
+    const NavState& h = filter_.state();
+    if (!(horizon_imu_.dt > 0.f)) return Eigen::Vector3f::Zero();
+    return h.q * (horizon_imu_.delta_velocity / horizon_imu_.dt - h.accel_bias) + Eigen::Vector3f(0.f, 0.f, kGravity);
 }
 
 void NavEstimator::fuse_mag(const MagMeasurement& m) {
     const float r = config_.heading_noise_rad * config_.heading_noise_rad;
+    // Measured up to one IMU interval before the horizon: the field as the body sees it at the
+    // horizon has turned back by the body's rotation over that gap.
+    const NavState& h = filter_.state();
+    const float gap = measurement_gap_s(m.time_us);
+    Eigen::Vector3f field = m.field;
+    if (gap > 0.f && horizon_imu_.dt > 0.f) {
+        const Eigen::Vector3f rate = horizon_imu_.delta_angle / horizon_imu_.dt - h.gyro_bias;
+        field = rotation_vector_to_quaternion(-rate * gap) * m.field;
+    }
     if (!mag_used_) {
         // The first heading reference after alignment without one: take its heading outright.
-        filter_.reset_yaw(filter_.heading_innovation(m.field, config_.declination_rad), r);
+        filter_.reset_yaw(filter_.heading_innovation(field, config_.declination_rad), r);
         yaw_aligned_ = mag_used_ = true;
         return;
     }
-    const FusionResult res = filter_.fuse_heading(m.field, config_.declination_rad, r, config_.heading_gate);
+    const FusionResult res = filter_.fuse_heading(field, config_.declination_rad, r, config_.heading_gate);
     if (!(res.variance > 0.f)) return;  // field vertical or unusable: nothing measured
     hdg_.innovation.setZero();
     hdg_.innovation.x() = res.innovation;
@@ -182,6 +220,7 @@ void NavEstimator::fuse_mag(const MagMeasurement& m) {
     hdg_.nis = res.innovation * res.innovation / res.variance;
     if (res.fused) {
         ++hdg_.fused;
+        hdg_.nis_sum += hdg_.nis;
         hdg_.rejecting = false;
         return;
     }
@@ -224,6 +263,10 @@ void NavEstimator::fill_status(msg::EstimatorStatus& s) const {
     s.nis_position = pos_.nis;
     s.nis_velocity = vel_.nis;
     s.nis_heading = hdg_.nis;
+    s.nis_position_mean = mean_nis(pos_);
+    s.nis_velocity_mean = mean_nis(vel_);
+    s.nis_heading_mean = mean_nis(hdg_);
+    s.accel_clipped = clipped_;
     s.fused_position = pos_.fused;
     s.fused_velocity = vel_.fused;
     s.fused_heading = hdg_.fused;

@@ -14,7 +14,7 @@ struct NavEstimatorConfig {
     float fix_delay_s = 0.1f;      // the fix's age when it arrives: the fusion horizon's delay
     float pos_noise_m = 0.05f;     // floors under the fix's own reported standard deviations
     float vel_noise_m_s = 0.05f;
-    float heading_noise_rad = 0.02f;
+    float heading_noise_rad = 0.012f;  // 0.003 G of noise across a 0.25 G horizontal field
     float declination_rad = 0.f;   // of the Earth's field at the flying site
     float pos_gate = 5.f;          // standard deviations
     float vel_gate = 5.f;
@@ -22,6 +22,7 @@ struct NavEstimatorConfig {
     float reset_timeout_s = 5.f;   // a measurement rejected this long resets its state group
     float align_time_s = 0.2f;     // accelerometer averaged this long at start for roll and pitch
     float yaw_aligned_sd = 0.1f;   // without a magnetometer: yaw counts as aligned below this
+    float accel_clip_m_s2 = 150.f; // an accelerometer axis at or beyond this counts as clipped
     bool use_mag = true;
 };
 
@@ -54,6 +55,7 @@ public:
         Eigen::Vector3f innovation = Eigen::Vector3f::Zero();
         float test_ratio = 0.f;
         float nis = 0.f;
+        float nis_sum = 0.f;  // over the fused ones: the mean NIS, 3 (or 1 for heading) if consistent
         uint32_t fused = 0;
         uint32_t rejected = 0;
         uint32_t resets = 0;
@@ -76,6 +78,7 @@ public:
     const Group& position_group() const { return pos_; }
     const Group& velocity_group() const { return vel_; }
     const Group& heading_group() const { return hdg_; }
+    uint32_t clipped_samples() const { return clipped_; }
     // Fills everything but timestamp_us and rejected_samples.
     void fill_status(msg::EstimatorStatus& s) const;
 
@@ -87,6 +90,10 @@ private:
     void fuse_mag(const MagMeasurement& m);
     void fuse_group(Group& g, bool velocity, const Eigen::Vector3f& z, float r, uint64_t time_us);
     void repredict_output();
+    // How long before the horizon state a measurement was taken (0 to one IMU interval), and the
+    // horizon's acceleration in NED, to bring a measurement forward over that gap.
+    float measurement_gap_s(uint64_t time_us) const;
+    Eigen::Vector3f horizon_accel_ned() const;
     // Counts a rejection; true when the group has now been rejected for the reset timeout (the
     // caller resets the state to the measurement; the count of resets is kept here).
     bool reject(Group& g, uint64_t time_us);
@@ -95,6 +102,7 @@ private:
     uint64_t delay_us_ = 100000;  // config_.fix_delay_s, in the IMU's time unit
     NavFilter filter_;
     core::RingBuffer<ImuDelta, kImuHistory> imu_;     // newer than the horizon
+    ImuDelta horizon_imu_;                            // the last one the filter advanced on
     core::RingBuffer<FixMeasurement, 8> fixes_;       // not yet fused
     core::RingBuffer<MagMeasurement, 16> mags_;
     NavState output_;
@@ -109,6 +117,7 @@ private:
     bool mag_used_ = false;
     bool have_fix_ = false;
     Group pos_, vel_, hdg_;
+    uint32_t clipped_ = 0;
 };
 
 }  // namespace estimator

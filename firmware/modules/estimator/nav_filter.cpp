@@ -37,6 +37,17 @@ void NavFilter::reset(const NavState& state, float yaw_sd, bool yaw_known) {
     const float ab = config_.init_accel_bias_sd * config_.init_accel_bias_sd;
     const float diag[kStates] = {tilt, tilt, yaw, vel, vel, vel, pos, pos, pos, gb, gb, gb, ab, ab, ab};
     for (int i = 0; i < kStates; ++i) P_(i, i) = diag[i];
+    // Roll and pitch were levelled on the accelerometer at rest, so the tilt error is the
+    // horizontal accelerometer bias seen as gravity: at rest 0 = dtheta x f - R dba with
+    // f = (0, 0, -g), i.e. dtheta_x = (R dba)_y / g, dtheta_y = -(R dba)_x / g. Left
+    // uncorrelated, tilt and bias would each keep their own prior where only their sum is
+    // observed (in hover), and a noisy fix would tilt the estimate to explain its noise.
+    Eigen::Matrix<float, 2, 3> M;
+    M << 0.f, 1.f / kGravity, 0.f, -1.f / kGravity, 0.f, 0.f;
+    const Eigen::Matrix<float, 2, 3> J = M * state.q.toRotationMatrix();  // dtheta_xy per dba
+    P_.block<2, 3>(kAtt, kAccelBias) = ab * J;
+    P_.block<3, 2>(kAccelBias, kAtt) = ab * J.transpose();
+    P_.block<2, 2>(kAtt, kAtt) += ab * J * J.transpose();
     acc_dt_ = 0.f;
     acc_dvel_ned_.setZero();
     acc_dangle_var_ = 0.f;
@@ -52,6 +63,7 @@ void NavFilter::predict(const ImuDelta& d) {
     const float dv = config_.accel_noise * d.dt;
     acc_dangle_var_ += da * da;
     acc_dvel_var_ += dv * dv;
+    if (d.clipped) acc_dvel_var_ += config_.clip_velocity_sd * config_.clip_velocity_sd;
     if (acc_dt_ >= config_.cov_interval_s) flush_covariance();
 }
 
@@ -180,6 +192,19 @@ void NavFilter::reset_velocity(const Eigen::Vector3f& v, float variance) {
 void NavFilter::reset_yaw(float yaw_change, float variance) {
     flush_covariance();
     state_.q = (Eigen::Quaternionf(Eigen::AngleAxisf(yaw_change, Eigen::Vector3f::UnitZ())) * state_.q).normalized();
+    // The tilt error belongs to the body's horizontal axes (it is what the accelerometer
+    // levelled), so in NED it turns with the heading.
+    const float c = std::cos(yaw_change), s = std::sin(yaw_change);
+    for (int j = 0; j < kStates; ++j) {
+        const float x = P_(kAtt, j), y = P_(kAtt + 1, j);
+        P_(kAtt, j) = c * x - s * y;
+        P_(kAtt + 1, j) = s * x + c * y;
+    }
+    for (int i = 0; i < kStates; ++i) {
+        const float x = P_(i, kAtt), y = P_(i, kAtt + 1);
+        P_(i, kAtt) = c * x - s * y;
+        P_(i, kAtt + 1) = s * x + c * y;
+    }
     clear_correlations(kAtt + 2);
     P_(kAtt + 2, kAtt + 2) = variance;
 }

@@ -16,6 +16,9 @@ struct ImuDelta {
     float dt = 0.f;
     Eigen::Vector3f delta_angle = Eigen::Vector3f::Zero();
     Eigen::Vector3f delta_velocity = Eigen::Vector3f::Zero();
+    // The accelerometer reached its range during the interval: delta_velocity is short by an
+    // unknown amount (a hard touchdown is 0.7 m/s in 2 ms, 35 g).
+    bool clipped = false;
 };
 
 // The nominal state of the navigation filter: attitude (body FRD -> NED), velocity and position

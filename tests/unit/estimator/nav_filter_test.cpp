@@ -117,8 +117,16 @@ TEST(NavEstimator, RecoversGyroAndAccelerometerBiases) {
 
 namespace {
 
-// Velocity error RMS over a turn with a fix that is 200 ms late, the filter told delay_s.
-double velocity_rms_with_fix_delay(double delay_s) {
+// Velocity error RMS over a turn with a fix that is 200 ms late, the filter told delay_s, and how
+// many of the fixes' groups (position and velocity) the gate rejected.
+struct DelayOutcome {
+    double velocity_rms = 0;
+    uint32_t rejected = 0;
+    uint32_t fused = 0;
+    double nis_velocity = 0;  // mean
+};
+
+DelayOutcome fly_with_fix_delay(double delay_s) {
     SceneConfig sc;
     sc.fix_delay_s = 0.2;
     Scene scene(sc, navtest::coordinated_turn(10.0, 3.0, 20.0));
@@ -133,19 +141,29 @@ double velocity_rms_with_fix_delay(double delay_s) {
         sum += e.squaredNorm();
         ++n;
     });
-    return std::sqrt(sum / static_cast<double>(n));
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    return {std::sqrt(sum / static_cast<double>(n)), st.rejected_position + st.rejected_velocity,
+            st.fused_position + st.fused_velocity, st.nis_velocity_mean};
 }
 
 }  // namespace
 
 // A fix delayed by 200 ms is fused against the state of its measurement time: the velocity
-// stays as good as the fix. Ignoring the delay fuses each fix against a state 200 ms newer,
-// which in a 3 m/s^2 turn is 0.6 m/s of disagreement.
+// stays as good as the fix and no fix is rejected. Ignoring the delay compares each fix with a
+// state 200 ms newer, which in a 3 m/s^2 turn is 0.6 m/s of disagreement, 12 times the fix's
+// 0.05 m/s: the gate (5 SD) rejects most of them (and the velocity, reset to the late fix every
+// EST_RESET_TIME, is worse).
 TEST(NavEstimator, DelayedFixIsFusedAtItsMeasurementTime) {
-    const double right = velocity_rms_with_fix_delay(0.2);
-    const double ignored = velocity_rms_with_fix_delay(0.0);
-    EXPECT_LT(right, 0.05);
-    EXPECT_GT(ignored, 3.0 * right);
+    const DelayOutcome right = fly_with_fix_delay(0.2);
+    const DelayOutcome ignored = fly_with_fix_delay(0.0);
+    EXPECT_LT(right.velocity_rms, 0.05);
+    EXPECT_EQ(right.rejected, 0u);
+    EXPECT_GT(ignored.rejected, ignored.fused / 10);
+    EXPECT_GT(ignored.velocity_rms, 3.0 * right.velocity_rms);
+    std::printf("velocity RMS %.4f (delay known) %.4f (ignored); mean velocity NIS %.2f %.2f; rejected %u of %u\n",
+                right.velocity_rms, ignored.velocity_rms, right.nis_velocity, ignored.nis_velocity, ignored.rejected,
+                ignored.rejected + ignored.fused);
 }
 
 // A 20 m jump of the fix is rejected by the gate and counted; the estimate stays with the truth.
@@ -220,8 +238,7 @@ TEST(NavEstimator, YawFromFixVelocityWhenMoving) {
 
 // Consistency over a Monte Carlo of 20 seeds of the turn: the mean normalised estimation error
 // squared of each 3-dof group at the fusion horizon lies inside the 95 % band for 3 dof averaged
-// over the runs (chi-square with 60 dof / 20: [2.2, 4.0]), with margin for the time correlation of
-// samples within a run (the band is checked on run-averaged NEES at fixed instants).
+// over the 100 samples (5 per run, 5 s apart).
 TEST(NavEstimator, NeesInsideItsChiSquareBand) {
     const int runs = 20;
     double nees_att = 0, nees_vel = 0, nees_pos = 0;
@@ -251,14 +268,12 @@ TEST(NavEstimator, NeesInsideItsChiSquareBand) {
             ++samples;
         }
     }
-    // 100 samples of a 3-dof chi-square: mean 3, 95 % band of the mean about [2.35, 3.72]; widened
-    // to [1.5, 5] because the samples within one run are not independent.
-    EXPECT_GT(nees_att / samples, 1.0);
-    EXPECT_LT(nees_att / samples, 5.0);
-    EXPECT_GT(nees_vel / samples, 1.0);
-    EXPECT_LT(nees_vel / samples, 5.0);
-    EXPECT_GT(nees_pos / samples, 1.0);
-    EXPECT_LT(nees_pos / samples, 5.0);
+    // 100 samples 5 s apart (independent enough) of a 3-dof chi-square: the 95 % band of their
+    // mean is [chi2inv(0.025, 300), chi2inv(0.975, 300)] / 100 = [2.54, 3.50].
+    for (double nees : {nees_att, nees_vel, nees_pos}) {
+        EXPECT_GT(nees / samples, 2.54);
+        EXPECT_LT(nees / samples, 3.50);
+    }
     std::printf("mean NEES over %d samples: attitude %.2f velocity %.2f position %.2f\n", samples,
                 nees_att / samples, nees_vel / samples, nees_pos / samples);
 }
