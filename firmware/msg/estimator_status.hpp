@@ -49,10 +49,12 @@ struct EstimatorStatus {
     uint32_t resets_velocity = 0;
     uint32_t resets_heading = 0;
     uint32_t accel_clipped = 0;     // IMU samples with an accelerometer axis at its range
+    uint32_t mag_disturbed = 0;     // magnetometer samples left out: strength or inclination off
     uint32_t rejected_samples = 0;  // IMU/fix/mag samples with non-finite values or bad time steps
     bool tilt_aligned = false;
     bool yaw_aligned = false;
     bool mag_used = false;       // heading from the magnetometer (else from the fix's velocity)
+    bool mag_disturbed_now = false;  // the latest magnetometer sample was disturbed
     bool healthy = false;        // aligned, and no measurement rejected for longer than its timeout
 };
 
@@ -90,6 +92,8 @@ inline void print_fields(const EstimatorStatus& m, core::Printer& out) {
     out.printf("  %-14s pos %lu vel %lu hdg %lu\n", "resets", static_cast<unsigned long>(m.resets_position),
                static_cast<unsigned long>(m.resets_velocity), static_cast<unsigned long>(m.resets_heading));
     print_uint(out, "accel_clipped", static_cast<unsigned long>(m.accel_clipped));
+    print_uint(out, "mag_disturbed", static_cast<unsigned long>(m.mag_disturbed));
+    print_bool(out, "mag_dist_now", m.mag_disturbed_now);
     print_uint(out, "bad_samples", static_cast<unsigned long>(m.rejected_samples));
 }
 

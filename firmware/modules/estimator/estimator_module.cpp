@@ -11,7 +11,7 @@ constexpr float kDegToRad = 0.0174532925f;
 enum Param : int {
     kGyroNoise, kAccelNoise, kGyroBiasNoise, kAccelBiasNoise, kPosNoise, kVelNoise, kHeadingNoise,
     kPosGate, kVelGate, kHeadingGate, kFixDelay, kResetTime, kCovInterval, kMagEnable, kMagDecl,
-    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kGyroBiasInit, kAccelBiasInit, kAccelClip, kClipNoise, kParamCount
+    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kGyroBiasInit, kAccelBiasInit, kAccelClip, kClipNoise, kMagStrength, kMagIncl, kMagStrTol, kMagIncTol, kMagClean, kParamCount
 };
 
 const core::ParamDef kParams[] = {
@@ -38,6 +38,11 @@ const core::ParamDef kParams[] = {
     {"EST_AB_INIT", core::ParamType::Float, 0.05f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"},
     {"EST_ACC_CLIP", core::ParamType::Float, 150.f, 10.f, 1000.f, "m/s^2", "accel axis at this counts as clipped"},
     {"EST_CLIP_NOISE", core::ParamType::Float, 0.5f, 0.f, 10.f, "m/s", "velocity uncertainty per clipped sample"},
+    {"EST_MAG_STR", core::ParamType::Float, 0.5f, 0.01f, 1.f, "gauss", "expected field strength (world model)"},
+    {"EST_MAG_INCL", core::ParamType::Float, 60.f, -90.f, 90.f, "deg", "expected field inclination (down +)"},
+    {"EST_MAG_STR_TOL", core::ParamType::Float, 0.02f, 0.f, 1.f, "gauss", "strength off by more: disturbed (0 off)"},
+    {"EST_MAG_INC_TOL", core::ParamType::Float, 3.f, 0.1f, 90.f, "deg", "inclination off by more: disturbed"},
+    {"EST_MAG_CLEAN", core::ParamType::Float, 1.f, 0.f, 30.f, "s", "field clean this long before first use"},
 };
 static_assert(sizeof(kParams) / sizeof(kParams[0]) == kParamCount, "one definition per parameter index");
 
@@ -86,6 +91,11 @@ void EstimatorModule::configure() {
     c.filter.init_accel_bias_sd = table_.f(handles_[kAccelBiasInit]);
     c.accel_clip_m_s2 = table_.f(handles_[kAccelClip]);
     c.filter.clip_velocity_sd = table_.f(handles_[kClipNoise]);
+    c.mag_strength_gauss = table_.f(handles_[kMagStrength]);
+    c.mag_inclination_rad = table_.f(handles_[kMagIncl]) * kDegToRad;
+    c.mag_strength_tol_gauss = table_.f(handles_[kMagStrTol]);
+    c.mag_inclination_tol_rad = table_.f(handles_[kMagIncTol]) * kDegToRad;
+    c.mag_clean_time_s = table_.f(handles_[kMagClean]);
     nav_.configure(c);
     mag_offset_ = Eigen::Vector3f(table_.f(handles_[kMagOffsetX]), table_.f(handles_[kMagOffsetY]),
                                   table_.f(handles_[kMagOffsetZ]));

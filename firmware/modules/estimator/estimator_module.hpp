@@ -53,7 +53,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[23];
+    core::ParamHandle handles_[28];
     NavEstimator nav_;
     Eigen::Vector3f mag_offset_ = Eigen::Vector3f::Zero();
     uint64_t last_imu_us_ = 0;

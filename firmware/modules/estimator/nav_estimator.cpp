@@ -93,7 +93,14 @@ void NavEstimator::align(const Eigen::Vector3f& accel, float dt, uint64_t time_u
     s.time_us = time_us;
     s.q = output_.q;
     filter_.reset(s, 0.f, false);
-    // The newest magnetometer sample, if any arrived during alignment, gives the heading.
+    // The newest magnetometer sample, if any arrived during alignment, gives the heading, unless
+    // it is disturbed (then the first clean one after alignment does).
+    if (!mags_.empty() && mag_disturbed(mags_.back().field)) {
+        ++mag_disturbed_;
+        mag_disturbed_now_ = true;
+        mags_.clear();
+    }
+    // (A clean sample here needs no hold: the vehicle is at rest, where it will take off.)
     if (!mags_.empty()) {
         const float r = config_.heading_noise_rad * config_.heading_noise_rad;
         filter_.reset_yaw(filter_.heading_innovation(mags_.back().field, config_.declination_rad), r);
@@ -195,8 +202,30 @@ Eigen::Vector3f NavEstimator::horizon_accel_ned() const {
     return h.q * (horizon_imu_.delta_velocity / horizon_imu_.dt - h.accel_bias) + Eigen::Vector3f(0.f, 0.f, kGravity);
 }
 
+bool NavEstimator::mag_disturbed(const Eigen::Vector3f& field_body) const {
+    if (!(config_.mag_strength_tol_gauss > 0.f)) return false;
+    const Eigen::Vector3f m = filter_.state().q * field_body;
+    const float strength = m.norm();
+    const float inclination = std::atan2(m.z(), std::hypot(m.x(), m.y()));
+    return std::fabs(strength - config_.mag_strength_gauss) > config_.mag_strength_tol_gauss ||
+           std::fabs(inclination - config_.mag_inclination_rad) > config_.mag_inclination_tol_rad;
+}
+
 void NavEstimator::fuse_mag(const MagMeasurement& m) {
     const float r = config_.heading_noise_rad * config_.heading_noise_rad;
+    // A disturbed field is neither fused nor counted against the heading's gate (it would end in
+    // a reset to the disturbed heading); the gyros carry the yaw meanwhile.
+    mag_disturbed_now_ = mag_disturbed(m.field);
+    if (mag_disturbed_now_) {
+        ++mag_disturbed_;
+        mag_clean_started_ = false;
+        return;
+    }
+    if (!mag_clean_started_) {
+        mag_clean_started_ = true;
+        mag_clean_since_us_ = m.time_us;
+    }
+    if (!mag_used_ && m.time_us - mag_clean_since_us_ < static_cast<uint64_t>(config_.mag_clean_time_s * 1e6f)) return;
     // Measured up to one IMU interval before the horizon: the field as the body sees it at the
     // horizon has turned back by the body's rotation over that gap.
     const NavState& h = filter_.state();
@@ -267,6 +296,8 @@ void NavEstimator::fill_status(msg::EstimatorStatus& s) const {
     s.nis_velocity_mean = mean_nis(vel_);
     s.nis_heading_mean = mean_nis(hdg_);
     s.accel_clipped = clipped_;
+    s.mag_disturbed = mag_disturbed_;
+    s.mag_disturbed_now = mag_disturbed_now_;
     s.fused_position = pos_.fused;
     s.fused_velocity = vel_.fused;
     s.fused_heading = hdg_.fused;

@@ -24,6 +24,19 @@ struct NavEstimatorConfig {
     float yaw_aligned_sd = 0.1f;   // without a magnetometer: yaw counts as aligned below this
     float accel_clip_m_s2 = 150.f; // an accelerometer axis at or beyond this counts as clipped
     bool use_mag = true;
+    // The Earth's field where the vehicle flies (what a flight controller takes from a world
+    // magnetic model); a sample whose strength or inclination in NED is further than the
+    // tolerances from it is disturbed (steel, currents, the ground) and not used at all. A
+    // strength tolerance <= 0 turns the check off.
+    float mag_strength_gauss = 0.5f;
+    float mag_inclination_rad = 1.0472f;  // 60 deg, field below the horizontal positive
+    float mag_strength_tol_gauss = 0.02f; // noise 0.003 G per axis
+    float mag_inclination_tol_rad = 0.0524f;  // 3 deg; noise 0.35 deg
+    // Before its first use (yaw alignment), the field must have passed the check this long:
+    // a disturbance near the ground fades with height, and its edge still bends the heading
+    // (0.1 G across the 0.25 G horizontal field is 0.4 rad) while strength and inclination
+    // hardly change.
+    float mag_clean_time_s = 1.f;
 };
 
 struct FixMeasurement {
@@ -79,6 +92,10 @@ public:
     const Group& velocity_group() const { return vel_; }
     const Group& heading_group() const { return hdg_; }
     uint32_t clipped_samples() const { return clipped_; }
+    uint32_t mag_disturbed_samples() const { return mag_disturbed_; }
+    // Strength or inclination of the field, rotated to NED with the horizon's attitude, outside
+    // the configured tolerances.
+    bool mag_disturbed(const Eigen::Vector3f& field_body) const;
     // Fills everything but timestamp_us and rejected_samples.
     void fill_status(msg::EstimatorStatus& s) const;
 
@@ -118,6 +135,10 @@ private:
     bool have_fix_ = false;
     Group pos_, vel_, hdg_;
     uint32_t clipped_ = 0;
+    uint32_t mag_disturbed_ = 0;
+    bool mag_disturbed_now_ = false;
+    uint64_t mag_clean_since_us_ = 0;
+    bool mag_clean_started_ = false;
 };
 
 }  // namespace estimator

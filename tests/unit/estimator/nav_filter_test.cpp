@@ -21,6 +21,46 @@ NavEstimatorConfig config_for(const SceneConfig& s) {
 
 }  // namespace
 
+// A field disturbed at start (0.3 G across the 0.25 G horizontal Earth field, as near steel on the
+// ground: 0.88 rad of heading, strength +0.08 G, inclination -12 deg) is recognised by its strength
+// and inclination against EST_MAG_STR/EST_MAG_INCL: yaw is not aligned from it, the samples are
+// counted, and the first clean EST_MAG_CLEAN (1 s) of field aligns it. Without the check the
+// heading is taken from the disturbed field.
+namespace {
+double yaw_error_after_disturbance(bool check, double t, msg::EstimatorStatus& st) {
+    SceneConfig sc;
+    sc.mag_disturbance = Eigen::Vector3d(0.0, 0.3, 0.0);
+    sc.mag_disturbance_until_s = 3.0;
+    const Eigen::Quaterniond pose = navtest::from_euler(0.0, 0.0, 1.0);
+    Scene scene(sc, navtest::at_rest(pose));
+    NavEstimatorConfig c = config_for(sc);
+    if (!check) c.mag_strength_tol_gauss = 0.f;
+    scene.nav().configure(c);
+    scene.run_until(t);
+    scene.nav().fill_status(st);
+    return navtest::attitude_error(pose, scene.nav().output().q).z();
+}
+}  // namespace
+
+TEST(NavEstimator, DisturbedMagneticFieldIsNotUsed) {
+    msg::EstimatorStatus st;
+    yaw_error_after_disturbance(true, 2.5, st);
+    EXPECT_FALSE(st.yaw_aligned);
+    EXPECT_FALSE(st.mag_used);
+    EXPECT_TRUE(st.mag_disturbed_now);
+    EXPECT_GE(st.mag_disturbed, 100u);  // 50 Hz for 2.3 s after alignment
+    yaw_error_after_disturbance(true, 3.8, st);
+    EXPECT_FALSE(st.mag_used);          // clean for 0.8 s only
+    const double aligned = yaw_error_after_disturbance(true, 5.0, st);
+    EXPECT_TRUE(st.mag_used);
+    EXPECT_FALSE(st.mag_disturbed_now);
+    EXPECT_LT(std::fabs(aligned), 0.02);
+    msg::EstimatorStatus unchecked;
+    const double wrong = yaw_error_after_disturbance(false, 2.5, unchecked);
+    EXPECT_EQ(unchecked.mag_disturbed, 0u);
+    EXPECT_GT(std::fabs(wrong), 0.5);  // atan(0.3 / 0.25) = 0.88 rad
+}
+
 // At rest at a set pose: roll and pitch from the averaged accelerometer, yaw from the
 // magnetometer's field against the declination.
 TEST(NavEstimator, StaticAlignmentFindsThePose) {
@@ -276,4 +316,31 @@ TEST(NavEstimator, NeesInsideItsChiSquareBand) {
     }
     std::printf("mean NEES over %d samples: attitude %.2f velocity %.2f position %.2f\n", samples,
                 nees_att / samples, nees_vel / samples, nees_pos / samples);
+}
+
+// A clipped accelerometer sample (EST_ACC_CLIP) leaves the velocity short by an unknown amount:
+// the covariance prediction adds clip_velocity_sd^2 to each velocity axis on top of the white
+// noise (accel_noise * dt)^2 of every sample, and nothing else changes.
+TEST(NavFilter, ClippedSampleAddsItsVelocityUncertainty) {
+    estimator::NavFilterConfig c;
+    c.cov_interval_s = 0.004f;  // one sample per covariance prediction
+    estimator::NavFilter clean, clipped;
+    clean.configure(c);
+    clipped.configure(c);
+    estimator::NavState s;
+    clean.reset(s, 0.f, false);
+    clipped.reset(s, 0.f, false);
+    estimator::ImuDelta d;
+    d.time_us = 4000;
+    d.dt = 0.004f;
+    d.delta_velocity = Eigen::Vector3f(0.f, 0.f, -9.80665f * d.dt);
+    clean.predict(d);
+    d.clipped = true;
+    clipped.predict(d);
+    const double extra = static_cast<double>(c.clip_velocity_sd) * c.clip_velocity_sd;  // 0.25 m^2/s^2
+    for (int i = 0; i < 3; ++i) {
+        const int k = estimator::NavFilter::kVel + i;
+        EXPECT_NEAR(clipped.covariance()(k, k) - clean.covariance()(k, k), extra, 1e-5 * extra);
+    }
+    EXPECT_NEAR(clipped.covariance()(0, 0), clean.covariance()(0, 0), 1e-12);
 }

@@ -38,6 +38,9 @@ struct SceneConfig {
     double vel_noise = 0.05;
     double mag_noise = 0.003;
     bool with_mag = true;
+    // Added to the Earth's field (NED, gauss) before this time: a disturbance that then goes.
+    Eigen::Vector3d mag_disturbance = Eigen::Vector3d::Zero();
+    double mag_disturbance_until_s = 0.0;
     double declination_rad = 0.05;
     double inclination_rad = 1.05;
     double field_gauss = 0.5;
@@ -103,7 +106,9 @@ public:
             next_fix_s_ += 1.0 / c_.fix_rate_hz;
         }
         if (c_.with_mag && next_mag_s_ <= t1 + 1e-9) {
-            const Eigen::Vector3d m = b.q.conjugate() * earth_field(c_) + noise3(c_.mag_noise);
+            const Eigen::Vector3d field =
+                earth_field(c_) + (t1 < c_.mag_disturbance_until_s ? c_.mag_disturbance : Eigen::Vector3d::Zero());
+            const Eigen::Vector3d m = b.q.conjugate() * field + noise3(c_.mag_noise);
             nav_.add_mag(estimator::MagMeasurement{now_us, m.cast<float>()});
             next_mag_s_ += 1.0 / c_.mag_rate_hz;
         }
