@@ -85,9 +85,11 @@ void NavFilter::flush_covariance() {
     Matrix phi = A.lazyProduct(A);
     phi *= 0.5f;
     phi += A;
-    phi += Matrix::Identity();
-    const Matrix phiP = phi.lazyProduct(P_);
-    P_ = phiP.lazyProduct(phi.transpose());
+    // phi = I + A + A^2/2 has 7 non-zero 3x3 blocks off its identity diagonal (attitude and
+    // velocity on the gyro bias, velocity on attitude and accelerometer bias, position on
+    // attitude, velocity and accelerometer bias): phi P phi^T is P plus those blocks' products,
+    // a third of the dense product's multiplications (the worst estimator tick has one).
+    P_ = propagate_covariance(phi);
     const float gb = config_.gyro_bias_noise * config_.gyro_bias_noise * T;
     const float ab = config_.accel_bias_noise * config_.accel_bias_noise * T;
     for (int i = 0; i < 3; ++i) {
@@ -102,6 +104,26 @@ void NavFilter::flush_covariance() {
     acc_dvel_ned_.setZero();
     acc_dangle_var_ = 0.f;
     acc_dvel_var_ = 0.f;
+}
+
+NavFilter::Matrix NavFilter::propagate_covariance(const Matrix& a) const {
+    // a = phi - I. Block (row, column) pairs where it is not zero, in units of 3 states.
+    constexpr int kBlocks = 7;
+    constexpr int kRow[kBlocks] = {0, 1, 1, 1, 2, 2, 2};
+    constexpr int kCol[kBlocks] = {3, 0, 3, 4, 0, 1, 4};
+    // (I + a) P = P + a P, only the non-zero blocks of a multiplying.
+    Matrix phiP = P_;
+    for (int b = 0; b < kBlocks; ++b) {
+        const int r = 3 * kRow[b], c = 3 * kCol[b];
+        phiP.middleRows<3>(r).noalias() += a.block<3, 3>(r, c).lazyProduct(P_.middleRows<3>(c));
+    }
+    // (phi P) (I + a)^T = phi P + (phi P) a^T.
+    Matrix out = phiP;
+    for (int b = 0; b < kBlocks; ++b) {
+        const int r = 3 * kRow[b], c = 3 * kCol[b];
+        out.middleCols<3>(r).noalias() += phiP.middleCols<3>(c).lazyProduct(a.block<3, 3>(r, c).transpose());
+    }
+    return out;
 }
 
 FusionResult NavFilter::fuse(const Vector& ph, float hph, float innovation, float r, float gate) {

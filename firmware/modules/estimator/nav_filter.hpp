@@ -85,6 +85,8 @@ public:
 
 private:
     FusionResult fuse(const Eigen::Matrix<float, kStates, 1>& ph, float hph, float innovation, float r, float gate);
+    // phi P phi^T for phi = I + a, a with the error dynamics' sparsity.
+    Matrix propagate_covariance(const Matrix& a) const;
     void inject(const Vector& dx);
     void clear_correlations(int index);
     void condition();
