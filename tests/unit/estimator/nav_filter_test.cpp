@@ -21,6 +21,46 @@ NavEstimatorConfig config_for(const SceneConfig& s) {
 
 }  // namespace
 
+// A field disturbed at start (0.3 G across the 0.25 G horizontal Earth field, as near steel on the
+// ground: 0.88 rad of heading, strength +0.08 G, inclination -12 deg) is recognised by its strength
+// and inclination against EST_MAG_STR/EST_MAG_INCL: yaw is not aligned from it, the samples are
+// counted, and the first clean EST_MAG_CLEAN (1 s) of field aligns it. Without the check the
+// heading is taken from the disturbed field.
+namespace {
+double yaw_error_after_disturbance(bool check, double t, msg::EstimatorStatus& st) {
+    SceneConfig sc;
+    sc.mag_disturbance = Eigen::Vector3d(0.0, 0.3, 0.0);
+    sc.mag_disturbance_until_s = 3.0;
+    const Eigen::Quaterniond pose = navtest::from_euler(0.0, 0.0, 1.0);
+    Scene scene(sc, navtest::at_rest(pose));
+    NavEstimatorConfig c = config_for(sc);
+    if (!check) c.mag_strength_tol_gauss = 0.f;
+    scene.nav().configure(c);
+    scene.run_until(t);
+    scene.nav().fill_status(st);
+    return navtest::attitude_error(pose, scene.nav().output().q).z();
+}
+}  // namespace
+
+TEST(NavEstimator, DisturbedMagneticFieldIsNotUsed) {
+    msg::EstimatorStatus st;
+    yaw_error_after_disturbance(true, 2.5, st);
+    EXPECT_FALSE(st.yaw_aligned);
+    EXPECT_FALSE(st.mag_used);
+    EXPECT_TRUE(st.mag_disturbed_now);
+    EXPECT_GE(st.mag_disturbed, 100u);  // 50 Hz for 2.3 s after alignment
+    yaw_error_after_disturbance(true, 3.8, st);
+    EXPECT_FALSE(st.mag_used);          // clean for 0.8 s only
+    const double aligned = yaw_error_after_disturbance(true, 5.0, st);
+    EXPECT_TRUE(st.mag_used);
+    EXPECT_FALSE(st.mag_disturbed_now);
+    EXPECT_LT(std::fabs(aligned), 0.02);
+    msg::EstimatorStatus unchecked;
+    const double wrong = yaw_error_after_disturbance(false, 2.5, unchecked);
+    EXPECT_EQ(unchecked.mag_disturbed, 0u);
+    EXPECT_GT(std::fabs(wrong), 0.5);  // atan(0.3 / 0.25) = 0.88 rad
+}
+
 // At rest at a set pose: roll and pitch from the averaged accelerometer, yaw from the
 // magnetometer's field against the declination.
 TEST(NavEstimator, StaticAlignmentFindsThePose) {
@@ -117,8 +157,16 @@ TEST(NavEstimator, RecoversGyroAndAccelerometerBiases) {
 
 namespace {
 
-// Velocity error RMS over a turn with a fix that is 200 ms late, the filter told delay_s.
-double velocity_rms_with_fix_delay(double delay_s) {
+// Velocity error RMS over a turn with a fix that is 200 ms late, the filter told delay_s, and how
+// many of the fixes' groups (position and velocity) the gate rejected.
+struct DelayOutcome {
+    double velocity_rms = 0;
+    uint32_t rejected = 0;
+    uint32_t fused = 0;
+    double nis_velocity = 0;  // mean
+};
+
+DelayOutcome fly_with_fix_delay(double delay_s) {
     SceneConfig sc;
     sc.fix_delay_s = 0.2;
     Scene scene(sc, navtest::coordinated_turn(10.0, 3.0, 20.0));
@@ -133,19 +181,29 @@ double velocity_rms_with_fix_delay(double delay_s) {
         sum += e.squaredNorm();
         ++n;
     });
-    return std::sqrt(sum / static_cast<double>(n));
+    msg::EstimatorStatus st;
+    scene.nav().fill_status(st);
+    return {std::sqrt(sum / static_cast<double>(n)), st.rejected_position + st.rejected_velocity,
+            st.fused_position + st.fused_velocity, st.nis_velocity_mean};
 }
 
 }  // namespace
 
 // A fix delayed by 200 ms is fused against the state of its measurement time: the velocity
-// stays as good as the fix. Ignoring the delay fuses each fix against a state 200 ms newer,
-// which in a 3 m/s^2 turn is 0.6 m/s of disagreement.
+// stays as good as the fix and no fix is rejected. Ignoring the delay compares each fix with a
+// state 200 ms newer, which in a 3 m/s^2 turn is 0.6 m/s of disagreement, 12 times the fix's
+// 0.05 m/s: the gate (5 SD) rejects most of them (and the velocity, reset to the late fix every
+// EST_RESET_TIME, is worse).
 TEST(NavEstimator, DelayedFixIsFusedAtItsMeasurementTime) {
-    const double right = velocity_rms_with_fix_delay(0.2);
-    const double ignored = velocity_rms_with_fix_delay(0.0);
-    EXPECT_LT(right, 0.05);
-    EXPECT_GT(ignored, 3.0 * right);
+    const DelayOutcome right = fly_with_fix_delay(0.2);
+    const DelayOutcome ignored = fly_with_fix_delay(0.0);
+    EXPECT_LT(right.velocity_rms, 0.05);
+    EXPECT_EQ(right.rejected, 0u);
+    EXPECT_GT(ignored.rejected, ignored.fused / 10);
+    EXPECT_GT(ignored.velocity_rms, 3.0 * right.velocity_rms);
+    std::printf("velocity RMS %.4f (delay known) %.4f (ignored); mean velocity NIS %.2f %.2f; rejected %u of %u\n",
+                right.velocity_rms, ignored.velocity_rms, right.nis_velocity, ignored.nis_velocity, ignored.rejected,
+                ignored.rejected + ignored.fused);
 }
 
 // A 20 m jump of the fix is rejected by the gate and counted; the estimate stays with the truth.
@@ -220,8 +278,7 @@ TEST(NavEstimator, YawFromFixVelocityWhenMoving) {
 
 // Consistency over a Monte Carlo of 20 seeds of the turn: the mean normalised estimation error
 // squared of each 3-dof group at the fusion horizon lies inside the 95 % band for 3 dof averaged
-// over the runs (chi-square with 60 dof / 20: [2.2, 4.0]), with margin for the time correlation of
-// samples within a run (the band is checked on run-averaged NEES at fixed instants).
+// over the 100 samples (5 per run, 5 s apart).
 TEST(NavEstimator, NeesInsideItsChiSquareBand) {
     const int runs = 20;
     double nees_att = 0, nees_vel = 0, nees_pos = 0;
@@ -251,14 +308,39 @@ TEST(NavEstimator, NeesInsideItsChiSquareBand) {
             ++samples;
         }
     }
-    // 100 samples of a 3-dof chi-square: mean 3, 95 % band of the mean about [2.35, 3.72]; widened
-    // to [1.5, 5] because the samples within one run are not independent.
-    EXPECT_GT(nees_att / samples, 1.0);
-    EXPECT_LT(nees_att / samples, 5.0);
-    EXPECT_GT(nees_vel / samples, 1.0);
-    EXPECT_LT(nees_vel / samples, 5.0);
-    EXPECT_GT(nees_pos / samples, 1.0);
-    EXPECT_LT(nees_pos / samples, 5.0);
+    // 100 samples 5 s apart (independent enough) of a 3-dof chi-square: the 95 % band of their
+    // mean is [chi2inv(0.025, 300), chi2inv(0.975, 300)] / 100 = [2.54, 3.50].
+    for (double nees : {nees_att, nees_vel, nees_pos}) {
+        EXPECT_GT(nees / samples, 2.54);
+        EXPECT_LT(nees / samples, 3.50);
+    }
     std::printf("mean NEES over %d samples: attitude %.2f velocity %.2f position %.2f\n", samples,
                 nees_att / samples, nees_vel / samples, nees_pos / samples);
+}
+
+// A clipped accelerometer sample (EST_ACC_CLIP) leaves the velocity short by an unknown amount:
+// the covariance prediction adds clip_velocity_sd^2 to each velocity axis on top of the white
+// noise (accel_noise * dt)^2 of every sample, and nothing else changes.
+TEST(NavFilter, ClippedSampleAddsItsVelocityUncertainty) {
+    estimator::NavFilterConfig c;
+    c.cov_interval_s = 0.004f;  // one sample per covariance prediction
+    estimator::NavFilter clean, clipped;
+    clean.configure(c);
+    clipped.configure(c);
+    estimator::NavState s;
+    clean.reset(s, 0.f, false);
+    clipped.reset(s, 0.f, false);
+    estimator::ImuDelta d;
+    d.time_us = 4000;
+    d.dt = 0.004f;
+    d.delta_velocity = Eigen::Vector3f(0.f, 0.f, -9.80665f * d.dt);
+    clean.predict(d);
+    d.clipped = true;
+    clipped.predict(d);
+    const double extra = static_cast<double>(c.clip_velocity_sd) * c.clip_velocity_sd;  // 0.25 m^2/s^2
+    for (int i = 0; i < 3; ++i) {
+        const int k = estimator::NavFilter::kVel + i;
+        EXPECT_NEAR(clipped.covariance()(k, k) - clean.covariance()(k, k), extra, 1e-5 * extra);
+    }
+    EXPECT_NEAR(clipped.covariance()(0, 0), clean.covariance()(0, 0), 1e-12);
 }
