@@ -71,7 +71,9 @@ fi
 for c in "${selected[@]}"; do
     name=${c%%|*}
     args=${c#*|}
-    for ((s = start; s < start + seeds; ++s)); do echo "$name $s $args ${extra[*]}"; done
+    # (no trailing blank: xargs -L would run the next line on as part of this one)
+    [ ${#extra[@]} -eq 0 ] || args="$args ${extra[*]}"
+    for ((s = start; s < start + seeds; ++s)); do echo "$name $s $args"; done
 done > "$work/jobs"
 
 # The worker: the run's JSON line with the condition and exit status put in front; a run that
