@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 
+#include "sim_host/sitl/mission_run.hpp"
 #include "sim_host/sitl/sitl_vehicle.hpp"
 
 namespace sitl {
@@ -29,7 +30,8 @@ bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& w
                "err_tilt,err_yaw,err_pos,err_vel,nees_att,nees_vel,nees_pos,"
                "imu_t_us,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,"
                "fix_t_us,fix_valid,fix_x,fix_y,fix_z,fix_vx,fix_vy,fix_vz,fix_pos_std,fix_vel_std,"
-               "mag_t_us,mag_x,mag_y,mag_z",
+               "mag_t_us,mag_x,mag_y,mag_z,"
+               "bed_x,bed_y,bed_z,bed_rel_speed,bed_in_view,fol_aborts",
                file_);
     for (size_t k = 0; k < waypoints_.size(); ++k) std::fprintf(file_, ",wp%zu_x,wp%zu_y,wp%zu_z", k + 1, k + 1, k + 1);
     std::fputc('\n', file_);
@@ -53,7 +55,7 @@ void optional(std::FILE* f, double v, const char* sep) {
 
 void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, const msg::VehicleAttitude* att,
                    const msg::TargetPositionNedFiltered* trk, const msg::MissionStatus* status,
-                   const EstimationErrors& err, const SensorInputs& in) {
+                   const EstimationErrors& err, const SensorInputs& in, int follower_aborts) {
     if (!file_) return;
     const sim::Simulation& s = v.sim();
     sim::VehicleState st = s.vehicle();
@@ -133,6 +135,10 @@ void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, con
     } else {
         std::fputs(",,,", file_);
     }
+    const Eigen::Vector3d& bed = truck.bed_top_centre_ned;
+    std::fprintf(file_, ",%.4f,%.4f,%.4f,%.4f,%d,", bed.x(), bed.y(), bed.z(), (st.velocity_ned - truck.velocity_ned).norm(),
+                 bed_in_view(s) ? 1 : 0);
+    if (follower_aborts >= 0) std::fprintf(file_, "%d", follower_aborts);
     for (const Eigen::Vector3d& w : waypoints_) std::fprintf(file_, ",%.2f,%.2f,%.2f", w.x(), w.y(), w.z());
     std::fputc('\n', file_);
 }

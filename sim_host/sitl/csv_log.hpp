@@ -29,14 +29,16 @@ struct SensorInputs {
 // columns scripts/plot_log.py reads), the referee's estimation errors, and the raw sensor inputs
 // the estimator was fed. Numbers are printed with fixed precision, so two runs of one seed give
 // byte-identical files; the sensor inputs and both quaternions with %.9g, which reproduces every
-// float exactly, so that a replay of the estimator can start from this file.
+// float exactly, so that a replay of the estimator can start from this file. The landing on the
+// truck: its bed's centre, the vehicle's speed relative to the bed, whether the bed is inside the
+// camera's image (truth: pose and gimbal angles), and the follower's aborted descents.
 class CsvLog {
 public:
     ~CsvLog();
     bool open(const std::string& path, const std::vector<Eigen::Vector3d>& waypoints, std::string& error);
     void write(const SitlVehicle& v, const msg::VehicleLocalPosition* estimate, const msg::VehicleAttitude* attitude,
                const msg::TargetPositionNedFiltered* track, const msg::MissionStatus* status,
-               const EstimationErrors& errors, const SensorInputs& sensors);
+               const EstimationErrors& errors, const SensorInputs& sensors, int follower_aborts = -1);
 
 private:
     std::FILE* file_ = nullptr;

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "firmware/core/topic.hpp"
+#include "firmware/modules/following/target_follower.hpp"
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
@@ -45,6 +46,8 @@ RefereeConfig referee_config(const ParamLookup& param) {
         rc.waypoints.resize(static_cast<size_t>(count));
     }
     if (param("POS_ACCEPT_RAD", accept)) rc.acceptance_radius_m = accept;
+    double follow = 0;
+    if (param("FOL_HEIGHT", follow) && follow > 0) rc.follow_height_m = follow;
     return rc;
 }
 
@@ -64,8 +67,34 @@ RefereeInput truth_input(const sim::Simulation& sim, bool armed) {
     in.platform_centre_ned = sim.platform_top_centre_ned();
     in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
     in.truck_yaw_rad = sim.truck().yaw_rad;
-    in.truck_position_ned = sim.truck().position_ned;
+    // The tracker estimates what the camera sees, the bed's top centre (the road-level point under
+    // it is 1 m lower: scored against that, every track was at least 1 m off).
+    in.truck_position_ned = sim.truck().bed_top_centre_ned;
+    in.truck_velocity_ned = sim.truck().velocity_ned;
     return in;
+}
+
+bool bed_in_view(const sim::Simulation& sim) {
+    const sim::VehicleState v = sim.vehicle();
+    const Eigen::Vector3d rel = sim.truck().bed_top_centre_ned - v.position_ned;
+    const double range = rel.norm();
+    if (!(range > 1e-9)) return false;
+    // The same ray at a range the camera accepts: the projection does not change along it (the
+    // camera sits at the vehicle's centre), only the range check would.
+    const sim::CameraConfig& c = sim.config().camera;
+    const Eigen::Vector3d target = v.position_ned + rel * (0.5 * (c.min_range_m + c.max_range_m) / range);
+    double u = 0, px = 0, d = 0;
+    return sim.camera_model().observe(v.position_ned, v.attitude, sim.gimbal_pitch(), sim.gimbal_yaw(), target, u, px, d);
+}
+
+void CameraWatch::fill(const sim::Simulation& sim, RefereeInput& in) {
+    const uint32_t captures = sim.camera_captures();
+    const uint32_t detections = sim.camera().count;
+    in.camera_capture = captures != captures_;
+    in.camera_detection = detections != detections_;
+    if (in.camera_capture) in.truck_in_view = bed_in_view(sim);
+    captures_ = captures;
+    detections_ = detections;
 }
 
 
@@ -125,6 +154,7 @@ RunResult fly(const RunSettings& s) {
     auto wall_start = std::chrono::steady_clock::now();
     msg::MissionPhase last_phase = msg::MissionPhase::Idle;
     HorizonWatch horizon;
+    CameraWatch camera;
     double finish_at = -1;
     bool timed_out = false;
     for (;;) {
@@ -144,6 +174,11 @@ RunResult fly(const RunSettings& s) {
             in.tracker_valid = true;
             in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
         }
+        camera.fill(sim, in);
+        if (topics.follower_status.generation() > 0) {
+            const msg::PhaseReport& fr = topics.follower_status.latest();
+            in.follower_aborts = static_cast<int>(fr.progress[following::TargetFollower::kProgressAborts]);
+        }
         in.estimate = navigation_estimate(topics);
         if (horizon.fresh(topics)) {
             in.horizon_fresh = true;
@@ -157,7 +192,7 @@ RunResult fly(const RunSettings& s) {
             if (topics.sensor_position_fix.generation() > 0) sensors.fix = &topics.sensor_position_fix.latest();
             if (topics.sensor_mag.generation() > 0) sensors.mag = &topics.sensor_mag.latest();
             log->write(v, &topics.vehicle_local_position.latest(), &topics.vehicle_attitude.latest(), &track, &status,
-                       referee.estimation_errors(), sensors);
+                       referee.estimation_errors(), sensors, in.follower_aborts);
         }
 
         if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;

@@ -51,4 +51,19 @@ RefereeConfig referee_config(const ParamLookup& param);
 // the firmware reports).
 RefereeInput truth_input(const sim::Simulation& sim, bool armed);
 
+// Whether the cargo bed's centre projects inside the simulated camera's image, from the true
+// pose and gimbal angles: the pointing alone, at any range (too near or too far for a detection
+// still counts as in view, when the direction is right).
+bool bed_in_view(const sim::Simulation& sim);
+
+// The simulated camera's captures and detections since the last look, for the referee.
+class CameraWatch {
+public:
+    void fill(const sim::Simulation& sim, RefereeInput& in);
+
+private:
+    uint32_t captures_ = 0;
+    uint32_t detections_ = 0;
+};
+
 }  // namespace sitl

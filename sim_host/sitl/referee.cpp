@@ -52,7 +52,14 @@ void Referee::observe(const RefereeInput& in) {
         double e = (in.tracker_position_ned - in.truck_position_ned).norm();
         tracking_sq_sum_ += e * e;
         ++tracking_samples_;
+        if (horizontal(in.position_ned, in.truck_position_ned) <= config_.near_radius_m) {
+            tracking_near_sq_sum_ += e * e;
+            ++tracking_near_samples_;
+        }
     }
+    if (in.follower_aborts > follower_aborts_) follower_aborts_ = in.follower_aborts;
+    if (in.camera_detection && std::isnan(first_detection_time_) && in_following_phase()) first_detection_time_ = in.t_s;
+    observe_descent(in);
 
     if (mission_ == MissionKind::Hover && airborne_seen_ && in.t_s - takeoff_time_ >= config_.hover_settle_s) {
         if (!hover_point_set_) {
@@ -78,6 +85,32 @@ void Referee::observe(const RefereeInput& in) {
         return;
     }
     if (in.t_s - rest_start_ >= config_.settle_time_s) on_landed(in, s);
+}
+
+bool Referee::in_following_phase() const {
+    if (mission_ == MissionKind::TargetFollowing) return airborne_seen_;
+    return mission_ == MissionKind::Full && std::isfinite(leave_platform_time_);
+}
+
+void Referee::observe_descent(const RefereeInput& in) {
+    if (truck_landed_ || !in_following_phase()) return;
+    const double height = in.truck_bed_centre_ned.z() - in.position_ned.z();  // above the bed's top
+    if (height >= config_.follow_height_m - config_.follow_height_margin_m) {
+        descent_captures_ = 0;
+        descent_in_view_ = 0;
+        descent_contact_time_ = NAN;
+        descent_contact_speed_ = NAN;
+        return;
+    }
+    if (!std::isnan(descent_contact_time_)) return;  // touched down: what follows is not the descent
+    if (in.camera_capture) {
+        ++descent_captures_;
+        if (in.truck_in_view) ++descent_in_view_;
+    }
+    if (in.touching_truck_bed) {
+        descent_contact_time_ = in.t_s;
+        descent_contact_speed_ = (in.velocity_ned - in.truck_velocity_ned).norm();
+    }
 }
 
 void Referee::on_landed(const RefereeInput& in, Surface s) {
@@ -142,7 +175,19 @@ void Referee::fill(RunResult& r, bool timed_out) const {
     r.platform_touchdown_error_m = platform_error_;
     r.truck_touchdown_offset_m = truck_offset_;
     r.tracking_rms_m = tracking_samples_ > 0 ? std::sqrt(tracking_sq_sum_ / static_cast<double>(tracking_samples_)) : NAN;
+    r.tracking_rms_near_m = tracking_near_samples_ > 0
+                                ? std::sqrt(tracking_near_sq_sum_ / static_cast<double>(tracking_near_samples_))
+                                : NAN;
     r.hover_max_error_m = hover_max_error_;
+    const bool touched_down = truck_landed_ && std::isfinite(descent_contact_time_);
+    r.first_detection_to_touchdown_s = touched_down ? descent_contact_time_ - first_detection_time_ : NAN;
+    r.touchdown_relative_speed_m_s = touched_down ? descent_contact_speed_ : NAN;
+    r.final_descent_captures = touched_down ? descent_captures_ : -1;
+    r.final_descent_in_view_fraction =
+        touched_down && descent_captures_ > 0
+            ? static_cast<double>(descent_in_view_) / static_cast<double>(descent_captures_)
+            : NAN;
+    r.aborted_descents = follower_aborts_;
     estimation_.fill(r);
 
     bool all_ok = true;

@@ -26,7 +26,16 @@ struct RefereeInput {
     double truck_yaw_rad = 0;
     bool tracker_valid = false;  // the firmware has a filtered estimate worth scoring
     Eigen::Vector3d tracker_position_ned = Eigen::Vector3d::Zero();
-    Eigen::Vector3d truck_position_ned = Eigen::Vector3d::Zero();  // the point the tracker estimates
+    Eigen::Vector3d truck_position_ned = Eigen::Vector3d::Zero();  // the point the tracker estimates: the bed's top centre
+    Eigen::Vector3d truck_velocity_ned = Eigen::Vector3d::Zero();  // the bed's (the truck is rigid, yawing slowly)
+    // The simulated camera: a capture fell in this tick, and whether the bed's centre projected
+    // inside its image then (from the true pose and gimbal angles, whatever the range); a
+    // detection of the truck came out of it in this tick.
+    bool camera_capture = false;
+    bool truck_in_view = false;
+    bool camera_detection = false;
+    // The firmware follower's count of aborted descents (its phase report); negative: not known.
+    int follower_aborts = -1;
     NavigationEstimate estimate;  // both flags false where the firmware's estimate is not known (HIL)
     bool horizon_fresh = false;   // an estimator_status was published since the previous tick
     HorizonEstimate horizon;
@@ -38,6 +47,11 @@ struct RefereeConfig {
     double settle_speed_m_s = 0.3;   // at rest on a surface
     double settle_time_s = 1.0;      // ... for this long, disarmed, counts as landed
     double hover_settle_s = 8.0;     // hover: ignore the climb
+    // The follower's height above the bed (FOL_HEIGHT): the final descent is the stretch from the
+    // last instant at or above it (less a margin for the height hold's ripple) to touchdown.
+    double follow_height_m = 6.0;
+    double follow_height_margin_m = 0.2;
+    double near_radius_m = 10.0;     // tracking_rms_near_m: vehicle this close to the truck, horizontally
 };
 
 // Judges a flight from the truth: waypoints passed in order (within the acceptance radius),
@@ -63,6 +77,8 @@ public:
 private:
     enum class Surface { None, Ground, Platform, TruckBed, TruckCab };
     void on_landed(const RefereeInput& in, Surface s);
+    bool in_following_phase() const;
+    void observe_descent(const RefereeInput& in);
 
     MissionKind mission_;
     RefereeConfig config_;
@@ -83,6 +99,16 @@ private:
     double leave_platform_time_ = NAN;
     double tracking_sq_sum_ = 0;
     long tracking_samples_ = 0;
+    double tracking_near_sq_sum_ = 0;
+    long tracking_near_samples_ = 0;
+    double first_detection_time_ = NAN;  // in the target-following phase
+    // The descent under way (reset whenever the vehicle is back at the follow height): camera
+    // captures in it, those that had the bed in view, and its first contact with the bed.
+    long descent_captures_ = 0;
+    long descent_in_view_ = 0;
+    double descent_contact_time_ = NAN;
+    double descent_contact_speed_ = NAN;  // vehicle relative to the bed, at that contact
+    int follower_aborts_ = -1;
     Eigen::Vector3d hover_point_ = Eigen::Vector3d::Zero();
     bool hover_point_set_ = false;
     double hover_max_error_ = NAN;

@@ -24,6 +24,23 @@ std::string rms_max(double rms, double max, const char* unit, int decimals) {
     return number(rms, decimals) + " " + unit + " (max " + number(max, decimals) + ")";
 }
 
+// A count, or null when not known (negative).
+std::string count_or_null(int64_t n) { return n < 0 ? std::string("null") : std::to_string(n); }
+
+// The line on the landing on the truck (missions that fly it).
+std::string format_truck_landing(const RunResult& r) {
+    std::string out = "  truck landing: first detection to touchdown " + metric(r.first_detection_to_touchdown_s, "s") +
+                      "; touchdown relative speed " + metric(r.touchdown_relative_speed_m_s, "m/s") +
+                      "; tracking RMS within 10 m " + metric(r.tracking_rms_near_m, "m") +
+                      "; truck in view in the final descent ";
+    out += std::isfinite(r.final_descent_in_view_fraction)
+               ? number(100.0 * r.final_descent_in_view_fraction, 1) + " % of " +
+                     std::to_string(r.final_descent_captures) + " captures"
+               : std::string("-");
+    out += "; aborted descents " + (r.aborted_descents < 0 ? std::string("n/a") : std::to_string(r.aborted_descents));
+    return out + "\n";
+}
+
 std::string nees(double mean, uint64_t samples) {
     if (!std::isfinite(mean)) return "n/a";
     return number(mean, 2) + " (" + std::to_string(samples) + " samples)";
@@ -86,6 +103,7 @@ std::string format_summary(const RunResult& r) {
     out += line;
     if (std::isfinite(r.hover_max_error_m)) out += "; hover max error " + metric(r.hover_max_error_m, "m");
     out += "\n";
+    if (r.mission == MissionKind::Full || r.mission == MissionKind::TargetFollowing) out += format_truck_landing(r);
     out += format_estimation(r);
     if (r.stack_size_bytes > 0) {
         std::snprintf(line, sizeof(line), "  board main stack: high water %u of %u bytes after the flight\n",
@@ -116,6 +134,12 @@ std::string format_json(const RunResult& r) {
     out += ",\"platform_touchdown_error_m\":" + number(r.platform_touchdown_error_m, 4);
     out += ",\"truck_touchdown_offset_m\":" + number(r.truck_touchdown_offset_m, 4);
     out += ",\"tracking_rms_m\":" + number(r.tracking_rms_m, 4);
+    out += ",\"tracking_rms_near_m\":" + number(r.tracking_rms_near_m, 4);
+    out += ",\"first_detection_to_touchdown_s\":" + number(r.first_detection_to_touchdown_s, 3);
+    out += ",\"touchdown_relative_speed_m_s\":" + number(r.touchdown_relative_speed_m_s, 4);
+    out += ",\"final_descent_in_view_fraction\":" + number(r.final_descent_in_view_fraction, 4);
+    out += ",\"final_descent_captures\":" + count_or_null(r.final_descent_captures);
+    out += ",\"aborted_descents\":" + count_or_null(r.aborted_descents);
     out += ",\"hover_max_error_m\":" + number(r.hover_max_error_m, 4);
     out += ",\"est_tilt_rms_rad\":" + number(r.est_tilt_rms_rad, 5) + ",\"est_tilt_max_rad\":" + number(r.est_tilt_max_rad, 5);
     out += ",\"est_yaw_rms_rad\":" + number(r.est_yaw_rms_rad, 5) + ",\"est_yaw_max_rad\":" + number(r.est_yaw_max_rad, 5);

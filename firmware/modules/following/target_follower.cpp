@@ -150,8 +150,8 @@ void TargetFollower::update() {
     r.phase_seq = active_seq_;
     r.state = static_cast<uint8_t>(logic_.state());
     r.state_name = FollowerLogic::state_name(logic_.state());
-    r.progress[0] = logic_.height_above_target();
-    r.progress[1] = static_cast<float>(logic_.aborts());
+    r.progress[kProgressHeight] = logic_.height_above_target();
+    r.progress[kProgressAborts] = static_cast<float>(logic_.aborts());
     r.done = logic_.state() == FollowerLogic::State::Done;
     report_.publish(r);
 }

@@ -26,6 +26,10 @@ namespace following {
 class TargetFollower {
 public:
     static constexpr uint16_t kRateHz = 50;
+    // What follower_status's progress[] carries: the commanded height above the bed, and the
+    // number of descents aborted since the phase started (a float that counts exactly).
+    static constexpr int kProgressHeight = 0;
+    static constexpr int kProgressAborts = 1;
 
     struct Topics {
         const core::Topic<msg::MissionStatus>& mission;

@@ -140,3 +140,126 @@ TEST(Referee, TakeoffNeedsHalfAMetre) {
     ref.fill(r, true);
     EXPECT_FALSE(r.phases[0].success);
 }
+
+namespace {
+
+// A landing on a truck driving north at 4 m/s on a straight road, fed every 10 ms (tick k at
+// t = k/100): on the ground until 0.5 s (a detection at 0.1 s, before the phase started, does not
+// count); 20 m behind the truck at 8 m up until 2 s (first detection at 1.0 s); over the bed at
+// 5 m above it until 3 s (a descent that is then abandoned); back at 7 m (above the 6 m follow
+// height less its margin) until 4 s; then down at 1 m/s from 5 m to the bed, touching it at 9 s
+// at (4.3, 0, 0.4) m/s, and resting on it, disarmed. Captures at every x.25 and x.75 s; the bed
+// is out of the image at those of the abandoned descent and at 6.25 and 6.75 s.
+struct TruckLanding {
+    static constexpr double kSpeed = 4.0;
+    static constexpr int kLast = 1100;
+    static double t(int k) { return k * 0.01; }
+
+    static sitl::RefereeInput at(int k) {
+        const double tk = t(k);
+        sitl::RefereeInput in;
+        in.t_s = tk;
+        in.truck_position_ned = {kSpeed * tk, 0, 0};
+        in.truck_bed_centre_ned = {kSpeed * tk, 0, -1};
+        in.truck_velocity_ned = {kSpeed, 0, 0};
+        in.armed = k < 900;
+        const Eigen::Vector3d bed = in.truck_bed_centre_ned;
+        if (k < 50) {
+            in.position_ned = {0, 0, 0};
+            in.touching_ground = true;
+        } else if (k < 200) {
+            in.position_ned = bed + Eigen::Vector3d(-20, 0, -7);
+            in.velocity_ned = in.truck_velocity_ned;
+        } else if (k < 300) {
+            in.position_ned = bed + Eigen::Vector3d(0, 0, -5);
+            in.velocity_ned = in.truck_velocity_ned;
+        } else if (k < 400) {
+            in.position_ned = bed + Eigen::Vector3d(0, 0, -7);
+            in.velocity_ned = in.truck_velocity_ned;
+        } else if (k < 900) {
+            in.position_ned = bed + Eigen::Vector3d(0, 0, -5 + (tk - 4.0));
+            in.velocity_ned = {kSpeed, 0, 1.0};
+        } else {
+            in.position_ned = bed;
+            in.velocity_ned = k == 900 ? Eigen::Vector3d(4.3, 0, 0.4) : in.truck_velocity_ned;
+            in.touching_truck_bed = true;
+        }
+        in.camera_detection = k == 10 || k == 100 || (k > 100 && k % 50 == 25);
+        in.camera_capture = k % 50 == 25;
+        in.truck_in_view = in.camera_capture && !(k >= 200 && k < 300) && k != 625 && k != 675;
+        // The track: invalid on the ground, 3 m off while far, 0.4 m off within 10 m.
+        in.tracker_valid = k >= 50;
+        in.tracker_position_ned = in.truck_position_ned + (k < 200 ? Eigen::Vector3d(0, 3, 0) : Eigen::Vector3d(0, 0, 0.4));
+        in.follower_aborts = k < 300 ? 0 : 1;
+        return in;
+    }
+};
+
+}  // namespace
+
+TEST(Referee, TruckLandingFigures) {
+    sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
+    for (int k = 0; k <= TruckLanding::kLast; ++k) ref.observe(TruckLanding::at(k));
+    sitl::RunResult r;
+    ref.fill(r, false);
+    ASSERT_TRUE(r.success) << r.failure_reason;
+    // Touchdown at 9.0 s, first detection of the phase at 1.0 s.
+    EXPECT_NEAR(r.first_detection_to_touchdown_s, 8.0, 1e-9);
+    // |(4.3, 0, 0.4) - (4, 0, 0)| = |(0.3, 0, 0.4)| = 0.5.
+    EXPECT_NEAR(r.touchdown_relative_speed_m_s, 0.5, 1e-12);
+    // The final descent starts at 4 s: captures at 4.25, 4.75, ..., 8.75 s (ten), two out of view.
+    EXPECT_EQ(r.final_descent_captures, 10);
+    EXPECT_NEAR(r.final_descent_in_view_fraction, 0.8, 1e-12);
+    EXPECT_EQ(r.aborted_descents, 1);
+    // Near (from 2 s on, ticks 200..1100): 0.4 m throughout; all: 150 far ticks at 3 m besides.
+    EXPECT_NEAR(r.tracking_rms_near_m, 0.4, 1e-12);
+    EXPECT_NEAR(r.tracking_rms_m, std::sqrt((150 * 9.0 + 901 * 0.16) / 1051.0), 1e-12);
+    EXPECT_NEAR(r.truck_touchdown_offset_m, 0.0, 1e-9);
+}
+
+TEST(Referee, TruckFiguresAreNullWithoutATouchdownOnTheBed) {
+    sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
+    // The same flight, but it ends on the ground beside the road instead of on the bed.
+    for (int k = 0; k <= TruckLanding::kLast; ++k) {
+        sitl::RefereeInput in = TruckLanding::at(k);
+        in.follower_aborts = -1;  // a firmware that does not say
+        if (k >= 900) {
+            in.position_ned = {in.truck_bed_centre_ned.x(), 5, 0};
+            in.velocity_ned.setZero();
+            in.touching_truck_bed = false;
+            in.touching_ground = true;
+        }
+        ref.observe(in);
+    }
+    sitl::RunResult r;
+    ref.fill(r, false);
+    EXPECT_FALSE(r.success);
+    EXPECT_TRUE(std::isnan(r.first_detection_to_touchdown_s));
+    EXPECT_TRUE(std::isnan(r.touchdown_relative_speed_m_s));
+    EXPECT_TRUE(std::isnan(r.final_descent_in_view_fraction));
+    EXPECT_EQ(r.final_descent_captures, -1);
+    EXPECT_EQ(r.aborted_descents, -1);
+    EXPECT_NEAR(r.tracking_rms_near_m, 0.4, 1e-12);
+}
+
+TEST(RunResult, TruckFiguresInTheJsonLine) {
+    sitl::RunResult r;
+    r.mission = sitl::MissionKind::TargetFollowing;
+    std::string j = sitl::format_json(r);
+    for (const char* key : {"tracking_rms_near_m", "first_detection_to_touchdown_s", "touchdown_relative_speed_m_s",
+                            "final_descent_in_view_fraction", "final_descent_captures", "aborted_descents"}) {
+        EXPECT_NE(j.find(std::string("\"") + key + "\":null"), std::string::npos) << key;
+    }
+    r.first_detection_to_touchdown_s = 31.25;
+    r.aborted_descents = 2;
+    r.final_descent_in_view_fraction = 0.75;
+    r.final_descent_captures = 8;
+    j = sitl::format_json(r);
+    EXPECT_NE(j.find("\"first_detection_to_touchdown_s\":31.250"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"aborted_descents\":2"), std::string::npos) << j;
+    EXPECT_NE(j.find("\"final_descent_in_view_fraction\":0.7500,\"final_descent_captures\":8"), std::string::npos) << j;
+    const std::string s = sitl::format_summary(r);
+    EXPECT_NE(s.find("first detection to touchdown 31.250 s"), std::string::npos) << s;
+    EXPECT_NE(s.find("75.0 % of 8 captures"), std::string::npos) << s;
+    EXPECT_NE(s.find("aborted descents 2"), std::string::npos) << s;
+}
