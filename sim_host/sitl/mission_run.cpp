@@ -90,8 +90,11 @@ bool bed_in_view(const sim::Simulation& sim) {
 void CameraWatch::fill(const sim::Simulation& sim, RefereeInput& in) {
     const uint32_t captures = sim.camera_captures();
     const uint32_t detections = sim.camera().count;
-    in.camera_capture = captures != captures_;
     in.camera_detection = detections != detections_;
+    // A capture with the bed's centre nearer than the camera's minimum range is not one the
+    // pointing can be judged on: the vehicle is on the bed, or a hand's breadth above it.
+    const double range = (sim.truck().bed_top_centre_ned - sim.vehicle().position_ned).norm();
+    in.camera_capture = captures != captures_ && range >= sim.config().camera.min_range_m;
     if (in.camera_capture) in.truck_in_view = bed_in_view(sim);
     captures_ = captures;
     detections_ = detections;

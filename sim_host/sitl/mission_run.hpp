@@ -56,7 +56,8 @@ RefereeInput truth_input(const sim::Simulation& sim, bool armed);
 // still counts as in view, when the direction is right).
 bool bed_in_view(const sim::Simulation& sim);
 
-// The simulated camera's captures and detections since the last look, for the referee.
+// The simulated camera's captures and detections since the last look, for the referee; a capture
+// with the bed nearer than the camera's minimum range (0.3 m: on it, or as good as) is not counted.
 class CameraWatch {
 public:
     void fill(const sim::Simulation& sim, RefereeInput& in);

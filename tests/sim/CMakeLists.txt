@@ -45,6 +45,18 @@ set_tests_properties(sitl.json_summary PROPERTIES LABELS sim TIMEOUT 300)
 # the whole mission (waypoints, sonar landing, re-take-off, following) on five.
 dc_sitl_mission_test(target_following_seeds --mission target_following --seed 1 --batch 6)
 dc_sitl_mission_test(full_mission_seeds --mission full --seed 1 --batch 5)
+# Landing on the truck at 2, 4.2 (the MBZIRC speed) and 6 m/s, each run judged on the referee's
+# landing figures as well (truck_landing.sh): touchdown within 0.5 m of the bed's centre, the
+# camera on the bed through the final descent, the first detection to touchdown, and so on.
+function(dc_sitl_truck_test name speed seed count)
+  add_test(NAME sitl.truck_landing.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/truck_landing.sh ${SITL} --mission target_following
+                   --set SIM_TRK_SPEED=${speed} --seed ${seed} --batch ${count})
+  set_tests_properties(sitl.truck_landing.${name} PROPERTIES LABELS sim TIMEOUT 600)
+endfunction()
+dc_sitl_truck_test(truck_2 2 11 2)
+dc_sitl_truck_test(truck_4.2 4.2 11 3)
+dc_sitl_truck_test(truck_6 6 11 3)
 # The same with IMU, position fix, motors and camera detections on CAN as well (the HIL board's
 # vehicle bus): the mission cannot succeed unless every one of them crosses the bus.
 dc_sitl_mission_test(full_mission_vehicle_bus --vehicle-bus --mission full --seed 1 --batch 3)

@@ -75,5 +75,20 @@ class Report(unittest.TestCase):
         self.assertNotIn("nees_attitude_mean", text)
 
 
+class TruckFigures(unittest.TestCase):
+    def test_landing_figures_get_median_and_p90(self):
+        # Three runs: 20, 30, 40 s from first detection to touchdown; median 30, p90 at position
+        # 0.9 * 2 = 1.8: 30 + 0.8 * (40 - 30) = 38. Aborts 0, 0, 3: median 0, p90 0.8 * 3 = 2.4.
+        # Near RMS 0.2 and 0.4 (the third run has none): median 0.3, p90 0.2 + 0.9 * 0.2 = 0.38.
+        values = ((20.0, 0, 0.2), (30.0, 0, 0.4), (40.0, 3, None))
+        runs = [{"condition": "c", "seed": k + 1, "success": True, "failure_reason": "", "phases": [],
+                 "first_detection_to_touchdown_s": t, "aborted_descents": a, "tracking_rms_near_m": near}
+                for k, (t, a, near) in enumerate(values)]
+        text = cr.report(cr.load(json.dumps(r) for r in runs))
+        self.assertIn("| first_detection_to_touchdown_s | 30.00 / 38.00 |", text)
+        self.assertIn("| aborted_descents | 0.000 / 2.400 |", text)
+        self.assertIn("| tracking_rms_near_m | 0.300 / 0.380 (2) |", text)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# truck_landing.sh SITL ARGS...: flies target-following runs (--json) and checks each one landed
+# on the moving truck's bed and that the referee's landing figures are there and sane: touchdown
+# within 0.5 m of the bed's centre (its half-width is 1 m), a touchdown speed relative to the bed
+# a landing gear takes (under 1.5 m/s), a first detection before the touchdown and no more than
+# 3 minutes before it, the camera on the bed for at least 90 % of the final descent's captures,
+# the tracking error within 10 m of the truck under 3 m (a sanity bound, not the issue's 0.3 m
+# goal: 6 m/s runs reach 2.5 m today), and an abort count that is a count (aborts are allowed).
+set -u
+sitl=$1
+shift
+"$sitl" "$@" --json | python3 -c '
+import json, math, sys
+lines = [l for l in sys.stdin.read().splitlines() if l.startswith("{")]
+assert lines, "no output"
+def num(r, key):
+    v = r.get(key)
+    assert isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v), "%s is %r (seed %s)" % (key, v, r.get("seed"))
+    return v
+for l in lines:
+    r = json.loads(l)
+    seed = r["seed"]
+    assert r["success"] is True, "seed %d: %s" % (seed, r["failure_reason"])
+    assert num(r, "truck_touchdown_offset_m") <= 0.5, "seed %d: touchdown %.3f m from the bed centre" % (seed, r["truck_touchdown_offset_m"])
+    assert 0 <= num(r, "touchdown_relative_speed_m_s") < 1.5, "seed %d: touchdown at %.3f m/s relative to the bed" % (seed, r["touchdown_relative_speed_m_s"])
+    assert 0 < num(r, "first_detection_to_touchdown_s") <= 180, "seed %d: first detection to touchdown %.1f s" % (seed, r["first_detection_to_touchdown_s"])
+    assert num(r, "first_detection_to_touchdown_s") < num(r, "sim_time_s"), l
+    assert num(r, "final_descent_captures") >= 1, l
+    assert 0.9 <= num(r, "final_descent_in_view_fraction") <= 1, "seed %d: bed in view at %.3f of %d captures of the final descent" % (seed, r["final_descent_in_view_fraction"], r["final_descent_captures"])
+    assert 0 <= num(r, "tracking_rms_near_m") < 3.0, "seed %d: tracking RMS within 10 m %.3f m" % (seed, r["tracking_rms_near_m"])
+    ab = r["aborted_descents"]
+    assert isinstance(ab, int) and not isinstance(ab, bool) and ab >= 0, "seed %d: aborted_descents %r" % (seed, ab)
+    print("seed %d: %.3f m, %.2f m/s, %.1f s from first detection, in view %.3f of %d, near RMS %.3f m, %d aborts" % (
+        seed, r["truck_touchdown_offset_m"], r["touchdown_relative_speed_m_s"], r["first_detection_to_touchdown_s"],
+        r["final_descent_in_view_fraction"], r["final_descent_captures"], r["tracking_rms_near_m"], ab))
+print("ok: %d runs" % len(lines))
+'
