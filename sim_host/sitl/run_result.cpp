@@ -164,17 +164,19 @@ std::string format_json(const RunResult& r) {
 std::string format_batch_table(const std::vector<RunResult>& runs) {
     std::string out;
     char line[512];
-    std::snprintf(line, sizeof(line), "%-8s %-8s %10s %10s %10s %8s  %s\n", "seed", "result", "platform_m", "truck_m",
-                  "track_rms", "sim_s", "failure");
+    std::snprintf(line, sizeof(line), "%-8s %-8s %10s %10s %10s %10s %9s %8s %6s %8s  %s\n", "seed", "result",
+                  "platform_m", "truck_m", "track_rms", "rms_near", "detect_s", "in_view", "aborts", "sim_s", "failure");
     out += line;
     std::vector<std::string> order;
     std::map<std::string, std::pair<int, int>> phase_counts;  // name -> (successes, runs)
     int successes = 0;
     for (const RunResult& r : runs) {
-        std::snprintf(line, sizeof(line), "%-8llu %-8s %10s %10s %10s %8.1f  %s\n",
+        std::snprintf(line, sizeof(line), "%-8llu %-8s %10s %10s %10s %10s %9s %8s %6s %8.1f  %s\n",
                       static_cast<unsigned long long>(r.seed), r.success ? "ok" : "FAILED",
                       number(r.platform_touchdown_error_m, 3).c_str(), number(r.truck_touchdown_offset_m, 3).c_str(),
-                      number(r.tracking_rms_m, 3).c_str(), r.sim_time_s, r.failure_reason.c_str());
+                      number(r.tracking_rms_m, 3).c_str(), number(r.tracking_rms_near_m, 3).c_str(),
+                      number(r.first_detection_to_touchdown_s, 1).c_str(), number(r.final_descent_in_view_fraction, 3).c_str(),
+                      count_or_null(r.aborted_descents).c_str(), r.sim_time_s, r.failure_reason.c_str());
         out += line;
         successes += r.success ? 1 : 0;
         for (const PhaseResult& p : r.phases) {

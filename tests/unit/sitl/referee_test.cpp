@@ -263,3 +263,16 @@ TEST(RunResult, TruckFiguresInTheJsonLine) {
     EXPECT_NE(s.find("75.0 % of 8 captures"), std::string::npos) << s;
     EXPECT_NE(s.find("aborted descents 2"), std::string::npos) << s;
 }
+
+TEST(RunResult, BatchTableCarriesTheTruckFigures) {
+    sitl::RunResult r;
+    r.seed = 7;
+    r.mission = sitl::MissionKind::TargetFollowing;
+    r.tracking_rms_near_m = 0.25;
+    r.first_detection_to_touchdown_s = 31.25;
+    r.final_descent_in_view_fraction = 0.95;
+    r.aborted_descents = 1;
+    const std::string t = sitl::format_batch_table({r});
+    EXPECT_NE(t.find("rms_near  detect_s  in_view aborts"), std::string::npos) << t;
+    EXPECT_NE(t.find("     0.250      31.2    0.950      1"), std::string::npos) << t;
+}
