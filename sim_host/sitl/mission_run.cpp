@@ -216,6 +216,13 @@ RunResult fly(const RunSettings& s) {
     r.seed = s.seed;
     r.mission = s.options.mission;
     referee.fill(r, timed_out);
+    if (topics.estimator_status.generation() > 0) {
+        const msg::EstimatorStatus& es = topics.estimator_status.latest();
+        r.nis_position_mean = es.nis_position_mean;
+        r.nis_velocity_mean = es.nis_velocity_mean;
+        r.nis_heading_mean = es.nis_heading_mean;
+        r.accel_clipped = es.accel_clipped;
+    }
     r.sim_time_s = v.sim().time_s();
     r.wall_time_s = wall;
     r.ticks = v.firmware().scheduler().ticks();

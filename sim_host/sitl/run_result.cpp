@@ -1,5 +1,6 @@
 #include "sim_host/sitl/run_result.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -55,6 +56,12 @@ std::string format_estimation(const RunResult& r) {
     out += "  mean NEES (3 dof): attitude " + nees(r.nees_attitude_mean, r.nees_attitude_samples) + "; velocity " +
            nees(r.nees_velocity_mean, r.nees_velocity_samples) + "; position " +
            nees(r.nees_position_mean, r.nees_position_samples) + "\n";
+    if (!std::isnan(r.nis_position_mean)) {
+        char line[160];
+        std::snprintf(line, sizeof line, "  mean NIS: position %.2f (3 dof), velocity %.2f (3), heading %.2f (1)\n",
+                      r.nis_position_mean, r.nis_velocity_mean, r.nis_heading_mean);
+        out += line;
+    }
     return out;
 }
 
@@ -151,6 +158,10 @@ std::string format_json(const RunResult& r) {
            ",\"nees_velocity_samples\":" + std::to_string(r.nees_velocity_samples);
     out += ",\"nees_position_mean\":" + number(r.nees_position_mean, 4) +
            ",\"nees_position_samples\":" + std::to_string(r.nees_position_samples);
+    out += ",\"nis_position_mean\":" + number(r.nis_position_mean, 4) +
+           ",\"nis_velocity_mean\":" + number(r.nis_velocity_mean, 4) +
+           ",\"nis_heading_mean\":" + number(r.nis_heading_mean, 4) +
+           ",\"accel_clipped\":" + std::to_string(r.accel_clipped);
     if (r.stack_size_bytes > 0) {
         out += ",\"stack_high_water_bytes\":" + std::to_string(r.stack_high_water_bytes) +
                ",\"stack_size_bytes\":" + std::to_string(r.stack_size_bytes);

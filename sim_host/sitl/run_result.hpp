@@ -54,6 +54,13 @@ struct RunResult {
     uint64_t nees_attitude_samples = 0;
     uint64_t nees_velocity_samples = 0;
     uint64_t nees_position_samples = 0;
+    // Mean NIS of each measurement type over the flight, as the filter reports it in
+    // estimator_status (3 dof for the fix's position and velocity, 1 for the heading); NaN when
+    // never published. Consistent: 3, 3, 1.
+    double nis_position_mean = NAN;
+    double nis_velocity_mean = NAN;
+    double nis_heading_mean = NAN;
+    uint32_t accel_clipped = 0;  // IMU samples with an accelerometer axis at its range
     // HIL: the board's main-stack high-water mark after the flight, and the stack's size (0: not known).
     uint32_t stack_high_water_bytes = 0;
     uint32_t stack_size_bytes = 0;

@@ -16,8 +16,13 @@ for l in lines:
                 "est_pos_rms_m", "est_vel_rms_m_s", "nees_attitude_mean", "nees_attitude_samples",
                 "nees_velocity_mean", "nees_position_mean",
                 "tracking_rms_near_m", "first_detection_to_touchdown_s", "touchdown_relative_speed_m_s",
-                "final_descent_in_view_fraction", "final_descent_captures", "aborted_descents"):
+                "final_descent_in_view_fraction", "final_descent_captures", "aborted_descents",
+                "nis_position_mean", "nis_velocity_mean", "nis_heading_mean", "accel_clipped"):
         assert key in r, "missing " + key
+    # The filter fused fixes and headings: each mean NIS is a positive number, near its degrees
+    # of freedom (3, 3, 1) for a consistent filter; a bound of 3x catches a broken one.
+    for key, dof in (("nis_position_mean", 3), ("nis_velocity_mean", 3), ("nis_heading_mean", 1)):
+        assert isinstance(r[key], float) and 0 < r[key] < 3 * dof, key + " in " + l
     # The SITL sees the firmware estimate, so its errors are numbers, not null.
     assert isinstance(r["est_tilt_rms_rad"], float) and r["est_pos_rms_m"] is not None, l
     # NEES exists exactly when the estimator published estimator_status.
