@@ -1,4 +1,4 @@
-add_library(dc_gimbal_algo STATIC pointing.cpp yaw_hold.cpp)
+add_library(dc_gimbal_algo STATIC gimbal_pointer.cpp pointing.cpp yaw_hold.cpp)
 target_link_libraries(dc_gimbal_algo PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_gimbal_algo)
 

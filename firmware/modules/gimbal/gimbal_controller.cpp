@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "firmware/modules/gimbal/pointing.hpp"
+#include "firmware/modules/tracking/track_prediction.hpp"
 
 namespace gimbal {
 
@@ -10,6 +10,7 @@ namespace {
 const core::ParamDef kParams[] = {
     {"GMB_PITCH_MIN", core::ParamType::Float, -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"},
     {"GMB_PITCH_MAX", core::ParamType::Float, 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"},
+    {"GMB_YAW_RATE", core::ParamType::Float, 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"},
 };
 }  // namespace
 
@@ -39,25 +40,40 @@ void GimbalController::update() {
         if (req.automatic) set_automatic();
         else set_command(req.pitch_rad, req.yaw_rad);
     }
+    const uint64_t now = clock_.now_us();
+    const float dt = last_update_us_ != 0 && now > last_update_us_ ? static_cast<float>(now - last_update_us_) * 1e-6f
+                                                                   : 1.f / static_cast<float>(kRateHz);
+    last_update_us_ = now;
+    bool pointing = false;
     if (automatic_ && target_.published() && attitude_.published() && position_.published()) {
         const msg::TargetPositionNedFiltered& t = target_.peek();
         const msg::VehicleAttitude& a = attitude_.peek();
         const msg::VehicleLocalPosition& p = position_.peek();
         if (t.initialised) {
-            const Eigen::Vector3f dir = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]) -
-                                        Eigen::Vector3f(p.position_m[0], p.position_m[1], p.position_m[2]);
-            // Near nadir the yaw is held, so a target passing under the vehicle does not send
-            // the yaw servo half a turn round.
+            pointing = true;
+            if (!pointing_) pointer_.reset(pitch_, yaw_);
+            GimbalPointer::Config c;
+            c.yaw_rate_rad_s = table_.f(handles_[2]);
+            pointer_.configure(c);
+            // Where the bed is now, not at the instant the track's state is for.
+            tracking::TrackState track;
+            track.position = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]);
+            track.velocity = Eigen::Vector3f(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]);
+            const float age_s = t.timestamp_us != 0 ? static_cast<float>(static_cast<int64_t>(now - t.timestamp_us)) * 1e-6f
+                                                    : 0.f;
+            const Eigen::Vector3f bed = tracking::predict_track(track, age_s).position;
+            const Eigen::Vector3f dir = bed - Eigen::Vector3f(p.position_m[0], p.position_m[1], p.position_m[2]);
             const Eigen::Quaternionf q(a.q[0], a.q[1], a.q[2], a.q[3]);
-            const GimbalAngles g = hold_.choose(dir, q, point_at(dir, q, yaw_), yaw_);
+            const GimbalAngles g = pointer_.update(dir, q, dt);
             if (std::isfinite(g.pitch_rad) && std::isfinite(g.yaw_rad)) {
                 pitch_ = g.pitch_rad;
                 yaw_ = g.yaw_rad;
             }
         }
     }
+    pointing_ = pointing;
     msg::GimbalCommand out;
-    out.timestamp_us = clock_.now_us();
+    out.timestamp_us = now;
     out.pitch_rad = std::fmax(table_.f(handles_[0]), std::fmin(table_.f(handles_[1]), pitch_));
     out.yaw_rad = yaw_;
     out.automatic = automatic_;

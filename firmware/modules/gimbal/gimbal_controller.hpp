@@ -3,7 +3,7 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
-#include "firmware/modules/gimbal/yaw_hold.hpp"
+#include "firmware/modules/gimbal/gimbal_pointer.hpp"
 #include "firmware/modules/param_cache.hpp"
 #include "firmware/msg/gimbal_command.hpp"
 #include "firmware/msg/gimbal_request.hpp"
@@ -15,8 +15,9 @@
 namespace gimbal {
 
 // The gimbal controller task (course 5.1): manual angles (set_command, or a gimbal_request with
-// automatic = false) or automatic pointing at the filtered target with point_at(). Publishes
-// gimbal_command every run, angles clamped to the gimbal's range.
+// automatic = false) or automatic pointing at the filtered target (GimbalPointer), the track
+// predicted to now from the instant its state is for. Publishes gimbal_command every run, angles
+// clamped to the gimbal's range.
 class GimbalController {
 public:
     static constexpr uint16_t kRateHz = 50;
@@ -44,8 +45,10 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[2];
-    YawHold hold_;
+    core::ParamHandle handles_[3];
+    GimbalPointer pointer_;
+    uint64_t last_update_us_ = 0;
+    bool pointing_ = false;  // the pointer runs (automatic, with a target): reset it on entry
     bool automatic_ = false;
     float pitch_ = -0.5f;
     float yaw_ = 0.f;

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "firmware/modules/detection/frames.hpp"
 #include "firmware/modules/gimbal/gimbal_controller.hpp"
 #include "module_fixture.hpp"
@@ -15,6 +17,8 @@ struct GimbalTest : ::testing::Test, test_support::ModuleFixture {
 }  // namespace
 
 TEST_F(GimbalTest, ManualThenAutomaticPointsAtTarget) {
+    // At once: the yaw servo's slew (GMB_YAW_RATE) is GimbalPointer's test's subject.
+    ASSERT_EQ(params.set("GMB_YAW_RATE", 0.f), core::ParamSetResult::Ok);
     msg::GimbalRequest req;
     req.pitch_rad = -0.3f;
     req.yaw_rad = 0.7f;
@@ -63,4 +67,35 @@ TEST_F(GimbalTest, PitchClampedToGimbalRange) {
     g.set_command(2.f, 0.f);
     g.update();
     EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, 0.5f, 1e-6f);
+}
+
+// The track's state is for an instant 0.5 s ago and the bed drives north at 4 m/s: the camera
+// looks at where it is now, 2 m further north, straight below the vehicle.
+TEST_F(GimbalTest, PointsAtTheTrackPredictedToNow) {
+    ASSERT_EQ(params.set("GMB_YAW_RATE", 0.f), core::ParamSetResult::Ok);
+    msg::VehicleAttitude att;
+    att.q[0] = 1.f;
+    topics.vehicle_attitude.publish(att);
+    msg::VehicleLocalPosition lp;
+    lp.position_m[0] = 12.f;
+    lp.position_m[1] = 3.f;
+    lp.position_m[2] = -5.f;
+    topics.vehicle_local_position.publish(lp);
+    msg::TargetPositionNedFiltered t;
+    t.timestamp_us = clock.now - 500000;
+    t.position_m[0] = 10.f;
+    t.position_m[1] = 3.f;
+    t.position_m[2] = -1.f;
+    t.velocity_m_s[0] = 4.f;
+    t.initialised = true;
+    topics.target_position_ned_filtered.publish(t);
+    g.set_automatic();
+    g.update();
+    EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -1.5707963f, 1e-5f);
+    // And 2 s old: 8 m north of the vehicle's (10 + 8) - 12 = 6 m ahead, 4 m down: pitch -atan(4/6).
+    t.timestamp_us = clock.now - 2000000;
+    topics.target_position_ned_filtered.publish(t);
+    g.update();
+    EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -std::atan(4.f / 6.f), 1e-5f);
+    EXPECT_NEAR(topics.gimbal_command.latest().yaw_rad, 0.f, 1e-6f);
 }

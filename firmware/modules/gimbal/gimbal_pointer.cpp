@@ -1,0 +1,62 @@
+#include "firmware/modules/gimbal/gimbal_pointer.hpp"
+
+#include <cmath>
+
+namespace gimbal {
+
+namespace {
+constexpr float kTwoPi = 6.28318530718f;
+}  // namespace
+
+void GimbalPointer::configure(const Config& c) {
+    config_ = c;
+    hold_.configure(c.hold);
+}
+
+void GimbalPointer::reset(float pitch_rad, float yaw_rad) {
+    pitch_ = pitch_rad;
+    yaw_ = yaw_rad;
+    hold_.reset();
+}
+
+float pitch_in_yaw_plane(const Eigen::Vector3f& d, float yaw_rad) {
+    const float along = d.x() * std::cos(yaw_rad) + d.y() * std::sin(yaw_rad);
+    return -std::atan2(d.z(), along);
+}
+
+float nearest_yaw(float yaw_rad, float current_rad, float limit_rad) {
+    float best = NAN;
+    for (float candidate : {yaw_rad, yaw_rad - kTwoPi, yaw_rad + kTwoPi}) {
+        if (std::fabs(candidate) > limit_rad) continue;
+        if (std::isnan(best) || std::fabs(candidate - current_rad) < std::fabs(best - current_rad)) best = candidate;
+    }
+    if (std::isnan(best)) best = std::fmax(-limit_rad, std::fmin(limit_rad, yaw_rad));
+    return best;
+}
+
+GimbalAngles GimbalPointer::update(const Eigen::Vector3f& direction_ned, const Eigen::Quaternionf& q_body_to_ned,
+                                   float dt_s) {
+    const GimbalAngles direct = point_at(direction_ned, q_body_to_ned, yaw_);
+    const GimbalAngles wanted = hold_.choose(direction_ned, q_body_to_ned, direct, yaw_);
+    GimbalAngles out;
+    out.yaw_defined = direct.yaw_defined;
+    if (!std::isfinite(wanted.yaw_rad) || !std::isfinite(wanted.pitch_rad)) {
+        out.pitch_rad = pitch_;
+        out.yaw_rad = yaw_;
+        return out;
+    }
+    const float goal = nearest_yaw(wanted.yaw_rad, yaw_, config_.yaw_limit_rad);
+    float step = goal - yaw_;
+    if (config_.yaw_rate_rad_s > 0.f) {
+        const float most = config_.yaw_rate_rad_s * std::fmax(0.f, dt_s);
+        step = std::fmax(-most, std::fmin(most, step));
+    }
+    yaw_ += step;
+    const Eigen::Vector3f d = q_body_to_ned.normalized().conjugate() * direction_ned;
+    pitch_ = pitch_in_yaw_plane(d, yaw_);
+    out.pitch_rad = pitch_;
+    out.yaw_rad = yaw_;
+    return out;
+}
+
+}  // namespace gimbal

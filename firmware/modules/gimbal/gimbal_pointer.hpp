@@ -1,0 +1,56 @@
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "firmware/modules/gimbal/pointing.hpp"
+#include "firmware/modules/gimbal/yaw_hold.hpp"
+
+namespace gimbal {
+
+// The automatic pointing, run at the controller's rate: which yaw to go to (point_at's, or the
+// held one near nadir, YawHold), how the yaw gets there (at the servo's slew rate, the short way
+// within the gimbal's yaw range), and the pitch for the yaw the gimbal is at on that way.
+//
+// The pitch was point_at's, the pitch for the yaw wanted, while the servo still slewed towards
+// that yaw; over a target below, the wanted yaw can be half a turn away. Descending onto the bed
+// (0.7 m above it, the bed 0.3 m aside: 0.4 rad off nadir, past the image's 0.39 rad half height),
+// the camera looked where the yaw was going, or straight down with the yaw held across the bed's
+// direction, and lost the bed (100 seeds each: 5, 11 and 31 runs lost a capture of the final
+// descent at 2, 4.2 and 6 m/s). The pitch for the yaw the gimbal has looks as close to the target
+// as that yaw allows, straight down while the target is behind it; the yaw goes the way the
+// servo can (no wrap past +-pi), no faster than it; and the hold near nadir is narrower than
+// YawHold's default (0.1/0.15 rad, not 0.25/0.35), so the yaw is already turned towards the bed
+// when, in the last metre, its offset becomes a large angle (then 0, 0 and 13 runs).
+class GimbalPointer {
+public:
+    struct Config {
+        YawHold::Config hold{0.1f, 0.15f};
+        float yaw_rate_rad_s = 2.f;       // the servo's slew rate (SIM_GMB_RATE); 0: no limit
+        float yaw_limit_rad = 3.14159265f;  // the yaw stays within +-this (no slip ring)
+    };
+
+    void configure(const Config& c);
+    // Starts from the angles last commanded (a manual or sweep command before automatic).
+    void reset(float pitch_rad, float yaw_rad);
+    // direction: vehicle to target, NED; dt_s: time since the previous update.
+    GimbalAngles update(const Eigen::Vector3f& direction_ned, const Eigen::Quaternionf& q_body_to_ned, float dt_s);
+
+    float yaw_rad() const { return yaw_; }
+    bool holding() const { return hold_.holding(); }
+
+private:
+    Config config_;
+    YawHold hold_;
+    float pitch_ = -0.5f;
+    float yaw_ = 0.f;
+};
+
+// The pitch that looks at the target (body frame) from the yaw plane at yaw_rad: -pi/2 is straight
+// down; below -pi/2 when the target is behind that plane (the gimbal clamps it to straight down).
+float pitch_in_yaw_plane(const Eigen::Vector3f& direction_body, float yaw_rad);
+
+// Of yaw_rad and its turns by +-2 pi, the one within +-limit nearest to current_rad (the servo
+// does not wrap); clamped to +-limit when none is within it.
+float nearest_yaw(float yaw_rad, float current_rad, float limit_rad);
+
+}  // namespace gimbal
