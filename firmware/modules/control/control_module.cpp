@@ -236,7 +236,15 @@ void ControlModule::update() {
     if (airborne()) {
         const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, accel, dt, a_ff);
         const Eigen::Quaternionf q_sp = attitude_from_thrust(thrust, yaw_sp);
-        const Eigen::Vector3f rates_sp = attitude_ctrl_.update(q, q_sp);
+        Eigen::Vector3f rates_sp = attitude_ctrl_.update(q, q_sp);
+        // Standing on something (the land detector's maybe-landed): what the vehicle stands on
+        // holds its attitude and may turn it (a truck's bed in a bend), so the yaw rate is not
+        // resisted and the rate integrators do not wind up against the surface. Fighting it,
+        // they drove one motor to zero and the others up until the vehicle lifted off the bed.
+        if (land_.published() && land_.peek().maybe_landed) {
+            rates_sp.z() = rates.z();
+            rate_.reset();
+        }
         rate_derivative_ += 0.3f * ((rates - last_rates_) / dt - rate_derivative_);
         last_rates_ = rates;
         const Eigen::Vector3f torque = rate_.update(rates_sp, rates, rate_derivative_, dt);

@@ -47,11 +47,13 @@ void FollowerLogic::abort(uint64_t now_us) {
     enter(State::Abort, now_us);
 }
 
-bool FollowerLogic::fresh(const Inputs& in) const {
-    if (!in.target.initialised || in.target.last_correction_us == 0) return false;
-    const float age_s = static_cast<float>(in.now_us - in.target.last_correction_us) * 1e-6f;
-    return age_s <= config_.stale_time_s;
+float FollowerLogic::track_age_s(const Inputs& in) const {
+    if (!in.target.initialised || in.target.last_correction_us == 0) return 1e9f;
+    if (in.now_us <= in.target.last_correction_us) return 0.f;
+    return static_cast<float>(in.now_us - in.target.last_correction_us) * 1e-6f;
 }
+
+bool FollowerLogic::fresh(const Inputs& in) const { return track_age_s(in) <= config_.stale_time_s; }
 
 bool FollowerLogic::track_good(const Inputs& in) const {
     return fresh(in) && in.target.track.var_position.head<2>().maxCoeff() <= config_.var_gate_m2;
@@ -156,6 +158,10 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 // longer than a noise blip is an abort, upwards, and a new attempt.
                 if (final_metre && out.gate != DescentGate::Verdict::Open &&
                     (out.gate == DescentGate::Verdict::Lost || gate_.outside_for_s() >= config_.abort_gate_time_s)) {
+                    abort(in.now_us);
+                    break;
+                }
+                if (final_metre && track_age_s(in) > config_.final_stale_time_s) {
                     abort(in.now_us);
                     break;
                 }

@@ -48,6 +48,10 @@ public:
         // sonar reads nonsense (0.7 m on a 1 m bed), which looked like "ground, truck gone".
         float commit_height_m = 0.4f;
         float abort_gate_time_s = 0.2f;  // closed this long in the final metre: abort
+        // In the final metre (not yet committed) the track must have been corrected this
+        // recently: coasting there, it drifted with the vehicle off the bed and the vehicle went
+        // down beside the truck (following at 4.2 m/s, seed 79). Two camera periods at 2 Hz.
+        float final_stale_time_s = 1.0f;
         // Committed this long without the land detector's word: something is wrong, go up.
         float commit_timeout_s = 5.f;
         float sweep_pitch_rad = -0.5f;
@@ -104,6 +108,7 @@ private:
     bool velocity_known(const Inputs& in) const;
     void enter(State s, uint64_t now_us);
     void abort(uint64_t now_us);
+    float track_age_s(const Inputs& in) const;  // since the newest detection in the track
 
     Config config_;
     InterceptGuidance guidance_;

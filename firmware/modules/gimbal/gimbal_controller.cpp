@@ -59,6 +59,7 @@ void GimbalController::update() {
             tracking::TrackState track;
             track.position = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]);
             track.velocity = Eigen::Vector3f(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]);
+            track.turn_rate = t.turn_rate_rad_s;
             const float age_s = t.timestamp_us != 0 ? static_cast<float>(static_cast<int64_t>(now - t.timestamp_us)) * 1e-6f
                                                     : 0.f;
             const Eigen::Vector3f bed = tracking::predict_track(track, age_s).position;
