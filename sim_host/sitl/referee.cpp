@@ -48,7 +48,9 @@ void Referee::observe(const RefereeInput& in) {
     truth.velocity_ned = in.velocity_ned;
     estimation_.observe(truth, in.estimate, in.horizon_fresh ? &in.horizon : nullptr);
 
-    if (in.tracker_valid) {
+    // Standing on the bed the camera is nearer it than its minimum range: the track only coasts
+    // until the run ends, and that is not tracking; those instants are not scored.
+    if (in.tracker_valid && !in.touching_truck_bed) {
         double e = (in.tracker_position_ned - in.truck_position_ned).norm();
         tracking_sq_sum_ += e * e;
         ++tracking_samples_;

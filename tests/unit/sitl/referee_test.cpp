@@ -211,9 +211,10 @@ TEST(Referee, TruckLandingFigures) {
     EXPECT_EQ(r.final_descent_captures, 10);
     EXPECT_NEAR(r.final_descent_in_view_fraction, 0.8, 1e-12);
     EXPECT_EQ(r.aborted_descents, 1);
-    // Near (from 2 s on, ticks 200..1100): 0.4 m throughout; all: 150 far ticks at 3 m besides.
+    // Near (from 2 s on, ticks 200..899; from 9 s it stands on the bed, where the camera is
+    // blind and nothing is scored): 0.4 m throughout; all: 150 far ticks at 3 m besides.
     EXPECT_NEAR(r.tracking_rms_near_m, 0.4, 1e-12);
-    EXPECT_NEAR(r.tracking_rms_m, std::sqrt((150 * 9.0 + 901 * 0.16) / 1051.0), 1e-12);
+    EXPECT_NEAR(r.tracking_rms_m, std::sqrt((150 * 9.0 + 700 * 0.16) / 850.0), 1e-12);
     EXPECT_NEAR(r.truck_touchdown_offset_m, 0.0, 1e-9);
 }
 
