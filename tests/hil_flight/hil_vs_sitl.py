@@ -72,15 +72,14 @@ def main():
                 first[level] = t
         if e > plain_worst:
             plain_worst, plain_at = e, t
-        if e > tol:
-            # The nearest point of the SITL path within +-SHIFT_S of this instant.
-            i = index[t]
-            lo, hi = i, i
-            while lo > 0 and sitl_times[lo - 1] >= t - SHIFT_S - 1e-9:
-                lo -= 1
-            while hi + 1 < len(sitl_times) and sitl_times[hi + 1] <= t + SHIFT_S + 1e-9:
-                hi += 1
-            e = min(math.dist(a[t], b[sitl_times[k]]) for k in range(lo, hi + 1))
+        # The nearest point of the SITL path within +-SHIFT_S of this instant.
+        i = index[t]
+        lo, hi = i, i
+        while lo > 0 and sitl_times[lo - 1] >= t - SHIFT_S - 1e-9:
+            lo -= 1
+        while hi + 1 < len(sitl_times) and sitl_times[hi + 1] <= t + SHIFT_S + 1e-9:
+            hi += 1
+        e = min(math.dist(a[t], b[sitl_times[k]]) for k in range(lo, hi + 1))
         if e > worst:
             worst, at = e, t
     if first:
