@@ -204,7 +204,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         out.setpoint = Eigen::Vector3f(g.setpoint.x(), g.setpoint.y(), bed.position.z() - height_);
         out.velocity_ff = Eigen::Vector3f(g.velocity_ff.x(), g.velocity_ff.y(), bed.velocity.z() + descent_rate);
         if (config_.accel_feed_forward && in.target.initialised) {
-            out.accel_ff = Eigen::Vector3f(-bed.turn_rate * bed.velocity.y(), bed.turn_rate * bed.velocity.x(), 0.f);
+            out.accel_ff = tracking::turn_acceleration(bed.velocity, bed.turn_rate);
         }
         out.speed_limit_m_s = g.speed_limit_m_s;
     }

@@ -36,8 +36,11 @@ TurnMatrix turn_process_noise(const TurnNoise& noise, float tau_s);
 
 // The horizontal acceleration the model implies: omega x v (centripetal, towards the bend's
 // centre).
+inline Eigen::Vector3f turn_acceleration(const Eigen::Vector3f& velocity, float turn_rate) {
+    return Eigen::Vector3f(-turn_rate * velocity.y(), turn_rate * velocity.x(), 0.f);
+}
 inline Eigen::Vector3f turn_acceleration(const TurnVector& x) {
-    return Eigen::Vector3f(-x(6) * x(4), x(6) * x(3), 0.f);
+    return turn_acceleration(Eigen::Vector3f(x(3), x(4), x(5)), x(6));
 }
 
 }  // namespace tracking
