@@ -11,7 +11,11 @@ const core::ParamDef kParams[] = {
     {"GMB_PITCH_MIN", core::ParamType::Float, -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"},
     {"GMB_PITCH_MAX", core::ParamType::Float, 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"},
     {"GMB_YAW_RATE", core::ParamType::Float, 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"},
+    {"GMB_WATCH", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"},
+    {"GMB_REST_PITCH", core::ParamType::Float, -0.5f, -1.5708f, 0.5f, "rad", "pitch held with nothing to look at (yaw 0)"},
 };
+enum Param : int { kPitchMin, kPitchMax, kYawRate, kWatch, kRestPitch };
+static_assert(sizeof(kParams) / sizeof(kParams[0]) == kRestPitch + 1, "one handle per parameter");
 }  // namespace
 
 GimbalController::GimbalController(const core::Topic<msg::GimbalRequest>& request,
@@ -27,12 +31,16 @@ bool GimbalController::init() { return table_.add(registry_, kParams, handles_);
 
 void GimbalController::set_command(float pitch_rad, float yaw_rad) {
     if (!std::isfinite(pitch_rad) || !std::isfinite(yaw_rad)) return;
+    commanded_ = true;
     automatic_ = false;
     pitch_ = pitch_rad;
     yaw_ = yaw_rad;
 }
 
-void GimbalController::set_automatic() { automatic_ = true; }
+void GimbalController::set_automatic() {
+    commanded_ = true;
+    automatic_ = true;
+}
 
 void GimbalController::update() {
     msg::GimbalRequest req;
@@ -45,40 +53,53 @@ void GimbalController::update() {
                                                                    : 1.f / static_cast<float>(kRateHz);
     last_update_us_ = now;
     bool pointing = false;
-    if (automatic_ && target_.published() && attitude_.published() && position_.published()) {
+    if ((automatic_ || watching()) && target_.published() && attitude_.published() && position_.published()) {
         const msg::TargetPositionNedFiltered& t = target_.peek();
-        const msg::VehicleAttitude& a = attitude_.peek();
-        const msg::VehicleLocalPosition& p = position_.peek();
-        if (t.initialised) {
+        // Commanded, the pointer follows even a coasting track (the follower decides when it is
+        // lost); watching, only one corrected lately, else the camera would stare after a
+        // prediction that has long left the truck instead of looking ahead where it may reappear.
+        if (automatic_ ? t.initialised : t.valid) {
             pointing = true;
-            if (!pointing_) pointer_.reset(pitch_, yaw_);
-            GimbalPointer::Config c;
-            c.yaw_rate_rad_s = table_.f(handles_[2]);
-            pointer_.configure(c);
-            // Where the bed is now, not at the instant the track's state is for.
-            tracking::TrackState track;
-            track.position = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]);
-            track.velocity = Eigen::Vector3f(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]);
-            track.turn_rate = t.turn_rate_rad_s;
-            const float age_s = t.timestamp_us != 0 ? static_cast<float>(static_cast<int64_t>(now - t.timestamp_us)) * 1e-6f
-                                                    : 0.f;
-            const Eigen::Vector3f bed = tracking::predict_track(track, age_s).position;
-            const Eigen::Vector3f dir = bed - Eigen::Vector3f(p.position_m[0], p.position_m[1], p.position_m[2]);
-            const Eigen::Quaternionf q(a.q[0], a.q[1], a.q[2], a.q[3]);
-            const GimbalAngles g = pointer_.update(dir, q, dt);
-            if (std::isfinite(g.pitch_rad) && std::isfinite(g.yaw_rad)) {
-                pitch_ = g.pitch_rad;
-                yaw_ = g.yaw_rad;
-            }
+            point_at(t, now, dt);
         }
+    }
+    if (watching() && !pointing) {
+        pitch_ = table_.f(handles_[kRestPitch]);
+        yaw_ = 0.f;
     }
     pointing_ = pointing;
     msg::GimbalCommand out;
     out.timestamp_us = now;
-    out.pitch_rad = std::fmax(table_.f(handles_[0]), std::fmin(table_.f(handles_[1]), pitch_));
+    out.pitch_rad = std::fmax(table_.f(handles_[kPitchMin]), std::fmin(table_.f(handles_[kPitchMax]), pitch_));
     out.yaw_rad = yaw_;
-    out.automatic = automatic_;
+    out.automatic = automatic_ || watching();
     out_.publish(out);
+}
+
+bool GimbalController::watching() const { return !commanded_ && table_.i(handles_[kWatch]) != 0; }
+
+void GimbalController::point_at(const msg::TargetPositionNedFiltered& t, uint64_t now, float dt) {
+    const msg::VehicleAttitude& a = attitude_.peek();
+    const msg::VehicleLocalPosition& p = position_.peek();
+    if (!pointing_) pointer_.reset(pitch_, yaw_);
+    GimbalPointer::Config c;
+    c.yaw_rate_rad_s = table_.f(handles_[kYawRate]);
+    pointer_.configure(c);
+    // Where the bed is now, not at the instant the track's state is for.
+    tracking::TrackState track;
+    track.position = Eigen::Vector3f(t.position_m[0], t.position_m[1], t.position_m[2]);
+    track.velocity = Eigen::Vector3f(t.velocity_m_s[0], t.velocity_m_s[1], t.velocity_m_s[2]);
+    track.turn_rate = t.turn_rate_rad_s;
+    const float age_s =
+        t.timestamp_us != 0 ? static_cast<float>(static_cast<int64_t>(now - t.timestamp_us)) * 1e-6f : 0.f;
+    const Eigen::Vector3f bed = tracking::predict_track(track, age_s).position;
+    const Eigen::Vector3f dir = bed - Eigen::Vector3f(p.position_m[0], p.position_m[1], p.position_m[2]);
+    const Eigen::Quaternionf q(a.q[0], a.q[1], a.q[2], a.q[3]);
+    const GimbalAngles g = pointer_.update(dir, q, dt);
+    if (std::isfinite(g.pitch_rad) && std::isfinite(g.yaw_rad)) {
+        pitch_ = g.pitch_rad;
+        yaw_ = g.yaw_rad;
+    }
 }
 
 }  // namespace gimbal

@@ -16,8 +16,10 @@ namespace gimbal {
 
 // The gimbal controller task (course 5.1): manual angles (set_command, or a gimbal_request with
 // automatic = false) or automatic pointing at the filtered target (GimbalPointer), the track
-// predicted to now from the instant its state is for. Publishes gimbal_command every run, angles
-// clamped to the gimbal's range.
+// predicted to now from the instant its state is for. Until the first command it watches
+// (GMB_WATCH): it points at any track corrected lately and otherwise rests looking ahead, so a
+// truck seen in passing, in any phase, stays in view and its track stays fresh. Publishes
+// gimbal_command every run, angles clamped to the gimbal's range.
 class GimbalController {
 public:
     static constexpr uint16_t kRateHz = 50;
@@ -37,6 +39,9 @@ public:
     bool automatic() const { return automatic_; }
 
 private:
+    bool watching() const;
+    void point_at(const msg::TargetPositionNedFiltered& t, uint64_t now, float dt);
+
     core::Subscription<msg::GimbalRequest> request_;
     core::Subscription<msg::TargetPositionNedFiltered> target_;
     core::Subscription<msg::VehicleAttitude> attitude_;
@@ -45,11 +50,12 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[3];
+    core::ParamHandle handles_[5];
     GimbalPointer pointer_;
     uint64_t last_update_us_ = 0;
     bool pointing_ = false;  // the pointer runs (automatic, with a target): reset it on entry
     bool automatic_ = false;
+    bool commanded_ = false;  // a command (manual or automatic) ends the watch
     float pitch_ = -0.5f;
     float yaw_ = 0.f;
 };

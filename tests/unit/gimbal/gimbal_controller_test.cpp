@@ -99,3 +99,73 @@ TEST_F(GimbalTest, PointsAtTheTrackPredictedToNow) {
     EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -std::atan(4.f / 6.f), 1e-5f);
     EXPECT_NEAR(topics.gimbal_command.latest().yaw_rad, 0.f, 1e-6f);
 }
+
+namespace {
+// A level vehicle 10 m up at the origin and a track 10 m north on the ground, corrected lately
+// (valid) or not.
+void publish_scene(test_support::ModuleFixture& f, bool track_valid) {
+    msg::VehicleAttitude att;
+    att.q[0] = 1.f;
+    f.topics.vehicle_attitude.publish(att);
+    msg::VehicleLocalPosition lp;
+    lp.position_m[2] = -10.f;
+    lp.valid = true;
+    f.topics.vehicle_local_position.publish(lp);
+    msg::TargetPositionNedFiltered t;
+    t.timestamp_us = f.clock.now;
+    t.position_m[0] = 10.f;
+    t.initialised = true;
+    t.valid = track_valid;
+    f.topics.target_position_ned_filtered.publish(t);
+}
+}  // namespace
+
+// Before any command the gimbal watches: a valid track is looked at (45 degrees down, ahead)
+// in whatever phase the mission is, and a coasting one no longer is: back to the rest pose.
+TEST_F(GimbalTest, WatchesAValidTrackUntilCommanded) {
+    ASSERT_EQ(params.set("GMB_YAW_RATE", 0.f), core::ParamSetResult::Ok);
+    ASSERT_EQ(params.set("GMB_REST_PITCH", -0.4f), core::ParamSetResult::Ok);
+    g.update();
+    EXPECT_FLOAT_EQ(topics.gimbal_command.latest().pitch_rad, -0.4f);  // nothing to look at yet
+    publish_scene(*this, true);
+    g.update();
+    EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -0.78539816f, 1e-5f);
+    EXPECT_NEAR(topics.gimbal_command.latest().yaw_rad, 0.f, 1e-6f);
+    EXPECT_TRUE(topics.gimbal_command.latest().automatic);
+    EXPECT_FALSE(g.automatic());  // watching is not the commanded automatic mode
+    publish_scene(*this, false);
+    g.update();
+    EXPECT_FLOAT_EQ(topics.gimbal_command.latest().pitch_rad, -0.4f);
+    EXPECT_FLOAT_EQ(topics.gimbal_command.latest().yaw_rad, 0.f);
+}
+
+// A manual command ends the watch for good: the valid track no longer moves the camera.
+TEST_F(GimbalTest, ACommandEndsTheWatch) {
+    ASSERT_EQ(params.set("GMB_YAW_RATE", 0.f), core::ParamSetResult::Ok);
+    publish_scene(*this, true);
+    g.set_command(-0.2f, 0.3f);
+    g.update();
+    g.update();
+    EXPECT_FLOAT_EQ(topics.gimbal_command.latest().pitch_rad, -0.2f);
+    EXPECT_FLOAT_EQ(topics.gimbal_command.latest().yaw_rad, 0.3f);
+    EXPECT_FALSE(topics.gimbal_command.latest().automatic);
+}
+
+// GMB_WATCH 0: the camera rests until asked, as the course's gimbal does.
+TEST_F(GimbalTest, WatchOffRestsUntilAsked) {
+    ASSERT_EQ(params.set("GMB_WATCH", 0.f), core::ParamSetResult::Ok);
+    publish_scene(*this, true);
+    g.update();
+    EXPECT_FLOAT_EQ(topics.gimbal_command.latest().pitch_rad, -0.5f);
+    EXPECT_FALSE(topics.gimbal_command.latest().automatic);
+}
+
+// The commanded automatic mode keeps following a coasting track: the follower decides when the
+// truck is lost and sweeps for it itself.
+TEST_F(GimbalTest, CommandedAutomaticFollowsACoastingTrack) {
+    ASSERT_EQ(params.set("GMB_YAW_RATE", 0.f), core::ParamSetResult::Ok);
+    publish_scene(*this, false);
+    g.set_automatic();
+    g.update();
+    EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -0.78539816f, 1e-5f);
+}
