@@ -132,12 +132,21 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             if (!committed_ && height < config_.commit_height_m) {
                 committed_ = true;
                 committed_at_us_ = in.now_us;
+                no_truck_samples_ = 0;
             }
             const bool committed = committed_;
             if (committed && !in.landed &&
                 static_cast<float>(in.now_us - committed_at_us_) * 1e-6f > config_.commit_timeout_s) {
                 abort(in.now_us);
                 break;
+            }
+            if (committed && !in.landed && height < -config_.below_bed_abort_m) {
+                if (!sonar_says_ground) {
+                    no_truck_samples_ = 0;
+                } else if (++no_truck_samples_ >= 3) {
+                    abort(in.now_us);
+                    break;
+                }
             }
             const bool final_metre = height < config_.final_height_m;
             if (!committed) {

@@ -54,6 +54,13 @@ public:
         float final_stale_time_s = 1.0f;
         // Committed this long without the land detector's word: something is wrong, go up.
         float commit_timeout_s = 5.f;
+        // Committed, lower than this below the tracked bed's top with no contact, and the sonar
+        // sees the ground: the bed is not under the vehicle after all, go up before the ground
+        // (full mission at 6 m/s without camera latency, seed 68: the track drifted with the
+        // vehicle off the bed below the commit height, and it landed on the road). In contact
+        // the vehicle's centre is above the bed's top, so the sonar's nonsense there (which
+        // the commit is for) never meets this.
+        float below_bed_abort_m = 0.15f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
         // Feed the track's acceleration (omega x v of the turn model) forward, so the vehicle

@@ -400,3 +400,42 @@ TEST(Follower, FeedsTheTurnAccelerationForward) {
         EXPECT_FLOAT_EQ(out.accel_ff.z(), 0.f);
     }
 }
+
+// Committed low over the bed, the truck surges away (the committed vehicle no longer steers by
+// the track): it goes on down beside the truck, the sonar sees the road, and once lower than
+// the bed's top the descent aborts upwards before the ground, then lands on the bed at a retry.
+// Without the rule (an unreachable depth) the same scene ends on the road.
+namespace {
+Scene surge_after_commit(const FollowerLogic::Config& c, FollowerLogic& f) {
+    Scene s;
+    f.configure(c);
+    f.start(s.now);
+    bool surged = false;
+    for (int k = 0; k < 50 * 200 && f.state() != State::Done && !s.touched_ground; ++k) {
+        const FollowerLogic::Outputs out = f.update(s.inputs());
+        if (!surged && f.state() == State::Land && s.truck.z() - s.p.z() < 0.3f && !s.landed) {
+            s.truck_v += Eigen::Vector3f(0.f, 3.f, 0.f);
+            surged = true;
+        }
+        s.step(out, 0.02f);
+    }
+    EXPECT_TRUE(surged);
+    return s;
+}
+}  // namespace
+
+TEST(Follower, CommittedDescentBesideTheTruckAbortsBeforeTheGround) {
+    FollowerLogic f;
+    const Scene s = surge_after_commit(FollowerLogic::Config{}, f);
+    EXPECT_FALSE(s.touched_ground);
+    EXPECT_GE(f.aborts(), 1u);
+    EXPECT_GT(s.lowest_off_bed, 0.3f);
+    EXPECT_EQ(f.state(), State::Done);
+    EXPECT_LT((s.p.head<2>() - s.truck.head<2>()).norm(), 1.0f);
+
+    FollowerLogic::Config no_rule;
+    no_rule.below_bed_abort_m = 100.f;
+    FollowerLogic g;
+    const Scene t = surge_after_commit(no_rule, g);
+    EXPECT_TRUE(t.touched_ground);
+}
