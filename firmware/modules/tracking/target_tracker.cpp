@@ -10,7 +10,7 @@ namespace tracking {
 namespace {
 enum Param : int {
     kSigPx, kSigPy, kSigPz, kSigVx, kSigVy, kSigVz, kInitVarP, kInitVarV, kLostTime, kModel, kSigW, kInitVarW,
-    kCamDelay, kNisGate, kGateReset
+    kCamDelay, kNisGate, kGateReset, kManoeuvreAcc, kManoeuvreNis
 };
 const core::ParamDef kParams[] = {
     {"TRK_SIG_PX", core::ParamType::Float, 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on north position"},
@@ -31,8 +31,10 @@ const core::ParamDef kParams[] = {
     {"TRK_CAM_DELAY", core::ParamType::Float, 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"},
     {"TRK_NIS_GATE", core::ParamType::Float, 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"},
     {"TRK_GATE_RESET", core::ParamType::Int32, 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"},
+    {"TRK_MAN_ACC", core::ParamType::Float, 1.f, 0.f, 20.f, "m/s^2", "turn model: manoeuvre an unlikely detection may mean (0 off)"},
+    {"TRK_MAN_NIS", core::ParamType::Float, 11.3f, 1.f, 1000.f, "", "turn model: NIS above which a manoeuvre is asked (11.3: 99 %)"},
 };
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kGateReset + 1, "one handle per parameter");
+static_assert(sizeof(kParams) / sizeof(kParams[0]) == kManoeuvreNis + 1, "one handle per parameter");
 
 uint64_t seconds_to_us(float s) { return static_cast<uint64_t>(std::lround(std::fmax(0.f, s) * 1e6f)); }
 float us_to_seconds(int64_t us) { return static_cast<float>(us) * 1e-6f; }
@@ -142,8 +144,30 @@ void TargetTracker::fuse(const PendingDetection& d) {
         DC_LOG_WARN("tracking", "detection refused: covariance not positive definite");
         return;
     }
+    const float gate = table_.f(handles_[kNisGate]);
+    const float manoeuvre_acc = table_.f(handles_[kManoeuvreAcc]);
+    if (nis > table_.f(handles_[kManoeuvreNis]) && model_ == Model::ConstantTurn && manoeuvre_acc > 0.f &&
+        last_correction_us_ != 0) {
+        // A confident track contradicted: an outlier, or the truck changed its curve while the
+        // track coasted on the old one (2 Hz detections; at 6 m/s a figure-eight's crossing
+        // reversed the turn, the track's velocity swung the other way, the vehicle followed it
+        // off the bed and lost the truck). Ask again with the uncertainty such a manoeuvre adds
+        // since the last correction and fuse with it; only what is still outside the gate then
+        // is dropped, and the track keeps its own covariance.
+        const TurnMatrix before = ct_.covariance();
+        const float since = std::fmin(2.f, us_to_seconds(static_cast<int64_t>(filter_time_us_) -
+                                                         static_cast<int64_t>(last_correction_us_)));
+        ct_.set_covariance(before + manoeuvre_noise(ct_.state(), manoeuvre_acc, since));
+        float nis_manoeuvre = 0.f;
+        if (ct_.normalised_innovation(z, r, nis_manoeuvre) && nis_manoeuvre <= gate) {
+            ++manoeuvres_;
+            nis = nis_manoeuvre;
+        } else {
+            ct_.set_covariance(before);
+        }
+    }
     last_nis_ = nis;
-    if (nis > table_.f(handles_[kNisGate])) {
+    if (nis > gate) {
         ++gated_;
         if (++gated_in_a_row_ >= static_cast<uint32_t>(table_.i(handles_[kGateReset]))) {
             ++resets_;

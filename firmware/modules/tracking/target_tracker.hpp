@@ -49,6 +49,7 @@ public:
     uint32_t rejected() const { return rejected_; }
     uint32_t gated() const { return gated_; }
     uint32_t resets() const { return resets_; }
+    uint32_t manoeuvres() const { return manoeuvres_; }
     // The instant the filter's state is for (the delayed horizon).
     uint64_t filter_time_us() const { return filter_time_us_; }
 
@@ -69,7 +70,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[15];
+    core::ParamHandle handles_[17];
 
     TargetFilter cv_;
     TurnFilter ct_;
@@ -86,6 +87,7 @@ private:
     uint32_t gated_ = 0;
     uint32_t gated_in_a_row_ = 0;
     uint32_t resets_ = 0;
+    uint32_t manoeuvres_ = 0;  // gated detections taken as a manoeuvre
     float last_nis_ = 0.f;
 };
 

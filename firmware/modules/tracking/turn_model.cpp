@@ -81,4 +81,28 @@ TurnMatrix turn_process_noise(const TurnNoise& noise, float tau_s) {
     return q;
 }
 
+TurnMatrix manoeuvre_noise(const TurnVector& x, float sigma_a, float tau_s) {
+    TurnMatrix q = TurnMatrix::Zero();
+    const float a2 = sigma_a * sigma_a;
+    const float t = std::fabs(tau_s);
+    for (int i = 0; i < 2; ++i) {
+        q(i, i) = a2 * t * t * t * t / 4.f;
+        q(i, i + 3) = q(i + 3, i) = a2 * t * t * t / 2.f;
+        q(i + 3, i + 3) = a2 * t * t;
+    }
+    // The turn rate jumped by d_omega at the interval's start (sigma: sa / |v|): the velocity has
+    // turned since by d_omega tau along v's perpendicular, the position by half that times tau,
+    // all of it together. Rank one, so one detection corrects the turn rate at once.
+    const float speed = std::fmax(1.f, std::hypot(x(3), x(4)));
+    const float var_w = a2 / (speed * speed);
+    TurnVector g = TurnVector::Zero();
+    g(0) = -x(4) * t * t / 2.f;
+    g(1) = x(3) * t * t / 2.f;
+    g(3) = -x(4) * t;
+    g(4) = x(3) * t;
+    g(6) = 1.f;
+    q += var_w * g * g.transpose();
+    return q;
+}
+
 }  // namespace tracking

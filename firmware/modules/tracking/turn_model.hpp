@@ -34,6 +34,16 @@ TurnMatrix turn_jacobian(const TurnVector& x, float tau_s);
 // parameters are per NED axis, as the constant-velocity model's are.
 TurnMatrix turn_process_noise(const TurnNoise& noise, float tau_s);
 
+// The uncertainty a manoeuvre adds, for a track a detection has just contradicted: the road's
+// curvature changed (a figure-eight's crossing flips the turn; a bend begins or ends) some time
+// in the tau_s since the last correction, and the model, sure of its turn rate, coasted on the
+// old curve. An unknown horizontal acceleration of sigma_a held over tau (p += a tau^2/2,
+// v += a tau: Q_pp = sa^2 tau^4/4, Q_pv = sa^2 tau^3/2, Q_vv = sa^2 tau^2 per horizontal axis)
+// plus a jump of the turn rate at the interval's start by what that acceleration means at the
+// track's speed (sigma sa / |v|, the speed floored at 1 m/s so a parked truck does not get an
+// infinite one) with the turn it has put into the velocity and position since.
+TurnMatrix manoeuvre_noise(const TurnVector& x, float sigma_a, float tau_s);
+
 // The horizontal acceleration the model implies: omega x v (centripetal, towards the bend's
 // centre).
 inline Eigen::Vector3f turn_acceleration(const Eigen::Vector3f& velocity, float turn_rate) {

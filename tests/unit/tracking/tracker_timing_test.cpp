@@ -208,4 +208,50 @@ TEST_F(TimingTest, GateRejectsAJumpAndANewTrackFollowsAPersistentOne) {
     }
 }
 
+// An S-bend: the truck turns one way at 0.3 rad/s (a 20 m bend at 6 m/s) for 20 s, then the
+// other way at once, precise detections at 2 Hz. The track, sure of its turn rate, swings its
+// velocity the wrong way; the second detection after the reversal fails the plain filter's gate
+// (TRK_MAN_ACC 0: it coasts on the old bend), while as a manoeuvre (its NIS above TRK_MAN_NIS)
+// it is fused: 1.5 s after the reversal the turn rate has changed sign and the velocity is
+// within 0.3 m/s, where the plain filter is still more than 0.6 m/s off.
+struct Reversal {
+    float velocity_error = 0.f;
+    float turn_rate = 0.f;
+};
+Reversal after_a_reversal(TimingTest& t, float manoeuvre_acc) {
+    EXPECT_EQ(t.params.set("TRK_CAM_DELAY", 0.f), core::ParamSetResult::Ok);
+    EXPECT_EQ(t.params.set("TRK_MAN_ACC", manoeuvre_acc), core::ParamSetResult::Ok);
+    const Eigen::Matrix3f r = Eigen::Matrix3f::Identity() * 0.0025f;
+    Eigen::Vector2f p(0.f, 0.f), v(6.f, 0.f);
+    float w = -0.3f;
+    const float dt = 0.02f;
+    for (int k = 1; k <= 50 * 21.5f; ++k) {
+        if (k == 50 * 20) w = 0.3f;
+        const float c = std::cos(w * dt), s = std::sin(w * dt);
+        v = Eigen::Vector2f(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+        p += v * dt;
+        t.clock.now += 20000u;
+        if (k % 25 == 0) t.publish_detection(t.clock.now, Eigen::Vector3f(p.x(), p.y(), -1.f), r);
+        t.tracker.update();
+    }
+    const msg::TargetPositionNedFiltered& m = t.out.peek();
+    Reversal out;
+    out.velocity_error = std::hypot(m.velocity_m_s[0] - v.x(), m.velocity_m_s[1] - v.y());
+    out.turn_rate = m.turn_rate_rad_s;
+    return out;
+}
+
+TEST_F(TimingTest, AManoeuvreIsFusedNotCoastedThrough) {
+    const Reversal with = after_a_reversal(*this, 1.f);
+    EXPECT_GT(tracker.manoeuvres(), 0u);
+    EXPECT_GT(with.turn_rate, 0.f);
+    EXPECT_LT(with.velocity_error, 0.3f);
+}
+
+TEST_F(TimingTest, WithoutTheManoeuvreTheTrackLagsTheReversal) {
+    const Reversal without = after_a_reversal(*this, 0.f);
+    EXPECT_EQ(tracker.manoeuvres(), 0u);
+    EXPECT_GT(without.velocity_error, 0.6f);
+}
+
 }  // namespace

@@ -101,3 +101,45 @@ TEST(TurnModel, ProcessNoiseMatchesVanLoan) {
     EXPECT_NEAR(q(6, 6), 0.05f * 0.05f * dt, 1e-9f);
     EXPECT_FLOAT_EQ(tracking::turn_process_noise(n, -dt)(6, 6), q(6, 6));  // noise grows either way
 }
+
+// The manoeuvre's covariance against a Monte Carlo of the manoeuvre itself: a constant
+// horizontal acceleration N(0, sa^2) held over tau, plus a jump of the turn rate N(0, (sa/|v|)^2)
+// at the interval's start, the state carried by the model's exact transition. The sample
+// covariance of the end state's spread matches the closed form to first order in the jump.
+TEST(TurnModel, ManoeuvreNoiseMatchesAMonteCarloOfTheManoeuvre) {
+    const TurnVector x0 = state(3.f, -2.f, 5.f, 3.f, 0.08f);
+    const float sa = 0.5f, tau = 0.5f;
+    const float speed = std::hypot(5.f, 3.f);
+    const TurnVector nominal = tracking::turn_transition(x0, tau);
+    uint32_t seed = 12345u;
+    auto uniform = [&seed]() {
+        seed = seed * 1664525u + 1013904223u;
+        return (static_cast<float>(seed >> 8) + 0.5f) / 16777216.f;
+    };
+    auto gauss = [&]() { return std::sqrt(-2.f * std::log(uniform())) * std::cos(6.2831853f * uniform()); };
+    const int n = 40000;
+    Eigen::Matrix<double, 7, 7> c = Eigen::Matrix<double, 7, 7>::Zero();
+    for (int k = 0; k < n; ++k) {
+        TurnVector x = x0;
+        x(6) += sa / speed * gauss();
+        TurnVector end = tracking::turn_transition(x, tau);
+        const float an = sa * gauss(), ae = sa * gauss();
+        end(0) += an * tau * tau / 2.f;
+        end(1) += ae * tau * tau / 2.f;
+        end(3) += an * tau;
+        end(4) += ae * tau;
+        const Eigen::Matrix<double, 7, 1> d = (end - nominal).cast<double>();
+        c += d * d.transpose();
+    }
+    c /= n;
+    const TurnMatrix q = tracking::manoeuvre_noise(x0, sa, tau);
+    for (int i = 0; i < 7; ++i) {
+        for (int j = 0; j < 7; ++j) {
+            const double scale = std::sqrt(std::fmax(1e-12, c(i, i) * c(j, j)));
+            EXPECT_NEAR(q(i, j), c(i, j), 0.05 * scale + 1e-9) << "element " << i << "," << j;
+        }
+    }
+    // Nothing vertical: the road is flat.
+    EXPECT_EQ(q(2, 2), 0.f);
+    EXPECT_EQ(q(5, 5), 0.f);
+}
