@@ -86,7 +86,9 @@ void Quadrotor::apply_forces(double dt) {
         torque_frd.z() += reaction_sign(i) * config_.torque_per_thrust_m * thrust;
     }
     const VehicleState s = state();
-    const Vec3 v_frd = s.attitude.transpose() * s.velocity_ned;
+    // Drag opposes the motion through the air, not over the ground: in wind the airframe is
+    // pushed downwind until the controller tilts against it.
+    const Vec3 v_frd = s.attitude.transpose() * (s.velocity_ned - wind_ned_);
     force_frd -= Vec3(config_.drag_xy_n_s_m * v_frd.x(), config_.drag_xy_n_s_m * v_frd.y(),
                       config_.drag_z_n_s_m * v_frd.z());
     torque_frd -= config_.angular_drag_n_m_s * s.angular_velocity_frd;

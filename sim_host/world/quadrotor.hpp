@@ -54,6 +54,10 @@ public:
     // Places the vehicle, with all rotors spinning at the steady speed of the given throttle.
     void reset(const VehicleState& state, double throttle);
 
+    // The air's velocity over the ground (NED) that the drag acts against; zero is still air.
+    void set_wind(const Vec3& wind_ned) { wind_ned_ = wind_ned; }
+    const Vec3& wind() const { return wind_ned_; }
+
     // Before World::step: advances the motor lag by one step and adds rotor, drag forces.
     void apply_forces(double dt);
     // After World::step: updates the acceleration measured over the step.
@@ -84,6 +88,7 @@ private:
     std::array<double, kRotors> speed_{};
     Vec3 velocity_before_ = Vec3::Zero();
     Vec3 acceleration_ned_ = Vec3::Zero();
+    Vec3 wind_ned_ = Vec3::Zero();
     uint32_t rejected_ = 0;
 };
 

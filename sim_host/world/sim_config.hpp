@@ -10,6 +10,7 @@
 #include "sim_host/world/quadrotor.hpp"
 #include "sim_host/world/sonar_model.hpp"
 #include "sim_host/world/truck.hpp"
+#include "sim_host/world/wind.hpp"
 #include "sim_host/world/world.hpp"
 
 namespace sim {
@@ -36,6 +37,7 @@ struct SimConfig {
     CameraConfig camera;
     GimbalConfig gimbal;
     MagnetometerConfig magnetometer;
+    WindConfig wind;
 };
 
 // Checks what single ranges cannot: pairs that must be ordered. Empty when the config is usable,

@@ -33,6 +33,8 @@ const SimParamDef kTable[] = {
     SIM_PARAM("SIM_DRAG_XY", vehicle.drag_xy_n_s_m, 0.25f, 0.0f, 5.0f, "N s/m", "linear drag along body x and y"),
     SIM_PARAM("SIM_DRAG_Z", vehicle.drag_z_n_s_m, 0.35f, 0.0f, 5.0f, "N s/m", "linear drag along body z"),
     SIM_PARAM("SIM_DRAG_ANG", vehicle.angular_drag_n_m_s, 0.005f, 0.0f, 0.1f, "N m s/rad", "rotational damping"),
+    SIM_PARAM("SIM_WIND_SPD", wind.speed_m_s, 0.0f, 0.0f, 30.0f, "m/s", "steady wind speed (acts through the drag)"),
+    SIM_PARAM("SIM_WIND_DIR", wind.direction_deg, 0.0f, -180.0f, 360.0f, "deg", "direction the wind comes from (from north, towards east)"),
     SIM_PARAM("SIM_HOME_X", start.north_m, 0.0f, -1000.0f, 1000.0f, "m", "vehicle start, north"),
     SIM_PARAM("SIM_HOME_Y", start.east_m, 0.0f, -1000.0f, 1000.0f, "m", "vehicle start, east"),
     SIM_PARAM("SIM_HOME_ALT", start.altitude_m, 0.0f, 0.0f, 500.0f, "m", "vehicle start height above ground (0 = landed)"),

@@ -36,6 +36,7 @@ Simulation::Simulation(const SimConfig& config, uint64_t seed)
                               -(config_.start.altitude_m + 0.5 * config_.vehicle.box_size_m.z()));
     start.attitude = rotation_from_euler(0, 0, config_.start.yaw_rad);
     quad_.reset(start, config_.start.throttle);
+    quad_.set_wind(config_.wind.velocity_ned());
 }
 
 Vec3 Simulation::vehicle_specific_force_frd() const {

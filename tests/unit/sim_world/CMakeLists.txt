@@ -11,4 +11,5 @@ dc_add_test(sim_world_tests
     magnetometer_test.cpp
     position_fix_delay_test.cpp
     closed_loop_test.cpp
+    wind_test.cpp
   LIBS dc_sim_world)
