@@ -25,7 +25,7 @@ FlightStack::FlightStack(hal::Board& board, core::ParamRegistry& params)
       trajectory(topics_.mission_status, topics_.vehicle_local_position, topics_.position_setpoint,
                  topics_.trajectory_status, params, board.clock),
       sonar_landing(sonar_landing::SonarLandingModule::Topics{topics_.mission_status, topics_.distance_sensor,
-                                                              topics_.vehicle_local_position,
+                                                              topics_.vehicle_local_position, topics_.vehicle_attitude,
                                                               topics_.vehicle_land_detected, topics_.vehicle_status,
                                                               topics_.position_setpoint, topics_.vehicle_command,
                                                               topics_.sonar_landing_status},

@@ -6,6 +6,7 @@
 
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/following/target_follower.hpp"
+#include "firmware/modules/sonar_landing/sonar_landing_module.hpp"
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
@@ -48,6 +49,9 @@ RefereeConfig referee_config(const ParamLookup& param) {
     if (param("POS_ACCEPT_RAD", accept)) rc.acceptance_radius_m = accept;
     double follow = 0;
     if (param("FOL_HEIGHT", follow) && follow > 0) rc.follow_height_m = follow;
+    double area_n = 0, area_e = 0, area_size = 0;
+    if (param("SL_AREA_N", area_n) && param("SL_AREA_E", area_e)) rc.search_region_centre = Eigen::Vector2d(area_n, area_e);
+    if (param("SL_AREA_SIZE", area_size)) rc.search_region_size_m = area_size;
     return rc;
 }
 
@@ -181,6 +185,13 @@ RunResult fly(const RunSettings& s) {
         if (topics.follower_status.generation() > 0) {
             const msg::PhaseReport& fr = topics.follower_status.latest();
             in.follower_aborts = static_cast<int>(fr.progress[following::TargetFollower::kProgressAborts]);
+        }
+        if (topics.sonar_landing_status.generation() > 0) {
+            const msg::PhaseReport& sr = topics.sonar_landing_status.latest();
+            using SL = sonar_landing::SonarLandingModule;
+            in.sonar_descending = sr.state == static_cast<uint8_t>(sonar_landing::SonarLandingController::State::Descend);
+            in.sonar_centre_estimate = Eigen::Vector2d(sr.progress[SL::kProgressNorth], sr.progress[SL::kProgressEast]);
+            in.sonar_centre_sigma_m = sr.progress[SL::kProgressSigma];
         }
         in.estimate = navigation_estimate(topics);
         if (horizon.fresh(topics)) {

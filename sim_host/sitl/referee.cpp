@@ -1,5 +1,6 @@
 #include "sim_host/sitl/referee.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -37,6 +38,22 @@ void Referee::observe(const RefereeInput& in) {
         waypoint_times_[next_waypoint_] = in.t_s;
         ++next_waypoint_;
         if (mission_ == MissionKind::Waypoints && next_waypoint_ == config_.waypoints.size()) finished_ = true;
+    }
+
+    const bool searches = mission_ == MissionKind::SonarLanding || mission_ == MissionKind::Full;
+    if (searches && std::isnan(region_arrival_time_) && !platform_landed_ && airborne_seen_) {
+        // Over the region: within its square (at least a metre each way for a point region).
+        const double half = std::max(0.5 * config_.search_region_size_m, 1.0);
+        if (std::fabs(in.position_ned.x() - config_.search_region_centre.x()) <= half &&
+            std::fabs(in.position_ned.y() - config_.search_region_centre.y()) <= half)
+            region_arrival_time_ = in.t_s;
+    }
+    if (searches && std::isnan(platform_contact_time_) && in.touching_platform) platform_contact_time_ = in.t_s;
+    if (in.sonar_descending && !descent_estimate_seen_) {
+        descent_estimate_seen_ = true;
+        descent_estimate_ = in.sonar_centre_estimate;
+        descent_sigma_ = in.sonar_centre_sigma_m;
+        descent_truth_ = in.platform_centre_ned.head<2>();
     }
 
     if (platform_landed_ && std::isnan(leave_platform_time_) && !in.touching_platform) leave_platform_time_ = in.t_s;
@@ -175,6 +192,17 @@ void Referee::fill(RunResult& r, bool timed_out) const {
     }
 
     r.platform_touchdown_error_m = platform_error_;
+    if (std::isfinite(region_arrival_time_) && std::isfinite(platform_contact_time_) &&
+        platform_contact_time_ >= region_arrival_time_)
+        r.platform_arrival_to_touchdown_s = platform_contact_time_ - region_arrival_time_;
+    if (descent_estimate_seen_) {
+        r.platform_estimate_north_m = descent_estimate_.x();
+        r.platform_estimate_east_m = descent_estimate_.y();
+        r.platform_estimate_sigma_m = descent_sigma_;
+        r.platform_true_north_m = descent_truth_.x();
+        r.platform_true_east_m = descent_truth_.y();
+        r.platform_estimate_error_m = (descent_estimate_ - descent_truth_).norm();
+    }
     r.truck_touchdown_offset_m = truck_offset_;
     r.tracking_rms_m = tracking_samples_ > 0 ? std::sqrt(tracking_sq_sum_ / static_cast<double>(tracking_samples_)) : NAN;
     r.tracking_rms_near_m = tracking_near_samples_ > 0

@@ -36,6 +36,11 @@ struct RefereeInput {
     bool camera_detection = false;
     // The firmware follower's count of aborted descents (its phase report); negative: not known.
     int follower_aborts = -1;
+    // The firmware's sonar landing, once it has decided to descend: its platform centre estimate
+    // (NED) and that estimate's standard deviation (the larger axis).
+    bool sonar_descending = false;
+    Eigen::Vector2d sonar_centre_estimate = Eigen::Vector2d::Zero();
+    double sonar_centre_sigma_m = NAN;
     NavigationEstimate estimate;  // both flags false where the firmware's estimate is not known (HIL)
     bool horizon_fresh = false;   // an estimator_status was published since the previous tick
     HorizonEstimate horizon;
@@ -52,6 +57,9 @@ struct RefereeConfig {
     double follow_height_m = 6.0;
     double follow_height_margin_m = 0.2;
     double near_radius_m = 10.0;     // tracking_rms_near_m: vehicle this close to the truck, horizontally
+    // The sonar landing's search region (SL_AREA_*): arrival is the first instant over it.
+    Eigen::Vector2d search_region_centre = Eigen::Vector2d(0.0, 100.0);
+    double search_region_size_m = 3.0;
 };
 
 // Judges a flight from the truth: waypoints passed in order (within the acceptance radius),
@@ -93,6 +101,12 @@ private:
     bool platform_landed_ = false;
     double platform_land_time_ = NAN;
     double platform_error_ = NAN;
+    double region_arrival_time_ = NAN;
+    double platform_contact_time_ = NAN;
+    bool descent_estimate_seen_ = false;
+    Eigen::Vector2d descent_estimate_ = Eigen::Vector2d::Zero();
+    double descent_sigma_ = NAN;
+    Eigen::Vector2d descent_truth_ = Eigen::Vector2d::Zero();
     bool truck_landed_ = false;
     double truck_land_time_ = NAN;
     double truck_offset_ = NAN;

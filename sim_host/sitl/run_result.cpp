@@ -110,6 +110,15 @@ std::string format_summary(const RunResult& r) {
     out += line;
     if (std::isfinite(r.hover_max_error_m)) out += "; hover max error " + metric(r.hover_max_error_m, "m");
     out += "\n";
+    if (std::isfinite(r.platform_estimate_sigma_m)) {
+        std::snprintf(line, sizeof(line),
+                      "  platform centre at descent: estimate (%.3f, %.3f) sigma %.3f m, truth (%.3f, %.3f), error %.3f m;"
+                      " arrival over the region to touchdown %s\n",
+                      r.platform_estimate_north_m, r.platform_estimate_east_m, r.platform_estimate_sigma_m,
+                      r.platform_true_north_m, r.platform_true_east_m, r.platform_estimate_error_m,
+                      metric(r.platform_arrival_to_touchdown_s, "s").c_str());
+        out += line;
+    }
     if (r.mission == MissionKind::Full || r.mission == MissionKind::TargetFollowing) out += format_truck_landing(r);
     out += format_estimation(r);
     if (r.stack_size_bytes > 0) {
@@ -139,6 +148,13 @@ std::string format_json(const RunResult& r) {
     }
     out += "]";
     out += ",\"platform_touchdown_error_m\":" + number(r.platform_touchdown_error_m, 4);
+    out += ",\"platform_arrival_to_touchdown_s\":" + number(r.platform_arrival_to_touchdown_s, 3);
+    out += ",\"platform_estimate_north_m\":" + number(r.platform_estimate_north_m, 4) +
+           ",\"platform_estimate_east_m\":" + number(r.platform_estimate_east_m, 4) +
+           ",\"platform_estimate_sigma_m\":" + number(r.platform_estimate_sigma_m, 4) +
+           ",\"platform_true_north_m\":" + number(r.platform_true_north_m, 4) +
+           ",\"platform_true_east_m\":" + number(r.platform_true_east_m, 4) +
+           ",\"platform_estimate_error_m\":" + number(r.platform_estimate_error_m, 4);
     out += ",\"truck_touchdown_offset_m\":" + number(r.truck_touchdown_offset_m, 4);
     out += ",\"tracking_rms_m\":" + number(r.tracking_rms_m, 4);
     out += ",\"tracking_rms_near_m\":" + number(r.tracking_rms_near_m, 4);

@@ -25,6 +25,16 @@ struct RunResult {
     std::string failure_reason;
     std::vector<PhaseResult> phases;
     double platform_touchdown_error_m = NAN;  // touchdown point to platform centre, horizontal
+    // Sonar landing: from the first instant over the search region to the first contact with the
+    // platform, and the firmware's centre estimate with its standard deviation (larger axis) when
+    // it decided to descend, beside the truth (NaN: not known).
+    double platform_arrival_to_touchdown_s = NAN;
+    double platform_estimate_north_m = NAN;
+    double platform_estimate_east_m = NAN;
+    double platform_estimate_sigma_m = NAN;
+    double platform_true_north_m = NAN;
+    double platform_true_east_m = NAN;
+    double platform_estimate_error_m = NAN;   // horizontal, estimate to truth
     double truck_touchdown_offset_m = NAN;    // touchdown point to cargo-bed centre, horizontal
     double tracking_rms_m = NAN;              // filtered target estimate vs truck truth, while the track is valid
     double tracking_rms_near_m = NAN;         // ... at the instants within 10 m of the truck, horizontally

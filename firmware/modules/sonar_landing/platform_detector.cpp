@@ -23,11 +23,17 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
         run_ = 0;
         return Edge::None;
     }
-    if (run_ == 0) run_start_ = position;
+    if (run_ == 0) {
+        run_start_ = position;
+        run_start_distance_ = distance_m;
+        run_start_step_ = last_step_;
+    }
     if (++run_ < config_.confirm_samples) return Edge::None;
     run_ = 0;
     on_ = !on_;
     edge_position_ = run_start_;
+    edge_distance_ = run_start_distance_;
+    edge_step_ = run_start_step_;
     return on_ ? Edge::Rising : Edge::Falling;
 }
 

@@ -46,6 +46,11 @@ public:
 
     bool on_platform() const { return on_; }
     const Eigen::Vector2f& edge_position() const { return edge_position_; }
+    // The reading and its step at that first sample: between the ground's and the top's, the
+    // cone's rim met the platform's side wall, which places the edge exactly (the rim reaches
+    // footprint_radius(distance) from the axis).
+    float edge_distance_m() const { return edge_distance_; }
+    float edge_step_m() const { return edge_step_; }
     float last_step_m() const { return last_step_; }
     uint32_t ignored_samples() const { return ignored_; }
 
@@ -56,6 +61,10 @@ private:
     uint8_t run_ = 0;
     Eigen::Vector2f run_start_ = Eigen::Vector2f::Zero();
     Eigen::Vector2f edge_position_ = Eigen::Vector2f::Zero();
+    float run_start_distance_ = 0.f;
+    float run_start_step_ = 0.f;
+    float edge_distance_ = 0.f;
+    float edge_step_ = 0.f;
     float last_step_ = 0.f;
     uint32_t ignored_ = 0;
 };

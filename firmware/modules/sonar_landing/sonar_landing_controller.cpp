@@ -2,16 +2,24 @@
 
 #include <cmath>
 
+#include "firmware/modules/sonar_landing/pass_planner.hpp"
+
 namespace sonar_landing {
+
+namespace {
+Eigen::Vector2f unit(int axis) { return axis == 0 ? Eigen::Vector2f(1.f, 0.f) : Eigen::Vector2f(0.f, 1.f); }
+}  // namespace
 
 const char* SonarLandingController::state_name(State s) {
     switch (s) {
         case State::Idle: return "idle";
         case State::Climb: return "climb";
+        case State::Transit: return "transit";
         case State::Search: return "search";
         case State::PassStart: return "pass_start";
         case State::Pass: return "pass";
         case State::Centre: return "centre";
+        case State::Descend: return "descend";
         case State::Land: return "land";
         case State::Done: return "done";
         case State::Failed: return "failed";
@@ -29,17 +37,18 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     const float distance_to_top = config_.search_height_m - config_.platform_max_height_m;
     const float footprint = config_.sonar.footprint_radius(distance_to_top);
     spacing_ = track_spacing(footprint, config_.pad_size_m, config_.overlap);
-    // A pass runs through a point that may lie on the very edge of the detection region (the pad
-    // grown by the footprint), so each half must span that region's whole width, plus room to
-    // confirm the far edge before the pass ends.
-    pass_half_length_ = config_.pad_size_m + 2.f * config_.sonar.footprint_radius(config_.search_height_m) + 1.f;
     const float margin = 0.5f * config_.pad_size_m + footprint;
     pattern_count_ = make_pattern(config_.pattern, config_.area, spacing_, margin, pattern_, kMaxPatternPoints);
     pattern_index_ = 0;
     detector_.reset();
+    estimator_.reset(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
+                     0.1f * config_.pad_size_m);
     passes_ = 0;
     search_misses_ = 0;
-    settling_ = false;
+    last_dir_[0] = last_dir_[1] = -1.f;
+    top_distance_ = distance_to_top;
+    top_step_ = config_.platform_max_height_m;
+    last_sonar_us_ = 0;
     hold_ = Eigen::Vector3f(position.x(), position.y(), search_z());
     state_ = pattern_count_ > 0 ? State::Climb : State::Failed;
 }
@@ -48,23 +57,128 @@ bool SonarLandingController::reached(const Eigen::Vector3f& position, const Eige
     return (position - target).norm() <= config_.accept_radius_m;
 }
 
-void SonarLandingController::begin_pass(int axis, const Eigen::Vector2f& through, float speed) {
+float SonarLandingController::edge_sigma(float speed) const {
+    // An edge falls anywhere between two readings: uniform over one sample's travel.
+    const float travel = speed * sonar_period_s_;
+    return std::sqrt(config_.edge_sigma_m * config_.edge_sigma_m + travel * travel / 12.f);
+}
+
+float SonarLandingController::pass_half_length(int axis, float speed) const {
+    // Across the pad and the footprint on both sides, wherever the centre may still be, plus the
+    // stretch over which the position controller slows before the pass's end (the far edge is
+    // crossed at full speed) and room to confirm it.
+    const float reach = estimator_.half_side() + config_.sonar.footprint_radius(top_distance_);
+    const float doubt = std::fmin(3.f * estimator_.centre_sigma(axis), reach);
+    return reach + doubt + 0.3f + speed / config_.position_gain;
+}
+
+void SonarLandingController::begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length,
+                                        float speed) {
     pass_axis_ = axis;
+    pass_dir_ = direction;
     pass_speed_ = speed;
-    Eigen::Vector2f dir = axis == 0 ? Eigen::Vector2f(1.f, 0.f) : Eigen::Vector2f(0.f, 1.f);
-    const Eigen::Vector2f a = through - dir * pass_half_length_;
-    const Eigen::Vector2f b = through + dir * pass_half_length_;
+    const Eigen::Vector2f a = through - unit(axis) * (direction * half_length);
+    const Eigen::Vector2f b = through + unit(axis) * (direction * half_length);
     pass_start_ = Eigen::Vector3f(a.x(), a.y(), search_z());
     pass_end_ = Eigen::Vector3f(b.x(), b.y(), search_z());
     pass_rise_seen_ = false;
+    pass_first_ = false;
     state_ = State::PassStart;
+}
+
+int SonarLandingController::plan_next_axis() const {
+    if (passes_ >= config_.max_passes) return -1;
+    // Two chords at least: one alone never crossed both axes.
+    const float goal = passes_ >= 2 ? config_.centre_sigma_m : 0.f;
+    return plan_next_pass(estimator_, edge_sigma(config_.fine_speed_m_s), goal);
+}
+
+void SonarLandingController::plan_or_descend() {
+    const int axis = plan_next_axis();
+    if (axis < 0) {
+        const Eigen::Vector2f c = estimator_.centre();
+        hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());
+        settle_start_us_ = 0;
+        state_ = State::Centre;
+        return;
+    }
+    // Each axis is flown back and forth in turn: whatever lag is left in the edge positions
+    // shifts a chord along its direction of flight, and opposite passes cancel it.
+    const float direction = -last_dir_[axis];
+    begin_pass(axis, direction, estimator_.centre(), pass_half_length(axis, config_.fine_speed_m_s),
+               config_.fine_speed_m_s);
+}
+
+float SonarLandingController::edge_coordinate(bool rising, float speed) const {
+    // Moving along +dir, the cone's leading rim meets the near edge first and its trailing rim
+    // leaves the far edge last, each footprint_radius(reading) from the axis.
+    const float sign = rising ? pass_dir_ : -pass_dir_;
+    float e = detector_.edge_position()(pass_axis_) + sign * config_.sonar.footprint_radius(detector_.edge_distance_m());
+    // A reading of the side wall places the edge exactly; one of the top or of the ground only
+    // says the step fell since the previous reading: half a reading's travel back, on average.
+    const float step = detector_.edge_step_m();
+    const bool wall = step > 0.1f && step < top_step_ - 0.1f;
+    if (!wall) e -= pass_dir_ * speed * 0.5f * sonar_period_s_;
+    return e;
+}
+
+void SonarLandingController::on_chord(float near_edge, float far_edge, float raw_rise, float raw_fall, float cross) {
+    const float low = std::fmin(near_edge, far_edge);
+    const float high = std::fmax(near_edge, far_edge);
+    const float sigma = edge_sigma(pass_speed_);
+    const int other = 1 - pass_axis_;
+    const float offset = std::fabs(cross - estimator_.centre()(other));
+    const float half = 0.5f * (high - low);
+    const float a = estimator_.half_side();
+    // The half chord measures the side (with the edges' noise halved) only where the pass runs
+    // across the pad's span; shorter, it crossed a corner.
+    const float a_sigma = std::sqrt(estimator_.half_side_sigma() * estimator_.half_side_sigma() + 0.5f * sigma * sigma);
+    const bool across_span = offset + 2.f * estimator_.centre_sigma(other) <= a;
+    const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f;
+    if (!pass_first_ && across_span && full_length) {
+        estimator_.add_edge(pass_axis_, -1.f, low, sigma);
+        estimator_.add_edge(pass_axis_, 1.f, high, sigma);
+    } else {
+        // The midpoint is on the centre line only for a round, continuous footprint; near the
+        // tangent of the region it can touch, a few rim rays see a short, lopsided chord. How
+        // much shorter than a full one it is bounds how far off its midpoint may be.
+        const float full_half = a + config_.sonar.footprint_radius(top_distance_);
+        const float raw_half = 0.5f * std::fabs(raw_fall - raw_rise);
+        const float shortfall = std::fmax(full_half - raw_half - 2.f * sigma, 0.f);
+        estimator_.add_midpoint(pass_axis_, 0.5f * (low + high), std::sqrt(0.5f * sigma * sigma + shortfall * shortfall));
+    }
+    ++passes_;
+    last_dir_[pass_axis_] = pass_dir_;
+    plan_or_descend();
 }
 
 SonarLandingController::Outputs SonarLandingController::update(const Inputs& in) {
     Outputs out;
     const Eigen::Vector2f here = in.position.head<2>();
     PlatformDetector::Edge edge = PlatformDetector::Edge::None;
-    if (in.sonar_updated) edge = detector_.update(in.sonar_distance_m, in.sonar_valid, -in.position.z(), here);
+    if (in.sonar_updated) {
+        const uint64_t age_us = static_cast<uint64_t>(std::fmax(in.sonar_age_s, 0.f) * 1e6f);
+        const uint64_t taken_us = in.now_us > age_us ? in.now_us - age_us : 0;
+        if (last_sonar_us_ != 0 && taken_us > last_sonar_us_) {
+            sonar_period_s_ = std::fmin(std::fmax(static_cast<float>(taken_us - last_sonar_us_) * 1e-6f, 0.01f), 0.2f);
+        }
+        last_sonar_us_ = taken_us;
+        // Where the cone's axis met the ground's level when the reading was taken: the vehicle's
+        // position then, plus the lean of the axis with the body's tilt (a tilt of 5 degrees, in
+        // wind or braking, moves it 0.2 m at 2.5 m).
+        const float depth = in.sonar_valid ? in.sonar_distance_m : -in.position.z();
+        const Eigen::Vector2f lean = in.body_down.z() > 0.5f ? Eigen::Vector2f(in.body_down.head<2>() / in.body_down.z())
+                                                             : Eigen::Vector2f::Zero();
+        const Eigen::Vector2f taken = here - in.velocity.head<2>() * std::fmax(in.sonar_age_s, 0.f) + lean * depth;
+        edge = detector_.update(in.sonar_distance_m, in.sonar_valid, -in.position.z(), taken);
+        // The top's distance sets the footprint; a reading that already sees the ground again
+        // (the first of a falling edge's confirming run) is not one.
+        if (detector_.on_platform() && in.sonar_valid && config_.sonar.usable(in.sonar_distance_m) &&
+            detector_.last_step_m() > config_.detector.on_step_m) {
+            top_distance_ = in.sonar_distance_m;
+            top_step_ = detector_.last_step_m();
+        }
+    }
 
     switch (state_) {
         case State::Idle:
@@ -76,17 +190,59 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         case State::Climb:
             out.setpoint = hold_;
             out.speed_limit_m_s = config_.search_speed_m_s;
-            if (reached(in.position, hold_)) state_ = State::Search;
+            if (reached(in.position, hold_)) state_ = State::Transit;
             break;
+
+        case State::Transit: {
+            const Eigen::Vector2f& wp = pattern_[0];
+            out.setpoint = Eigen::Vector3f(wp.x(), wp.y(), search_z());
+            out.speed_limit_m_s = config_.cruise_speed_m_s;
+            // Slow at the end, so the first leg starts straight (a chord flown while turning has
+            // no midpoint on the centre line).
+            if ((in.position - out.setpoint).norm() <= 1.f && in.velocity.norm() <= 0.5f * config_.search_speed_m_s) {
+                pattern_index_ = 0;
+                state_ = State::Search;
+            }
+            break;
+        }
 
         case State::Search: {
             const Eigen::Vector2f& wp = pattern_[pattern_index_];
             out.setpoint = Eigen::Vector3f(wp.x(), wp.y(), search_z());
             out.speed_limit_m_s = config_.search_speed_m_s;
             if (edge == PlatformDetector::Edge::Rising) {
-                first_hit_ = detector_.edge_position();
-                pass_number_ = 0;
-                begin_pass(0, first_hit_, config_.coarse_speed_m_s);
+                const Eigen::Vector2f hit = detector_.edge_position();
+                const float r = config_.sonar.footprint_radius(top_distance_);
+                const float reach = 0.5f * config_.pad_size_m + r;
+                const Eigen::Vector2f leg = pattern_index_ > 0 ? Eigen::Vector2f(wp - pattern_[pattern_index_ - 1])
+                                                               : Eigen::Vector2f(wp - hit);
+                const int axis = std::fabs(leg.x()) >= std::fabs(leg.y()) ? 0 : 1;
+                // The leg is the first pass only if the vehicle flies straight along it.
+                const Eigen::Vector2f v = in.velocity.head<2>();
+                const bool aligned = std::fabs(leg(1 - axis)) <= 0.01f * leg.norm() && leg.norm() > 0.f &&
+                                     std::fabs(v(1 - axis)) <= 0.1f * std::fabs(v(axis));
+                const float dir = leg(axis) >= 0.f ? 1.f : -1.f;
+                Eigen::Vector2f guess = hit;
+                if (aligned) guess(axis) += dir * reach;
+                estimator_.reset(guess, reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                passes_ = 0;
+                last_dir_[0] = last_dir_[1] = -1.f;
+                if (aligned) {
+                    // The search leg is the first pass: it goes on across the pad.
+                    begin_pass(axis, dir, hit, 0.f, config_.search_speed_m_s);
+                    const Eigen::Vector2f end = hit + unit(axis) * (dir * (2.f * reach + 0.5f +
+                                                                          config_.search_speed_m_s / config_.position_gain));
+                    pass_end_ = Eigen::Vector3f(end.x(), end.y(), search_z());
+                    pass_rise_seen_ = true;
+                    pass_rise_ = edge_coordinate(true, config_.search_speed_m_s);
+                    pass_rise_raw_ = hit(axis);
+                    pass_cross_ = hit(1 - axis);
+                    state_ = State::Pass;
+                } else {
+                    begin_pass(0, 1.f, hit, 2.f * reach + 0.5f + config_.search_speed_m_s / config_.position_gain,
+                               config_.search_speed_m_s);
+                }
+                pass_first_ = true;
                 break;
             }
             if ((in.position - out.setpoint).norm() <= 1.f) {
@@ -102,7 +258,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
 
         case State::PassStart:
             out.setpoint = pass_start_;
-            out.speed_limit_m_s = config_.coarse_speed_m_s;
+            out.speed_limit_m_s = config_.search_speed_m_s;
             if (reached(in.position, pass_start_)) {
                 detector_.reset();  // the pass starts off the platform by construction
                 state_ = State::Pass;
@@ -112,23 +268,15 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         case State::Pass: {
             out.setpoint = pass_end_;
             out.speed_limit_m_s = pass_speed_;
-            const float along = detector_.edge_position()(pass_axis_);
+            const Eigen::Vector2f at = detector_.edge_position();
             if (edge == PlatformDetector::Edge::Rising) {
                 pass_rise_seen_ = true;
-                pass_rise_ = along;
+                pass_rise_ = edge_coordinate(true, pass_speed_);
+                pass_rise_raw_ = at(pass_axis_);
+                pass_cross_ = at(1 - pass_axis_);
             } else if (edge == PlatformDetector::Edge::Falling && pass_rise_seen_) {
-                const float mid = 0.5f * (pass_rise_ + along);
-                ++passes_;
-                Eigen::Vector2f through = pass_number_ == 0 ? first_hit_ : centre_;
-                through(pass_axis_) = mid;
-                centre_ = through;
-                if (++pass_number_ >= 3) {
-                    hold_ = Eigen::Vector3f(centre_.x(), centre_.y(), search_z());
-                    settling_ = false;
-                    state_ = State::Centre;
-                } else {
-                    begin_pass(pass_axis_ == 0 ? 1 : 0, centre_, config_.fine_speed_m_s);
-                }
+                on_chord(pass_rise_, edge_coordinate(false, pass_speed_), pass_rise_raw_, at(pass_axis_),
+                         0.5f * (pass_cross_ + at(1 - pass_axis_)));
                 break;
             }
             if (reached(in.position, pass_end_)) {
@@ -138,28 +286,45 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             break;
         }
 
-        case State::Centre:
+        case State::Centre: {
             out.setpoint = hold_;
-            out.speed_limit_m_s = config_.fine_speed_m_s;
-            if (!reached(in.position, hold_)) {
-                settling_ = false;
-                break;
-            }
-            if (!settling_) {
-                settling_ = true;
-                settle_start_us_ = in.now_us;
-            }
-            if (in.now_us - settle_start_us_ >= static_cast<uint64_t>(config_.settle_time_s * 1e6f)) {
-                if (detector_.on_platform()) {
-                    state_ = State::Land;
-                } else {
-                    // The estimate is off the pad (a disturbed pass): measure again from here.
-                    pass_number_ = 0;
-                    first_hit_ = centre_;
-                    begin_pass(0, centre_, config_.coarse_speed_m_s);
-                }
+            out.speed_limit_m_s = config_.search_speed_m_s;
+            if (settle_start_us_ == 0) settle_start_us_ = in.now_us;
+            // Land mode holds where it starts: wait until the vehicle is still over the estimate
+            // (a looser radius after a while, so a gusty hover does not hold it up for ever).
+            const bool patient = in.now_us - settle_start_us_ > 4000000u;
+            const float radius = patient ? 2.5f * config_.hover_radius_m : config_.hover_radius_m;
+            const bool over = (here - hold_.head<2>()).norm() <= radius && in.velocity.norm() < 0.1f &&
+                              std::fabs(in.position.z() - hold_.z()) < 0.2f;
+            if (!over) break;
+            if (detector_.on_platform()) {
+                flare_z_ = in.position.z() + top_distance_ - config_.flare_height_m;
+                state_ = State::Descend;
+            } else {
+                // The estimate is off the pad (a disturbed pass): measure again from here.
+                const float r = config_.sonar.footprint_radius(top_distance_);
+                const float reach = 0.5f * config_.pad_size_m + r;
+                estimator_.reset(hold_.head<2>(), reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                passes_ = 0;
+                begin_pass(0, 1.f, hold_.head<2>(), 2.f * reach + 0.5f + config_.search_speed_m_s / config_.position_gain,
+                           config_.fine_speed_m_s);
+                pass_first_ = true;
             }
             break;
+        }
+
+        case State::Descend: {
+            // Down over the estimate in position control to just above the top, then the Land
+            // mode: it holds where it starts, so it must start over the centre.
+            if (in.sonar_updated && detector_.on_platform() && in.sonar_valid &&
+                config_.sonar.usable(in.sonar_distance_m)) {
+                flare_z_ = 0.8f * flare_z_ + 0.2f * (in.position.z() + in.sonar_distance_m - config_.flare_height_m);
+            }
+            out.setpoint = Eigen::Vector3f(hold_.x(), hold_.y(), flare_z_);
+            out.speed_limit_m_s = config_.descend_speed_m_s;
+            if (std::fabs(in.position.z() - flare_z_) < 0.08f) state_ = State::Land;
+            break;
+        }
 
         case State::Land:
             out.setpoint = Eigen::Vector3f(hold_.x(), hold_.y(), in.position.z());

@@ -3,20 +3,21 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/modules/sonar_landing/edge_estimator.hpp"
 #include "firmware/modules/sonar_landing/platform_detector.hpp"
 #include "firmware/modules/sonar_landing/search_pattern.hpp"
 
 namespace sonar_landing {
 
 // The sonar-only search and landing (course chapter 2) as a state machine over plain inputs:
-//   Climb -> Search (pattern) --rising edge--> pass along north (coarse) -> pass along east through
-//   the first chord's midpoint (fine) -> pass along north through the new centre (fine) -> Centre
-//   (hover over the estimate, platform confirmed under the vehicle) -> Land (asks the control
-//   module to land) -> Done once the land detector says landed.
-// Each pass crosses the whole platform; the midpoint of its rising and falling edges is the centre
-// along the pass, whatever the track's offset, because the detection region (pad grown by the
-// footprint) is symmetric about both of the pad's axes. A pass that sees no platform sends the
-// search back to the pattern.
+//   Climb -> Transit (cruise speed to the pattern's first point) -> Search (pattern) --rising
+//   edge--> Pass (the chord under way, then passes planned one at a time) -> Centre (over the
+//   estimate, platform confirmed under the vehicle) -> Descend (down to just above the top seen
+//   by the sonar) -> Land (asks the control module to land) -> Done once landed.
+// Every edge crossed feeds the EdgeEstimator; after each chord the next pass is the one that
+// shrinks the centre's uncertainty most, and the descent starts once that uncertainty is below
+// centre_sigma_m. The first chord, found by the search, may cross a corner of the pad: only its
+// midpoint is fused. A pass that sees no complete chord sends the search back to the pattern.
 class SonarLandingController {
 public:
     struct Config {
@@ -28,16 +29,25 @@ public:
         float pad_size_m = 2.f;
         float platform_max_height_m = 1.3f;
         float overlap = 0.8f;
+        float cruise_speed_m_s = 8.f;   // to the search region
         float search_speed_m_s = 2.f;
-        float coarse_speed_m_s = 1.f;
-        float fine_speed_m_s = 0.4f;
+        float fine_speed_m_s = 1.f;     // the planned passes
         float accept_radius_m = 0.25f;
-        float settle_time_s = 2.f;
+        float centre_sigma_m = 0.03f;   // descend once the centre is known this well (each axis)
+        float edge_sigma_m = 0.03f;     // one edge crossing: navigation error, cone's raggedness
+        float position_gain = 0.8f;     // the position controller's (it slows this far before a goal)
+        uint8_t max_passes = 8;
+        float hover_radius_m = 0.04f;   // over the centre within this, and slower than 0.1 m/s
+        float flare_height_m = 0.4f;    // above the top, where the Land mode takes over
+        float descend_speed_m_s = 1.f;
     };
     struct Inputs {
         uint64_t now_us = 0;
         Eigen::Vector3f position = Eigen::Vector3f::Zero();  // NED
+        Eigen::Vector3f velocity = Eigen::Vector3f::Zero();  // NED
+        Eigen::Vector3f body_down = Eigen::Vector3f::UnitZ();  // the body's z axis (the sonar's) in NED
         float sonar_distance_m = 0.f;
+        float sonar_age_s = 0.f;       // now minus the reading's timestamp
         bool sonar_valid = false;
         bool sonar_updated = false;
         bool landed = false;
@@ -49,7 +59,7 @@ public:
         bool request_land = false;
         bool request_disarm = false;
     };
-    enum class State : uint8_t { Idle, Climb, Search, PassStart, Pass, Centre, Land, Done, Failed };
+    enum class State : uint8_t { Idle, Climb, Transit, Search, PassStart, Pass, Centre, Descend, Land, Done, Failed };
 
     static constexpr size_t kMaxPatternPoints = 64;
 
@@ -60,42 +70,62 @@ public:
 
     State state() const { return state_; }
     static const char* state_name(State s);
-    const Eigen::Vector2f& centre_estimate() const { return centre_; }
+    Eigen::Vector2f centre_estimate() const { return estimator_.centre(); }
+    float centre_sigma() const { return estimator_.centre_sigma(); }
+    const EdgeEstimator& estimator() const { return estimator_; }
     size_t pattern_size() const { return pattern_count_; }
     const Eigen::Vector2f& pattern_point(size_t i) const { return pattern_[i]; }
     float spacing() const { return spacing_; }
     uint32_t passes_flown() const { return passes_; }
     const PlatformDetector& detector() const { return detector_; }
+    // The pass the planner chose last (axis 0 north, 1 east; direction +-1 along it).
+    int planned_axis() const { return pass_axis_; }
+    float planned_direction() const { return pass_dir_; }
+
+    // The next pass's axis (pass_planner.hpp), or -1: known well enough to descend.
+    int plan_next_axis() const;
 
 private:
-    // A straight pass over the platform: pass_axis_ 0 is north, 1 is east.
-    void begin_pass(int axis, const Eigen::Vector2f& through, float speed);
+    void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
+    void plan_or_descend();
+    // The edge line the detector's latest edge crossed, along the pass's axis.
+    float edge_coordinate(bool rising, float speed) const;
+    // A chord: its two edge lines, the raw positions of its edges and its mean cross position.
+    void on_chord(float near_edge, float far_edge, float raw_rise, float raw_fall, float cross);
     bool reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const;
     float search_z() const { return -config_.search_height_m; }
+    float edge_sigma(float speed) const;
+    float pass_half_length(int axis, float speed) const;
 
     Config config_;
     PlatformDetector detector_;
+    EdgeEstimator estimator_;
     State state_ = State::Idle;
     Eigen::Vector2f pattern_[kMaxPatternPoints];
     size_t pattern_count_ = 0;
     size_t pattern_index_ = 0;
     float spacing_ = 1.f;
-    float pass_half_length_ = 3.f;
 
     int pass_axis_ = 0;
-    int pass_number_ = 0;  // 0: coarse north, 1: fine east, 2: fine north
+    float pass_dir_ = 1.f;
+    float last_dir_[2] = {-1.f, -1.f};
     float pass_speed_ = 1.f;
+    bool pass_first_ = false;       // the search's own chord: midpoint only
     Eigen::Vector3f pass_start_ = Eigen::Vector3f::Zero();
     Eigen::Vector3f pass_end_ = Eigen::Vector3f::Zero();
     bool pass_rise_seen_ = false;
     float pass_rise_ = 0.f;
+    float pass_rise_raw_ = 0.f;
+    float pass_cross_ = 0.f;
+    float top_distance_ = 0.f;      // the sonar's latest reading of the top
+    float top_step_ = 0.f;          // ... and the step it made (the platform's height)
     uint32_t passes_ = 0;
 
-    Eigen::Vector2f first_hit_ = Eigen::Vector2f::Zero();
-    Eigen::Vector2f centre_ = Eigen::Vector2f::Zero();
     Eigen::Vector3f hold_ = Eigen::Vector3f::Zero();
+    float flare_z_ = 0.f;
     uint64_t settle_start_us_ = 0;
-    bool settling_ = false;
+    uint64_t last_sonar_us_ = 0;
+    float sonar_period_s_ = 0.05f;
     uint8_t search_misses_ = 0;
 };
 

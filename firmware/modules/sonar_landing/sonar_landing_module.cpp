@@ -16,15 +16,18 @@ const core::ParamDef kParams[] = {
     {"SL_ON_STEP", core::ParamType::Float, 0.5f, 0.05f, 3.f, "m", "distance step that means platform"},
     {"SL_OFF_STEP", core::ParamType::Float, 0.3f, 0.f, 3.f, "m", "step below which it is ground again"},
     {"SL_SPEED", core::ParamType::Float, 2.f, 0.2f, 8.f, "m/s", "search pattern speed"},
-    {"SL_FINE_SPEED", core::ParamType::Float, 0.4f, 0.05f, 3.f, "m/s", "speed of the fine centring passes"},
+    {"SL_FINE_SPEED", core::ParamType::Float, 0.8f, 0.05f, 3.f, "m/s", "speed of the planned centring passes"},
     {"SL_CONE_RAD", core::ParamType::Float, 1.34f, 0.01f, 5.f, "m", "sonar cone radius at its maximum range"},
     {"SL_RANGE_MIN", core::ParamType::Float, 0.02f, 0.f, 2.f, "m", "sonar minimum usable range"},
     {"SL_RANGE_MAX", core::ParamType::Float, 5.f, 0.5f, 20.f, "m", "sonar maximum usable range"},
+    {"SL_CRUISE_SPD", core::ParamType::Float, 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"},
+    {"SL_CTR_SIGMA", core::ParamType::Float, 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"},
+    {"SL_EDGE_SIGMA", core::ParamType::Float, 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"},
 };
 }  // namespace
 
 SonarLandingModule::SonarLandingModule(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
-    : mission_(t.mission), sonar_(t.sonar), position_(t.position), land_(t.land_detected), status_(t.status),
+    : mission_(t.mission), sonar_(t.sonar), position_(t.position), attitude_(t.attitude), land_(t.land_detected), status_(t.status),
       setpoint_(t.setpoint), command_(t.command), report_(t.report), registry_(params), clock_(clock) {}
 
 bool SonarLandingModule::init() { return table_.add(registry_, kParams, handles_); }
@@ -44,6 +47,12 @@ SonarLandingController::Config SonarLandingModule::read_config() const {
     c.sonar.cone_radius_at_max_m = table_.f(handles_[11]);
     c.sonar.min_range_m = table_.f(handles_[12]);
     c.sonar.max_range_m = table_.f(handles_[13]);
+    c.cruise_speed_m_s = table_.f(handles_[14]);
+    c.centre_sigma_m = table_.f(handles_[15]);
+    c.edge_sigma_m = table_.f(handles_[16]);
+    // The passes are sized by how far before a goal the position controller starts to slow.
+    const core::ParamHandle gain = registry_.find("POS_GAIN");
+    if (gain.valid()) c.position_gain = registry_.get_float(gain);
     return c;
 }
 
@@ -76,8 +85,16 @@ void SonarLandingModule::update() {
     SonarLandingController::Inputs in;
     in.now_us = now;
     in.position = here;
+    in.velocity = Eigen::Vector3f(lp.velocity_m_s[0], lp.velocity_m_s[1], lp.velocity_m_s[2]);
+    if (attitude_.published()) {
+        // The body's z axis in NED: the third column of R(q), body FRD to NED.
+        const float* q = attitude_.peek().q;  // w, x, y, z
+        in.body_down = Eigen::Vector3f(2.f * (q[1] * q[3] + q[0] * q[2]), 2.f * (q[2] * q[3] - q[0] * q[1]),
+                                       1.f - 2.f * (q[1] * q[1] + q[2] * q[2]));
+    }
     msg::DistanceSensor ds;
     in.sonar_updated = sonar_.update(ds);
+    in.sonar_age_s = ds.timestamp_us <= now ? static_cast<float>(now - ds.timestamp_us) * 1e-6f : 0.f;
     in.sonar_distance_m = ds.current_distance_m;
     in.sonar_valid = ds.valid;
     in.landed = land_.published() && land_.peek().landed;
@@ -111,9 +128,9 @@ void SonarLandingModule::update() {
     r.phase_seq = active_seq_;
     r.state = static_cast<uint8_t>(controller_.state());
     r.state_name = SonarLandingController::state_name(controller_.state());
-    r.progress[0] = controller_.centre_estimate().x();
-    r.progress[1] = controller_.centre_estimate().y();
-    r.progress[2] = static_cast<float>(controller_.passes_flown());
+    r.progress[kProgressNorth] = controller_.centre_estimate().x();
+    r.progress[kProgressEast] = controller_.centre_estimate().y();
+    r.progress[kProgressSigma] = controller_.centre_sigma();
     r.done = controller_.state() == SonarLandingController::State::Done;
     r.failed = controller_.state() == SonarLandingController::State::Failed;
     report_.publish(r);

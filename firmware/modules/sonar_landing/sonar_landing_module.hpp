@@ -9,6 +9,7 @@
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/phase_report.hpp"
 #include "firmware/msg/position_setpoint.hpp"
+#include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_command.hpp"
 #include "firmware/msg/vehicle_land_detected.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
@@ -24,11 +25,17 @@ namespace sonar_landing {
 class SonarLandingModule {
 public:
     static constexpr uint16_t kRateHz = 20;
+    // sonar_landing_status.progress: the centre's estimate (NED) and its standard deviation (m,
+    // the larger axis); at the descend state, what the descent was decided on.
+    static constexpr int kProgressNorth = 0;
+    static constexpr int kProgressEast = 1;
+    static constexpr int kProgressSigma = 2;
 
     struct Topics {
         const core::Topic<msg::MissionStatus>& mission;
         const core::Topic<msg::DistanceSensor>& sonar;
         const core::Topic<msg::VehicleLocalPosition>& position;
+        const core::Topic<msg::VehicleAttitude>& attitude;
         const core::Topic<msg::VehicleLandDetected>& land_detected;
         const core::Topic<msg::VehicleStatus>& status;
         core::Topic<msg::PositionSetpoint>& setpoint;
@@ -48,6 +55,7 @@ private:
     core::Subscription<msg::MissionStatus> mission_;
     core::Subscription<msg::DistanceSensor> sonar_;
     core::Subscription<msg::VehicleLocalPosition> position_;
+    core::Subscription<msg::VehicleAttitude> attitude_;
     core::Subscription<msg::VehicleLandDetected> land_;
     core::Subscription<msg::VehicleStatus> status_;
     core::Topic<msg::PositionSetpoint>& setpoint_;
@@ -56,7 +64,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[14];
+    core::ParamHandle handles_[17];
     SonarLandingController controller_;
     uint32_t active_seq_ = 0;
     bool active_ = false;

@@ -1,1 +1,1 @@
-dc_add_test(test_sonar_landing SOURCES sonar_landing_test.cpp LIBS dc_sonar_landing_algo)
+dc_add_test(test_sonar_landing SOURCES sonar_landing_test.cpp edge_estimator_test.cpp LIBS dc_sonar_landing_algo)

@@ -12,7 +12,7 @@ using namespace sonar_landing;
 namespace {
 
 // A synthetic downward sonar over flat ground with one box platform: the cone is cast as rays
-// (a centre ray and rings inside the cone), each hitting the pad top or the ground; the reading
+// (a centre ray and rings inside the cone), each hitting the box (top or side) or the ground; the reading
 // is the nearest hit projected on the cone's axis, with Gaussian noise, dead zones and dropouts.
 struct SyntheticWorld {
     Eigen::Vector2f platform_centre;
@@ -31,6 +31,23 @@ struct SyntheticWorld {
         return d.x() <= pad_half && d.y() <= pad_half;
     }
 
+    // Depth at which a ray from p at height h, moving u horizontally per metre of depth, first
+    // enters the platform's box (its top or a side wall, as a real cone sees both); h if never.
+    float box_depth(const Eigen::Vector2f& p, const Eigen::Vector2f& u, float h) const {
+        float lo = h - platform_height, hi = h;
+        for (int k = 0; k < 2; ++k) {
+            const float near = platform_centre(k) - pad_half - p(k), far = platform_centre(k) + pad_half - p(k);
+            if (std::fabs(u(k)) < 1e-9f) {
+                if (near > 0.f || far < 0.f) return h;
+                continue;
+            }
+            const float t1 = near / u(k), t2 = far / u(k);
+            lo = std::fmax(lo, std::fmin(t1, t2));
+            hi = std::fmin(hi, std::fmax(t1, t2));
+        }
+        return lo <= hi && lo > 0.f ? lo : h;
+    }
+
     bool read(const Eigen::Vector3f& vehicle, float& distance) {
         const float h = -vehicle.z();
         const float half_angle = std::atan(sonar.cone_radius_at_max_m / sonar.max_range_m);
@@ -41,9 +58,7 @@ struct SyntheticWorld {
             for (int k = 0; k < rays; ++k) {
                 const float az = 6.2831853f * static_cast<float>(k) / static_cast<float>(rays);
                 const Eigen::Vector2f dir(std::cos(az), std::sin(az));
-                // The ray meets the pad top's plane at depth h - H.
-                const float depth = h - platform_height;
-                if (depth > 0.f && on_pad(vehicle.head<2>() + dir * (std::tan(a) * depth))) nearest = std::fmin(nearest, depth);
+                nearest = std::fmin(nearest, box_depth(vehicle.head<2>(), dir * std::tan(a), h));
             }
         }
         distance = nearest + noise(rng);
@@ -65,6 +80,7 @@ struct Flight {
 Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
     const float dt = 0.05f;
     Eigen::Vector3f p(0.f, 70.f, -8.f);
+    Eigen::Vector3f v = Eigen::Vector3f::Zero();
     slc.start(p);
     bool landed = false, armed = true;
     double touchdown_s = -1;
@@ -73,6 +89,7 @@ Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
         SonarLandingController::Inputs in;
         in.now_us = static_cast<uint64_t>(k) * 50000u;
         in.position = p;
+        in.velocity = v;
         in.sonar_updated = true;
         in.sonar_valid = world.read(p, in.sonar_distance_m);
         in.landed = landed;
@@ -82,6 +99,7 @@ Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
         if (f.out.request_disarm) armed = false;
         const float floor_z = world.on_pad(p.head<2>()) ? -world.platform_height : 0.f;
         if (f.out.request_land) {
+            v = Eigen::Vector3f(0.f, 0.f, 0.7f);
             p.z() = std::fmin(p.z() + 0.7f * dt, floor_z);
             if (p.z() >= floor_z && touchdown_s < 0) {
                 touchdown_s = k * dt;
@@ -90,7 +108,7 @@ Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
             if (touchdown_s >= 0 && k * dt - touchdown_s > 1.0) landed = true;
             continue;
         }
-        Eigen::Vector3f v = 1.5f * (f.out.setpoint - p);
+        v = 1.5f * (f.out.setpoint - p);
         const float limit = f.out.speed_limit_m_s > 0 ? f.out.speed_limit_m_s : 3.f;
         if (v.norm() > limit) v *= limit / v.norm();
         p += v * dt;
@@ -200,10 +218,13 @@ TEST(SonarLanding, FindsAndLandsOnPlatform3mAnd20mRegions) {
                 SCOPED_TRACE(testing::Message() << "region " << region << " pattern " << static_cast<int>(pattern)
                                                 << " trial " << trial << " centre " << centre.transpose());
                 ASSERT_EQ(f.final_state, SonarLandingController::State::Done);
-                EXPECT_LT((slc.centre_estimate() - centre).norm(), 0.2f);
-                EXPECT_LT((f.touchdown.head<2>() - centre).norm(), 0.25f);
+                // The estimate within its own 3 sigma (and a centimetre for the sonar's raggedness),
+                // and the touchdown on it.
+                EXPECT_LT((slc.centre_estimate() - centre).norm(), 3.f * slc.centre_sigma() + 0.01f);
+                EXPECT_LT((f.touchdown.head<2>() - centre).norm(), 0.1f);
                 EXPECT_NEAR(f.touchdown.z(), -world.platform_height, 1e-4f);
-                EXPECT_EQ(slc.passes_flown(), 3u);
+                EXPECT_GE(slc.passes_flown(), 2u);
+                EXPECT_LE(slc.passes_flown(), 8u);
             }
         }
     }

@@ -1,0 +1,59 @@
+#include "firmware/modules/sonar_landing/edge_estimator.hpp"
+
+#include <cmath>
+
+namespace sonar_landing {
+
+void EdgeEstimator::reset(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m,
+                          float half_side_sigma_m) {
+    x_ = Vec3(centre.x(), centre.y(), half_side_m);
+    P_.setZero();
+    P_(0, 0) = P_(1, 1) = centre_sigma_m * centre_sigma_m;
+    P_(2, 2) = half_side_sigma_m * half_side_sigma_m;
+    edges_ = 0;
+}
+
+void EdgeEstimator::update(Vec3& x, Mat3& P, const Vec3& h, float z, float r2) {
+    const Vec3 ph = P * h;
+    const float s = h.dot(ph) + r2;
+    const Vec3 k = ph / s;
+    x += k * (z - h.dot(x));
+    P -= k * ph.transpose();
+    P = 0.5f * (P + P.transpose()).eval();  // keeps it symmetric against float rounding
+}
+
+void EdgeEstimator::add_edge(int axis, float side, float coordinate_m, float sigma_m) {
+    Vec3 h = Vec3::Zero();
+    h(axis) = 1.f;
+    h(2) = side;
+    update(x_, P_, h, coordinate_m, sigma_m * sigma_m);
+    ++edges_;
+}
+
+void EdgeEstimator::add_midpoint(int axis, float coordinate_m, float sigma_m) {
+    Vec3 h = Vec3::Zero();
+    h(axis) = 1.f;
+    update(x_, P_, h, coordinate_m, sigma_m * sigma_m);
+    edges_ += 2;
+}
+
+float EdgeEstimator::half_side_sigma() const { return std::sqrt(P_(2, 2)); }
+
+float EdgeEstimator::centre_sigma(int axis) const { return std::sqrt(P_(axis, axis)); }
+
+float EdgeEstimator::centre_sigma() const { return std::sqrt(std::fmax(P_(0, 0), P_(1, 1))); }
+
+float EdgeEstimator::predicted_sigma_after_chord(int axis, float sigma_m) const {
+    // The covariance does not depend on the measured values: fuse two placeholder edges.
+    Vec3 x = x_;
+    Mat3 P = P_;
+    for (float side : {-1.f, 1.f}) {
+        Vec3 h = Vec3::Zero();
+        h(axis) = 1.f;
+        h(2) = side;
+        update(x, P, h, h.dot(x), sigma_m * sigma_m);
+    }
+    return std::sqrt(std::fmax(P(0, 0), P(1, 1)));
+}
+
+}  // namespace sonar_landing

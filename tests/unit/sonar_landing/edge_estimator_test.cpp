@@ -1,0 +1,134 @@
+#include "firmware/modules/sonar_landing/edge_estimator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+
+#include <cmath>
+#include <random>
+
+#include "firmware/modules/sonar_landing/pass_planner.hpp"
+
+using namespace sonar_landing;
+
+namespace {
+
+// A scene: a pad of known centre and half side; passes cross it along north or east, each edge
+// crossing seen with Gaussian noise. Returns the estimator after them.
+struct Scene {
+    Eigen::Vector2f centre;
+    float half = 1.f;
+};
+
+void cross(EdgeEstimator& e, const Scene& s, int axis, float sigma, std::mt19937& rng) {
+    std::normal_distribution<float> noise(0.f, sigma);
+    e.add_edge(axis, -1.f, s.centre(axis) - s.half + noise(rng), sigma);
+    e.add_edge(axis, 1.f, s.centre(axis) + s.half + noise(rng), sigma);
+}
+
+}  // namespace
+
+// Known edges, exact crossings: the centre and the side come out exactly.
+TEST(EdgeEstimator, ExactEdgesGiveCentreAndSide) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 100.f), 1.5f, 1.f, 0.2f);
+    e.add_edge(0, -1.f, 0.3f - 0.9f, 1e-3f);
+    e.add_edge(0, 1.f, 0.3f + 0.9f, 1e-3f);
+    e.add_edge(1, -1.f, 100.6f - 0.9f, 1e-3f);
+    e.add_edge(1, 1.f, 100.6f + 0.9f, 1e-3f);
+    EXPECT_NEAR(e.centre().x(), 0.3f, 2e-3f);
+    EXPECT_NEAR(e.centre().y(), 100.6f, 2e-3f);
+    EXPECT_NEAR(e.half_side(), 0.9f, 2e-3f);
+    EXPECT_LT(e.centre_sigma(), 2e-3f);
+    EXPECT_EQ(e.edges_fused(), 4u);
+}
+
+// Once the side is known, one edge alone places the centre along its axis.
+TEST(EdgeEstimator, OneEdgePlacesTheCentreOnceTheSideIsKnown) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 0.f), 2.f, 1.f, 0.005f);
+    e.add_edge(1, -1.f, 0.5f - 1.f, 0.01f);
+    EXPECT_NEAR(e.centre().y(), 0.5f, 0.02f);
+    EXPECT_LT(e.centre_sigma(1), 0.015f);
+    EXPECT_GT(e.centre_sigma(0), 1.9f);  // nothing learnt along north
+}
+
+// Monte Carlo of scenes with noisy steps: the centre's error against its reported covariance.
+// Mean NEES of the 2-dof centre over 2000 scenes in the 99 % band of chi2(4000)/2000, and the
+// error within 2.45 sigma (chi2 2 dof, 95 %) in 95 % of the scenes, within 1 percentage point.
+TEST(EdgeEstimator, CentreWithinItsReportedUncertaintyOverScenes) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> place(-10.f, 10.f), side(0.9f, 1.1f);
+    std::uniform_int_distribution<int> passes(1, 4);
+    const int scenes = 2000;
+    double nees_sum = 0;
+    int inside = 0;
+    for (int k = 0; k < scenes; ++k) {
+        Scene s{Eigen::Vector2f(place(rng), place(rng)), 0.f};
+        // The prior must hold the truth as it claims: draw the side from it.
+        std::normal_distribution<float> prior_side(1.f, 0.05f);
+        s.half = prior_side(rng);
+        EdgeEstimator e;
+        // A prior centre as wide as the region; the truth is one draw from it.
+        std::normal_distribution<float> prior(0.f, 3.f);
+        e.reset(s.centre + Eigen::Vector2f(prior(rng), prior(rng)), 3.f, 1.f, 0.05f);
+        const float sigma = 0.02f + 0.03f * static_cast<float>(k % 3);
+        const int north = passes(rng), east = passes(rng);
+        for (int i = 0; i < north; ++i) cross(e, s, 0, sigma, rng);
+        for (int i = 0; i < east; ++i) cross(e, s, 1, sigma, rng);
+        const Eigen::Vector2f err = e.centre() - s.centre;
+        const float nees = err.dot(e.centre_covariance().inverse() * err);
+        nees_sum += nees;
+        if (nees <= 5.991f) ++inside;
+    }
+    const double mean = nees_sum / scenes;
+    EXPECT_GT(mean, 1.88);  // chi2inv(0.005, 4000) / 2000
+    EXPECT_LT(mean, 2.12);  // chi2inv(0.995, 4000) / 2000
+    EXPECT_NEAR(static_cast<double>(inside) / scenes, 0.95, 0.012);
+}
+
+// A midpoint (a chord across a corner of the pad) informs the centre, never the side.
+TEST(EdgeEstimator, MidpointLeavesTheSideAlone) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 0.f), 1.f, 1.f, 0.1f);
+    e.add_midpoint(0, 0.4f, 0.01f);
+    EXPECT_NEAR(e.centre().x(), 0.4f, 0.01f);
+    EXPECT_FLOAT_EQ(e.half_side(), 1.f);
+    EXPECT_NEAR(e.half_side_sigma(), 0.1f, 1e-6f);
+}
+
+// The prediction the planner uses is what fusing the chord then gives.
+TEST(EdgeEstimator, PredictedSigmaMatchesTheUpdate) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 0.f), 1.f, 1.f, 0.1f);
+    e.add_midpoint(0, 0.1f, 0.02f);
+    const float predicted = e.predicted_sigma_after_chord(1, 0.03f);
+    e.add_edge(1, -1.f, -1.f, 0.03f);
+    e.add_edge(1, 1.f, 1.f, 0.03f);
+    EXPECT_NEAR(e.centre_sigma(), predicted, 1e-6f);
+}
+
+// After a chord along north the centre is known along north only: the planner asks for a pass
+// along east, and once that is flown it says descend.
+TEST(PassPlanner, SceneThatNeedsOneMorePass) {
+    std::mt19937 rng(5);
+    const Scene s{Eigen::Vector2f(1.2f, 99.4f), 1.f};
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 100.f), 2.f, 1.f, 0.1f);
+    cross(e, s, 0, 0.02f, rng);
+    EXPECT_EQ(plan_next_pass(e, 0.02f, 0.03f), 1);
+    cross(e, s, 1, 0.02f, rng);
+    EXPECT_EQ(plan_next_pass(e, 0.02f, 0.03f), -1);
+    EXPECT_LT((e.centre() - s.centre).norm(), 0.1f);
+    // A tighter goal needs more: the planner picks the worse axis each time, and gets there.
+    int extra = 0;
+    for (int axis = plan_next_pass(e, 0.02f, 0.008f); axis >= 0 && extra < 20; axis = plan_next_pass(e, 0.02f, 0.008f)) {
+        const float before = e.centre_sigma(axis);
+        EXPECT_GE(before + 1e-6f, e.centre_sigma(1 - axis));
+        cross(e, s, axis, 0.02f, rng);
+        ++extra;
+    }
+    EXPECT_GT(extra, 0);
+    EXPECT_LT(extra, 20);
+    EXPECT_LE(e.centre_sigma(), 0.008f);
+}
