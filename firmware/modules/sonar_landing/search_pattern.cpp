@@ -1,5 +1,6 @@
 #include "firmware/modules/sonar_landing/search_pattern.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sonar_landing {
@@ -12,11 +13,12 @@ namespace {
 
 size_t lawn_mower(const SearchArea& area, float spacing, float margin, Eigen::Vector2f* out, size_t capacity) {
     const float half = 0.5f * area.size_m;
-    // Enough tracks that neighbours are at most one spacing apart, both borders included.
-    const int tracks = 1 + static_cast<int>(std::ceil(area.size_m / spacing));
+    // Enough tracks that every point of the area is within half a spacing of one: each track
+    // covers a strip of one spacing, centred in it (the first strip starts at the border).
+    const int tracks = std::max(1, static_cast<int>(std::ceil(area.size_m / spacing)));
     size_t n = 0;
     for (int k = 0; k < tracks; ++k) {
-        const float east = area.centre.y() - half + area.size_m * static_cast<float>(k) / static_cast<float>(tracks - 1);
+        const float east = area.centre.y() - half + area.size_m * (static_cast<float>(k) + 0.5f) / static_cast<float>(tracks);
         const float south_end = area.centre.x() - half - margin;
         const float north_end = area.centre.x() + half + margin;
         const bool northbound = (k % 2) == 0;

@@ -19,7 +19,7 @@ struct SearchArea {
 float track_spacing(float footprint_radius_m, float pad_size_m, float overlap);
 
 // Corner points of the pattern (horizontal NED), in flying order. LawnMower: tracks along north,
-// stepped east, alternating direction, each overshooting the area by margin so both edges of a
+// each in the middle of a strip at most one spacing wide, stepped east, alternating direction, each overshooting the area by margin so both edges of a
 // platform at the border are crossed. Spiral: a square spiral out from the centre with legs growing
 // by one spacing every two turns, until it covers the area plus margin. Returns the count (at most
 // capacity; a pattern that would not fit is cut, which the caller sees as count == capacity).

@@ -220,7 +220,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 // The leg is the first pass only if the vehicle flies straight along it.
                 const Eigen::Vector2f v = in.velocity.head<2>();
                 const bool aligned = std::fabs(leg(1 - axis)) <= 0.01f * leg.norm() && leg.norm() > 0.f &&
-                                     std::fabs(v(1 - axis)) <= 0.1f * std::fabs(v(axis));
+                                     std::fabs(v(1 - axis)) <= 0.5f * std::fabs(v(axis));
                 const float dir = leg(axis) >= 0.f ? 1.f : -1.f;
                 Eigen::Vector2f guess = hit;
                 if (aligned) guess(axis) += dir * reach;
@@ -259,7 +259,8 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         case State::PassStart:
             out.setpoint = pass_start_;
             out.speed_limit_m_s = config_.search_speed_m_s;
-            if (reached(in.position, pass_start_)) {
+            // No need to stop there: the run-up to the near edge straightens the path.
+            if ((in.position - pass_start_).norm() <= 2.f * config_.accept_radius_m) {
                 detector_.reset();  // the pass starts off the platform by construction
                 state_ = State::Pass;
             }
@@ -289,16 +290,13 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         case State::Centre: {
             out.setpoint = hold_;
             out.speed_limit_m_s = config_.search_speed_m_s;
-            if (settle_start_us_ == 0) settle_start_us_ = in.now_us;
-            // Land mode holds where it starts: wait until the vehicle is still over the estimate
-            // (a looser radius after a while, so a gusty hover does not hold it up for ever).
-            const bool patient = in.now_us - settle_start_us_ > 4000000u;
-            const float radius = patient ? 2.5f * config_.hover_radius_m : config_.hover_radius_m;
-            const bool over = (here - hold_.head<2>()).norm() <= radius && in.velocity.norm() < 0.1f &&
-                              std::fabs(in.position.z() - hold_.z()) < 0.2f;
-            if (!over) break;
+            // Near the estimate and the platform under the sonar: descend, and finish converging
+            // on the way down.
+            const bool near = (here - hold_.head<2>()).norm() <= 0.3f && std::fabs(in.position.z() - hold_.z()) < 0.3f;
+            if (!near) break;
             if (detector_.on_platform()) {
                 flare_z_ = in.position.z() + top_distance_ - config_.flare_height_m;
+                settle_start_us_ = in.now_us;
                 state_ = State::Descend;
             } else {
                 // The estimate is off the pad (a disturbed pass): measure again from here.
@@ -314,15 +312,21 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         }
 
         case State::Descend: {
-            // Down over the estimate in position control to just above the top, then the Land
-            // mode: it holds where it starts, so it must start over the centre.
+            // Down over the estimate in position control to flare height above the top, then the
+            // Land mode. It holds where it starts, so it starts only over the centre, still: until
+            // then the descent waits at the flare height (a looser radius after a while, so a
+            // gusty hover does not hold it up for ever). Converged, the setpoint goes a metre below
+            // the flare point, so the vehicle passes it at speed instead of creeping up to it.
             if (in.sonar_updated && detector_.on_platform() && in.sonar_valid &&
-                config_.sonar.usable(in.sonar_distance_m)) {
+                config_.sonar.usable(in.sonar_distance_m) && detector_.last_step_m() > config_.detector.on_step_m) {
                 flare_z_ = 0.8f * flare_z_ + 0.2f * (in.position.z() + in.sonar_distance_m - config_.flare_height_m);
             }
-            out.setpoint = Eigen::Vector3f(hold_.x(), hold_.y(), flare_z_);
+            const bool patient = in.now_us - settle_start_us_ > 6000000u;
+            const float radius = patient ? 2.5f * config_.hover_radius_m : config_.hover_radius_m;
+            const bool over = (here - hold_.head<2>()).norm() <= radius && in.velocity.head<2>().norm() < 0.1f;
+            out.setpoint = Eigen::Vector3f(hold_.x(), hold_.y(), over ? flare_z_ + 1.f : flare_z_);
             out.speed_limit_m_s = config_.descend_speed_m_s;
-            if (std::fabs(in.position.z() - flare_z_) < 0.08f) state_ = State::Land;
+            if (over && in.position.z() >= flare_z_ - 0.05f) state_ = State::Land;
             break;
         }
 

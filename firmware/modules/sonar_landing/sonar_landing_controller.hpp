@@ -30,8 +30,8 @@ public:
         float platform_max_height_m = 1.3f;
         float overlap = 0.8f;
         float cruise_speed_m_s = 8.f;   // to the search region
-        float search_speed_m_s = 2.f;
-        float fine_speed_m_s = 1.f;     // the planned passes
+        float search_speed_m_s = 3.f;
+        float fine_speed_m_s = 1.5f;    // the planned passes
         float accept_radius_m = 0.25f;
         float centre_sigma_m = 0.03f;   // descend once the centre is known this well (each axis)
         float edge_sigma_m = 0.03f;     // one edge crossing: navigation error, cone's raggedness
@@ -39,7 +39,7 @@ public:
         uint8_t max_passes = 8;
         float hover_radius_m = 0.04f;   // over the centre within this, and slower than 0.1 m/s
         float flare_height_m = 0.4f;    // above the top, where the Land mode takes over
-        float descend_speed_m_s = 1.f;
+        float descend_speed_m_s = 1.5f;
     };
     struct Inputs {
         uint64_t now_us = 0;

@@ -168,7 +168,8 @@ TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
     const size_t n = make_pattern(PatternType::LawnMower, area, spacing, 1.5f, pts, 64);
     ASSERT_GE(n, 4u);
     ASSERT_EQ(n % 2, 0u);
-    // Tracks run north-south past both borders, neighbours at most one spacing apart, borders on tracks.
+    // Tracks run north-south past both borders, neighbours at most one spacing apart, borders
+    // within half a spacing of the outer tracks.
     for (size_t i = 0; i + 1 < n; i += 2) {
         EXPECT_FLOAT_EQ(pts[i].y(), pts[i + 1].y());
         EXPECT_NEAR(std::fabs(pts[i].x() - pts[i + 1].x()), 20.f + 3.f, 1e-4f);
@@ -176,8 +177,16 @@ TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
             EXPECT_LE(std::fabs(pts[i + 2].y() - pts[i].y()), spacing + 1e-4f);
         }
     }
-    EXPECT_NEAR(pts[0].y(), 90.f, 1e-4f);
-    EXPECT_NEAR(pts[n - 1].y(), 110.f, 1e-4f);
+    EXPECT_LE(pts[0].y() - 90.f, 0.5f * spacing + 1e-4f);
+    EXPECT_GT(pts[0].y(), 90.f);
+    EXPECT_LE(110.f - pts[n - 1].y(), 0.5f * spacing + 1e-4f);
+    EXPECT_LT(pts[n - 1].y(), 110.f);
+    // The course's 3 m region under a 2.7 m swath: two tracks, a quarter of the region in from each border.
+    SearchArea small{Eigen::Vector2f(0.f, 100.f), 3.f};
+    const size_t m = make_pattern(PatternType::LawnMower, small, 2.7f, 1.5f, pts, 64);
+    ASSERT_EQ(m, 4u);
+    EXPECT_NEAR(pts[0].y(), 99.25f, 1e-4f);
+    EXPECT_NEAR(pts[2].y(), 100.75f, 1e-4f);
 }
 
 TEST(SearchPattern, SpiralGrowsFromCentreAndCoversArea) {
