@@ -119,7 +119,10 @@ SimParamResult set_sim_param(SimConfig& config, const char* name, double value) 
     if (def == nullptr) return SimParamResult::UnknownName;
     if (std::isnan(value)) return SimParamResult::NotANumber;
     if (def->integer && value != std::floor(value)) return SimParamResult::NotAnInteger;
-    if (value < def->min_value || value > def->max_value) return SimParamResult::OutOfRange;
+    // The limits are floats: compared as a double, a limit typed as written (0.05) fell outside
+    // its own float (0.0500000007).
+    const float as_float = static_cast<float>(value);
+    if (as_float < def->min_value || as_float > def->max_value) return SimParamResult::OutOfRange;
     def->set(config, value);
     return SimParamResult::Ok;
 }

@@ -26,16 +26,34 @@ function(dc_sitl_mission_test name)
 endfunction()
 dc_sitl_mission_test(hover --mission hover)  # holds within 0.2 m once settled
 dc_sitl_mission_test(waypoints --mission waypoints)
-# Sonar landing: random platforms on eight seeds, the lowest and the highest platform with
-# centres at opposite corners of the 3 m region, a 20 m region, and the spiral pattern.
-dc_sitl_mission_test(sonar_landing_seeds --mission sonar_landing --seed 1 --batch 8)
-dc_sitl_mission_test(sonar_landing_low_corner --mission sonar_landing --set SIM_PLAT_AREA=0
+# Sonar landing (platform_landing.sh: on the platform, within a touchdown bound of its centre and
+# a time bound from arrival over the region, the centre's estimate and sigma at descent reported):
+# random platforms on eight seeds, the lowest and the highest course platform (0.8, 1.3 m) and the
+# lowest and highest supported (0.3, 4 m, with SL_PLAT_HMIN/HMAX saying so) with centres at
+# opposite corners of the 3 m and the 20 m region, the spiral pattern, and a 5 m/s wind.
+function(dc_sitl_platform_test name max_touchdown max_seconds)
+  add_test(NAME sitl.platform.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/platform_landing.sh ${max_touchdown} ${max_seconds} ${SITL}
+                   --mission sonar_landing ${ARGN})
+  set_tests_properties(sitl.platform.${name} PROPERTIES LABELS sim TIMEOUT 600)
+endfunction()
+set(DC_TALL --set SL_PLAT_HMIN=0.3 --set SL_PLAT_HMAX=4)
+dc_sitl_platform_test(seeds 0.12 35 --seed 1 --batch 8)
+dc_sitl_platform_test(low_corner 0.12 35 --set SIM_PLAT_AREA=0
   --set SIM_PLAT_X=1.5 --set SIM_PLAT_Y=101.5 --set SIM_PLAT_HMIN=0.8 --set SIM_PLAT_HMAX=0.8)
-dc_sitl_mission_test(sonar_landing_high_corner --mission sonar_landing --set SIM_PLAT_AREA=0
+dc_sitl_platform_test(high_corner 0.12 35 --set SIM_PLAT_AREA=0
   --set SIM_PLAT_X=-1.5 --set SIM_PLAT_Y=98.5 --set SIM_PLAT_HMIN=1.3 --set SIM_PLAT_HMAX=1.3)
-dc_sitl_mission_test(sonar_landing_20m_region --mission sonar_landing --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20
-  --seed 1 --batch 3)
-dc_sitl_mission_test(sonar_landing_spiral --mission sonar_landing --set SL_PATTERN=1 --seed 1 --batch 3)
+dc_sitl_platform_test(lowest_corner 0.12 45 ${DC_TALL} --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=-1.5 --set SIM_PLAT_Y=101.5 --set SIM_PLAT_HMIN=0.3 --set SIM_PLAT_HMAX=0.3)
+dc_sitl_platform_test(highest_corner 0.12 45 ${DC_TALL} --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=1.5 --set SIM_PLAT_Y=98.5 --set SIM_PLAT_HMIN=4 --set SIM_PLAT_HMAX=4)
+dc_sitl_platform_test(20m_region 0.12 120 --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20 --seed 1 --batch 3)
+dc_sitl_platform_test(20m_lowest_corner 0.12 130 ${DC_TALL} --set SL_AREA_SIZE=20 --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=10 --set SIM_PLAT_Y=110 --set SIM_PLAT_HMIN=0.3 --set SIM_PLAT_HMAX=0.3)
+dc_sitl_platform_test(20m_highest_corner 0.12 130 ${DC_TALL} --set SL_AREA_SIZE=20 --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=-10 --set SIM_PLAT_Y=90 --set SIM_PLAT_HMIN=4 --set SIM_PLAT_HMAX=4)
+dc_sitl_platform_test(spiral 0.12 60 --set SL_PATTERN=1 --seed 1 --batch 3)
+dc_sitl_platform_test(wind_5 0.12 35 --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=270 --seed 1 --batch 3)
 
 add_test(NAME sitl.same_seed_same_log COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/same_seed.sh ${SITL} --mission waypoints)
 set_tests_properties(sitl.same_seed_same_log PROPERTIES LABELS sim TIMEOUT 600)

@@ -17,7 +17,21 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
         ++ignored_;
         return Edge::None;  // no evidence: keep the state and the run in progress
     }
-    last_step_ = height_above_ground_m - distance_m;
+    const float raw = height_above_ground_m - distance_m;
+    last_step_ = raw - ground_ref_;
+    if (!ground_known_) {
+        // The first reading after a start is taken over the take-off point or a waypoint, not
+        // over a platform: it is the ground.
+        ground_ref_ = raw;
+        ground_known_ = true;
+        last_step_ = 0.f;
+    } else if (!on_) {
+        // Every reading off the platform pulls the reference (the ground's offset drifts with
+        // height, tilt and the height estimate by centimetres), each by at most ground_pull_m
+        // times the rate: the two readings a rising edge takes to confirm move it 2 cm at most.
+        const float pull = std::fmin(std::fmax(raw - ground_ref_, -config_.ground_pull_m), config_.ground_pull_m);
+        ground_ref_ += config_.ground_rate * pull;
+    }
     const bool against = on_ ? (last_step_ < config_.off_step_m) : (last_step_ > config_.on_step_m);
     if (!against) {
         run_ = 0;

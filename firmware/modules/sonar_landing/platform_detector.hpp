@@ -20,7 +20,9 @@ struct SonarGeometry {
 };
 
 // Detects the platform as a step in the sonar distance against the height above the ground:
-// step = height - distance. The platform is at least 0.8 m tall, so "on" needs a step above
+// step = height - distance - ground reference. The reference follows, slowly, what the ground
+// itself reads as a step while off the platform (the sonar's mount below the body, the height
+// estimate's drift), so a platform a few centimetres tall stands out. "On" needs a step above
 // on_step and "off" a step below off_step (hysteresis), each confirmed by a run of samples.
 // Readings in the dead zones, invalid, or while the ground itself would be out of range are no
 // evidence either way and leave the state as it is.
@@ -30,6 +32,8 @@ public:
         float on_step_m = 0.5f;
         float off_step_m = 0.3f;
         uint8_t confirm_samples = 2;
+        float ground_rate = 0.05f;  // per reading: the reference's time constant is 20 readings
+        float ground_pull_m = 0.2f; // the largest difference one reading pulls it by
     };
     enum class Edge : uint8_t { None, Rising, Falling };
 
@@ -37,7 +41,13 @@ public:
         config_ = config;
         sonar_ = sonar;
     }
+    // Off the platform; the ground reference is kept (reset_ground() clears it too).
     void reset();
+    void reset_ground() {
+        ground_ref_ = 0.f;
+        ground_known_ = false;
+    }
+    float ground_reference_m() const { return ground_ref_; }
 
     // position: where the vehicle was for this sample (horizontal, NED). On an edge, edge_position()
     // is where the first sample of the confirming run was taken, so the confirmation delay does
@@ -66,6 +76,8 @@ private:
     float edge_distance_ = 0.f;
     float edge_step_ = 0.f;
     float last_step_ = 0.f;
+    float ground_ref_ = 0.f;
+    bool ground_known_ = false;
     uint32_t ignored_ = 0;
 };
 

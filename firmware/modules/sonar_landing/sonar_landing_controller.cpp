@@ -29,7 +29,15 @@ const char* SonarLandingController::state_name(State s) {
 
 void SonarLandingController::configure(const Config& config) {
     config_ = config;
-    detector_.configure(config.detector, config.sonar);
+    // High enough to clear the tallest platform by 0.8 m, low enough that the ground stays in
+    // the sonar's range (with its margin and the mount's offset).
+    const float lowest = config_.platform_max_height_m + 0.8f;
+    const float highest = config_.sonar.max_range_m - config_.sonar.dead_zone_margin_m - 0.1f;
+    config_.search_height_m = std::fmin(std::fmax(config_.search_height_m, lowest), highest);
+    // The lowest platform must still clear the "on" threshold, with the hysteresis below it.
+    config_.detector.on_step_m = std::fmin(config_.detector.on_step_m, 0.625f * config_.platform_min_height_m);
+    config_.detector.off_step_m = std::fmin(config_.detector.off_step_m, 0.375f * config_.platform_min_height_m);
+    detector_.configure(config_.detector, config_.sonar);
 }
 
 void SonarLandingController::start(const Eigen::Vector3f& position) {
@@ -41,6 +49,7 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     pattern_count_ = make_pattern(config_.pattern, config_.area, spacing_, margin, pattern_, kMaxPatternPoints);
     pattern_index_ = 0;
     detector_.reset();
+    detector_.reset_ground();
     estimator_.reset(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
                      0.1f * config_.pad_size_m);
     passes_ = 0;
@@ -169,8 +178,22 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         const float depth = in.sonar_valid ? in.sonar_distance_m : -in.position.z();
         const Eigen::Vector2f lean = in.body_down.z() > 0.5f ? Eigen::Vector2f(in.body_down.head<2>() / in.body_down.z())
                                                              : Eigen::Vector2f::Zero();
-        const Eigen::Vector2f taken = here - in.velocity.head<2>() * std::fmax(in.sonar_age_s, 0.f) + lean * depth;
-        edge = detector_.update(in.sonar_distance_m, in.sonar_valid, -in.position.z(), taken);
+        const float age = std::fmax(in.sonar_age_s, 0.f);
+        const Eigen::Vector2f taken = here - in.velocity.head<2>() * age + lean * depth;
+        // Over flat ground a tilted cone reads its most vertical ray's echo projected on its
+        // axis: the height times cos(tilt) while the vertical is inside the cone, less beyond.
+        // That, not the height, is what a step is measured from; tilted more than in steady flight
+        // at search speed (braking, turning: the discrete rays then read several centimetres off
+        // the model) or climbing, the reading is no evidence either way.
+        const float tilt = std::acos(std::fmin(std::fmax(in.body_down.z(), -1.f), 1.f));
+        const float half_angle = std::atan(config_.sonar.cone_radius_at_max_m / config_.sonar.max_range_m);
+        const float seen = tilt <= half_angle ? std::cos(tilt) : std::cos(half_angle) / std::cos(tilt - half_angle);
+        const float ground = -(in.position.z() - in.velocity.z() * age) * seen;  // the height then
+        // Only a low platform needs that care: a tall one's step dwarfs those centimetres, and
+        // skipping the readings of a turn would move its edges to the turn's end.
+        const float max_tilt = config_.detector.on_step_m < 0.25f ? 0.1f : 0.5f;
+        const bool steady = tilt <= max_tilt && std::fabs(in.velocity.z()) < 0.5f;
+        edge = detector_.update(in.sonar_distance_m, in.sonar_valid && steady, ground, taken);
         // The top's distance sets the footprint; a reading that already sees the ground again
         // (the first of a falling edge's confirming run) is not one.
         if (detector_.on_platform() && in.sonar_valid && config_.sonar.usable(in.sonar_distance_m) &&
@@ -201,6 +224,9 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             // no midpoint on the centre line).
             if ((in.position - out.setpoint).norm() <= 1.f && in.velocity.norm() <= 0.5f * config_.search_speed_m_s) {
                 pattern_index_ = 0;
+                // What the cruise made of the steps is not trusted: the search starts off the
+                // platform (its first point is outside the region by the pad and a footprint).
+                detector_.reset();
                 state_ = State::Search;
             }
             break;

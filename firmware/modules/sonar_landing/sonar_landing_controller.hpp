@@ -27,7 +27,8 @@ public:
         PlatformDetector::Config detector;
         float search_height_m = 3.5f;   // above the ground (take-off level)
         float pad_size_m = 2.f;
-        float platform_max_height_m = 1.3f;
+        float platform_min_height_m = 0.8f;  // sets the step thresholds (at most 5/8 and 3/8 of it)
+        float platform_max_height_m = 1.3f;  // raises the search height if need be
         float overlap = 0.8f;
         float cruise_speed_m_s = 8.f;   // to the search region
         float search_speed_m_s = 3.f;

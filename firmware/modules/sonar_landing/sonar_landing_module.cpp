@@ -12,7 +12,7 @@ const core::ParamDef kParams[] = {
     {"SL_PATTERN", core::ParamType::Int32, 0.f, 0.f, 1.f, "", "search pattern: 0 lawn-mower, 1 spiral"},
     {"SL_HEIGHT", core::ParamType::Float, 3.5f, 1.5f, 4.8f, "m", "search height above the take-off level"},
     {"SL_PAD_SIZE", core::ParamType::Float, 2.f, 0.2f, 10.f, "m", "side of the platform's top"},
-    {"SL_PLAT_HMAX", core::ParamType::Float, 1.3f, 0.f, 3.f, "m", "tallest platform expected"},
+    {"SL_PLAT_HMAX", core::ParamType::Float, 1.3f, 0.f, 4.f, "m", "tallest platform expected (raises SL_HEIGHT)"},
     {"SL_ON_STEP", core::ParamType::Float, 0.5f, 0.05f, 3.f, "m", "distance step that means platform"},
     {"SL_OFF_STEP", core::ParamType::Float, 0.3f, 0.f, 3.f, "m", "step below which it is ground again"},
     {"SL_SPEED", core::ParamType::Float, 3.f, 0.2f, 8.f, "m/s", "search pattern speed"},
@@ -23,6 +23,7 @@ const core::ParamDef kParams[] = {
     {"SL_CRUISE_SPD", core::ParamType::Float, 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"},
     {"SL_CTR_SIGMA", core::ParamType::Float, 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"},
     {"SL_EDGE_SIGMA", core::ParamType::Float, 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"},
+    {"SL_PLAT_HMIN", core::ParamType::Float, 0.8f, 0.02f, 3.f, "m", "lowest platform expected (step thresholds)"},
 };
 }  // namespace
 
@@ -50,6 +51,7 @@ SonarLandingController::Config SonarLandingModule::read_config() const {
     c.cruise_speed_m_s = table_.f(handles_[14]);
     c.centre_sigma_m = table_.f(handles_[15]);
     c.edge_sigma_m = table_.f(handles_[16]);
+    c.platform_min_height_m = table_.f(handles_[17]);
     // The passes are sized by how far before a goal the position controller starts to slow.
     const core::ParamHandle gain = registry_.find("POS_GAIN");
     if (gain.valid()) c.position_gain = registry_.get_float(gain);

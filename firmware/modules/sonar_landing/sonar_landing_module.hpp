@@ -64,7 +64,7 @@ private:
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     modules::ParamTable table_;
-    core::ParamHandle handles_[17];
+    core::ParamHandle handles_[18];
     SonarLandingController controller_;
     uint32_t active_seq_ = 0;
     bool active_ = false;

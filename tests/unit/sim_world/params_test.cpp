@@ -64,3 +64,12 @@ TEST(SimParams, ValidateNamesTheOffendingPair) {
 }
 
 }  // namespace
+
+// A limit typed as the table lists it is inside the range (0.05 parsed as a double is below the
+// float 0.05f the table holds).
+TEST(SimParams, LimitsAsWrittenAreInRange) {
+    sim::SimConfig c;
+    EXPECT_EQ(sim::set_sim_param_from_text(c, "SIM_PLAT_HMIN", "0.05"), sim::SimParamResult::Ok);
+    EXPECT_EQ(sim::set_sim_param_from_text(c, "SIM_PLAT_HMAX", "4"), sim::SimParamResult::Ok);
+    EXPECT_EQ(sim::set_sim_param_from_text(c, "SIM_PLAT_HMIN", "0.049"), sim::SimParamResult::OutOfRange);
+}

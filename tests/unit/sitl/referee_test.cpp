@@ -93,6 +93,46 @@ TEST(Referee, PlatformTouchdownErrorIsHorizontalDistanceToCentre) {
     EXPECT_NEAR(r.platform_touchdown_error_m, 0.5, 1e-9);  // (0.3, 0.4) off
 }
 
+// Arrival is the first instant over the search region (SL_AREA_*), touchdown the first contact
+// with the platform; the estimate reported is the one of the first instant the firmware said it
+// descends, beside the truth of that instant.
+TEST(Referee, PlatformArrivalToTouchdownAndTheEstimateAtDescent) {
+    sitl::RefereeConfig c;
+    c.search_region_centre = Eigen::Vector2d(0, 100);
+    c.search_region_size_m = 3;
+    sitl::Referee ref(sitl::MissionKind::SonarLanding, c);
+    Flight f{ref};
+    const Eigen::Vector3d centre(0.5, 100.2, -1.1);
+    f.fly_to({0, 0, -5});
+    f.fly_to({0, 98.0, -5});   // 0.5 m short of the region's border (98.5): not there yet
+    f.fly_to({0, 98.55, -5});  // over it at the last step of this leg
+    const double arrival = f.t;
+    sitl::RefereeInput in;
+    in.t_s = f.t += 10.0;
+    in.position_ned = Eigen::Vector3d(0.5, 100.2, -5);
+    in.armed = true;
+    in.platform_centre_ned = centre;
+    in.sonar_descending = true;
+    in.sonar_centre_estimate = Eigen::Vector2d(0.53, 100.16);
+    in.sonar_centre_sigma_m = 0.02;
+    ref.observe(in);
+    in.t_s = f.t += 0.01;
+    in.sonar_centre_estimate = Eigen::Vector2d(9, 9);  // later reports do not count
+    ref.observe(in);
+    f.p = Eigen::Vector3d(0.5, 100.2, -1.1);
+    f.rest(2.0, true, centre);
+    sitl::RunResult r;
+    ref.fill(r, false);
+    ASSERT_TRUE(r.success) << r.failure_reason;
+    EXPECT_NEAR(r.platform_arrival_to_touchdown_s, (f.t - 2.0 + 0.01) - arrival, 0.011);
+    EXPECT_DOUBLE_EQ(r.platform_estimate_north_m, 0.53);
+    EXPECT_DOUBLE_EQ(r.platform_estimate_east_m, 100.16);
+    EXPECT_DOUBLE_EQ(r.platform_estimate_sigma_m, 0.02);
+    EXPECT_DOUBLE_EQ(r.platform_true_north_m, 0.5);
+    EXPECT_DOUBLE_EQ(r.platform_true_east_m, 100.2);
+    EXPECT_NEAR(r.platform_estimate_error_m, 0.05, 1e-9);
+}
+
 TEST(Referee, LandingOnTheGroundFailsTheSonarMission) {
     sitl::Referee ref(sitl::MissionKind::SonarLanding, {});
     Flight f{ref};
