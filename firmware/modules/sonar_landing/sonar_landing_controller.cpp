@@ -104,6 +104,14 @@ int SonarLandingController::plan_next_axis() const {
 
 void SonarLandingController::plan_or_descend() {
     const int axis = plan_next_axis();
+    if (axis < 0 && estimator_.centre_sigma() > 4.f * config_.centre_sigma_m) {
+        // Out of passes and still far from sure (chords that disagree, or steps that were not
+        // the platform): no descent on that; back to the pattern where it was.
+        detector_.reset();
+        passes_ = 0;
+        state_ = State::Search;
+        return;
+    }
     if (axis < 0) {
         const Eigen::Vector2f c = estimator_.centre();
         hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());

@@ -23,7 +23,7 @@ const core::ParamDef kParams[] = {
     {"SL_CRUISE_SPD", core::ParamType::Float, 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"},
     {"SL_CTR_SIGMA", core::ParamType::Float, 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"},
     {"SL_EDGE_SIGMA", core::ParamType::Float, 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"},
-    {"SL_PLAT_HMIN", core::ParamType::Float, 0.8f, 0.02f, 3.f, "m", "lowest platform expected (step thresholds)"},
+    {"SL_PLAT_HMIN", core::ParamType::Float, 0.8f, 0.3f, 3.f, "m", "lowest platform expected (step thresholds)"},
 };
 }  // namespace
 
