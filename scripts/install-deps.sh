@@ -10,7 +10,7 @@ packages=(
   gcc-arm-none-eabi binutils-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi
   qemu-system-arm
   can-utils tshark iproute2 kmod
-  python3 python3-can python3-matplotlib
+  python3 python3-can python3-serial python3-matplotlib
   valgrind
 )
 

@@ -12,6 +12,9 @@ case "${1:-}" in
   *) echo "usage: scripts/test.sh [--long]" >&2; exit 2 ;;
 esac
 scripts/install-deps.sh
+# Everything the suite needs is installed above: a test whose tool or board image is missing
+# fails here instead of skipping (tests/skip_or_fail.sh); CI=true has the same effect.
+export DC_REQUIRE_ALL=1
 
 jobs=${DC_JOBS:-2}
 boards=()

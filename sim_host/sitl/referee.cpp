@@ -174,6 +174,7 @@ void Referee::fill(RunResult& r, bool timed_out) const {
         r.phases.push_back(p);
     }
 
+    r.waypoint_times_s.assign(waypoint_times_.begin(), waypoint_times_.begin() + static_cast<std::ptrdiff_t>(next_waypoint_));
     r.platform_touchdown_error_m = platform_error_;
     r.truck_touchdown_offset_m = truck_offset_;
     r.tracking_rms_m = tracking_samples_ > 0 ? std::sqrt(tracking_sq_sum_ / static_cast<double>(tracking_samples_)) : NAN;

@@ -138,6 +138,9 @@ std::string format_json(const RunResult& r) {
                ",\"end_s\":" + number(p.end_s) + ",\"detail\":" + json_string(p.detail) + "}";
     }
     out += "]";
+    out += ",\"waypoint_times_s\":[";
+    for (size_t k = 0; k < r.waypoint_times_s.size(); ++k) out += (k ? "," : "") + number(r.waypoint_times_s[k]);
+    out += "]";
     out += ",\"platform_touchdown_error_m\":" + number(r.platform_touchdown_error_m, 4);
     out += ",\"truck_touchdown_offset_m\":" + number(r.truck_touchdown_offset_m, 4);
     out += ",\"tracking_rms_m\":" + number(r.tracking_rms_m, 4);

@@ -24,6 +24,7 @@ struct RunResult {
     bool success = false;
     std::string failure_reason;
     std::vector<PhaseResult> phases;
+    std::vector<double> waypoint_times_s;     // when each waypoint was passed, in order (those passed)
     double platform_touchdown_error_m = NAN;  // touchdown point to platform centre, horizontal
     double truck_touchdown_offset_m = NAN;    // touchdown point to cargo-bed centre, horizontal
     double tracking_rms_m = NAN;              // filtered target estimate vs truck truth, while the track is valid

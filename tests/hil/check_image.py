@@ -6,7 +6,7 @@ Reads the symbol table with arm-none-eabi-nm and the section table with arm-none
 Fails (exit 1) when a heap or exception symbol appears (defined or referenced), when an unwind
 or exception-table section is present, when flash or static RAM exceeds the budget, or when a
 vector table entry does not point where the chip's manual says (--vector). Exits 77
-(CTest: skipped) when the image has not been built.
+(CTest: skipped) when the image has not been built, 1 under CI=true and scripts/test.sh.
 
 --self-test compiles a probe that does use malloc, new and throw with the cross compiler and
 checks that this checker reports each of them, and that linking it with the board link flags
@@ -18,6 +18,8 @@ import re
 import subprocess
 import sys
 import tempfile
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from skip_policy import missing  # noqa: E402
 
 # Exact names: the allocator and its newlib reentrant forms, the heap growth hook, and the C++
 # exception runtime.
@@ -111,9 +113,8 @@ def vector_problems(nm, objcopy, path, expected):
 
 def check_image(args):
     if not os.path.exists(args.elf):
-        print("SKIP: %s not built (build the board preset first: cmake --preset %s && cmake --build build/%s)"
-              % (args.elf, args.board, args.board))
-        return 77
+        return missing("%s not built (build the board preset first: cmake --preset %s && cmake --build build/%s)"
+                       % (args.elf, args.board, args.board))
     problems = ["symbol %s: %s" % v for v in symbol_violations(args.nm, args.elf)]
     sizes = section_sizes(args.objdump, args.elf)
     for name in sizes:

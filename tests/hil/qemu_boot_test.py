@@ -11,7 +11,7 @@ process's stdin/stdout, waits for the banner and the prompt, then talks to the c
   no_such_command         -> a one-line error
 
 Every wait has a bound (a hang guard, not a performance assertion); QEMU is killed at the end
-whatever happens. Exit 0 pass, 1 fail, 77 skipped (image not built).
+whatever happens. Exit 0 pass, 1 fail, 77 skipped (image not built; a failure under CI=true and scripts/test.sh).
 """
 import argparse
 import os
@@ -19,6 +19,8 @@ import re
 import sys
 
 from qemu_board import Qemu
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from skip_policy import missing  # noqa: E402
 
 PARAM_ROW = re.compile(r"^(\*)?\s*([A-Z0-9_]+)\s+=\s+(\S+)\s+\[(\S+) \.\. (\S+)\]")
 SUMMARY = re.compile(r"(\d+) of (\d+) parameters")
@@ -48,8 +50,7 @@ def show_value(q, name, timeout):
 
 def run_test(args):
     if not os.path.exists(args.elf):
-        print("SKIP: %s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
-        return 77
+        return missing("%s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
     log = sys.stdout
     q = Qemu(args.qemu, args.elf, log)
     try:

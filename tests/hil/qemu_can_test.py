@@ -15,7 +15,7 @@ implementation) reads and writes it.
   4. A parameter set over the console takes effect: CAN_NODE_ID 42, `param save`, `reboot`;
      after the reboot heartbeats come from node 42 and no longer from the old node-ID.
 
-Waits are bounded (hang guards). Exit 0 pass, 1 fail, 77 skipped (no image or no python-can).
+Waits are bounded (hang guards). Exit 0 pass, 1 fail, 77 skipped (no image or no python-can; a failure under CI=true and scripts/test.sh).
 """
 import argparse
 import os
@@ -24,6 +24,8 @@ import sys
 import time
 
 from qemu_board import Qemu, free_tcp_port
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from skip_policy import missing  # noqa: E402
 
 HEARTBEAT_SUBJECT = 7509
 
@@ -77,13 +79,11 @@ def show_int(q, name, timeout):
 
 def run_test(args):
     if not os.path.exists(args.elf):
-        print("SKIP: %s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
-        return 77
+        return missing("%s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
     try:
         import can
     except ImportError:
-        print("SKIP: python-can is not installed for %s (Debian: python3-can)" % sys.executable)
-        return 77
+        return missing("python-can is not installed for %s (Debian: python3-can)" % sys.executable)
 
     port = free_tcp_port()
     q = Qemu(args.qemu, args.elf, sys.stdout, can_port=port)

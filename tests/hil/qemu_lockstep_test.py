@@ -12,7 +12,7 @@ link (python-can plays the simulator here), one scheduler tick per message:
   3. The console's `top` counts exactly 750 scheduler ticks: one per message, none lost or
      added, independent of how fast QEMU ran.
 
-Waits are bounded (hang guards). Exit 0 pass, 1 fail, 77 skipped (no image or no python-can).
+Waits are bounded (hang guards). Exit 0 pass, 1 fail, 77 skipped (no image or no python-can; a failure under CI=true and scripts/test.sh).
 """
 import argparse
 import os
@@ -22,6 +22,8 @@ import time
 
 from qemu_board import Qemu, free_tcp_port
 from qemu_can_test import HEARTBEAT_SUBJECT, parse_cyphal_message_id, show_int
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from skip_policy import missing  # noqa: E402
 
 STEP_US = 4000
 STEPS = 750
@@ -69,13 +71,11 @@ def wait_step_done(bus, node_id, done_subject, t_us, timeout_s):
 
 def run_test(args):
     if not os.path.exists(args.elf):
-        print("SKIP: %s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
-        return 77
+        return missing("%s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % args.elf)
     try:
         import can
     except ImportError:
-        print("SKIP: python-can is not installed for %s (Debian: python3-can)" % sys.executable)
-        return 77
+        return missing("python-can is not installed for %s (Debian: python3-can)" % sys.executable)
 
     port = free_tcp_port()
     q = Qemu(args.qemu, args.elf, sys.stdout, can_port=port)

@@ -1,12 +1,11 @@
 #!/usr/bin/env bash
 # hil_same_seed.sh HIL ELF SECONDS: flies the flight binary twice with one seed and checks that
 # the CAN traffic (every frame, with its time) is byte-identical: lockstep makes a HIL run
-# independent of how fast QEMU and the host happen to be. Exit 77 (skipped) without the image.
+# independent of how fast QEMU and the host happen to be. Exit 77 (skipped) without the image (a failure under CI=true and scripts/test.sh).
 set -u
 hil=$1 elf=$2 seconds=$3
 if [[ ! -f $elf ]]; then
-  echo "SKIP: $elf not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)"
-  exit 77
+  exec "$(dirname "$0")/../skip_or_fail.sh" "$elf not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)"
 fi
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT

@@ -9,7 +9,7 @@ few ticks apart (seed 1: the re-takeoff from the platform ends, and the truck ch
 151.0 s on the board and 151.2 s on the host); 0.2 s into a 12 m/s intercept is 2.4 m at the same
 instant but the same path. Behaviour must be the same: the same path, at most 0.25 s apart. The board's
 main-stack high-water mark after the flight (its `board` command) must stay below 75 % of the stack.
-Exit 0 pass, 1 fail, 77 skipped (image not built)."""
+Exit 0 pass, 1 fail, 77 skipped (image not built; a failure under CI=true and scripts/test.sh)."""
 import csv
 import math
 import os
@@ -17,6 +17,8 @@ import re
 import subprocess
 import sys
 import tempfile
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
+from skip_policy import missing  # noqa: E402
 
 SHIFT_S = 0.25
 
@@ -31,8 +33,7 @@ def main():
     seconds = sys.argv[6] if len(sys.argv) > 6 else None
     tol = float(tol)
     if not os.path.exists(elf):
-        print("SKIP: %s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % elf)
-        return 77
+        return missing("%s not built (cmake --preset mps2-an386 && cmake --build build/mps2-an386)" % elf)
     with tempfile.TemporaryDirectory() as d:
         extra = ["--time-limit", seconds] if seconds else []
         runs = {

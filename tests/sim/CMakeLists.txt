@@ -19,13 +19,27 @@ add_test(NAME sitl.usage.socketcan_missing
          COMMAND ${EXPECT} 2 "socketcan:" -- ${SITL} --can socketcan:dcnosuch0 --time-limit 1)
 set_tests_properties(sitl.usage.socketcan_missing PROPERTIES LABELS sim)
 
-# Missions flown to the end; success is judged from the simulator's truth (exit 0).
-function(dc_sitl_mission_test name)
-  add_test(NAME sitl.mission.${name} COMMAND ${SITL} ${ARGN})
+# Missions flown to the end; success is judged from the simulator's truth, and every run's
+# figures (touchdown errors, tracking, waypoint times, the navigation filter's errors) are
+# bounded by flight_figures.py's table for the PROFILE, each bound with its reason: a flight that
+# "succeeds" with a broken mixer or camera model fails here.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(FIGURES ${CMAKE_CURRENT_SOURCE_DIR}/flight_figures.py)
+function(dc_sitl_figures_test name profile)
+  add_test(NAME sitl.mission.${name} COMMAND Python3::Interpreter ${FIGURES} ${profile} ${SITL} ${ARGN})
   set_tests_properties(sitl.mission.${name} PROPERTIES LABELS sim TIMEOUT 600)
 endfunction()
-dc_sitl_mission_test(hover --mission hover)  # holds within 0.2 m once settled
-dc_sitl_mission_test(waypoints --mission waypoints)
+function(dc_sitl_mission_test name)  # the mission name picks the profile
+  list(FIND ARGN --mission at)
+  math(EXPR at "${at} + 1")
+  list(GET ARGN ${at} profile)
+  if(profile STREQUAL "target_following")
+    set(profile truck)
+  endif()
+  dc_sitl_figures_test(${name} ${profile} ${ARGN})
+endfunction()
+dc_sitl_mission_test(hover --mission hover --seed 1 --batch 3)  # holds within 0.2 m once settled
+dc_sitl_mission_test(waypoints --mission waypoints --seed 1 --batch 3)
 # Sonar landing: random platforms on eight seeds, the lowest and the highest platform with
 # centres at opposite corners of the 3 m region, a 20 m region, and the spiral pattern.
 dc_sitl_mission_test(sonar_landing_seeds --mission sonar_landing --seed 1 --batch 8)

@@ -41,4 +41,6 @@ if(DC_TSHARK)
            COMMAND sh -c "'$<TARGET_FILE:can_capture_gen>' - /dev/null /dev/null | '${DC_TSHARK}' -r - -d can.subdissector=uavcan_can -Y 'uavcan_can.subject_id == 7509' -T fields -e uavcan_can.src_addr 2>/dev/null | sort -n | uniq -c | tr -s ' \\n' ' '")
   # Four heartbeats (0..3 s) from each of the nodes 1, 20 and 21.
   set_tests_properties(can_oracle_tshark_stdin PROPERTIES PASS_REGULAR_EXPRESSION " 4 1 4 20 4 21 " LABELS unit)
+else()
+  dc_missing_tool_test(tshark "tshark not found: the live-capture oracle not run (Debian: tshark)" unit)
 endif()

@@ -2,12 +2,15 @@
 """Real tools as oracles for the CAN captures: tshark, can-utils log2asc, python-can.
 
 usage: oracle_tools.py {tshark|log2asc|python_can|tool|tool_errors} PCAP LOG LISTING [TOOL]
-Exit 0 pass, 1 fail, 77 skip (tool missing).
+Exit 0 pass, 1 fail, 77 skip (tool missing; a failure under CI=true or scripts/test.sh).
 """
 import re
 import shutil
 import subprocess
 import sys
+import os
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "../.."))
+from skip_policy import missing  # noqa: E402
 
 
 def fail(msg):
@@ -16,8 +19,7 @@ def fail(msg):
 
 
 def skip(msg):
-    print("SKIP:", msg)
-    sys.exit(77)
+    sys.exit(missing(msg))
 
 
 def listing(path):

@@ -170,5 +170,30 @@ TEST_F(ConsoleTest, RandomInputNeverCrashes) {
         text += (rng() % 2) ? "\n" : "\r\n";
         type(text);
     }
-    EXPECT_GT(console.lines_run() + console.errors(), 0u);
+    // The storm had both kinds of line, and every line was judged one way or the other.
+    EXPECT_GT(console.lines_run(), 0u);
+    EXPECT_GT(console.errors(), 0u);
+    // Whatever it typed, no parameter was taken outside its range ("param set POS_GAIN 1e9").
+    for (size_t k = 0; k < params.size(); ++k) {
+        const core::ParamHandle h = params.at(k);
+        EXPECT_GE(params.get_float(h), params.def(h).min_value) << params.def(h).name;
+        EXPECT_LE(params.get_float(h), params.def(h).max_value) << params.def(h).name;
+    }
+    // And the shell is not left in a broken state: a clean line afterwards runs as typed.
+    EXPECT_EQ(type("echo after the storm\n"), "ok\nnsh> ");
+    EXPECT_EQ(echo.last, "echo after the storm");
+    EXPECT_NE(type("param set POS_GAIN 2.5\n").find("POS_GAIN"), std::string::npos);
+    EXPECT_FLOAT_EQ(params.get_float(params.find("POS_GAIN")), 2.5f);
+}
+
+// `param reset NAME` resets that parameter and no other (the bare `param reset` resets all).
+TEST_F(ConsoleTest, ParamResetNameResetsOnlyThatOne) {
+    type("param set POS_GAIN 3\n");
+    type("param set POS_ACCEPT_RAD 5\n");
+    const std::string out = type("param reset POS_GAIN\n");
+    EXPECT_NE(out.find("POS_GAIN"), std::string::npos) << out;
+    EXPECT_FLOAT_EQ(params.get_float(params.find("POS_GAIN")), 0.8f);
+    EXPECT_FLOAT_EQ(params.get_float(params.find("POS_ACCEPT_RAD")), 5.f);
+    EXPECT_NE(type("param reset NOPE\n").find("NOPE"), std::string::npos);
+    EXPECT_FLOAT_EQ(params.get_float(params.find("POS_ACCEPT_RAD")), 5.f);
 }

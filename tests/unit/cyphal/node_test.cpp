@@ -281,3 +281,37 @@ TEST(CyphalNode, FrameTimesOnAnotherClockAreReplacedByServiceTime) {
     node.service(8000001);  // 3 s of silence on the service clock: both lost
     EXPECT_EQ(node.online_node_count(), 0u);
 }
+
+// The transfer-ID wraps modulo 32 (Cyphal/CAN): 70 transfers on one subject carry 0..31, 0..31,
+// 0..5, and a receiving node takes every one of them, the 0 after 31 included (it is not the
+// last ID seen, so not a duplicate), all within the transfer-ID timeout.
+TEST(CyphalNode, TransferIdWrapsModulo32AndEveryTransferIsReceived) {
+    FakeCanBus tx_bus, rx_bus;
+    NodeConfig tx_cfg;
+    tx_cfg.node_id = 20;
+    Node tx(tx_bus, tx_cfg);
+    Node rx(rx_bus, NodeConfig{});
+    Recorder rec;
+    ASSERT_TRUE(rx.subscribe(1100, 11, "range", &Recorder::handler, &rec));
+    const int pub = tx.advertise(1100, "range");
+    ASSERT_GE(pub, 0);
+    std::vector<uint8_t> tids;
+    for (int k = 0; k < 70; ++k) {
+        const uint64_t t = 1000 + static_cast<uint64_t>(k) * 1000;  // 1 ms apart: 70 ms in all
+        uint8_t p[11] = {static_cast<uint8_t>(k)};
+        ASSERT_TRUE(tx.publish(pub, p, sizeof p, t));
+        for (const hal::CanFrame& f : tx_bus.sent) {
+            if (f.id != 0x107D5514u) {  // not a heartbeat of the sender
+                rx_bus.inbox.push_back(f);
+                tids.push_back(f.data[f.len - 1] & 0x1F);
+            }
+        }
+        tx_bus.sent.clear();
+        rx.service(t);
+    }
+    ASSERT_EQ(tids.size(), 140u);  // 11 bytes + CRC: two frames a transfer
+    for (size_t i = 0; i < tids.size(); ++i) EXPECT_EQ(tids[i], (i / 2) % 32) << "frame " << i;
+    ASSERT_EQ(rec.payloads.size(), 70u);
+    for (int k = 0; k < 70; ++k) EXPECT_EQ(rec.payloads[k][0], k);
+    EXPECT_EQ(rx.errors()[Error::Duplicate], 0u);
+}

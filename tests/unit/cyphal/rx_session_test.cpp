@@ -165,6 +165,24 @@ TEST(CyphalRxSession, MultiFrameEndingBeforeCrcIsShortTransfer) {
     EXPECT_EQ(h.errors[Error::BadCrc] + h.errors[Error::ShortTransfer], 1u);
 }
 
+// A continuation frame of another transfer (another transfer-ID) from the same source, arriving
+// while one is in progress with the toggle it expects, is not part of it: it is refused and the
+// transfer in progress completes intact from its own frames.
+TEST(CyphalRxSession, ContinuationWithAnotherTransferIdIsNotSpliced) {
+    Harness h;
+    auto a = make_transfer(20, 3, 0, 1);   // 4 frames
+    auto b = make_transfer(20, 4, 0, 99);  // another transfer, other bytes
+    ASSERT_EQ(a.size(), 4u);
+    h.feed(a[0]);
+    EXPECT_FALSE(h.feed(b[1]));  // toggle 0, as a[1] would have: only its transfer-ID differs
+    EXPECT_EQ(h.errors[Error::MissedStart], 1u);
+    for (size_t i = 1; i < a.size(); ++i) h.feed(a[i]);
+    ASSERT_EQ(h.completed, 1);
+    ASSERT_EQ(h.session.size(), 20u);
+    for (size_t i = 0; i < 20; ++i) EXPECT_EQ(h.session.payload()[i], static_cast<uint8_t>(1 + i * 13)) << i;
+    EXPECT_EQ(h.session.transfer_id(), 3);
+}
+
 TEST(CyphalFrameParser, RefusesNonCyphalFrames) {
     RxFrame rx;
     Error why;

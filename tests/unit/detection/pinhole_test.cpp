@@ -117,6 +117,27 @@ TEST(Pinhole, CovarianceMatchesMonteCarlo) {
     EXPECT_LT((mean - predicted.position.cast<double>()).norm(), 0.05 * std::sqrt(scale));
 }
 
+// With an exact distance all the uncertainty is the pixels', yet the scale s = d / l still varies
+// with them through l. Z = s f depends on the pixels only through s, so its variance by the course's
+// rules is exactly the first-order one, J W J^T, with J = dZ/d(u, v) taken here by central
+// differences in double (a second method). Dropping the pixel term of var(s) makes it 0.
+TEST(Pinhole, PixelNoiseReachesTheScaleVariance) {
+    const CameraModel cam = make_camera(1.0f, 640.f, 480.f);
+    const ImageMeasurement m{600.f, 60.f, 20.f, 16.f, 9.f, 0.f};  // far off centre, distance exact
+    const PointEstimate est = image_to_camera(cam, m);
+    const double f = cam.focal_px;
+    auto z = [&](double u, double v) {
+        const double x = u - 320.0, y = v - 240.0;
+        return 20.0 * f / std::sqrt(x * x + y * y + f * f);
+    };
+    const double h = 1e-3;
+    const double dz_du = (z(m.u_px + h, m.v_px) - z(m.u_px - h, m.v_px)) / (2 * h);
+    const double dz_dv = (z(m.u_px, m.v_px + h) - z(m.u_px, m.v_px - h)) / (2 * h);
+    const double expected = dz_du * dz_du * 16.0 + dz_dv * dz_dv * 9.0;
+    ASSERT_GT(expected, 1e-3);  // 0.0023 m^2, a 5 cm standard deviation: not negligible
+    EXPECT_NEAR(est.covariance(2, 2), expected, 1e-3 * expected);
+}
+
 TEST(Pinhole, ImplausibleMeasurementsAreRecognised) {
     EXPECT_TRUE(measurement_is_plausible(ImageMeasurement{1.f, 2.f, 3.f, 1.f, 1.f, 1.f}));
     EXPECT_FALSE(measurement_is_plausible(ImageMeasurement{1.f, 2.f, 0.f, 1.f, 1.f, 1.f}));

@@ -1,1 +1,3 @@
 dc_add_test(test_position_control SOURCES position_controller_test.cpp LIBS dc_position_control_algo)
+dc_add_test(test_position_control_module SOURCES position_control_module_test.cpp LIBS dc_mod_position_control)
+target_include_directories(test_position_control_module PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/module_support)

@@ -85,6 +85,25 @@ TEST(SimTruck, OdeBodyMovesWithTheReportedVelocity) {
     EXPECT_NEAR((sim.truck().position_ned - before - v * sim.dt()).norm(), 0.0, 1e-9);
 }
 
+// The point the referee scores a landing against, bed_top_centre_ned, is the middle of the bed
+// box's top face as ODE has it: the geometry's centre raised by half its thickness, at every
+// instant of a drive through a bend (a bed centre off by a fraction of a metre would move every
+// cargo-bed offset the campaigns report).
+TEST(SimTruck, BedTopCentreIsTheMiddleOfTheBedGeometrysTopFace) {
+    sim::SimConfig c;
+    c.truck.speed_m_s = 6;
+    sim::Simulation sim(c, 5);
+    dVector3 lengths;
+    dGeomBoxGetLengths(sim.truck_model().bed_geom(), lengths);
+    for (int i = 0; i < 5000; ++i) {
+        sim.step();
+        if (i % 500 != 0) continue;
+        const Vec3 centre = sim::enu_to_ned(sim::from_ode(dGeomGetPosition(sim.truck_model().bed_geom())));
+        const Vec3 top = centre + Vec3(0, 0, -0.5 * lengths[2]);  // the truck stays level
+        EXPECT_NEAR((sim.truck().bed_top_centre_ned - top).norm(), 0.0, 1e-9) << "step " << i;
+    }
+}
+
 TEST(SimTruck, SpeedZeroParksAtTheStart) {
     sim::SimConfig c;
     c.truck.speed_m_s = 0;

@@ -60,6 +60,12 @@ TEST(Referee, WaypointsInOrderFinishTheWaypointMission) {
     ref.fill(r, false);
     EXPECT_TRUE(r.success) << r.failure_reason;
     EXPECT_EQ(r.phases[1].detail, "3/3 in order");
+    // Each passed when first within 2 m: in order, the last 2 m (0.4 s at 5 m/s, 10 ms steps)
+    // before the end of the line flown to it.
+    ASSERT_EQ(r.waypoint_times_s.size(), 3u);
+    EXPECT_LT(r.waypoint_times_s[0], r.waypoint_times_s[1]);
+    EXPECT_LT(r.waypoint_times_s[1], r.waypoint_times_s[2]);
+    EXPECT_NEAR(r.waypoint_times_s[2], f.t - 0.4, 0.011);
 }
 
 TEST(Referee, OutOfOrderDoesNotCount) {
@@ -73,6 +79,7 @@ TEST(Referee, OutOfOrderDoesNotCount) {
     EXPECT_EQ(ref.waypoints_passed(), 1u);
     sitl::RunResult r;
     ref.fill(r, true);
+    EXPECT_EQ(r.waypoint_times_s.size(), 1u);  // only the first counts, when flown last
     EXPECT_FALSE(r.success);
     EXPECT_NE(r.failure_reason.find("waypoints not completed within the time limit"), std::string::npos);
 }
@@ -251,6 +258,9 @@ TEST(RunResult, TruckFiguresInTheJsonLine) {
                             "final_descent_in_view_fraction", "final_descent_captures", "aborted_descents"}) {
         EXPECT_NE(j.find(std::string("\"") + key + "\":null"), std::string::npos) << key;
     }
+    EXPECT_NE(j.find("\"waypoint_times_s\":[]"), std::string::npos) << j;
+    r.waypoint_times_s = {12.5, 30.25};
+    EXPECT_NE(sitl::format_json(r).find("\"waypoint_times_s\":[12.500,30.250]"), std::string::npos);
     r.first_detection_to_touchdown_s = 31.25;
     r.aborted_descents = 2;
     r.final_descent_in_view_fraction = 0.75;
@@ -276,4 +286,108 @@ TEST(RunResult, BatchTableCarriesTheTruckFigures) {
     const std::string t = sitl::format_batch_table({r});
     EXPECT_NE(t.find("rms_near  detect_s  in_view aborts"), std::string::npos) << t;
     EXPECT_NE(t.find("     0.250      31.2    0.950      1"), std::string::npos) << t;
+}
+
+// The same landing with the vehicle coming to rest (0.3, -0.4) m off the bed's centre: the offset
+// is the horizontal distance from the bed's top centre, 0.5 m, whatever the height.
+TEST(Referee, TruckBedOffsetAtAKnownPosition) {
+    sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
+    for (int k = 0; k <= TruckLanding::kLast; ++k) {
+        sitl::RefereeInput in = TruckLanding::at(k);
+        if (k >= 900) in.position_ned = in.truck_bed_centre_ned + Eigen::Vector3d(0.3, -0.4, -0.1);
+        ref.observe(in);
+    }
+    sitl::RunResult r;
+    ref.fill(r, false);
+    ASSERT_TRUE(r.success) << r.failure_reason;
+    EXPECT_NEAR(r.truck_touchdown_offset_m, 0.5, 1e-9);
+    EXPECT_EQ(r.phases.back().detail, "0.500 m from the cargo-bed centre");
+}
+
+namespace {
+// The truck landing, but from 9 s on the vehicle stands on the cab instead of the bed, the truck
+// driving at `speed` (the cab moves with it).
+sitl::RunResult cab_rest(double speed) {
+    sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
+    for (int k = 0; k <= TruckLanding::kLast; ++k) {
+        sitl::RefereeInput in = TruckLanding::at(k);
+        if (k >= 900) {
+            in.touching_truck_bed = false;
+            in.touching_truck_cab = true;
+            in.velocity_ned = Eigen::Vector3d(speed, 0, 0);
+            in.position_ned = in.truck_bed_centre_ned + Eigen::Vector3d(2.0, 0, -1.0);  // the cab, ahead
+        }
+        ref.observe(in);
+    }
+    sitl::RunResult r;
+    ref.fill(r, false);
+    return r;
+}
+}  // namespace
+
+// A rest on the truck's cab is not a landing on the bed: the phase is not won, no offset is
+// scored; standing still on it (a stopped truck) is a failure that names the cab.
+TEST(Referee, RestOnTheCabIsNotALanding) {
+    const sitl::RunResult moving = cab_rest(TruckLanding::kSpeed);
+    EXPECT_FALSE(moving.success);
+    EXPECT_FALSE(moving.phases.back().success);
+    EXPECT_TRUE(std::isnan(moving.truck_touchdown_offset_m));
+    const sitl::RunResult stopped = cab_rest(0.0);
+    EXPECT_FALSE(stopped.success);
+    EXPECT_TRUE(std::isnan(stopped.truck_touchdown_offset_m));
+    EXPECT_NE(stopped.failure_reason.find("cab"), std::string::npos) << stopped.failure_reason;
+}
+
+// A touchdown on the ground beside the truck (5 m to its side) fails the mission, by name and
+// place: at rest from 9 s, judged landed a second later, beside the truck then at 4 m/s x 10 s.
+TEST(Referee, TouchdownOnTheGroundBesideTheTruckFails) {
+    sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
+    for (int k = 0; k <= TruckLanding::kLast; ++k) {
+        sitl::RefereeInput in = TruckLanding::at(k);
+        if (k >= 900) {
+            in.position_ned = {in.truck_bed_centre_ned.x(), 5, 0};
+            in.velocity_ned.setZero();
+            in.touching_truck_bed = false;
+            in.touching_ground = true;
+        }
+        ref.observe(in);
+    }
+    EXPECT_TRUE(ref.failed());
+    sitl::RunResult r;
+    ref.fill(r, false);
+    EXPECT_FALSE(r.success);
+    EXPECT_NE(r.failure_reason.find("landed on the ground at (40.0, 5.0)"), std::string::npos) << r.failure_reason;
+    EXPECT_TRUE(std::isnan(r.truck_touchdown_offset_m));
+}
+
+namespace {
+// A hover mission: climbs to 3 m within a second, then holds; from 8 s after the take-off (the
+// settling the referee ignores) it sways `sway` m north and back, for 10 s.
+sitl::RunResult hover_with_sway(double sway) {
+    sitl::Referee ref(sitl::MissionKind::Hover, {});
+    for (int k = 0; k <= 2000; ++k) {
+        const double t = k * 0.01;
+        sitl::RefereeInput in;
+        in.t_s = t;
+        in.armed = true;
+        in.touching_ground = k == 0;
+        const double north = t < 10.0 ? 0.0 : sway * 0.5 * (1 - std::cos(t - 10.0));  // 0 .. sway
+        in.position_ned = {north, 0, -std::min(3.0, 3.0 * t)};
+        ref.observe(in);
+    }
+    sitl::RunResult r;
+    ref.fill(r, true);
+    return r;
+}
+}  // namespace
+
+// The hover holds within 0.2 m once settled: 0.15 m passes, 0.3 m fails, the deviation reported.
+TEST(Referee, HoverBeyondToleranceFails) {
+    const sitl::RunResult good = hover_with_sway(0.15);
+    EXPECT_TRUE(good.success) << good.failure_reason;
+    EXPECT_NEAR(good.hover_max_error_m, 0.15, 1e-6);
+    const sitl::RunResult bad = hover_with_sway(0.3);
+    EXPECT_FALSE(bad.success);
+    EXPECT_NEAR(bad.hover_max_error_m, 0.3, 1e-6);
+    EXPECT_NE(bad.failure_reason.find("max deviation 0.300 m"), std::string::npos) << bad.failure_reason;
 }
