@@ -40,6 +40,7 @@ function(dc_sitl_mission_test name)  # the mission name picks the profile
 endfunction()
 dc_sitl_mission_test(hover --mission hover --seed 1 --batch 3)  # holds within 0.2 m once settled
 dc_sitl_mission_test(waypoints --mission waypoints --seed 1 --batch 3)
+dc_sitl_figures_test(hover_turn hover_turn --mission hover --set SIM_HOME_YAW=3 --seed 1 --batch 2)
 # Sonar landing: random platforms on eight seeds, the lowest and the highest platform with
 # centres at opposite corners of the 3 m region, a 20 m region, and the spiral pattern.
 dc_sitl_mission_test(sonar_landing_seeds --mission sonar_landing --seed 1 --batch 8)

@@ -25,6 +25,13 @@ PROFILES = {
     "hover": NAV + [
         ("hover_max_error_m", 0.2, "the referee's hover tolerance (the hover phase's own criterion)"),
     ],
+    # Started facing 3 rad off the setpoint's north, the vehicle turns on the spot as it climbs:
+    # the one flight here that needs the yaw authority (a motor's yaw sign flipped turns the yaw
+    # command into roll and pitch, and it flips over). The yaw estimate's error before its first
+    # magnetometer alignment (3 rad) dominates its RMS here, so yaw is not bounded.
+    "hover_turn": NAV[:2] + [
+        ("hover_max_error_m", 0.2, "the referee's hover tolerance, once the turn is over"),
+    ],
     "waypoints": NAV,
     "sonar_landing": NAV + [
         ("platform_touchdown_error_m", 0.3, "campaign p90 0.095 m (3 m region), 0.093 m (20 m); 3x margin"),
