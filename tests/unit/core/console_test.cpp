@@ -72,6 +72,13 @@ TEST_F(ConsoleTest, SplitsWordsAndHandlesLineEndings) {
     EXPECT_EQ(console.errors(), 0u);
 }
 
+// CR LF (what terminals send) is one line end: each line runs once and is answered by one
+// prompt, not followed by an empty line and a second prompt.
+TEST_F(ConsoleTest, CrLfIsOneLineEnd) {
+    EXPECT_EQ(type("echo a\r\necho b\r\n"), "ok\nnsh> ok\nnsh> ");
+    EXPECT_EQ(echo.runs, 2);
+}
+
 TEST_F(ConsoleTest, UnknownCommandIsOneLineError) {
     std::string out = type("fly_to_mars now\n");
     EXPECT_NE(out.find("error: unknown command 'fly_to_mars'"), std::string::npos);

@@ -95,3 +95,15 @@ TEST(ParamPattern, Globbing) {
     EXPECT_TRUE(core::param_name_matches("POS_GAIN", "POS_GAIN"));
     EXPECT_FALSE(core::param_name_matches("POS_GAI", "POS_GAIN"));
 }
+
+// Set by value (as `--set`, the parameter store and modules do, not through the text parser), a
+// fraction is still refused by an integer parameter rather than truncated: 12.5 does not become
+// node-ID 12.
+TEST_F(Params, IntegerParameterRefusesAFractionSetByValue) {
+    const uint32_t g = reg.generation();
+    EXPECT_EQ(reg.set("CAN_NODE_ID", 12.5f), core::ParamSetResult::NotAnInteger);
+    EXPECT_EQ(reg.get_int(reg.find("CAN_NODE_ID")), 10);
+    EXPECT_EQ(reg.generation(), g);
+    EXPECT_EQ(reg.set("CAN_NODE_ID", 12.f), core::ParamSetResult::Ok);
+    EXPECT_EQ(reg.get_int(reg.find("CAN_NODE_ID")), 12);
+}

@@ -344,3 +344,24 @@ TEST(NavFilter, ClippedSampleAddsItsVelocityUncertainty) {
     }
     EXPECT_NEAR(clipped.covariance()(0, 0), clean.covariance()(0, 0), 1e-12);
 }
+
+// The filter's own gate: a position 20 sigma off (innovation^2 / S = 400 against a 5 sigma gate
+// of 25) is refused whole: reported not fused with its test ratio 16, the state and covariance
+// untouched; one 2 sigma off is fused. (NavEstimator gates the fix as a group before it calls
+// this; the filter must not rely on that.)
+TEST(NavFilter, InnovationBeyondTheGateIsNotFused) {
+    estimator::NavFilter f;
+    f.configure(estimator::NavFilterConfig{});
+    estimator::NavState s;
+    f.reset(s, 0.f, false);
+    const float sd = std::sqrt(f.covariance()(estimator::NavFilter::kPos, estimator::NavFilter::kPos) + 0.01f);
+    const auto before = f.covariance();
+    const estimator::FusionResult far = f.fuse_position(0, 20.f * sd, 0.01f, 5.f);
+    EXPECT_FALSE(far.fused);
+    EXPECT_NEAR(far.test_ratio, 16.f, 1e-3f);
+    EXPECT_EQ(f.state().position.x(), 0.f);
+    EXPECT_EQ(f.covariance(), before);
+    const estimator::FusionResult near = f.fuse_position(0, 2.f * sd, 0.01f, 5.f);
+    EXPECT_TRUE(near.fused);
+    EXPECT_GT(f.state().position.x(), 0.f);
+}
