@@ -191,6 +191,7 @@ void Referee::fill(RunResult& r, bool timed_out) const {
         r.phases.push_back(p);
     }
 
+    r.waypoint_times_s.assign(waypoint_times_.begin(), waypoint_times_.begin() + static_cast<std::ptrdiff_t>(next_waypoint_));
     r.platform_touchdown_error_m = platform_error_;
     if (std::isfinite(region_arrival_time_) && std::isfinite(platform_contact_time_) &&
         platform_contact_time_ >= region_arrival_time_)

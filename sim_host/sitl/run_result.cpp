@@ -147,6 +147,9 @@ std::string format_json(const RunResult& r) {
                ",\"end_s\":" + number(p.end_s) + ",\"detail\":" + json_string(p.detail) + "}";
     }
     out += "]";
+    out += ",\"waypoint_times_s\":[";
+    for (size_t k = 0; k < r.waypoint_times_s.size(); ++k) out += (k ? "," : "") + number(r.waypoint_times_s[k]);
+    out += "]";
     out += ",\"platform_touchdown_error_m\":" + number(r.platform_touchdown_error_m, 4);
     out += ",\"platform_arrival_to_touchdown_s\":" + number(r.platform_arrival_to_touchdown_s, 3);
     out += ",\"platform_estimate_north_m\":" + number(r.platform_estimate_north_m, 4) +

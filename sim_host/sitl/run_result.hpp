@@ -24,6 +24,7 @@ struct RunResult {
     bool success = false;
     std::string failure_reason;
     std::vector<PhaseResult> phases;
+    std::vector<double> waypoint_times_s;     // when each waypoint was passed, in order (those passed)
     double platform_touchdown_error_m = NAN;  // touchdown point to platform centre, horizontal
     // Sonar landing: from the first instant over the search region to the first contact with the
     // platform, and the firmware's centre estimate with its standard deviation (larger axis) when
