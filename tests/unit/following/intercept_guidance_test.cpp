@@ -70,3 +70,17 @@ TEST(InterceptGuidance, IntegralRemovesTheSteadyLag) {
         EXPECT_LE(g.integral().norm(), c.integral_max_m_s + 1e-5f);
     }
 }
+
+// A vehicle that cannot move (held, or blown against a wall) 2 m from a parked target, inside
+// the integral's radius for a minute: unbounded, the integral would ask 0.4 x 2 x 60 = 48 m/s;
+// it stops at integral_max_m_s, pointing at the target.
+TEST(InterceptGuidance, IntegralStopsAtItsBound) {
+    InterceptGuidance::Config c;
+    InterceptGuidance g;
+    g.configure(c);
+    const Eigen::Vector2f p(0.f, 0.f), target(2.f, 0.f), vt(0.f, 0.f);
+    for (int k = 0; k < 50 * 60; ++k) g.update(p, target, vt, 0.02f);
+    EXPECT_NEAR(g.integral().norm(), c.integral_max_m_s, 1e-4f);
+    EXPECT_GT(g.integral().x(), 0.f);
+    EXPECT_NEAR(g.integral().y(), 0.f, 1e-5f);
+}
