@@ -13,15 +13,12 @@ sitl=$3
 shift 3
 "$sitl" "$@" --json | python3 -c '
 import json, math, sys
+sys.path.insert(0, sys.argv.pop(1))
+from run_json import runs, num
 max_td, max_s = float(sys.argv[1]), float(sys.argv[2])
-lines = [l for l in sys.stdin.read().splitlines() if l.startswith("{")]
-assert lines, "no output"
-def num(r, key):
-    v = r.get(key)
-    assert isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v), "%s is %r (seed %s)" % (key, v, r.get("seed"))
-    return v
-for l in lines:
-    r = json.loads(l)
+rs = runs()
+for r in rs:
+    l = json.dumps(r)
     seed = r["seed"]
     assert r["success"] is True, "seed %d: %s" % (seed, r["failure_reason"])
     td = num(r, "platform_touchdown_error_m")
@@ -36,5 +33,5 @@ for l in lines:
     assert abs(d - e) < 1e-3, l
     assert e <= 0.1, "seed %d: centre estimate %.3f m off (sigma %.3f)" % (seed, e, sigma)
     print("seed %d: touchdown %.3f m, %.1f s from arrival, estimate %.3f m off, sigma %.3f m" % (seed, td, t, e, sigma))
-print("ok: %d runs" % len(lines))
-' "$max_td" "$max_s"
+print("ok: %d runs" % len(rs))
+' "$(dirname "$0")" "$max_td" "$max_s"

@@ -12,14 +12,11 @@ sitl=$1
 shift
 "$sitl" "$@" --json | python3 -c '
 import json, math, sys
-lines = [l for l in sys.stdin.read().splitlines() if l.startswith("{")]
-assert lines, "no output"
-def num(r, key):
-    v = r.get(key)
-    assert isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v), "%s is %r (seed %s)" % (key, v, r.get("seed"))
-    return v
-for l in lines:
-    r = json.loads(l)
+sys.path.insert(0, sys.argv.pop(1))
+from run_json import runs, num
+rs = runs()
+for r in rs:
+    l = json.dumps(r)
     seed = r["seed"]
     assert r["success"] is True, "seed %d: %s" % (seed, r["failure_reason"])
     assert num(r, "truck_touchdown_offset_m") <= 0.5, "seed %d: touchdown %.3f m from the bed centre" % (seed, r["truck_touchdown_offset_m"])
@@ -34,5 +31,5 @@ for l in lines:
     print("seed %d: %.3f m, %.2f m/s, %.1f s from first detection, in view %.3f of %d, near RMS %.3f m, %d aborts" % (
         seed, r["truck_touchdown_offset_m"], r["touchdown_relative_speed_m_s"], r["first_detection_to_touchdown_s"],
         r["final_descent_in_view_fraction"], r["final_descent_captures"], r["tracking_rms_near_m"], ab))
-print("ok: %d runs" % len(lines))
-'
+print("ok: %d runs" % len(rs))
+' "$(dirname "$0")"
