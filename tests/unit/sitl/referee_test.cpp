@@ -242,11 +242,30 @@ struct TruckLanding {
     }
 };
 
+// The landing flown through the referee, each sample first changed by alter(k, in).
+template <class Alter>
+void fly_landing(sitl::Referee& ref, Alter alter) {
+    for (int k = 0; k <= TruckLanding::kLast; ++k) {
+        sitl::RefereeInput in = TruckLanding::at(k);
+        alter(k, in);
+        ref.observe(in);
+    }
+}
+
+// From 9 s the vehicle rests on the ground 5 m beside the road instead of on the bed.
+void end_beside_the_road(int k, sitl::RefereeInput& in) {
+    if (k < 900) return;
+    in.position_ned = {in.truck_bed_centre_ned.x(), 5, 0};
+    in.velocity_ned.setZero();
+    in.touching_truck_bed = false;
+    in.touching_ground = true;
+}
+
 }  // namespace
 
 TEST(Referee, TruckLandingFigures) {
     sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
-    for (int k = 0; k <= TruckLanding::kLast; ++k) ref.observe(TruckLanding::at(k));
+    fly_landing(ref, [](int, sitl::RefereeInput&) {});
     sitl::RunResult r;
     ref.fill(r, false);
     ASSERT_TRUE(r.success) << r.failure_reason;
@@ -268,17 +287,10 @@ TEST(Referee, TruckLandingFigures) {
 TEST(Referee, TruckFiguresAreNullWithoutATouchdownOnTheBed) {
     sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
     // The same flight, but it ends on the ground beside the road instead of on the bed.
-    for (int k = 0; k <= TruckLanding::kLast; ++k) {
-        sitl::RefereeInput in = TruckLanding::at(k);
+    fly_landing(ref, [](int k, sitl::RefereeInput& in) {
         in.follower_aborts = -1;  // a firmware that does not say
-        if (k >= 900) {
-            in.position_ned = {in.truck_bed_centre_ned.x(), 5, 0};
-            in.velocity_ned.setZero();
-            in.touching_truck_bed = false;
-            in.touching_ground = true;
-        }
-        ref.observe(in);
-    }
+        end_beside_the_road(k, in);
+    });
     sitl::RunResult r;
     ref.fill(r, false);
     EXPECT_FALSE(r.success);
@@ -332,11 +344,9 @@ TEST(RunResult, BatchTableCarriesTheTruckFigures) {
 // is the horizontal distance from the bed's top centre, 0.5 m, whatever the height.
 TEST(Referee, TruckBedOffsetAtAKnownPosition) {
     sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
-    for (int k = 0; k <= TruckLanding::kLast; ++k) {
-        sitl::RefereeInput in = TruckLanding::at(k);
+    fly_landing(ref, [](int k, sitl::RefereeInput& in) {
         if (k >= 900) in.position_ned = in.truck_bed_centre_ned + Eigen::Vector3d(0.3, -0.4, -0.1);
-        ref.observe(in);
-    }
+    });
     sitl::RunResult r;
     ref.fill(r, false);
     ASSERT_TRUE(r.success) << r.failure_reason;
@@ -349,16 +359,13 @@ namespace {
 // driving at `speed` (the cab moves with it).
 sitl::RunResult cab_rest(double speed) {
     sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
-    for (int k = 0; k <= TruckLanding::kLast; ++k) {
-        sitl::RefereeInput in = TruckLanding::at(k);
-        if (k >= 900) {
-            in.touching_truck_bed = false;
-            in.touching_truck_cab = true;
-            in.velocity_ned = Eigen::Vector3d(speed, 0, 0);
-            in.position_ned = in.truck_bed_centre_ned + Eigen::Vector3d(2.0, 0, -1.0);  // the cab, ahead
-        }
-        ref.observe(in);
-    }
+    fly_landing(ref, [speed](int k, sitl::RefereeInput& in) {
+        if (k < 900) return;
+        in.touching_truck_bed = false;
+        in.touching_truck_cab = true;
+        in.velocity_ned = Eigen::Vector3d(speed, 0, 0);
+        in.position_ned = in.truck_bed_centre_ned + Eigen::Vector3d(2.0, 0, -1.0);  // the cab, ahead
+    });
     sitl::RunResult r;
     ref.fill(r, false);
     return r;
@@ -382,16 +389,7 @@ TEST(Referee, RestOnTheCabIsNotALanding) {
 // place: at rest from 9 s, judged landed a second later, beside the truck then at 4 m/s x 10 s.
 TEST(Referee, TouchdownOnTheGroundBesideTheTruckFails) {
     sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
-    for (int k = 0; k <= TruckLanding::kLast; ++k) {
-        sitl::RefereeInput in = TruckLanding::at(k);
-        if (k >= 900) {
-            in.position_ned = {in.truck_bed_centre_ned.x(), 5, 0};
-            in.velocity_ned.setZero();
-            in.touching_truck_bed = false;
-            in.touching_ground = true;
-        }
-        ref.observe(in);
-    }
+    fly_landing(ref, end_beside_the_road);
     EXPECT_TRUE(ref.failed());
     sitl::RunResult r;
     ref.fill(r, false);
