@@ -2,6 +2,7 @@
 
 #include "firmware/app/task_table.hpp"
 #include "firmware/core/log.hpp"
+#include "firmware/modules/base_rate.hpp"
 
 namespace app {
 namespace {
@@ -16,18 +17,15 @@ FlightApp::FlightApp(hal::Board& board)
       printer_(board.console),
       storage_(params_, board.param_store),
       stack_(board, params_),
-      scheduler_(board.clock, 250),
+      scheduler_(board.clock, modules::kBaseRateHz),
       console_(board.console, printer_),
-      builtin_{params_, storage_, topics_, scheduler_, board.can_status} {}
+      builtin_{params_, storage_, stack_.topics().list, scheduler_, board.can_status} {}
 
 bool FlightApp::init() {
     core::Log::attach(&printer_, &board_.clock);
-    if (!params_.add(kSystemParams, kSystemParamCount)) {
-        DC_LOG_ERROR("app", "system parameter table rejected");
-        return false;
-    }
+    if (!params_binding_.add(params_, kSystemParams, system_)) return false;
     // The modules add their parameter tables before the store is read, so saved values apply.
-    if (!stack_.init(topics_)) return false;
+    if (!stack_.init()) return false;
     load_report_ = storage_.load();
     if (load_report_.status == core::ParamLoadReport::Status::Loaded ||
         load_report_.status == core::ParamLoadReport::Status::Empty) {
@@ -37,8 +35,7 @@ bool FlightApp::init() {
     } else {
         DC_LOG_WARN("params", "%s", core::ParamStorage::describe(load_report_.status));
     }
-    core::Log::set_level(static_cast<core::LogLevel>(params_.get_int(params_.find("SYS_LOG_LEVEL"))));
-    scheduler_.set_base_rate(static_cast<uint32_t>(params_.get_int(params_.find("SCHED_RATE_HZ"))));
+    core::Log::set_level(static_cast<core::LogLevel>(params_binding_.get(system_.log_level)));
     return true;
 }
 
@@ -55,7 +52,7 @@ bool FlightApp::start() {
     }
     printer_.printf("dronecourse firmware on %s: %u tasks at %lu Hz, %u parameters, %u topics\n", board_.name,
                     static_cast<unsigned>(n), static_cast<unsigned long>(scheduler_.base_rate_hz()),
-                    static_cast<unsigned>(params_.size()), static_cast<unsigned>(topics_.size()));
+                    static_cast<unsigned>(params_.size()), static_cast<unsigned>(stack_.topics().list.size()));
     printer_.print("nsh> ");
     started_ = true;
     return true;

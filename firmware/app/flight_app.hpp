@@ -5,6 +5,7 @@
 #include "firmware/core/builtin_commands.hpp"
 #include "firmware/core/console.hpp"
 #include "firmware/core/param_storage.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/core/params.hpp"
 #include "firmware/core/scheduler.hpp"
 #include "firmware/core/topic.hpp"
@@ -36,7 +37,7 @@ public:
     core::Console& console() { return console_; }
     core::Printer& printer() { return printer_; }
     core::Scheduler& scheduler() { return scheduler_; }
-    core::TopicList& topics() { return topics_; }
+    core::TopicList& topics() { return stack_.topics().list; }
     modules::FlightStack& stack() { return stack_; }
     uint32_t base_rate_hz() const { return scheduler_.base_rate_hz(); }
     const core::ParamLoadReport& load_report() const { return load_report_; }
@@ -50,8 +51,9 @@ private:
     core::SerialPrinter printer_;
     core::ParamRegistry params_;
     core::ParamStorage storage_;
-    modules::FlightStack stack_;  // every flight topic and module (issue 3)
-    core::TopicList topics_;
+    core::ParamBinding params_binding_;
+    SystemParams system_;
+    modules::FlightStack stack_;  // every flight topic and module
     core::Scheduler scheduler_;
     core::Console console_;
     core::BuiltinContext builtin_;

@@ -1,12 +1,13 @@
 #pragma once
-#include <cstddef>
-
-#include "firmware/core/params.hpp"
+#include "firmware/core/param_set.hpp"
 
 namespace app {
 
-// Parameters of the application itself (not of a module).
-extern const core::ParamDef kSystemParams[];
-extern const size_t kSystemParamCount;
+// The application's own parameters (the modules' are in their folders).
+struct SystemParams {
+    core::IntParam log_level;  // SYS_LOG_LEVEL
+};
+
+extern const core::ParamField<SystemParams> kSystemParams[1];
 
 }  // namespace app

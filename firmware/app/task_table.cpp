@@ -1,24 +1,41 @@
 #include "firmware/app/task_table.hpp"
 
+#include "firmware/modules/base_rate.hpp"
+
 namespace app {
 
-// The whole schedule of the vehicle. Order is execution order within a tick: inputs first, then
-// estimation, control and outputs, then the slow mission logic and the console.
+// The whole schedule of the vehicle, one row a task. Order is execution order within a tick:
+// inputs first, then estimation, control and outputs, then the target chain, the mission logic,
+// telemetry and the console. kBase rows run every tick; the others at their module's rate (the
+// rate each module's own discretisation assumes).
 size_t build_task_table(FlightApp& a, core::TaskDef* table, size_t capacity) {
+    using namespace modules;
+    constexpr uint16_t kBase = kBaseRateHz;
+    FlightStack& s = a.stack();
     const core::TaskDef tasks[] = {
-        //       name        object  method                 rate_hz  budget_us
-        DC_TASK("io",        a,      &FlightApp::run_io,      250,     200),
-        DC_TASK("console",   a,      &FlightApp::run_console,  50,     500),
+        //       name               object              method                                              rate_hz                                           budget_us
+        DC_TASK("io",               a,                  &FlightApp::run_io,                                 kBase,                                            200),
+        DC_TASK("sensors",          s,                  &FlightStack::read_sensors,                         kBase,                                            100),
+        DC_TASK("estimator",        s.estimator,        &estimator::EstimatorModule::update,                kBase,                                            200),
+        DC_TASK("control",          s.control,          &control::ControlModule::update,                    kBase,                                            300),
+        DC_TASK("outputs",          s,                  &FlightStack::write_outputs,                        kBase,                                            100),
+        DC_TASK("land_detector",    s.land_detector,    &land_detector::LandDetectorModule::update,         land_detector::LandDetectorModule::kRateHz,       100),
+        DC_TASK("detection",        s.detection,        &detection::TargetDetector::update,                 detection::TargetDetector::kRateHz,               200),
+        DC_TASK("tracking",         s.tracking,         &tracking::TargetTracker::update,                   tracking::TargetTracker::kRateHz,                 300),
+        DC_TASK("gimbal",           s.gimbal,           &gimbal::GimbalController::update,                  gimbal::GimbalController::kRateHz,                100),
+        DC_TASK("position_control", s.position_control, &position_control::PositionControlModule::update,  position_control::PositionControlModule::kRateHz, 100),
+        DC_TASK("trajectory",       s.trajectory,       &position_control::TrajectoryModule::update,        position_control::TrajectoryModule::kRateHz,      100),
+        DC_TASK("sonar_landing",    s.sonar_landing,    &sonar_landing::SonarLandingModule::update,         sonar_landing::SonarLandingModule::kRateHz,       200),
+        DC_TASK("following",        s.following,        &following::TargetFollower::update,                 following::TargetFollower::kRateHz,               200),
+        DC_TASK("mission",          s.mission,          &mission::MissionModule::update,                    mission::MissionModule::kRateHz,                  200),
+        DC_TASK("telemetry",        s,                  &FlightStack::send_telemetry,                       10,                                               100),
+        DC_TASK("console",          a,                  &FlightApp::run_console,                            50,                                               500),
     };
-    // io first, then the flight stack's own rows (sensors, estimator, control, outputs, the
-    // mission modules: see FlightStack::add_tasks), then the console.
-    if (capacity < 2) return 0;
-    size_t n = 0;
-    table[n++] = tasks[0];
-    const size_t stack_rows = a.stack().add_tasks(table + n, capacity - 2);
-    if (stack_rows == 0) return 0;
-    n += stack_rows;
-    table[n++] = tasks[1];
+    static_assert(estimator::EstimatorModule::kRateHz == kBase && control::ControlModule::kRateHz == kBase,
+                  "the estimator and the control loop run every tick");
+    const size_t n = sizeof(tasks) / sizeof(tasks[0]);
+    if (n > capacity) return 0;
+    for (size_t k = 0; k < n; ++k) table[k] = tasks[k];
     return n;
 }
 

@@ -5,6 +5,7 @@ add_library(dc_core STATIC
   log.cpp
   param_storage.cpp
   params.cpp
+  param_set.cpp
   printer.cpp
   scheduler.cpp
   topic.cpp

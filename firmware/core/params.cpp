@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "firmware/core/console.hpp"
+#include "firmware/core/log.hpp"
 
 namespace core {
 namespace {
@@ -12,21 +13,40 @@ bool is_integral(float v) { return std::isfinite(v) && std::floor(v) == v; }
 
 }  // namespace
 
-bool ParamRegistry::add(const ParamDef* defs, size_t count) {
-    if (size_ + count > kCapacity) return false;
-    for (size_t k = 0; k < count; ++k) {
-        const ParamDef& d = defs[k];
-        size_t len = d.name ? std::strlen(d.name) : 0;
-        if (len == 0 || len > kMaxNameLength) return false;
-        if (find(d.name).valid()) return false;
-        for (size_t j = 0; j < k; ++j) {
-            if (std::strcmp(defs[j].name, d.name) == 0) return false;
-        }
-        if (!(d.min_value <= d.default_value && d.default_value <= d.max_value)) return false;
-        if (d.type == ParamType::Int32 && !is_integral(d.default_value)) return false;
+bool ParamRegistry::add(const ParamDef* defs, size_t count, size_t stride) {
+    const auto row = [defs, stride](size_t k) -> const ParamDef& {
+        // Rows are whole objects laid out stride bytes apart, each with a ParamDef at its start.
+        const void* at = static_cast<const unsigned char*>(static_cast<const void*>(defs)) + k * stride;
+        return *static_cast<const ParamDef*>(at);
+    };
+    if (size_ + count > kCapacity) {
+        DC_LOG_ERROR("params", "table of %u refused: the registry holds at most %u", static_cast<unsigned>(count),
+                     static_cast<unsigned>(kCapacity));
+        return false;
     }
     for (size_t k = 0; k < count; ++k) {
-        defs_[size_] = &defs[k];
+        const ParamDef& d = row(k);
+        size_t len = d.name ? std::strlen(d.name) : 0;
+        const char* why = nullptr;
+        if (len == 0 || len > kMaxNameLength) {
+            why = "name empty or longer than 16 characters";
+        } else if (find(d.name).valid()) {
+            why = "name already defined";
+        } else if (!(d.min_value <= d.default_value && d.default_value <= d.max_value)) {
+            why = "default outside its range";
+        } else if (d.type == ParamType::Int32 && !is_integral(d.default_value)) {
+            why = "integer with a fractional default";
+        }
+        for (size_t j = 0; j < k && why == nullptr; ++j) {
+            if (std::strcmp(row(j).name, d.name) == 0) why = "name twice in its table";
+        }
+        if (why != nullptr) {
+            DC_LOG_ERROR("params", "%s refused: %s", d.name ? d.name : "(null)", why);
+            return false;
+        }
+    }
+    for (size_t k = 0; k < count; ++k) {
+        defs_[size_] = &row(k);
         reset(ParamHandle{static_cast<uint16_t>(size_)});
         ++size_;
     }
@@ -149,12 +169,6 @@ void ParamRegistry::explain(ParamSetResult result, const char* name, const char*
         }
     }
 }
-
-ParamFloat::ParamFloat(const ParamRegistry& registry, const char* name)
-    : registry_(&registry), handle_(registry.find(name)) {}
-
-ParamInt::ParamInt(const ParamRegistry& registry, const char* name)
-    : registry_(&registry), handle_(registry.find(name)) {}
 
 bool param_name_matches(const char* pattern, const char* name) {
     // Iterative glob with single-star backtracking: linear for the patterns a console sees.

@@ -37,9 +37,11 @@ public:
     static constexpr size_t kCapacity = 256;
     static constexpr size_t kMaxNameLength = 16;
 
-    // Adds a table; false (and nothing added) when a name is too long, duplicated, its default is
-    // outside its range, or the registry is full.
-    bool add(const ParamDef* defs, size_t count);
+    // Adds a table; false (nothing added, and the reason logged with the parameter's name) when a
+    // name is too long, duplicated, its default is outside its range, or the registry is full.
+    // stride is the distance between rows, for definitions that sit inside larger rows
+    // (core::ParamField).
+    bool add(const ParamDef* defs, size_t count, size_t stride = sizeof(ParamDef));
 
     ParamHandle find(const char* name) const;
     size_t size() const { return size_; }
@@ -74,32 +76,6 @@ private:
     Value values_[kCapacity] = {};
     size_t size_ = 0;
     uint32_t generation_ = 1;
-};
-
-// Caches one float parameter and refreshes it when the registry's generation moves on.
-class ParamFloat {
-public:
-    ParamFloat() = default;
-    ParamFloat(const ParamRegistry& registry, const char* name);
-    float get() const { return registry_->get_float(handle_); }
-    bool valid() const { return registry_ != nullptr && handle_.valid(); }
-    ParamHandle handle() const { return handle_; }
-
-private:
-    const ParamRegistry* registry_ = nullptr;
-    ParamHandle handle_;
-};
-
-class ParamInt {
-public:
-    ParamInt() = default;
-    ParamInt(const ParamRegistry& registry, const char* name);
-    int32_t get() const { return registry_->get_int(handle_); }
-    bool valid() const { return registry_ != nullptr && handle_.valid(); }
-
-private:
-    const ParamRegistry* registry_ = nullptr;
-    ParamHandle handle_;
 };
 
 // Matches NAME against a pattern where a trailing or inner '*' matches any run of characters.

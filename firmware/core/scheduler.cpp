@@ -7,12 +7,6 @@ Scheduler::Scheduler(const hal::Clock& clock, uint32_t base_rate_hz)
       base_rate_hz_(base_rate_hz == 0 ? 1 : base_rate_hz),
       base_period_us_(1000000u / (base_rate_hz == 0 ? 1 : base_rate_hz)) {}
 
-void Scheduler::set_base_rate(uint32_t base_rate_hz) {
-    base_rate_hz_ = base_rate_hz == 0 ? 1 : base_rate_hz;
-    base_period_us_ = 1000000u / base_rate_hz_;
-    count_ = 0;
-}
-
 bool Scheduler::set_tasks(const TaskDef* tasks, size_t count) {
     if (count > kMaxTasks) return false;
     for (size_t k = 0; k < count; ++k) {

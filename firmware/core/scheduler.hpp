@@ -51,10 +51,6 @@ public:
 
     Scheduler(const hal::Clock& clock, uint32_t base_rate_hz);
 
-    // The base rate is a parameter, read after the store is loaded; changing it re-validates the
-    // task table on the next set_tasks().
-    void set_base_rate(uint32_t base_rate_hz);
-
     // False when the table is too long, a rate is 0 or above the base rate, or a name is missing.
     bool set_tasks(const TaskDef* tasks, size_t count);
 

@@ -6,13 +6,6 @@
 
 namespace core {
 
-// A per-type address standing in for RTTI: lets a tool ask a topic found by name whether it holds
-// a given message type before reading it.
-template <class T>
-struct TopicTypeKey {
-    static constexpr char key = 0;
-};
-
 // Non-template part of a topic: name, counters, and the link in the list that `listener` walks.
 class TopicBase {
 public:
@@ -27,10 +20,6 @@ public:
 
     // Prints the newest min(count, stored) messages, oldest first, field by field.
     virtual void print_latest(Printer& out, size_t count) const = 0;
-
-    // The newest message, type-erased, and the key of its type (see latest_as()).
-    virtual const void* latest_data() const = 0;
-    virtual const void* type_key() const = 0;
 
     TopicBase* next() const { return next_; }
 
@@ -73,6 +62,8 @@ class Topic : public TopicBase {
 
 public:
     explicit Topic(const char* name) : TopicBase(name, Depth) {}
+    // Built straight into a list (as a member of a struct of topics).
+    Topic(TopicList& list, const char* name) : TopicBase(name, Depth) { list.add(*this); }
 
     void publish(const T& message) {
         head_ = (head_ + 1) % Depth;
@@ -82,9 +73,6 @@ public:
 
     // The newest message; a default-constructed T before the first publication.
     const T& latest() const { return ring_[head_]; }
-
-    const void* latest_data() const override { return &ring_[head_]; }
-    const void* type_key() const override { return &TopicTypeKey<T>::key; }
 
     void print_latest(Printer& out, size_t count) const override {
         size_t stored = generation() < Depth ? generation() : Depth;
@@ -102,15 +90,6 @@ private:
     T ring_[Depth] = {};
     size_t head_ = 0;
 };
-
-// The newest message of the topic called name, if it exists and carries T; else null. For
-// tools that find topics by name (the SITL's log and referee); modules hold typed references.
-template <class T>
-const T* latest_as(const TopicList& topics, const char* name) {
-    const TopicBase* t = topics.find(name);
-    if (t == nullptr || t->type_key() != &TopicTypeKey<T>::key) return nullptr;
-    return static_cast<const T*>(t->latest_data());
-}
 
 // A reader's view of a topic: remembers which publication it saw last.
 template <class T>

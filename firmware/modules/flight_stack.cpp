@@ -8,82 +8,26 @@ namespace modules {
 
 FlightStack::FlightStack(hal::Board& board, core::ParamRegistry& params)
     : board_(board),
-      estimator(estimator::EstimatorModule::Topics{topics_.sensor_imu, topics_.sensor_position_fix,
-                                                   topics_.sensor_mag, topics_.vehicle_attitude,
-                                                   topics_.vehicle_local_position, topics_.estimator_status},
-                params, board.clock),
-      control(control::ControlModule::Topics{topics_.vehicle_command, topics_.velocity_setpoint,
-                                             topics_.vehicle_local_position, topics_.vehicle_attitude,
-                                             topics_.vehicle_land_detected, topics_.vehicle_status,
-                                             topics_.attitude_setpoint, topics_.rates_setpoint,
-                                             topics_.actuator_controls, topics_.actuator_outputs},
-              params, board.clock),
-      land_detector(topics_.vehicle_status, topics_.actuator_controls, topics_.vehicle_local_position,
-                    topics_.vehicle_land_detected, params, board.clock),
-      position_control(topics_.position_setpoint, topics_.vehicle_local_position, topics_.velocity_setpoint,
-                       topics_.position_control_status, params, board.clock),
-      trajectory(topics_.mission_status, topics_.vehicle_local_position, topics_.position_setpoint,
-                 topics_.trajectory_status, params, board.clock),
-      sonar_landing(sonar_landing::SonarLandingModule::Topics{topics_.mission_status, topics_.distance_sensor,
-                                                              topics_.vehicle_local_position, topics_.vehicle_attitude,
-                                                              topics_.vehicle_land_detected, topics_.vehicle_status,
-                                                              topics_.position_setpoint, topics_.vehicle_command,
-                                                              topics_.sonar_landing_status},
-                    params, board.clock),
-      detection(detection::TargetDetector::Topics{topics_.target_position_image, topics_.vehicle_attitude,
-                                                  topics_.vehicle_local_position, topics_.distance_sensor,
-                                                  topics_.target_position_ned_filtered, topics_.target_position_ned},
-                params, board.clock),
-      tracking(topics_.target_position_ned, topics_.target_position_ned_filtered, params, board.clock),
-      gimbal(topics_.gimbal_request, topics_.target_position_ned_filtered, topics_.vehicle_attitude,
-             topics_.vehicle_local_position, topics_.gimbal_command, params, board.clock),
-      following(following::TargetFollower::Topics{topics_.mission_status, topics_.target_position_ned_filtered,
-                                                   topics_.vehicle_local_position, topics_.distance_sensor,
-                                                   topics_.vehicle_land_detected, topics_.vehicle_status,
-                                                   topics_.position_setpoint, topics_.gimbal_request,
-                                                   topics_.vehicle_command, topics_.follower_status},
-                params, board.clock),
-      mission(mission::MissionModule::Topics{topics_.mission_command, topics_.vehicle_status,
-                                             topics_.vehicle_land_detected, topics_.position_control_status,
-                                             topics_.trajectory_status, topics_.sonar_landing_status,
-                                             topics_.follower_status, topics_.mission_status,
-                                             topics_.vehicle_command, topics_.position_setpoint},
-              params, board.clock),
+      estimator({topics_, params, board.clock}),
+      control({topics_, params, board.clock}),
+      land_detector({topics_, params, board.clock}),
+      position_control({topics_, params, board.clock}),
+      trajectory({topics_, params, board.clock}),
+      sonar_landing({topics_, params, board.clock}),
+      detection({topics_, params, board.clock}),
+      tracking({topics_, params, board.clock}),
+      gimbal({topics_, params, board.clock}),
+      following({topics_, params, board.clock}),
+      mission({topics_, params, board.clock}),
       dronecourse_{topics_.mission_command, topics_.gimbal_request, board.clock} {}
 
-bool FlightStack::init(core::TopicList& list) {
-    topics_.add_to(list);
+bool FlightStack::init() {
+    // The position controller before the modules that use its parameters (kUses).
     const bool ok = estimator.init() && control.init() && land_detector.init() && position_control.init() &&
                     trajectory.init() && sonar_landing.init() && detection.init() && tracking.init() &&
                     gimbal.init() && following.init() && mission.init();
     if (!ok) DC_LOG_ERROR("flight", "a module's parameter table was rejected");
     return ok;
-}
-
-size_t FlightStack::add_tasks(core::TaskDef* table, size_t capacity) {
-    // Inputs, estimation, control, outputs at the base rate; the target chain and the mission
-    // logic slower. The order is the order within a tick.
-    const core::TaskDef tasks[] = {
-        //       name               object            method                                      rate_hz                                   budget_us
-        DC_TASK("sensors",          *this,            &FlightStack::read_sensors,                 250,                                      100),
-        DC_TASK("estimator",        estimator,        &estimator::EstimatorModule::update,        estimator::EstimatorModule::kRateHz,      200),
-        DC_TASK("control",          control,          &control::ControlModule::update,            control::ControlModule::kRateHz,          300),
-        DC_TASK("outputs",          *this,            &FlightStack::write_outputs,                250,                                      100),
-        DC_TASK("land_detector",    land_detector,    &land_detector::LandDetectorModule::update, land_detector::LandDetectorModule::kRateHz, 100),
-        DC_TASK("detection",        detection,        &detection::TargetDetector::update,         detection::TargetDetector::kRateHz,       200),
-        DC_TASK("tracking",         tracking,         &tracking::TargetTracker::update,           tracking::TargetTracker::kRateHz,         300),
-        DC_TASK("gimbal",           gimbal,           &gimbal::GimbalController::update,          gimbal::GimbalController::kRateHz,        100),
-        DC_TASK("position_control", position_control, &position_control::PositionControlModule::update, position_control::PositionControlModule::kRateHz, 100),
-        DC_TASK("trajectory",       trajectory,       &position_control::TrajectoryModule::update, position_control::TrajectoryModule::kRateHz, 100),
-        DC_TASK("sonar_landing",    sonar_landing,    &sonar_landing::SonarLandingModule::update, sonar_landing::SonarLandingModule::kRateHz, 200),
-        DC_TASK("following",        following,        &following::TargetFollower::update,         following::TargetFollower::kRateHz,       200),
-        DC_TASK("mission",          mission,          &mission::MissionModule::update,            mission::MissionModule::kRateHz,          200),
-        DC_TASK("telemetry",        *this,            &FlightStack::send_telemetry,               10,                                       100),
-    };
-    const size_t n = sizeof(tasks) / sizeof(tasks[0]);
-    if (n > capacity) return 0;
-    for (size_t k = 0; k < n; ++k) table[k] = tasks[k];
-    return n;
 }
 
 void FlightStack::send_telemetry() {

@@ -4,7 +4,6 @@
 
 #include "firmware/core/console.hpp"
 #include "firmware/core/params.hpp"
-#include "firmware/core/scheduler.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/control/control_module.hpp"
 #include "firmware/modules/detection/target_detector.hpp"
@@ -15,6 +14,7 @@
 #include "firmware/modules/land_detector/land_detector_module.hpp"
 #include "firmware/modules/mission/dronecourse_command.hpp"
 #include "firmware/modules/mission/mission_module.hpp"
+#include "firmware/modules/module_context.hpp"
 #include "firmware/modules/position_control/position_control_module.hpp"
 #include "firmware/modules/position_control/trajectory_module.hpp"
 #include "firmware/modules/sonar_landing/sonar_landing_module.hpp"
@@ -26,19 +26,16 @@ namespace modules {
 // The flight stack as one object the application creates once: every topic, every module, the
 // bridge between the board's HAL and the sensor/actuator topics, and the `dronecourse` command.
 //   FlightStack stack(board, params);
-//   stack.init(topic_list)            -> adds every module's parameters and topics
-//   stack.add_tasks(table, capacity) -> the modules' rows of the task table
+//   stack.init()                      -> adds every module's parameters
 //   console.add(stack.dronecourse().console_command())
+// Its modules' rows of the schedule are in firmware/app/task_table.cpp.
 class FlightStack {
 public:
     FlightStack(hal::Board& board, core::ParamRegistry& params);
     FlightStack(const FlightStack&) = delete;
     FlightStack& operator=(const FlightStack&) = delete;
 
-    bool init(core::TopicList& list);
-
-    // Appends the stack's tasks to a table; returns how many (0 when capacity is short).
-    size_t add_tasks(core::TaskDef* table, size_t capacity);
+    bool init();
 
     FlightTopics& topics() { return topics_; }
     mission::DronecourseCommand& dronecourse() { return dronecourse_; }

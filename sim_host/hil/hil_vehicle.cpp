@@ -8,6 +8,7 @@
 #include "drivers/cyphal/can_id.hpp"
 #include "drivers/cyphal/cyphal_params.hpp"
 #include "firmware/core/params.hpp"
+#include "firmware/modules/base_rate.hpp"
 #include "sim_host/hil/peripheral_configs.hpp"
 #include "sim_host/world/compass_calibration.hpp"
 
@@ -29,11 +30,10 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     core::ParamRegistry net;
     net.add(kCyphalParams, kCyphalParamCount);
     net.add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
-    uint32_t base_rate = 250;
+    const uint32_t base_rate = modules::kBaseRateHz;
     for (const auto& [name, value] : setup.firmware_sets) {
         if (net.find(name.c_str()).valid()) net.set_from_text(name.c_str(), value.c_str());
         if (name == "HIL_DONE_SUBJ") done_subject_ = static_cast<uint16_t>(std::stoi(value));
-        if (name == "SCHED_RATE_HZ") base_rate = static_cast<uint32_t>(std::stoi(value));
     }
     can_network::CanNetworkConfig can = can_network::read_can_network_config(net);
     board_node_id_ = can.node.node_id;

@@ -87,16 +87,10 @@ bool replay_estimator(const std::string& log_path, const std::vector<std::pair<s
     if (!find_columns(csv, c, error)) return false;
 
     // The estimator's own world: its input and output topics, its parameters, a clock at the row.
-    auto imu = std::make_unique<core::Topic<msg::SensorImu>>("sensor_imu");
-    auto fix = std::make_unique<core::Topic<msg::SensorPositionFix>>("sensor_position_fix");
-    auto mag = std::make_unique<core::Topic<msg::SensorMag>>("sensor_mag");
-    auto att = std::make_unique<core::Topic<msg::VehicleAttitude>>("vehicle_attitude");
-    auto pos = std::make_unique<core::Topic<msg::VehicleLocalPosition>>("vehicle_local_position");
-    auto status = std::make_unique<core::Topic<msg::EstimatorStatus>>("estimator_status");
+    auto topics = std::make_unique<modules::FlightTopics>();
     auto params = std::make_unique<core::ParamRegistry>();
     RowClock clock;
-    auto est = std::make_unique<estimator::EstimatorModule>(
-        estimator::EstimatorModule::Topics{*imu, *fix, *mag, *att, *pos, *status}, *params, clock);
+    auto est = std::make_unique<estimator::EstimatorModule>(modules::ModuleContext{*topics, *params, clock});
     if (!est->init()) {
         error = "the estimator's parameters could not be registered";
         return false;
@@ -114,7 +108,7 @@ bool replay_estimator(const std::string& log_path, const std::vector<std::pair<s
             m.timestamp_us = last_imu;
             read3(csv, c.gyro, m.gyro_rad_s);
             read3(csv, c.acc, m.accel_m_s2);
-            imu->publish(m);
+            topics->sensor_imu.publish(m);
         }
         if (!csv.empty(c.fix_t) && csv.integer(c.fix_t) != last_fix) {
             last_fix = csv.integer(c.fix_t);
@@ -125,19 +119,19 @@ bool replay_estimator(const std::string& log_path, const std::vector<std::pair<s
             read3(csv, c.fix_v, m.velocity_m_s);
             m.position_std_m = static_cast<float>(csv.number(c.fix_pos_std));
             m.velocity_std_m_s = static_cast<float>(csv.number(c.fix_vel_std));
-            fix->publish(m);
+            topics->sensor_position_fix.publish(m);
         }
         if (!csv.empty(c.mag_t) && csv.integer(c.mag_t) != last_mag) {
             last_mag = csv.integer(c.mag_t);
             msg::SensorMag m;
             m.timestamp_us = last_mag;
             read3(csv, c.mag, m.field_gauss);
-            mag->publish(m);
+            topics->sensor_mag.publish(m);
         }
         est->update();
-        if (att->generation() == 0 || pos->generation() == 0) continue;
-        const msg::VehicleAttitude& a = att->latest();
-        const msg::VehicleLocalPosition& p = pos->latest();
+        if (topics->vehicle_attitude.generation() == 0 || topics->vehicle_local_position.generation() == 0) continue;
+        const msg::VehicleAttitude& a = topics->vehicle_attitude.latest();
+        const msg::VehicleLocalPosition& p = topics->vehicle_local_position.latest();
         if (out) {
             std::fprintf(out, "%s", csv.field(c.t).c_str());
             for (float v : p.position_m) std::fprintf(out, ",%.4f", static_cast<double>(v));

@@ -7,76 +7,72 @@
 namespace control {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"MPC_HOVER_THR", core::ParamType::Float, 0.5f, 0.1f, 0.9f, "", "collective thrust that hovers"},
-    {"MPC_VELXY_P", core::ParamType::Float, 1.8f, 0.f, 10.f, "1/s", "horizontal velocity P"},
-    {"MPC_VELXY_I", core::ParamType::Float, 0.4f, 0.f, 10.f, "1/s^2", "horizontal velocity I"},
-    {"MPC_VELXY_D", core::ParamType::Float, 0.2f, 0.f, 2.f, "", "horizontal velocity D"},
-    {"MPC_VELZ_P", core::ParamType::Float, 4.f, 0.f, 20.f, "1/s", "vertical velocity P"},
-    {"MPC_VELZ_I", core::ParamType::Float, 2.f, 0.f, 20.f, "1/s^2", "vertical velocity I"},
-    {"MPC_TILTMAX", core::ParamType::Float, 0.6f, 0.05f, 1.4f, "rad", "largest tilt the velocity loop asks for"},
-    {"MPC_THR_MIN", core::ParamType::Float, 0.08f, 0.f, 0.5f, "", "lowest collective thrust in flight"},
-    {"MPC_THR_MAX", core::ParamType::Float, 0.9f, 0.5f, 1.f, "", "highest collective thrust"},
-    {"MPC_HOLD_P", core::ParamType::Float, 1.0f, 0.f, 10.f, "1/s", "position hold gain (hold, takeoff, land)"},
-    {"MPC_TKO_SPEED", core::ParamType::Float, 1.5f, 0.2f, 5.f, "m/s", "take-off climb speed"},
-    {"MPC_LAND_SPEED", core::ParamType::Float, 0.7f, 0.1f, 3.f, "m/s", "landing descent speed"},
-    {"MPC_SP_TIMEOUT", core::ParamType::Float, 0.5f, 0.05f, 5.f, "s", "offboard setpoint age that falls back to hold"},
-    {"MC_ROLL_P", core::ParamType::Float, 6.5f, 0.f, 20.f, "1/s", "roll angle P"},
-    {"MC_PITCH_P", core::ParamType::Float, 6.5f, 0.f, 20.f, "1/s", "pitch angle P"},
-    {"MC_YAW_P", core::ParamType::Float, 2.0f, 0.f, 10.f, "1/s", "yaw angle P"},
-    {"MC_RR_P", core::ParamType::Float, 0.15f, 0.f, 2.f, "", "roll rate P"},
-    {"MC_RR_I", core::ParamType::Float, 0.2f, 0.f, 2.f, "", "roll rate I"},
-    {"MC_RR_D", core::ParamType::Float, 0.003f, 0.f, 0.1f, "", "roll rate D"},
-    {"MC_PR_P", core::ParamType::Float, 0.15f, 0.f, 2.f, "", "pitch rate P"},
-    {"MC_PR_I", core::ParamType::Float, 0.2f, 0.f, 2.f, "", "pitch rate I"},
-    {"MC_PR_D", core::ParamType::Float, 0.003f, 0.f, 0.1f, "", "pitch rate D"},
-    {"MC_YR_P", core::ParamType::Float, 1.0f, 0.f, 5.f, "", "yaw rate P"},
-    {"MC_YR_I", core::ParamType::Float, 0.1f, 0.f, 5.f, "", "yaw rate I"},
-    {"MC_IDLE_THR", core::ParamType::Float, 0.05f, 0.f, 0.3f, "", "motor throttle when armed on the ground"},
+constexpr core::ParamField<ControlModule::Params> kParams[] = {
+    core::param(&ControlModule::Params::hover_thr, "MPC_HOVER_THR", 0.5f, 0.1f, 0.9f, "", "collective thrust that hovers"),
+    core::param(&ControlModule::Params::velxy_p, "MPC_VELXY_P", 1.8f, 0.f, 10.f, "1/s", "horizontal velocity P"),
+    core::param(&ControlModule::Params::velxy_i, "MPC_VELXY_I", 0.4f, 0.f, 10.f, "1/s^2", "horizontal velocity I"),
+    core::param(&ControlModule::Params::velxy_d, "MPC_VELXY_D", 0.2f, 0.f, 2.f, "", "horizontal velocity D"),
+    core::param(&ControlModule::Params::velz_p, "MPC_VELZ_P", 4.f, 0.f, 20.f, "1/s", "vertical velocity P"),
+    core::param(&ControlModule::Params::velz_i, "MPC_VELZ_I", 2.f, 0.f, 20.f, "1/s^2", "vertical velocity I"),
+    core::param(&ControlModule::Params::tiltmax, "MPC_TILTMAX", 0.6f, 0.05f, 1.4f, "rad", "largest tilt the velocity loop asks for"),
+    core::param(&ControlModule::Params::thr_min, "MPC_THR_MIN", 0.08f, 0.f, 0.5f, "", "lowest collective thrust in flight"),
+    core::param(&ControlModule::Params::thr_max, "MPC_THR_MAX", 0.9f, 0.5f, 1.f, "", "highest collective thrust"),
+    core::param(&ControlModule::Params::hold_p, "MPC_HOLD_P", 1.0f, 0.f, 10.f, "1/s", "position hold gain (hold, takeoff, land)"),
+    core::param(&ControlModule::Params::tko_speed, "MPC_TKO_SPEED", 1.5f, 0.2f, 5.f, "m/s", "take-off climb speed"),
+    core::param(&ControlModule::Params::land_speed, "MPC_LAND_SPEED", 0.7f, 0.1f, 3.f, "m/s", "landing descent speed"),
+    core::param(&ControlModule::Params::sp_timeout, "MPC_SP_TIMEOUT", 0.5f, 0.05f, 5.f, "s", "offboard setpoint age that falls back to hold"),
+    core::param(&ControlModule::Params::roll_p, "MC_ROLL_P", 6.5f, 0.f, 20.f, "1/s", "roll angle P"),
+    core::param(&ControlModule::Params::pitch_p, "MC_PITCH_P", 6.5f, 0.f, 20.f, "1/s", "pitch angle P"),
+    core::param(&ControlModule::Params::yaw_p, "MC_YAW_P", 2.0f, 0.f, 10.f, "1/s", "yaw angle P"),
+    core::param(&ControlModule::Params::rr_p, "MC_RR_P", 0.15f, 0.f, 2.f, "", "roll rate P"),
+    core::param(&ControlModule::Params::rr_i, "MC_RR_I", 0.2f, 0.f, 2.f, "", "roll rate I"),
+    core::param(&ControlModule::Params::rr_d, "MC_RR_D", 0.003f, 0.f, 0.1f, "", "roll rate D"),
+    core::param(&ControlModule::Params::pr_p, "MC_PR_P", 0.15f, 0.f, 2.f, "", "pitch rate P"),
+    core::param(&ControlModule::Params::pr_i, "MC_PR_I", 0.2f, 0.f, 2.f, "", "pitch rate I"),
+    core::param(&ControlModule::Params::pr_d, "MC_PR_D", 0.003f, 0.f, 0.1f, "", "pitch rate D"),
+    core::param(&ControlModule::Params::yr_p, "MC_YR_P", 1.0f, 0.f, 5.f, "", "yaw rate P"),
+    core::param(&ControlModule::Params::yr_i, "MC_YR_I", 0.1f, 0.f, 5.f, "", "yaw rate I"),
+    core::param(&ControlModule::Params::idle_thr, "MC_IDLE_THR", 0.05f, 0.f, 0.3f, "", "motor throttle when armed on the ground"),
 };
-enum Index {
-    kHover, kVxyP, kVxyI, kVxyD, kVzP, kVzI, kTilt, kThrMin, kThrMax, kHoldP, kTkoSpeed, kLandSpeed, kSpTimeout,
-    kRollP, kPitchP, kYawP, kRrP, kRrI, kRrD, kPrP, kPrI, kPrD, kYrP, kYrI, kIdle
-};
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kIdle + 1, "index list matches the table");
 }  // namespace
 
-ControlModule::ControlModule(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
-    : command_(t.command), velocity_sp_(t.velocity_setpoint), local_position_(t.local_position), attitude_(t.attitude),
-      land_(t.land_detected), status_(t.status), attitude_sp_out_(t.attitude_setpoint),
-      rates_sp_out_(t.rates_setpoint), controls_out_(t.actuator_controls), outputs_out_(t.actuator_outputs),
-      registry_(params), clock_(clock) {}
+ControlModule::ControlModule(const modules::ModuleContext& c)
+    : command_(c.topics.vehicle_command), velocity_sp_(c.topics.velocity_setpoint),
+      local_position_(c.topics.vehicle_local_position), attitude_(c.topics.vehicle_attitude),
+      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status),
+      attitude_sp_out_(c.topics.attitude_setpoint), rates_sp_out_(c.topics.rates_setpoint),
+      controls_out_(c.topics.actuator_controls), outputs_out_(c.topics.actuator_outputs), registry_(c.params),
+      clock_(c.clock) {}
 
 bool ControlModule::init() {
-    if (!table_.add(registry_, kParams, handles_)) return false;
+    if (!params_.add(registry_, kParams, p_)) return false;
     refresh_params();
     return true;
 }
 
 void ControlModule::refresh_params() {
-    if (!table_.changed()) return;
-    auto f = [this](int i) { return table_.f(handles_[i]); };
+    if (!params_.changed()) return;
     VelocityController::Config vc;
-    vc.kp = Eigen::Vector3f(f(kVxyP), f(kVxyP), f(kVzP));
-    vc.ki = Eigen::Vector3f(f(kVxyI), f(kVxyI), f(kVzI));
-    vc.kd = Eigen::Vector3f(f(kVxyD), f(kVxyD), 0.f);
-    vc.hover_throttle = f(kHover);
-    vc.thrust_min = f(kThrMin);
-    vc.thrust_max = f(kThrMax);
-    vc.max_tilt_rad = f(kTilt);
+    vc.kp = Eigen::Vector3f(params_.get(p_.velxy_p), params_.get(p_.velxy_p), params_.get(p_.velz_p));
+    vc.ki = Eigen::Vector3f(params_.get(p_.velxy_i), params_.get(p_.velxy_i), params_.get(p_.velz_i));
+    vc.kd = Eigen::Vector3f(params_.get(p_.velxy_d), params_.get(p_.velxy_d), 0.f);
+    vc.hover_throttle = params_.get(p_.hover_thr);
+    vc.thrust_min = params_.get(p_.thr_min);
+    vc.thrust_max = params_.get(p_.thr_max);
+    vc.max_tilt_rad = params_.get(p_.tiltmax);
     velocity_.configure(vc);
-    attitude_ctrl_.set_gains(Eigen::Vector3f(f(kRollP), f(kPitchP), f(kYawP)));
+    attitude_ctrl_.set_gains(Eigen::Vector3f(params_.get(p_.roll_p), params_.get(p_.pitch_p), params_.get(p_.yaw_p)));
     RateController::Config rc;
-    rc.kp = Eigen::Vector3f(f(kRrP), f(kPrP), f(kYrP));
-    rc.ki = Eigen::Vector3f(f(kRrI), f(kPrI), f(kYrI));
-    rc.kd = Eigen::Vector3f(f(kRrD), f(kPrD), 0.f);
+    rc.kp = Eigen::Vector3f(params_.get(p_.rr_p), params_.get(p_.pr_p), params_.get(p_.yr_p));
+    rc.ki = Eigen::Vector3f(params_.get(p_.rr_i), params_.get(p_.pr_i), params_.get(p_.yr_i));
+    rc.kd = Eigen::Vector3f(params_.get(p_.rr_d), params_.get(p_.pr_d), 0.f);
     rate_.configure(rc);
-    hover_ = f(kHover);
-    hold_gain_ = f(kHoldP);
-    takeoff_speed_ = f(kTkoSpeed);
-    land_speed_ = f(kLandSpeed);
-    sp_timeout_ = f(kSpTimeout);
-    idle_ = f(kIdle);
+    hover_ = params_.get(p_.hover_thr);
+    hold_gain_ = params_.get(p_.hold_p);
+    takeoff_speed_ = params_.get(p_.tko_speed);
+    land_speed_ = params_.get(p_.land_speed);
+    sp_timeout_ = params_.get(p_.sp_timeout);
+    idle_ = params_.get(p_.idle_thr);
 }
 
 bool ControlModule::airborne() const {

@@ -7,7 +7,7 @@
 #include "firmware/modules/control/mixer.hpp"
 #include "firmware/modules/control/rate_controller.hpp"
 #include "firmware/modules/control/velocity_controller.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/actuator_controls.hpp"
 #include "firmware/msg/actuator_outputs.hpp"
 #include "firmware/msg/attitude_setpoint.hpp"
@@ -19,6 +19,8 @@
 #include "firmware/msg/vehicle_status.hpp"
 #include "firmware/msg/velocity_setpoint.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/base_rate.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace control {
 
@@ -31,22 +33,38 @@ namespace control {
 // detector says landed.
 class ControlModule {
 public:
-    static constexpr uint16_t kRateHz = 250;
-
-    struct Topics {
-        const core::Topic<msg::VehicleCommand, 8>& command;
-        const core::Topic<msg::VelocitySetpoint>& velocity_setpoint;
-        const core::Topic<msg::VehicleLocalPosition>& local_position;
-        const core::Topic<msg::VehicleAttitude>& attitude;
-        const core::Topic<msg::VehicleLandDetected>& land_detected;
-        core::Topic<msg::VehicleStatus>& status;
-        core::Topic<msg::AttitudeSetpoint>& attitude_setpoint;
-        core::Topic<msg::RatesSetpoint>& rates_setpoint;
-        core::Topic<msg::ActuatorControls>& actuator_controls;
-        core::Topic<msg::ActuatorOutputs>& actuator_outputs;
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam hover_thr;  // MPC_HOVER_THR
+        core::FloatParam velxy_p;  // MPC_VELXY_P
+        core::FloatParam velxy_i;  // MPC_VELXY_I
+        core::FloatParam velxy_d;  // MPC_VELXY_D
+        core::FloatParam velz_p;  // MPC_VELZ_P
+        core::FloatParam velz_i;  // MPC_VELZ_I
+        core::FloatParam tiltmax;  // MPC_TILTMAX
+        core::FloatParam thr_min;  // MPC_THR_MIN
+        core::FloatParam thr_max;  // MPC_THR_MAX
+        core::FloatParam hold_p;  // MPC_HOLD_P
+        core::FloatParam tko_speed;  // MPC_TKO_SPEED
+        core::FloatParam land_speed;  // MPC_LAND_SPEED
+        core::FloatParam sp_timeout;  // MPC_SP_TIMEOUT
+        core::FloatParam roll_p;  // MC_ROLL_P
+        core::FloatParam pitch_p;  // MC_PITCH_P
+        core::FloatParam yaw_p;  // MC_YAW_P
+        core::FloatParam rr_p;  // MC_RR_P
+        core::FloatParam rr_i;  // MC_RR_I
+        core::FloatParam rr_d;  // MC_RR_D
+        core::FloatParam pr_p;  // MC_PR_P
+        core::FloatParam pr_i;  // MC_PR_I
+        core::FloatParam pr_d;  // MC_PR_D
+        core::FloatParam yr_p;  // MC_YR_P
+        core::FloatParam yr_i;  // MC_YR_I
+        core::FloatParam idle_thr;  // MC_IDLE_THR
     };
 
-    ControlModule(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
+    static constexpr uint16_t kRateHz = modules::kBaseRateHz;  // every tick
+
+    explicit ControlModule(const modules::ModuleContext& context);
     bool init();
     void update();
 
@@ -73,8 +91,8 @@ private:
     core::Topic<msg::ActuatorOutputs>& outputs_out_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[25];
+    core::ParamBinding params_;
+    Params p_;
 
     VelocityController velocity_;
     AttitudeController attitude_ctrl_;

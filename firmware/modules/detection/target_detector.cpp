@@ -6,39 +6,33 @@
 namespace detection {
 
 namespace {
-enum Param : int { kHfov, kWidth, kHeight, kPlaneEnable, kBedRadius, kPlaneSd, kPlaneRange };
-const core::ParamDef kParams[] = {
-    {"CAM_HFOV", core::ParamType::Float, 1.0f, 0.1f, 3.f, "rad", "camera horizontal field of view"},
-    {"CAM_WIDTH", core::ParamType::Float, 640.f, 16.f, 8192.f, "px", "image width"},
-    {"CAM_HEIGHT", core::ParamType::Float, 480.f, 16.f, 8192.f, "px", "image height"},
-    {"DET_PLANE_EN", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "intersect rays with the sonar-measured bed plane (0 off)"},
-    {"DET_BED_RADIUS", core::ParamType::Float, 0.5f, 0.05f, 2.f, "m", "sonar reads the bed within this of the track's centre"},
-    {"DET_PLANE_SD", core::ParamType::Float, 0.05f, 0.005f, 2.f, "m", "uncertainty of the measured bed height"},
-    {"DET_PLANE_RNG", core::ParamType::Float, 3.f, 0.1f, 10.f, "m", "longest sonar reading taken as one of the bed"},
+constexpr core::ParamField<TargetDetector::Params> kParams[] = {
+    core::param(&TargetDetector::Params::hfov, "CAM_HFOV", 1.0f, 0.1f, 3.f, "rad", "camera horizontal field of view"),
+    core::param(&TargetDetector::Params::width, "CAM_WIDTH", 640.f, 16.f, 8192.f, "px", "image width"),
+    core::param(&TargetDetector::Params::height, "CAM_HEIGHT", 480.f, 16.f, 8192.f, "px", "image height"),
+    core::param(&TargetDetector::Params::plane_en, "DET_PLANE_EN", 1.f, 0.f, 1.f, "", "intersect rays with the sonar-measured bed plane (0 off)"),
+    core::param(&TargetDetector::Params::bed_radius, "DET_BED_RADIUS", 0.5f, 0.05f, 2.f, "m", "sonar reads the bed within this of the track's centre"),
+    core::param(&TargetDetector::Params::plane_sd, "DET_PLANE_SD", 0.05f, 0.005f, 2.f, "m", "uncertainty of the measured bed height"),
+    core::param(&TargetDetector::Params::plane_rng, "DET_PLANE_RNG", 3.f, 0.1f, 10.f, "m", "longest sonar reading taken as one of the bed"),
 };
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kPlaneRange + 1, "one handle per parameter");
 }  // namespace
 
-TargetDetector::TargetDetector(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
-    : image_(t.image),
-      attitude_(t.attitude),
-      position_(t.position),
-      sonar_(t.sonar),
-      track_(t.track),
-      out_(t.out),
-      registry_(params),
-      clock_(clock) {}
+TargetDetector::TargetDetector(const modules::ModuleContext& c)
+    : image_(c.topics.target_position_image), attitude_(c.topics.vehicle_attitude),
+      position_(c.topics.vehicle_local_position), sonar_(c.topics.distance_sensor),
+      track_(c.topics.target_position_ned_filtered), out_(c.topics.target_position_ned), registry_(c.params),
+      clock_(c.clock) {}
 
-bool TargetDetector::init() { return table_.add(registry_, kParams, handles_); }
+bool TargetDetector::init() { return params_.add(registry_, kParams, p_); }
 
 void TargetDetector::refresh_params() {
-    if (!table_.changed()) return;
-    camera_ = make_camera(table_.f(handles_[kHfov]), table_.f(handles_[kWidth]), table_.f(handles_[kHeight]));
-    plane_enabled_ = table_.i(handles_[kPlaneEnable]) != 0;
+    if (!params_.changed()) return;
+    camera_ = make_camera(params_.get(p_.hfov), params_.get(p_.width), params_.get(p_.height));
+    plane_enabled_ = params_.get(p_.plane_en) != 0;
     BedPlane::Config c;
-    c.radius_m = table_.f(handles_[kBedRadius]);
-    c.sd_m = table_.f(handles_[kPlaneSd]);
-    c.max_range_m = table_.f(handles_[kPlaneRange]);
+    c.radius_m = params_.get(p_.bed_radius);
+    c.sd_m = params_.get(p_.plane_sd);
+    c.max_range_m = params_.get(p_.plane_rng);
     plane_.configure(c);
 }
 

@@ -6,7 +6,7 @@
 #include "firmware/modules/detection/bed_plane.hpp"
 #include "firmware/modules/detection/pinhole.hpp"
 #include "firmware/modules/detection/pose_history.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/target_position_image.hpp"
 #include "firmware/msg/target_position_ned.hpp"
@@ -14,6 +14,7 @@
 #include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace detection {
 
@@ -26,18 +27,20 @@ namespace detection {
 // distance) and detections with no pose for their exposure are counted and dropped.
 class TargetDetector {
 public:
-    static constexpr uint16_t kRateHz = 20;
-
-    struct Topics {
-        const core::Topic<msg::TargetPositionImage>& image;
-        const core::Topic<msg::VehicleAttitude>& attitude;
-        const core::Topic<msg::VehicleLocalPosition>& position;
-        const core::Topic<msg::DistanceSensor>& sonar;
-        const core::Topic<msg::TargetPositionNedFiltered>& track;  // to tell the bed from the cab
-        core::Topic<msg::TargetPositionNed>& out;
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam hfov;  // CAM_HFOV
+        core::FloatParam width;  // CAM_WIDTH
+        core::FloatParam height;  // CAM_HEIGHT
+        core::IntParam plane_en;  // DET_PLANE_EN
+        core::FloatParam bed_radius;  // DET_BED_RADIUS
+        core::FloatParam plane_sd;  // DET_PLANE_SD
+        core::FloatParam plane_rng;  // DET_PLANE_RNG
     };
 
-    TargetDetector(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
+    static constexpr uint16_t kRateHz = 20;
+
+    explicit TargetDetector(const modules::ModuleContext& context);
 
     bool init();
     void update();
@@ -62,8 +65,8 @@ private:
     core::Topic<msg::TargetPositionNed>& out_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[7];
+    core::ParamBinding params_;
+    Params p_;
     CameraModel camera_;
     PoseHistory history_;
     BedPlane plane_;

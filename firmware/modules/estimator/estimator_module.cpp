@@ -8,43 +8,37 @@ namespace {
 
 constexpr float kDegToRad = 0.0174532925f;
 
-enum Param : int {
-    kGyroNoise, kAccelNoise, kGyroBiasNoise, kAccelBiasNoise, kPosNoise, kVelNoise, kHeadingNoise,
-    kPosGate, kVelGate, kHeadingGate, kFixDelay, kResetTime, kCovInterval, kMagEnable, kMagDecl,
-    kMagOffsetX, kMagOffsetY, kMagOffsetZ, kAlignTime, kGyroBiasInit, kAccelBiasInit, kAccelClip, kClipNoise, kMagStrength, kMagIncl, kMagStrTol, kMagIncTol, kMagClean, kParamCount
-};
 
-const core::ParamDef kParams[] = {
-    {"EST_GYR_NOISE", core::ParamType::Float, 0.003f, 1e-4f, 1.f, "rad/s", "gyro noise per IMU sample"},
-    {"EST_ACC_NOISE", core::ParamType::Float, 0.05f, 0.01f, 10.f, "m/s^2", "accelerometer noise per IMU sample"},
-    {"EST_GB_NOISE", core::ParamType::Float, 1e-6f, 0.f, 0.01f, "rad/s^2", "gyro bias random walk (per sqrt s)"},
-    {"EST_AB_NOISE", core::ParamType::Float, 3e-5f, 0.f, 0.1f, "m/s^3", "accel bias random walk (per sqrt s)"},
-    {"EST_POS_NOISE", core::ParamType::Float, 0.05f, 0.001f, 50.f, "m", "position fix noise floor"},
-    {"EST_VEL_NOISE", core::ParamType::Float, 0.05f, 0.001f, 10.f, "m/s", "fix velocity noise floor"},
-    {"EST_HDG_NOISE", core::ParamType::Float, 0.012f, 0.001f, 1.f, "rad", "magnetometer heading noise"},
-    {"EST_POS_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "position innovation gate"},
-    {"EST_VEL_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "velocity innovation gate"},
-    {"EST_HDG_GATE", core::ParamType::Float, 5.f, 1.f, 100.f, "SD", "heading innovation gate"},
-    {"EST_FIX_DELAY", core::ParamType::Float, 0.1f, 0.f, 0.3f, "s", "position fix delay (fusion horizon)"},
-    {"EST_RESET_TIME", core::ParamType::Float, 5.f, 0.5f, 60.f, "s", "rejected this long: reset to the sensor"},
-    {"EST_COV_DT", core::ParamType::Float, 0.02f, 0.004f, 0.1f, "s", "covariance prediction interval"},
-    {"EST_MAG_EN", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "fuse magnetometer heading (0 off)"},
-    {"EST_MAG_DECL", core::ParamType::Float, 3.f, -180.f, 180.f, "deg", "magnetic declination"},
-    {"CAL_MAG_XOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset x (hard iron)"},
-    {"CAL_MAG_YOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset y (hard iron)"},
-    {"CAL_MAG_ZOFF", core::ParamType::Float, 0.f, -2.f, 2.f, "gauss", "magnetometer offset z (hard iron)"},
-    {"EST_ALIGN_TIME", core::ParamType::Float, 0.2f, 0.004f, 5.f, "s", "accelerometer averaged to align tilt"},
-    {"EST_GB_INIT", core::ParamType::Float, 0.002f, 1e-4f, 0.1f, "rad/s", "gyro bias uncertainty at start (SD)"},
-    {"EST_AB_INIT", core::ParamType::Float, 0.05f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"},
-    {"EST_ACC_CLIP", core::ParamType::Float, 150.f, 10.f, 1000.f, "m/s^2", "accel axis at this counts as clipped"},
-    {"EST_CLIP_NOISE", core::ParamType::Float, 0.5f, 0.f, 10.f, "m/s", "velocity uncertainty per clipped sample"},
-    {"EST_MAG_STR", core::ParamType::Float, 0.5f, 0.01f, 1.f, "gauss", "expected field strength (world model)"},
-    {"EST_MAG_INCL", core::ParamType::Float, 60.f, -90.f, 90.f, "deg", "expected field inclination (down +)"},
-    {"EST_MAG_STR_TOL", core::ParamType::Float, 0.02f, 0.f, 1.f, "gauss", "strength off by more: disturbed (0 off)"},
-    {"EST_MAG_INC_TOL", core::ParamType::Float, 3.f, 0.1f, 90.f, "deg", "inclination off by more: disturbed"},
-    {"EST_MAG_CLEAN", core::ParamType::Float, 1.f, 0.f, 30.f, "s", "field clean this long before first use"},
+constexpr core::ParamField<EstimatorModule::Params> kParams[] = {
+    core::param(&EstimatorModule::Params::gyr_noise, "EST_GYR_NOISE", 0.003f, 1e-4f, 1.f, "rad/s", "gyro noise per IMU sample"),
+    core::param(&EstimatorModule::Params::acc_noise, "EST_ACC_NOISE", 0.05f, 0.01f, 10.f, "m/s^2", "accelerometer noise per IMU sample"),
+    core::param(&EstimatorModule::Params::gb_noise, "EST_GB_NOISE", 1e-6f, 0.f, 0.01f, "rad/s^2", "gyro bias random walk (per sqrt s)"),
+    core::param(&EstimatorModule::Params::ab_noise, "EST_AB_NOISE", 3e-5f, 0.f, 0.1f, "m/s^3", "accel bias random walk (per sqrt s)"),
+    core::param(&EstimatorModule::Params::pos_noise, "EST_POS_NOISE", 0.05f, 0.001f, 50.f, "m", "position fix noise floor"),
+    core::param(&EstimatorModule::Params::vel_noise, "EST_VEL_NOISE", 0.05f, 0.001f, 10.f, "m/s", "fix velocity noise floor"),
+    core::param(&EstimatorModule::Params::hdg_noise, "EST_HDG_NOISE", 0.012f, 0.001f, 1.f, "rad", "magnetometer heading noise"),
+    core::param(&EstimatorModule::Params::pos_gate, "EST_POS_GATE", 5.f, 1.f, 100.f, "SD", "position innovation gate"),
+    core::param(&EstimatorModule::Params::vel_gate, "EST_VEL_GATE", 5.f, 1.f, 100.f, "SD", "velocity innovation gate"),
+    core::param(&EstimatorModule::Params::hdg_gate, "EST_HDG_GATE", 5.f, 1.f, 100.f, "SD", "heading innovation gate"),
+    core::param(&EstimatorModule::Params::fix_delay, "EST_FIX_DELAY", 0.1f, 0.f, 0.3f, "s", "position fix delay (fusion horizon)"),
+    core::param(&EstimatorModule::Params::reset_time, "EST_RESET_TIME", 5.f, 0.5f, 60.f, "s", "rejected this long: reset to the sensor"),
+    core::param(&EstimatorModule::Params::cov_dt, "EST_COV_DT", 0.02f, 0.004f, 0.1f, "s", "covariance prediction interval"),
+    core::param(&EstimatorModule::Params::mag_en, "EST_MAG_EN", 1.f, 0.f, 1.f, "", "fuse magnetometer heading (0 off)"),
+    core::param(&EstimatorModule::Params::mag_decl, "EST_MAG_DECL", 3.f, -180.f, 180.f, "deg", "magnetic declination"),
+    core::param(&EstimatorModule::Params::mag_xoff, "CAL_MAG_XOFF", 0.f, -2.f, 2.f, "gauss", "magnetometer offset x (hard iron)"),
+    core::param(&EstimatorModule::Params::mag_yoff, "CAL_MAG_YOFF", 0.f, -2.f, 2.f, "gauss", "magnetometer offset y (hard iron)"),
+    core::param(&EstimatorModule::Params::mag_zoff, "CAL_MAG_ZOFF", 0.f, -2.f, 2.f, "gauss", "magnetometer offset z (hard iron)"),
+    core::param(&EstimatorModule::Params::align_time, "EST_ALIGN_TIME", 0.2f, 0.004f, 5.f, "s", "accelerometer averaged to align tilt"),
+    core::param(&EstimatorModule::Params::gb_init, "EST_GB_INIT", 0.002f, 1e-4f, 0.1f, "rad/s", "gyro bias uncertainty at start (SD)"),
+    core::param(&EstimatorModule::Params::ab_init, "EST_AB_INIT", 0.05f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"),
+    core::param(&EstimatorModule::Params::acc_clip, "EST_ACC_CLIP", 150.f, 10.f, 1000.f, "m/s^2", "accel axis at this counts as clipped"),
+    core::param(&EstimatorModule::Params::clip_noise, "EST_CLIP_NOISE", 0.5f, 0.f, 10.f, "m/s", "velocity uncertainty per clipped sample"),
+    core::param(&EstimatorModule::Params::mag_str, "EST_MAG_STR", 0.5f, 0.01f, 1.f, "gauss", "expected field strength (world model)"),
+    core::param(&EstimatorModule::Params::mag_incl, "EST_MAG_INCL", 60.f, -90.f, 90.f, "deg", "expected field inclination (down +)"),
+    core::param(&EstimatorModule::Params::mag_str_tol, "EST_MAG_STR_TOL", 0.02f, 0.f, 1.f, "gauss", "strength off by more: disturbed (0 off)"),
+    core::param(&EstimatorModule::Params::mag_inc_tol, "EST_MAG_INC_TOL", 3.f, 0.1f, 90.f, "deg", "inclination off by more: disturbed"),
+    core::param(&EstimatorModule::Params::mag_clean, "EST_MAG_CLEAN", 1.f, 0.f, 30.f, "s", "field clean this long before first use"),
 };
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kParamCount, "one definition per parameter index");
 
 Eigen::Vector3f vec(const float v[3]) { return Eigen::Vector3f(v[0], v[1], v[2]); }
 
@@ -54,51 +48,45 @@ void store(const Eigen::Vector3f& v, float out[3]) {
 
 }  // namespace
 
-EstimatorModule::EstimatorModule(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock)
-    : imu_(topics.imu),
-      fix_(topics.fix),
-      mag_(topics.mag),
-      attitude_(topics.attitude),
-      position_(topics.position),
-      status_(topics.status),
-      registry_(params),
-      clock_(clock) {}
+EstimatorModule::EstimatorModule(const modules::ModuleContext& c)
+    : imu_(c.topics.sensor_imu), fix_(c.topics.sensor_position_fix), mag_(c.topics.sensor_mag),
+      attitude_(c.topics.vehicle_attitude), position_(c.topics.vehicle_local_position),
+      status_(c.topics.estimator_status), registry_(c.params), clock_(c.clock) {}
 
 bool EstimatorModule::init() {
-    static_assert(sizeof(handles_) / sizeof(handles_[0]) == kParamCount, "a handle per parameter");
-    return table_.add(registry_, kParams, handles_);
+    return params_.add(registry_, kParams, p_);
 }
 
 void EstimatorModule::configure() {
     NavEstimatorConfig c;
-    c.filter.gyro_noise = table_.f(handles_[kGyroNoise]);
-    c.filter.accel_noise = table_.f(handles_[kAccelNoise]);
-    c.filter.gyro_bias_noise = table_.f(handles_[kGyroBiasNoise]);
-    c.filter.accel_bias_noise = table_.f(handles_[kAccelBiasNoise]);
-    c.filter.cov_interval_s = table_.f(handles_[kCovInterval]);
-    c.pos_noise_m = table_.f(handles_[kPosNoise]);
-    c.vel_noise_m_s = table_.f(handles_[kVelNoise]);
-    c.heading_noise_rad = table_.f(handles_[kHeadingNoise]);
-    c.pos_gate = table_.f(handles_[kPosGate]);
-    c.vel_gate = table_.f(handles_[kVelGate]);
-    c.heading_gate = table_.f(handles_[kHeadingGate]);
-    c.fix_delay_s = table_.f(handles_[kFixDelay]);
-    c.reset_timeout_s = table_.f(handles_[kResetTime]);
-    c.use_mag = table_.i(handles_[kMagEnable]) != 0;
-    c.declination_rad = table_.f(handles_[kMagDecl]) * kDegToRad;
-    c.align_time_s = table_.f(handles_[kAlignTime]);
-    c.filter.init_gyro_bias_sd = table_.f(handles_[kGyroBiasInit]);
-    c.filter.init_accel_bias_sd = table_.f(handles_[kAccelBiasInit]);
-    c.accel_clip_m_s2 = table_.f(handles_[kAccelClip]);
-    c.filter.clip_velocity_sd = table_.f(handles_[kClipNoise]);
-    c.mag_strength_gauss = table_.f(handles_[kMagStrength]);
-    c.mag_inclination_rad = table_.f(handles_[kMagIncl]) * kDegToRad;
-    c.mag_strength_tol_gauss = table_.f(handles_[kMagStrTol]);
-    c.mag_inclination_tol_rad = table_.f(handles_[kMagIncTol]) * kDegToRad;
-    c.mag_clean_time_s = table_.f(handles_[kMagClean]);
+    c.filter.gyro_noise = params_.get(p_.gyr_noise);
+    c.filter.accel_noise = params_.get(p_.acc_noise);
+    c.filter.gyro_bias_noise = params_.get(p_.gb_noise);
+    c.filter.accel_bias_noise = params_.get(p_.ab_noise);
+    c.filter.cov_interval_s = params_.get(p_.cov_dt);
+    c.pos_noise_m = params_.get(p_.pos_noise);
+    c.vel_noise_m_s = params_.get(p_.vel_noise);
+    c.heading_noise_rad = params_.get(p_.hdg_noise);
+    c.pos_gate = params_.get(p_.pos_gate);
+    c.vel_gate = params_.get(p_.vel_gate);
+    c.heading_gate = params_.get(p_.hdg_gate);
+    c.fix_delay_s = params_.get(p_.fix_delay);
+    c.reset_timeout_s = params_.get(p_.reset_time);
+    c.use_mag = params_.get(p_.mag_en) != 0;
+    c.declination_rad = params_.get(p_.mag_decl) * kDegToRad;
+    c.align_time_s = params_.get(p_.align_time);
+    c.filter.init_gyro_bias_sd = params_.get(p_.gb_init);
+    c.filter.init_accel_bias_sd = params_.get(p_.ab_init);
+    c.accel_clip_m_s2 = params_.get(p_.acc_clip);
+    c.filter.clip_velocity_sd = params_.get(p_.clip_noise);
+    c.mag_strength_gauss = params_.get(p_.mag_str);
+    c.mag_inclination_rad = params_.get(p_.mag_incl) * kDegToRad;
+    c.mag_strength_tol_gauss = params_.get(p_.mag_str_tol);
+    c.mag_inclination_tol_rad = params_.get(p_.mag_inc_tol) * kDegToRad;
+    c.mag_clean_time_s = params_.get(p_.mag_clean);
     nav_.configure(c);
-    mag_offset_ = Eigen::Vector3f(table_.f(handles_[kMagOffsetX]), table_.f(handles_[kMagOffsetY]),
-                                  table_.f(handles_[kMagOffsetZ]));
+    mag_offset_ = Eigen::Vector3f(params_.get(p_.mag_xoff), params_.get(p_.mag_yoff),
+                                  params_.get(p_.mag_zoff));
 }
 
 void EstimatorModule::read_fix() {
@@ -130,7 +118,7 @@ void EstimatorModule::read_mag() {
 }
 
 void EstimatorModule::update() {
-    if (table_.changed()) configure();
+    if (params_.changed()) configure();
     read_fix();
     read_mag();
 

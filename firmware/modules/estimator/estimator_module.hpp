@@ -4,7 +4,7 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/estimator/nav_estimator.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/estimator_status.hpp"
 #include "firmware/msg/sensor_imu.hpp"
 #include "firmware/msg/sensor_mag.hpp"
@@ -12,6 +12,8 @@
 #include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/base_rate.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace estimator {
 
@@ -21,18 +23,41 @@ namespace estimator {
 // outside (0, 50 ms], are counted and skipped.
 class EstimatorModule {
 public:
-    static constexpr uint16_t kRateHz = 250;
-
-    struct Topics {
-        const core::Topic<msg::SensorImu>& imu;
-        const core::Topic<msg::SensorPositionFix>& fix;
-        const core::Topic<msg::SensorMag>& mag;
-        core::Topic<msg::VehicleAttitude>& attitude;
-        core::Topic<msg::VehicleLocalPosition>& position;
-        core::Topic<msg::EstimatorStatus>& status;
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam gyr_noise;  // EST_GYR_NOISE
+        core::FloatParam acc_noise;  // EST_ACC_NOISE
+        core::FloatParam gb_noise;  // EST_GB_NOISE
+        core::FloatParam ab_noise;  // EST_AB_NOISE
+        core::FloatParam pos_noise;  // EST_POS_NOISE
+        core::FloatParam vel_noise;  // EST_VEL_NOISE
+        core::FloatParam hdg_noise;  // EST_HDG_NOISE
+        core::FloatParam pos_gate;  // EST_POS_GATE
+        core::FloatParam vel_gate;  // EST_VEL_GATE
+        core::FloatParam hdg_gate;  // EST_HDG_GATE
+        core::FloatParam fix_delay;  // EST_FIX_DELAY
+        core::FloatParam reset_time;  // EST_RESET_TIME
+        core::FloatParam cov_dt;  // EST_COV_DT
+        core::IntParam mag_en;  // EST_MAG_EN
+        core::FloatParam mag_decl;  // EST_MAG_DECL
+        core::FloatParam mag_xoff;  // CAL_MAG_XOFF
+        core::FloatParam mag_yoff;  // CAL_MAG_YOFF
+        core::FloatParam mag_zoff;  // CAL_MAG_ZOFF
+        core::FloatParam align_time;  // EST_ALIGN_TIME
+        core::FloatParam gb_init;  // EST_GB_INIT
+        core::FloatParam ab_init;  // EST_AB_INIT
+        core::FloatParam acc_clip;  // EST_ACC_CLIP
+        core::FloatParam clip_noise;  // EST_CLIP_NOISE
+        core::FloatParam mag_str;  // EST_MAG_STR
+        core::FloatParam mag_incl;  // EST_MAG_INCL
+        core::FloatParam mag_str_tol;  // EST_MAG_STR_TOL
+        core::FloatParam mag_inc_tol;  // EST_MAG_INC_TOL
+        core::FloatParam mag_clean;  // EST_MAG_CLEAN
     };
 
-    EstimatorModule(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
+    static constexpr uint16_t kRateHz = modules::kBaseRateHz;  // every tick
+
+    explicit EstimatorModule(const modules::ModuleContext& context);
     bool init();
     void update();
     uint32_t rejected() const { return rejected_; }
@@ -52,8 +77,8 @@ private:
     core::Topic<msg::EstimatorStatus>& status_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[28];
+    core::ParamBinding params_;
+    Params p_;
     NavEstimator nav_;
     Eigen::Vector3f mag_offset_ = Eigen::Vector3f::Zero();
     uint64_t last_imu_us_ = 0;

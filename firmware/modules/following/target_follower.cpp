@@ -7,38 +7,41 @@
 namespace following {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"FOL_SEARCH_H", core::ParamType::Float, 12.f, 2.f, 100.f, "m", "search height above the take-off level"},
-    {"FOL_HEIGHT", core::ParamType::Float, 6.f, 1.f, 50.f, "m", "follow height above the target"},
-    {"FOL_LAND_H", core::ParamType::Float, 3.0f, 0.3f, 4.f, "m", "height above the target where the sonar takes over"},
-    {"FOL_DESC_SPEED", core::ParamType::Float, 0.6f, 0.05f, 3.f, "m/s", "descent speed over the target"},
-    {"FOL_VAR_GATE", core::ParamType::Float, 10.f, 0.01f, 100.f, "m^2", "largest horizontal position variance followed"},
-    {"FOL_STALE_TIME", core::ParamType::Float, 2.5f, 0.2f, 30.f, "s", "track older than this is lost"},
-    {"FOL_SONAR_STEP", core::ParamType::Float, 0.5f, 0.05f, 3.f, "m", "sonar step that means truck below"},
-    {"FOL_FOLLOW_TIME", core::ParamType::Float, 0.5f, 0.f, 60.f, "s", "inside the descent gate this long before descending"},
-    {"FOL_MAX_SPEED", core::ParamType::Float, 12.f, 0.5f, 20.f, "m/s", "the vehicle's speed limit while following"},
-    {"FOL_MAX_ACCEL", core::ParamType::Float, 3.f, 0.2f, 10.f, "m/s^2", "acceleration spent closing on the target"},
-    {"FOL_LEAD_TIME", core::ParamType::Float, 0.f, 0.f, 2.f, "s", "track predicted this far past now"},
-    {"FOL_GATE_R_HI", core::ParamType::Float, 1.0f, 0.05f, 10.f, "m", "descent gate offset at the follow height"},
-    {"FOL_GATE_R_LO", core::ParamType::Float, 0.35f, 0.05f, 2.f, "m", "descent gate offset in the final metre"},
-    {"FOL_GATE_V_HI", core::ParamType::Float, 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"},
-    {"FOL_GATE_V_LO", core::ParamType::Float, 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"},
-    {"FOL_INT_GAIN", core::ParamType::Float, 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"},
-    {"FOL_VAR_V_GATE", core::ParamType::Float, 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"},
-    {"FOL_GATE_VAR", core::ParamType::Float, 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"},
-    {"FOL_ACC_FF", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"},
+constexpr core::ParamField<TargetFollower::Params> kParams[] = {
+    core::param(&TargetFollower::Params::search_h, "FOL_SEARCH_H", 12.f, 2.f, 100.f, "m", "search height above the take-off level"),
+    core::param(&TargetFollower::Params::height, "FOL_HEIGHT", 6.f, 1.f, 50.f, "m", "follow height above the target"),
+    core::param(&TargetFollower::Params::land_h, "FOL_LAND_H", 3.0f, 0.3f, 4.f, "m", "height above the target where the sonar takes over"),
+    core::param(&TargetFollower::Params::desc_speed, "FOL_DESC_SPEED", 0.6f, 0.05f, 3.f, "m/s", "descent speed over the target"),
+    core::param(&TargetFollower::Params::var_gate, "FOL_VAR_GATE", 10.f, 0.01f, 100.f, "m^2", "largest horizontal position variance followed"),
+    core::param(&TargetFollower::Params::stale_time, "FOL_STALE_TIME", 2.5f, 0.2f, 30.f, "s", "track older than this is lost"),
+    core::param(&TargetFollower::Params::sonar_step, "FOL_SONAR_STEP", 0.5f, 0.05f, 3.f, "m", "sonar step that means truck below"),
+    core::param(&TargetFollower::Params::follow_time, "FOL_FOLLOW_TIME", 0.5f, 0.f, 60.f, "s", "inside the descent gate this long before descending"),
+    core::param(&TargetFollower::Params::max_speed, "FOL_MAX_SPEED", 12.f, 0.5f, 20.f, "m/s", "the vehicle's speed limit while following"),
+    core::param(&TargetFollower::Params::max_accel, "FOL_MAX_ACCEL", 3.f, 0.2f, 10.f, "m/s^2", "acceleration spent closing on the target"),
+    core::param(&TargetFollower::Params::lead_time, "FOL_LEAD_TIME", 0.f, 0.f, 2.f, "s", "track predicted this far past now"),
+    core::param(&TargetFollower::Params::gate_r_hi, "FOL_GATE_R_HI", 1.0f, 0.05f, 10.f, "m", "descent gate offset at the follow height"),
+    core::param(&TargetFollower::Params::gate_r_lo, "FOL_GATE_R_LO", 0.35f, 0.05f, 2.f, "m", "descent gate offset in the final metre"),
+    core::param(&TargetFollower::Params::gate_v_hi, "FOL_GATE_V_HI", 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"),
+    core::param(&TargetFollower::Params::gate_v_lo, "FOL_GATE_V_LO", 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"),
+    core::param(&TargetFollower::Params::int_gain, "FOL_INT_GAIN", 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"),
+    core::param(&TargetFollower::Params::var_v_gate, "FOL_VAR_V_GATE", 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"),
+    core::param(&TargetFollower::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
+    core::param(&TargetFollower::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
 };
+// Used from other tables (the position controller's gain: the intercept closes at its rate).
+constexpr core::ParamUse<TargetFollower::Params> kUses[] = {core::uses(&TargetFollower::Params::pos_gain, "POS_GAIN")};
 }  // namespace
 
-TargetFollower::TargetFollower(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
-    : mission_(t.mission), target_(t.target), position_(t.position), sonar_(t.sonar), land_(t.land_detected),
-      status_(t.status), setpoint_(t.setpoint), gimbal_(t.gimbal), command_(t.command), report_(t.report),
-      registry_(params), clock_(clock) {}
+TargetFollower::TargetFollower(const modules::ModuleContext& c)
+    : mission_(c.topics.mission_status), target_(c.topics.target_position_ned_filtered),
+      position_(c.topics.vehicle_local_position), sonar_(c.topics.distance_sensor),
+      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), setpoint_(c.topics.position_setpoint),
+      gimbal_(c.topics.gimbal_request), command_(c.topics.vehicle_command), report_(c.topics.follower_status),
+      registry_(c.params), clock_(c.clock) {}
 
 bool TargetFollower::init() {
-    if (!table_.add(registry_, kParams, handles_)) return false;
+    if (!params_.add(registry_, kParams, p_) || !params_.use(registry_, kUses, p_)) return false;
     // The guidance turns its correction into a setpoint through the position controller's gain.
-    position_gain_ = registry_.find("POS_GAIN");
     return true;
 }
 
@@ -50,30 +53,30 @@ void TargetFollower::update() {
         return;
     }
     const uint64_t now = clock_.now_us();
-    if (table_.changed() || !active_) {
+    if (params_.changed() || !active_) {
         FollowerLogic::Config c;
-        c.search_height_m = table_.f(handles_[0]);
-        c.follow_height_m = table_.f(handles_[1]);
-        c.land_height_m = table_.f(handles_[2]);
-        c.descend_speed_m_s = table_.f(handles_[3]);
-        c.var_gate_m2 = table_.f(handles_[4]);
-        c.stale_time_s = table_.f(handles_[5]);
-        c.sonar_step_m = table_.f(handles_[6]);
-        c.gate.dwell_s = table_.f(handles_[7]);
-        c.guidance.max_speed_m_s = table_.f(handles_[8]);
-        c.guidance.max_accel_m_s2 = table_.f(handles_[9]);
-        c.lead_time_s = table_.f(handles_[10]);
-        c.gate.radius_high_m = table_.f(handles_[11]);
-        c.gate.radius_low_m = table_.f(handles_[12]);
-        c.gate.speed_high_m_s = table_.f(handles_[13]);
-        c.gate.speed_low_m_s = table_.f(handles_[14]);
-        c.guidance.integral_gain_1_s2 = table_.f(handles_[15]);
-        c.var_velocity_gate_m2_s2 = table_.f(handles_[16]);
-        c.gate.var_max_m2 = table_.f(handles_[17]);
-        c.accel_feed_forward = table_.i(handles_[18]) != 0;
+        c.search_height_m = params_.get(p_.search_h);
+        c.follow_height_m = params_.get(p_.height);
+        c.land_height_m = params_.get(p_.land_h);
+        c.descend_speed_m_s = params_.get(p_.desc_speed);
+        c.var_gate_m2 = params_.get(p_.var_gate);
+        c.stale_time_s = params_.get(p_.stale_time);
+        c.sonar_step_m = params_.get(p_.sonar_step);
+        c.gate.dwell_s = params_.get(p_.follow_time);
+        c.guidance.max_speed_m_s = params_.get(p_.max_speed);
+        c.guidance.max_accel_m_s2 = params_.get(p_.max_accel);
+        c.lead_time_s = params_.get(p_.lead_time);
+        c.gate.radius_high_m = params_.get(p_.gate_r_hi);
+        c.gate.radius_low_m = params_.get(p_.gate_r_lo);
+        c.gate.speed_high_m_s = params_.get(p_.gate_v_hi);
+        c.gate.speed_low_m_s = params_.get(p_.gate_v_lo);
+        c.guidance.integral_gain_1_s2 = params_.get(p_.int_gain);
+        c.var_velocity_gate_m2_s2 = params_.get(p_.var_v_gate);
+        c.gate.var_max_m2 = params_.get(p_.gate_var);
+        c.accel_feed_forward = params_.get(p_.acc_ff) != 0;
         c.gate.height_high_m = c.follow_height_m;
         c.gate.height_low_m = c.final_height_m;
-        if (position_gain_.valid()) c.guidance.position_gain_1_s = registry_.get_float(position_gain_);
+        c.guidance.position_gain_1_s = params_.get(p_.pos_gain);
         logic_.configure(c);
     }
     if (!active_ || ms.phase_seq != active_seq_) {

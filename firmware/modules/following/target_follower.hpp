@@ -4,7 +4,7 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/following/follower_logic.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/gimbal_request.hpp"
 #include "firmware/msg/mission_status.hpp"
@@ -16,6 +16,7 @@
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "firmware/msg/vehicle_status.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace following {
 
@@ -25,26 +26,37 @@ namespace following {
 // Offboard/Disarm commands, and follower_status.
 class TargetFollower {
 public:
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam search_h;  // FOL_SEARCH_H
+        core::FloatParam height;  // FOL_HEIGHT
+        core::FloatParam land_h;  // FOL_LAND_H
+        core::FloatParam desc_speed;  // FOL_DESC_SPEED
+        core::FloatParam var_gate;  // FOL_VAR_GATE
+        core::FloatParam stale_time;  // FOL_STALE_TIME
+        core::FloatParam sonar_step;  // FOL_SONAR_STEP
+        core::FloatParam follow_time;  // FOL_FOLLOW_TIME
+        core::FloatParam max_speed;  // FOL_MAX_SPEED
+        core::FloatParam max_accel;  // FOL_MAX_ACCEL
+        core::FloatParam lead_time;  // FOL_LEAD_TIME
+        core::FloatParam gate_r_hi;  // FOL_GATE_R_HI
+        core::FloatParam gate_r_lo;  // FOL_GATE_R_LO
+        core::FloatParam gate_v_hi;  // FOL_GATE_V_HI
+        core::FloatParam gate_v_lo;  // FOL_GATE_V_LO
+        core::FloatParam int_gain;  // FOL_INT_GAIN
+        core::FloatParam var_v_gate;  // FOL_VAR_V_GATE
+        core::FloatParam gate_var;  // FOL_GATE_VAR
+        core::IntParam acc_ff;  // FOL_ACC_FF
+        core::FloatParam pos_gain;  // POS_GAIN, another module's (kUses)
+    };
+
     static constexpr uint16_t kRateHz = 50;
     // What follower_status's progress[] carries: the commanded height above the bed, and the
     // number of descents aborted since the phase started (a float that counts exactly).
     static constexpr int kProgressHeight = 0;
     static constexpr int kProgressAborts = 1;
 
-    struct Topics {
-        const core::Topic<msg::MissionStatus>& mission;
-        const core::Topic<msg::TargetPositionNedFiltered>& target;
-        const core::Topic<msg::VehicleLocalPosition>& position;
-        const core::Topic<msg::DistanceSensor>& sonar;
-        const core::Topic<msg::VehicleLandDetected>& land_detected;
-        const core::Topic<msg::VehicleStatus>& status;
-        core::Topic<msg::PositionSetpoint>& setpoint;
-        core::Topic<msg::GimbalRequest>& gimbal;
-        core::Topic<msg::VehicleCommand, 8>& command;
-        core::Topic<msg::PhaseReport>& report;
-    };
-
-    TargetFollower(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
+    explicit TargetFollower(const modules::ModuleContext& context);
     bool init();
     void update();
     const FollowerLogic& logic() const { return logic_; }
@@ -62,9 +74,8 @@ private:
     core::Topic<msg::PhaseReport>& report_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[19];
-    core::ParamHandle position_gain_;
+    core::ParamBinding params_;
+    Params p_;
     FollowerLogic logic_;
     uint32_t active_seq_ = 0;
     bool active_ = false;

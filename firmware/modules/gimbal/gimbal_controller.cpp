@@ -7,27 +7,21 @@
 namespace gimbal {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"GMB_PITCH_MIN", core::ParamType::Float, -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"},
-    {"GMB_PITCH_MAX", core::ParamType::Float, 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"},
-    {"GMB_YAW_RATE", core::ParamType::Float, 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"},
-    {"GMB_WATCH", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"},
-    {"GMB_REST_PITCH", core::ParamType::Float, -0.5f, -1.5708f, 0.5f, "rad", "pitch held with nothing to look at (yaw 0)"},
+constexpr core::ParamField<GimbalController::Params> kParams[] = {
+    core::param(&GimbalController::Params::pitch_min, "GMB_PITCH_MIN", -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"),
+    core::param(&GimbalController::Params::pitch_max, "GMB_PITCH_MAX", 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"),
+    core::param(&GimbalController::Params::yaw_rate, "GMB_YAW_RATE", 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"),
+    core::param(&GimbalController::Params::watch, "GMB_WATCH", 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"),
+    core::param(&GimbalController::Params::rest_pitch, "GMB_REST_PITCH", -0.5f, -1.5708f, 0.5f, "rad", "pitch held with nothing to look at (yaw 0)"),
 };
-enum Param : int { kPitchMin, kPitchMax, kYawRate, kWatch, kRestPitch };
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kRestPitch + 1, "one handle per parameter");
 }  // namespace
 
-GimbalController::GimbalController(const core::Topic<msg::GimbalRequest>& request,
-                                   const core::Topic<msg::TargetPositionNedFiltered>& target,
-                                   const core::Topic<msg::VehicleAttitude>& attitude,
-                                   const core::Topic<msg::VehicleLocalPosition>& position,
-                                   core::Topic<msg::GimbalCommand>& out, core::ParamRegistry& params,
-                                   const hal::Clock& clock)
-    : request_(request), target_(target), attitude_(attitude), position_(position), out_(out), registry_(params),
-      clock_(clock) {}
+GimbalController::GimbalController(const modules::ModuleContext& c)
+    : request_(c.topics.gimbal_request), target_(c.topics.target_position_ned_filtered),
+      attitude_(c.topics.vehicle_attitude), position_(c.topics.vehicle_local_position),
+      out_(c.topics.gimbal_command), registry_(c.params), clock_(c.clock) {}
 
-bool GimbalController::init() { return table_.add(registry_, kParams, handles_); }
+bool GimbalController::init() { return params_.add(registry_, kParams, p_); }
 
 void GimbalController::set_command(float pitch_rad, float yaw_rad) {
     if (!std::isfinite(pitch_rad) || !std::isfinite(yaw_rad)) return;
@@ -64,26 +58,26 @@ void GimbalController::update() {
         }
     }
     if (watching() && !pointing) {
-        pitch_ = table_.f(handles_[kRestPitch]);
+        pitch_ = params_.get(p_.rest_pitch);
         yaw_ = 0.f;
     }
     pointing_ = pointing;
     msg::GimbalCommand out;
     out.timestamp_us = now;
-    out.pitch_rad = std::fmax(table_.f(handles_[kPitchMin]), std::fmin(table_.f(handles_[kPitchMax]), pitch_));
+    out.pitch_rad = std::fmax(params_.get(p_.pitch_min), std::fmin(params_.get(p_.pitch_max), pitch_));
     out.yaw_rad = yaw_;
     out.automatic = automatic_ || watching();
     out_.publish(out);
 }
 
-bool GimbalController::watching() const { return !commanded_ && table_.i(handles_[kWatch]) != 0; }
+bool GimbalController::watching() const { return !commanded_ && params_.get(p_.watch) != 0; }
 
 void GimbalController::point_at(const msg::TargetPositionNedFiltered& t, uint64_t now, float dt) {
     const msg::VehicleAttitude& a = attitude_.peek();
     const msg::VehicleLocalPosition& p = position_.peek();
     if (!pointing_) pointer_.reset(pitch_, yaw_);
     GimbalPointer::Config c;
-    c.yaw_rate_rad_s = table_.f(handles_[kYawRate]);
+    c.yaw_rate_rad_s = params_.get(p_.yaw_rate);
     pointer_.configure(c);
     // Where the bed is now, not at the instant the track's state is for.
     tracking::TrackState track;

@@ -4,13 +4,14 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/gimbal/gimbal_pointer.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/gimbal_command.hpp"
 #include "firmware/msg/gimbal_request.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
 #include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace gimbal {
 
@@ -22,13 +23,18 @@ namespace gimbal {
 // gimbal_command every run, angles clamped to the gimbal's range.
 class GimbalController {
 public:
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam pitch_min;  // GMB_PITCH_MIN
+        core::FloatParam pitch_max;  // GMB_PITCH_MAX
+        core::FloatParam yaw_rate;  // GMB_YAW_RATE
+        core::IntParam watch;  // GMB_WATCH
+        core::FloatParam rest_pitch;  // GMB_REST_PITCH
+    };
+
     static constexpr uint16_t kRateHz = 50;
 
-    GimbalController(const core::Topic<msg::GimbalRequest>& request,
-                     const core::Topic<msg::TargetPositionNedFiltered>& target,
-                     const core::Topic<msg::VehicleAttitude>& attitude,
-                     const core::Topic<msg::VehicleLocalPosition>& position, core::Topic<msg::GimbalCommand>& out,
-                     core::ParamRegistry& params, const hal::Clock& clock);
+    explicit GimbalController(const modules::ModuleContext& context);
 
     bool init();
     void update();
@@ -49,8 +55,8 @@ private:
     core::Topic<msg::GimbalCommand>& out_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[5];
+    core::ParamBinding params_;
+    Params p_;
     GimbalPointer pointer_;
     uint64_t last_update_us_ = 0;
     bool pointing_ = false;  // the pointer runs (automatic, with a target): reset it on entry

@@ -3,30 +3,28 @@
 namespace land_detector {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"LND_LOW_THR", core::ParamType::Float, 0.3f, 0.f, 1.f, "", "collective thrust below which landing is possible"},
-    {"LND_VZ_MAX", core::ParamType::Float, 0.25f, 0.01f, 5.f, "m/s", "largest vertical speed when landed"},
-    {"LND_AZ_MAX", core::ParamType::Float, 1.0f, 0.01f, 20.f, "m/s^2", "largest vertical acceleration when landed"},
-    {"LND_TRIG_TIME", core::ParamType::Float, 1.0f, 0.05f, 10.f, "s", "time the conditions must hold"},
+constexpr core::ParamField<LandDetectorModule::Params> kParams[] = {
+    core::param(&LandDetectorModule::Params::low_thr, "LND_LOW_THR", 0.3f, 0.f, 1.f, "", "collective thrust below which landing is possible"),
+    core::param(&LandDetectorModule::Params::vz_max, "LND_VZ_MAX", 0.25f, 0.01f, 5.f, "m/s", "largest vertical speed when landed"),
+    core::param(&LandDetectorModule::Params::az_max, "LND_AZ_MAX", 1.0f, 0.01f, 20.f, "m/s^2", "largest vertical acceleration when landed"),
+    core::param(&LandDetectorModule::Params::trig_time, "LND_TRIG_TIME", 1.0f, 0.05f, 10.f, "s", "time the conditions must hold"),
 };
 }  // namespace
 
-LandDetectorModule::LandDetectorModule(const core::Topic<msg::VehicleStatus>& status,
-                                       const core::Topic<msg::ActuatorControls>& controls,
-                                       const core::Topic<msg::VehicleLocalPosition>& position,
-                                       core::Topic<msg::VehicleLandDetected>& out, core::ParamRegistry& params,
-                                       const hal::Clock& clock)
-    : status_(status), controls_(controls), position_(position), out_(out), registry_(params), clock_(clock) {}
+LandDetectorModule::LandDetectorModule(const modules::ModuleContext& c)
+    : status_(c.topics.vehicle_status), controls_(c.topics.actuator_controls),
+      position_(c.topics.vehicle_local_position), out_(c.topics.vehicle_land_detected), registry_(c.params),
+      clock_(c.clock) {}
 
-bool LandDetectorModule::init() { return table_.add(registry_, kParams, handles_); }
+bool LandDetectorModule::init() { return params_.add(registry_, kParams, p_); }
 
 void LandDetectorModule::update() {
-    if (table_.changed()) {
+    if (params_.changed()) {
         LandLogic::Config c;
-        c.low_thrust = table_.f(handles_[0]);
-        c.max_vertical_speed = table_.f(handles_[1]);
-        c.max_vertical_accel = table_.f(handles_[2]);
-        c.trigger_time_s = table_.f(handles_[3]);
+        c.low_thrust = params_.get(p_.low_thr);
+        c.max_vertical_speed = params_.get(p_.vz_max);
+        c.max_vertical_accel = params_.get(p_.az_max);
+        c.trigger_time_s = params_.get(p_.trig_time);
         c.maybe_time_s = 0.3f * c.trigger_time_s;
         logic_.configure(c);
     }

@@ -4,12 +4,13 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/land_detector/land_logic.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/actuator_controls.hpp"
 #include "firmware/msg/vehicle_land_detected.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "firmware/msg/vehicle_status.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace land_detector {
 
@@ -17,12 +18,17 @@ namespace land_detector {
 // vehicle_local_position (vertical speed and acceleration) -> vehicle_land_detected.
 class LandDetectorModule {
 public:
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam low_thr;  // LND_LOW_THR
+        core::FloatParam vz_max;  // LND_VZ_MAX
+        core::FloatParam az_max;  // LND_AZ_MAX
+        core::FloatParam trig_time;  // LND_TRIG_TIME
+    };
+
     static constexpr uint16_t kRateHz = 50;
 
-    LandDetectorModule(const core::Topic<msg::VehicleStatus>& status, const core::Topic<msg::ActuatorControls>& controls,
-                       const core::Topic<msg::VehicleLocalPosition>& position,
-                       core::Topic<msg::VehicleLandDetected>& out, core::ParamRegistry& params,
-                       const hal::Clock& clock);
+    explicit LandDetectorModule(const modules::ModuleContext& context);
     bool init();
     void update();
 
@@ -33,8 +39,8 @@ private:
     core::Topic<msg::VehicleLandDetected>& out_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[4];
+    core::ParamBinding params_;
+    Params p_;
     LandLogic logic_;
 };
 

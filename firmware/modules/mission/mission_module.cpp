@@ -7,24 +7,25 @@
 namespace mission {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"MIS_TKO_HEIGHT", core::ParamType::Float, 5.f, 1.f, 100.f, "m", "take-off height above the starting point"},
-    {"MIS_LAND_DWELL", core::ParamType::Float, 3.f, 0.f, 60.f, "s", "rest on the platform before taking off again"},
+constexpr core::ParamField<MissionModule::Params> kParams[] = {
+    core::param(&MissionModule::Params::tko_height, "MIS_TKO_HEIGHT", 5.f, 1.f, 100.f, "m", "take-off height above the starting point"),
+    core::param(&MissionModule::Params::land_dwell, "MIS_LAND_DWELL", 3.f, 0.f, 60.f, "s", "rest on the platform before taking off again"),
 };
 }  // namespace
 
-MissionModule::MissionModule(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
-    : command_in_(t.command_in), status_(t.status), land_(t.land_detected), position_control_(t.position_control),
-      trajectory_(t.trajectory), sonar_landing_(t.sonar_landing), follower_(t.follower),
-      mission_status_(t.mission_status), vehicle_command_(t.vehicle_command), setpoint_(t.setpoint),
-      registry_(params), clock_(clock) {}
+MissionModule::MissionModule(const modules::ModuleContext& c)
+    : command_in_(c.topics.mission_command), status_(c.topics.vehicle_status), land_(c.topics.vehicle_land_detected),
+      position_control_(c.topics.position_control_status), trajectory_(c.topics.trajectory_status),
+      sonar_landing_(c.topics.sonar_landing_status), follower_(c.topics.follower_status),
+      mission_status_(c.topics.mission_status), vehicle_command_(c.topics.vehicle_command),
+      setpoint_(c.topics.position_setpoint), registry_(c.params), clock_(c.clock) {}
 
-bool MissionModule::init() { return table_.add(registry_, kParams, handles_); }
+bool MissionModule::init() { return params_.add(registry_, kParams, p_); }
 
 void MissionModule::update() {
     const uint64_t now = clock_.now_us();
-    sequencer_.set_takeoff_height(table_.f(handles_[0]));
-    sequencer_.set_retakeoff_delay(table_.f(handles_[1]));
+    sequencer_.set_takeoff_height(params_.get(p_.tko_height));
+    sequencer_.set_retakeoff_delay(params_.get(p_.land_dwell));
     const msg::VehicleStatus& vs = status_.peek();
     const bool landed = !land_.published() || land_.peek().landed;
     const bool airborne = vs.armed && !landed && vs.mode != msg::VehicleStatus::Mode::Idle;

@@ -4,7 +4,7 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/mission/mission_sequencer.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/msg/mission_command.hpp"
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/phase_report.hpp"
@@ -14,6 +14,7 @@
 #include "firmware/msg/vehicle_land_detected.hpp"
 #include "firmware/msg/vehicle_status.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace mission {
 
@@ -22,22 +23,15 @@ namespace mission {
 // the take-off/offboard commands, and in GotoPosition the console's position as position_setpoint.
 class MissionModule {
 public:
-    static constexpr uint16_t kRateHz = 10;
-
-    struct Topics {
-        const core::Topic<msg::MissionCommand>& command_in;
-        const core::Topic<msg::VehicleStatus>& status;
-        const core::Topic<msg::VehicleLandDetected>& land_detected;
-        const core::Topic<msg::PositionControlStatus>& position_control;
-        const core::Topic<msg::PhaseReport>& trajectory;
-        const core::Topic<msg::PhaseReport>& sonar_landing;
-        const core::Topic<msg::PhaseReport>& follower;
-        core::Topic<msg::MissionStatus>& mission_status;
-        core::Topic<msg::VehicleCommand, 8>& vehicle_command;
-        core::Topic<msg::PositionSetpoint>& setpoint;
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam tko_height;  // MIS_TKO_HEIGHT
+        core::FloatParam land_dwell;  // MIS_LAND_DWELL
     };
 
-    MissionModule(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
+    static constexpr uint16_t kRateHz = 10;
+
+    explicit MissionModule(const modules::ModuleContext& context);
     bool init();
     void update();
     const MissionSequencer& sequencer() const { return sequencer_; }
@@ -55,8 +49,8 @@ private:
     core::Topic<msg::PositionSetpoint>& setpoint_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[2];
+    core::ParamBinding params_;
+    Params p_;
     MissionSequencer sequencer_;
     float goto_[3] = {};
     bool hold_goto_ = false;

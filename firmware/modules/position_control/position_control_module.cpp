@@ -3,29 +3,26 @@
 namespace position_control {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"POS_GAIN", core::ParamType::Float, 0.8f, 0.f, 20.f, "1/s", "position controller P gain"},
-    {"POS_ACCEPT_RAD", core::ParamType::Float, 2.f, 0.05f, 50.f, "m", "goal reached within this distance"},
-    {"POS_MAX_SPEED", core::ParamType::Float, 5.f, 0.1f, 20.f, "m/s", "speed limit of the velocity command"},
-    {"POS_SP_TIMEOUT", core::ParamType::Float, 1.f, 0.05f, 10.f, "s", "a setpoint older than this is ignored"},
+constexpr core::ParamField<PositionControlModule::Params> kParams[] = {
+    core::param(&PositionControlModule::Params::gain, "POS_GAIN", 0.8f, 0.f, 20.f, "1/s", "position controller P gain"),
+    core::param(&PositionControlModule::Params::accept_rad, "POS_ACCEPT_RAD", 2.f, 0.05f, 50.f, "m", "goal reached within this distance"),
+    core::param(&PositionControlModule::Params::max_speed, "POS_MAX_SPEED", 5.f, 0.1f, 20.f, "m/s", "speed limit of the velocity command"),
+    core::param(&PositionControlModule::Params::sp_timeout, "POS_SP_TIMEOUT", 1.f, 0.05f, 10.f, "s", "a setpoint older than this is ignored"),
 };
 }  // namespace
 
-PositionControlModule::PositionControlModule(const core::Topic<msg::PositionSetpoint>& setpoint,
-                                             const core::Topic<msg::VehicleLocalPosition>& position,
-                                             core::Topic<msg::VelocitySetpoint>& velocity,
-                                             core::Topic<msg::PositionControlStatus>& status,
-                                             core::ParamRegistry& params, const hal::Clock& clock)
-    : setpoint_(setpoint), position_(position), velocity_(velocity), status_(status), registry_(params),
-      clock_(clock) {}
+PositionControlModule::PositionControlModule(const modules::ModuleContext& c)
+    : setpoint_(c.topics.position_setpoint), position_(c.topics.vehicle_local_position),
+      velocity_(c.topics.velocity_setpoint), status_(c.topics.position_control_status), registry_(c.params),
+      clock_(c.clock) {}
 
-bool PositionControlModule::init() { return table_.add(registry_, kParams, handles_); }
+bool PositionControlModule::init() { return params_.add(registry_, kParams, p_); }
 
 void PositionControlModule::update() {
-    if (table_.changed()) {
-        controller_.set_gain(table_.f(handles_[0]));
-        controller_.set_acceptance_radius(table_.f(handles_[1]));
-        controller_.set_max_speed(table_.f(handles_[2]));
+    if (params_.changed()) {
+        controller_.set_gain(params_.get(p_.gain));
+        controller_.set_acceptance_radius(params_.get(p_.accept_rad));
+        controller_.set_max_speed(params_.get(p_.max_speed));
     }
     const uint64_t now = clock_.now_us();
     msg::PositionSetpoint sp;
@@ -37,7 +34,7 @@ void PositionControlModule::update() {
         }
     }
     if (!position_.published() || setpoint_time_us_ == 0) return;
-    if (static_cast<float>(now - setpoint_time_us_) * 1e-6f > table_.f(handles_[3])) return;
+    if (static_cast<float>(now - setpoint_time_us_) * 1e-6f > params_.get(p_.sp_timeout)) return;
     const msg::VehicleLocalPosition& lp = position_.peek();
     if (!lp.valid) return;
     const Eigen::Vector3f here(lp.position_m[0], lp.position_m[1], lp.position_m[2]);

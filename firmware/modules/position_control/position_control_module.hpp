@@ -3,13 +3,14 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/modules/position_control/position_controller.hpp"
 #include "firmware/msg/position_control_status.hpp"
 #include "firmware/msg/position_setpoint.hpp"
 #include "firmware/msg/velocity_setpoint.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace position_control {
 
@@ -19,12 +20,17 @@ namespace position_control {
 // setpoint older than POS_SP_TIMEOUT is not acted on: the control module then holds.
 class PositionControlModule {
 public:
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam gain;  // POS_GAIN
+        core::FloatParam accept_rad;  // POS_ACCEPT_RAD
+        core::FloatParam max_speed;  // POS_MAX_SPEED
+        core::FloatParam sp_timeout;  // POS_SP_TIMEOUT
+    };
+
     static constexpr uint16_t kRateHz = 50;
 
-    PositionControlModule(const core::Topic<msg::PositionSetpoint>& setpoint,
-                          const core::Topic<msg::VehicleLocalPosition>& position,
-                          core::Topic<msg::VelocitySetpoint>& velocity, core::Topic<msg::PositionControlStatus>& status,
-                          core::ParamRegistry& params, const hal::Clock& clock);
+    explicit PositionControlModule(const modules::ModuleContext& context);
     bool init();
     void update();
     const PositionController& controller() const { return controller_; }
@@ -36,8 +42,8 @@ private:
     core::Topic<msg::PositionControlStatus>& status_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[4];
+    core::ParamBinding params_;
+    Params p_;
     PositionController controller_;
     uint64_t setpoint_time_us_ = 0;
 };

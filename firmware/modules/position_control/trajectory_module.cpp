@@ -6,42 +6,45 @@ namespace position_control {
 
 namespace {
 // The course's waypoints (local NED), a fourth slot spare.
-const core::ParamDef kParams[] = {
-    {"TRJ_WP_COUNT", core::ParamType::Int32, 3.f, 0.f, 4.f, "", "number of waypoints used (TRJ_WP1..TRJ_WP4)"},
-    {"TRJ_WP1_X", core::ParamType::Float, 35.f, -1e4f, 1e4f, "m", "waypoint 1 north"},
-    {"TRJ_WP1_Y", core::ParamType::Float, 60.f, -1e4f, 1e4f, "m", "waypoint 1 east"},
-    {"TRJ_WP1_Z", core::ParamType::Float, -8.f, -500.f, 0.f, "m", "waypoint 1 down"},
-    {"TRJ_WP2_X", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 2 north"},
-    {"TRJ_WP2_Y", core::ParamType::Float, 80.f, -1e4f, 1e4f, "m", "waypoint 2 east"},
-    {"TRJ_WP2_Z", core::ParamType::Float, -15.f, -500.f, 0.f, "m", "waypoint 2 down"},
-    {"TRJ_WP3_X", core::ParamType::Float, -35.f, -1e4f, 1e4f, "m", "waypoint 3 north"},
-    {"TRJ_WP3_Y", core::ParamType::Float, 55.f, -1e4f, 1e4f, "m", "waypoint 3 east"},
-    {"TRJ_WP3_Z", core::ParamType::Float, -13.f, -500.f, 0.f, "m", "waypoint 3 down"},
-    {"TRJ_WP4_X", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 4 north"},
-    {"TRJ_WP4_Y", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "waypoint 4 east"},
-    {"TRJ_WP4_Z", core::ParamType::Float, -10.f, -500.f, 0.f, "m", "waypoint 4 down"},
+constexpr core::ParamField<TrajectoryModule::Params> kParams[] = {
+    core::param(&TrajectoryModule::Params::wp_count, "TRJ_WP_COUNT", 3.f, 0.f, 4.f, "", "number of waypoints used (TRJ_WP1..TRJ_WP4)"),
+    core::param(&TrajectoryModule::Params::wp1_x, "TRJ_WP1_X", 35.f, -1e4f, 1e4f, "m", "waypoint 1 north"),
+    core::param(&TrajectoryModule::Params::wp1_y, "TRJ_WP1_Y", 60.f, -1e4f, 1e4f, "m", "waypoint 1 east"),
+    core::param(&TrajectoryModule::Params::wp1_z, "TRJ_WP1_Z", -8.f, -500.f, 0.f, "m", "waypoint 1 down"),
+    core::param(&TrajectoryModule::Params::wp2_x, "TRJ_WP2_X", 0.f, -1e4f, 1e4f, "m", "waypoint 2 north"),
+    core::param(&TrajectoryModule::Params::wp2_y, "TRJ_WP2_Y", 80.f, -1e4f, 1e4f, "m", "waypoint 2 east"),
+    core::param(&TrajectoryModule::Params::wp2_z, "TRJ_WP2_Z", -15.f, -500.f, 0.f, "m", "waypoint 2 down"),
+    core::param(&TrajectoryModule::Params::wp3_x, "TRJ_WP3_X", -35.f, -1e4f, 1e4f, "m", "waypoint 3 north"),
+    core::param(&TrajectoryModule::Params::wp3_y, "TRJ_WP3_Y", 55.f, -1e4f, 1e4f, "m", "waypoint 3 east"),
+    core::param(&TrajectoryModule::Params::wp3_z, "TRJ_WP3_Z", -13.f, -500.f, 0.f, "m", "waypoint 3 down"),
+    core::param(&TrajectoryModule::Params::wp4_x, "TRJ_WP4_X", 0.f, -1e4f, 1e4f, "m", "waypoint 4 north"),
+    core::param(&TrajectoryModule::Params::wp4_y, "TRJ_WP4_Y", 0.f, -1e4f, 1e4f, "m", "waypoint 4 east"),
+    core::param(&TrajectoryModule::Params::wp4_z, "TRJ_WP4_Z", -10.f, -500.f, 0.f, "m", "waypoint 4 down"),
 };
+// Used from other tables (the position controller's radius: a waypoint is reached where it says).
+constexpr core::ParamUse<TrajectoryModule::Params> kUses[] = {core::uses(&TrajectoryModule::Params::pos_accept_rad, "POS_ACCEPT_RAD")};
 }  // namespace
 
-TrajectoryModule::TrajectoryModule(const core::Topic<msg::MissionStatus>& mission,
-                                   const core::Topic<msg::VehicleLocalPosition>& position,
-                                   core::Topic<msg::PositionSetpoint>& setpoint, core::Topic<msg::PhaseReport>& report,
-                                   core::ParamRegistry& params, const hal::Clock& clock)
-    : mission_(mission), position_(position), setpoint_(setpoint), report_(report), registry_(params), clock_(clock) {}
+TrajectoryModule::TrajectoryModule(const modules::ModuleContext& c)
+    : mission_(c.topics.mission_status), position_(c.topics.vehicle_local_position),
+      setpoint_(c.topics.position_setpoint), report_(c.topics.trajectory_status), registry_(c.params),
+      clock_(c.clock) {}
 
 bool TrajectoryModule::init() {
-    if (!table_.add(registry_, kParams, handles_)) return false;
-    accept_radius_ = registry_.find("POS_ACCEPT_RAD");  // the position controller's radius
+    if (!params_.add(registry_, kParams, p_) || !params_.use(registry_, kUses, p_)) return false;
     load_route();
     return true;
 }
 
 void TrajectoryModule::load_route() {
     route_.clear();
-    const int32_t n = table_.i(handles_[0]);
+    const int32_t n = params_.get(p_.wp_count);
+    const core::FloatParam* slots[][3] = {{&p_.wp1_x, &p_.wp1_y, &p_.wp1_z},
+                                           {&p_.wp2_x, &p_.wp2_y, &p_.wp2_z},
+                                           {&p_.wp3_x, &p_.wp3_y, &p_.wp3_z},
+                                           {&p_.wp4_x, &p_.wp4_y, &p_.wp4_z}};
     for (int32_t k = 0; k < n; ++k) {
-        route_.add(Eigen::Vector3f(table_.f(handles_[1 + 3 * k]), table_.f(handles_[2 + 3 * k]),
-                                   table_.f(handles_[3 + 3 * k])));
+        route_.add(Eigen::Vector3f(params_.get(*slots[k][0]), params_.get(*slots[k][1]), params_.get(*slots[k][2])));
     }
 }
 
@@ -62,7 +65,7 @@ void TrajectoryModule::update() {
     const msg::VehicleLocalPosition& lp = position_.peek();
     if (position_.published() && lp.valid) {
         const Eigen::Vector3f here(lp.position_m[0], lp.position_m[1], lp.position_m[2]);
-        const float radius = accept_radius_.valid() ? registry_.get_float(accept_radius_) : 2.f;
+        const float radius = params_.get(p_.pos_accept_rad);
         if (route_.update(here, radius)) {
             DC_LOG_INFO("trajectory", "waypoint %u reached", static_cast<unsigned>(route_.current_index()));
         }

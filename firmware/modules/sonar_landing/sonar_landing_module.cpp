@@ -5,56 +5,60 @@
 namespace sonar_landing {
 
 namespace {
-const core::ParamDef kParams[] = {
-    {"SL_AREA_N", core::ParamType::Float, 0.f, -1e4f, 1e4f, "m", "search region centre, north"},
-    {"SL_AREA_E", core::ParamType::Float, 100.f, -1e4f, 1e4f, "m", "search region centre, east"},
-    {"SL_AREA_SIZE", core::ParamType::Float, 3.f, 0.f, 200.f, "m", "side of the square search region"},
-    {"SL_PATTERN", core::ParamType::Int32, 0.f, 0.f, 1.f, "", "search pattern: 0 lawn-mower, 1 spiral"},
-    {"SL_HEIGHT", core::ParamType::Float, 3.5f, 1.5f, 4.8f, "m", "search height above the take-off level"},
-    {"SL_PAD_SIZE", core::ParamType::Float, 2.f, 0.2f, 10.f, "m", "side of the platform's top"},
-    {"SL_PLAT_HMAX", core::ParamType::Float, 1.3f, 0.f, 4.f, "m", "tallest platform expected (raises SL_HEIGHT)"},
-    {"SL_ON_STEP", core::ParamType::Float, 0.5f, 0.05f, 3.f, "m", "distance step that means platform"},
-    {"SL_OFF_STEP", core::ParamType::Float, 0.3f, 0.f, 3.f, "m", "step below which it is ground again"},
-    {"SL_SPEED", core::ParamType::Float, 3.f, 0.2f, 8.f, "m/s", "search pattern speed"},
-    {"SL_FINE_SPEED", core::ParamType::Float, 1.5f, 0.05f, 3.f, "m/s", "speed of the planned centring passes"},
-    {"SL_CONE_RAD", core::ParamType::Float, 1.34f, 0.01f, 5.f, "m", "sonar cone radius at its maximum range"},
-    {"SL_RANGE_MIN", core::ParamType::Float, 0.02f, 0.f, 2.f, "m", "sonar minimum usable range"},
-    {"SL_RANGE_MAX", core::ParamType::Float, 5.f, 0.5f, 20.f, "m", "sonar maximum usable range"},
-    {"SL_CRUISE_SPD", core::ParamType::Float, 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"},
-    {"SL_CTR_SIGMA", core::ParamType::Float, 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"},
-    {"SL_EDGE_SIGMA", core::ParamType::Float, 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"},
-    {"SL_PLAT_HMIN", core::ParamType::Float, 0.8f, 0.3f, 3.f, "m", "lowest platform expected (step thresholds)"},
+constexpr core::ParamField<SonarLandingModule::Params> kParams[] = {
+    core::param(&SonarLandingModule::Params::area_n, "SL_AREA_N", 0.f, -1e4f, 1e4f, "m", "search region centre, north"),
+    core::param(&SonarLandingModule::Params::area_e, "SL_AREA_E", 100.f, -1e4f, 1e4f, "m", "search region centre, east"),
+    core::param(&SonarLandingModule::Params::area_size, "SL_AREA_SIZE", 3.f, 0.f, 200.f, "m", "side of the square search region"),
+    core::param(&SonarLandingModule::Params::pattern, "SL_PATTERN", 0.f, 0.f, 1.f, "", "search pattern: 0 lawn-mower, 1 spiral"),
+    core::param(&SonarLandingModule::Params::height, "SL_HEIGHT", 3.5f, 1.5f, 4.8f, "m", "search height above the take-off level"),
+    core::param(&SonarLandingModule::Params::pad_size, "SL_PAD_SIZE", 2.f, 0.2f, 10.f, "m", "side of the platform's top"),
+    core::param(&SonarLandingModule::Params::plat_hmax, "SL_PLAT_HMAX", 1.3f, 0.f, 4.f, "m", "tallest platform expected (raises SL_HEIGHT)"),
+    core::param(&SonarLandingModule::Params::on_step, "SL_ON_STEP", 0.5f, 0.05f, 3.f, "m", "distance step that means platform"),
+    core::param(&SonarLandingModule::Params::off_step, "SL_OFF_STEP", 0.3f, 0.f, 3.f, "m", "step below which it is ground again"),
+    core::param(&SonarLandingModule::Params::speed, "SL_SPEED", 3.f, 0.2f, 8.f, "m/s", "search pattern speed"),
+    core::param(&SonarLandingModule::Params::fine_speed, "SL_FINE_SPEED", 1.5f, 0.05f, 3.f, "m/s", "speed of the planned centring passes"),
+    core::param(&SonarLandingModule::Params::cone_rad, "SL_CONE_RAD", 1.34f, 0.01f, 5.f, "m", "sonar cone radius at its maximum range"),
+    core::param(&SonarLandingModule::Params::range_min, "SL_RANGE_MIN", 0.02f, 0.f, 2.f, "m", "sonar minimum usable range"),
+    core::param(&SonarLandingModule::Params::range_max, "SL_RANGE_MAX", 5.f, 0.5f, 20.f, "m", "sonar maximum usable range"),
+    core::param(&SonarLandingModule::Params::cruise_spd, "SL_CRUISE_SPD", 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"),
+    core::param(&SonarLandingModule::Params::ctr_sigma, "SL_CTR_SIGMA", 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"),
+    core::param(&SonarLandingModule::Params::edge_sigma, "SL_EDGE_SIGMA", 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"),
+    core::param(&SonarLandingModule::Params::plat_hmin, "SL_PLAT_HMIN", 0.8f, 0.3f, 3.f, "m", "lowest platform expected (step thresholds)"),
 };
+// Used from other tables (the position controller's gain: the passes are planned with it).
+constexpr core::ParamUse<SonarLandingModule::Params> kUses[] = {core::uses(&SonarLandingModule::Params::pos_gain, "POS_GAIN")};
 }  // namespace
 
-SonarLandingModule::SonarLandingModule(const Topics& t, core::ParamRegistry& params, const hal::Clock& clock)
-    : mission_(t.mission), sonar_(t.sonar), position_(t.position), attitude_(t.attitude), land_(t.land_detected), status_(t.status),
-      setpoint_(t.setpoint), command_(t.command), report_(t.report), registry_(params), clock_(clock) {}
+SonarLandingModule::SonarLandingModule(const modules::ModuleContext& c)
+    : mission_(c.topics.mission_status), sonar_(c.topics.distance_sensor),
+      position_(c.topics.vehicle_local_position), attitude_(c.topics.vehicle_attitude),
+      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), setpoint_(c.topics.position_setpoint),
+      command_(c.topics.vehicle_command), report_(c.topics.sonar_landing_status), registry_(c.params),
+      clock_(c.clock) {}
 
-bool SonarLandingModule::init() { return table_.add(registry_, kParams, handles_); }
+bool SonarLandingModule::init() { return params_.add(registry_, kParams, p_) && params_.use(registry_, kUses, p_); }
 
 SonarLandingController::Config SonarLandingModule::read_config() const {
     SonarLandingController::Config c;
-    c.area.centre = Eigen::Vector2f(table_.f(handles_[0]), table_.f(handles_[1]));
-    c.area.size_m = table_.f(handles_[2]);
-    c.pattern = table_.i(handles_[3]) == 1 ? PatternType::Spiral : PatternType::LawnMower;
-    c.search_height_m = table_.f(handles_[4]);
-    c.pad_size_m = table_.f(handles_[5]);
-    c.platform_max_height_m = table_.f(handles_[6]);
-    c.detector.on_step_m = table_.f(handles_[7]);
-    c.detector.off_step_m = table_.f(handles_[8]);
-    c.search_speed_m_s = table_.f(handles_[9]);
-    c.fine_speed_m_s = table_.f(handles_[10]);
-    c.sonar.cone_radius_at_max_m = table_.f(handles_[11]);
-    c.sonar.min_range_m = table_.f(handles_[12]);
-    c.sonar.max_range_m = table_.f(handles_[13]);
-    c.cruise_speed_m_s = table_.f(handles_[14]);
-    c.centre_sigma_m = table_.f(handles_[15]);
-    c.edge_sigma_m = table_.f(handles_[16]);
-    c.platform_min_height_m = table_.f(handles_[17]);
+    c.area.centre = Eigen::Vector2f(params_.get(p_.area_n), params_.get(p_.area_e));
+    c.area.size_m = params_.get(p_.area_size);
+    c.pattern = params_.get(p_.pattern) == 1 ? PatternType::Spiral : PatternType::LawnMower;
+    c.search_height_m = params_.get(p_.height);
+    c.pad_size_m = params_.get(p_.pad_size);
+    c.platform_max_height_m = params_.get(p_.plat_hmax);
+    c.detector.on_step_m = params_.get(p_.on_step);
+    c.detector.off_step_m = params_.get(p_.off_step);
+    c.search_speed_m_s = params_.get(p_.speed);
+    c.fine_speed_m_s = params_.get(p_.fine_speed);
+    c.sonar.cone_radius_at_max_m = params_.get(p_.cone_rad);
+    c.sonar.min_range_m = params_.get(p_.range_min);
+    c.sonar.max_range_m = params_.get(p_.range_max);
+    c.cruise_speed_m_s = params_.get(p_.cruise_spd);
+    c.centre_sigma_m = params_.get(p_.ctr_sigma);
+    c.edge_sigma_m = params_.get(p_.edge_sigma);
+    c.platform_min_height_m = params_.get(p_.plat_hmin);
     // The passes are sized by how far before a goal the position controller starts to slow.
-    const core::ParamHandle gain = registry_.find("POS_GAIN");
-    if (gain.valid()) c.position_gain = registry_.get_float(gain);
+    c.position_gain = params_.get(p_.pos_gain);
     return c;
 }
 
@@ -81,8 +85,8 @@ void SonarLandingModule::update() {
         active_ = true;
         active_seq_ = ms.phase_seq;
         DC_LOG_INFO("sonar_landing", "search %.0f m square around (%.1f, %.1f), %u pattern points",
-                    static_cast<double>(table_.f(handles_[2])), static_cast<double>(table_.f(handles_[0])),
-                    static_cast<double>(table_.f(handles_[1])), static_cast<unsigned>(controller_.pattern_size()));
+                    static_cast<double>(params_.get(p_.area_size)), static_cast<double>(params_.get(p_.area_n)),
+                    static_cast<double>(params_.get(p_.area_e)), static_cast<unsigned>(controller_.pattern_size()));
     }
     SonarLandingController::Inputs in;
     in.now_us = now;

@@ -3,7 +3,7 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/modules/sonar_landing/sonar_landing_controller.hpp"
 #include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/mission_status.hpp"
@@ -15,6 +15,7 @@
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "firmware/msg/vehicle_status.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace sonar_landing {
 
@@ -24,6 +25,29 @@ namespace sonar_landing {
 // centre, to disarm once landed, and reports on sonar_landing_status.
 class SonarLandingModule {
 public:
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam area_n;  // SL_AREA_N
+        core::FloatParam area_e;  // SL_AREA_E
+        core::FloatParam area_size;  // SL_AREA_SIZE
+        core::IntParam pattern;  // SL_PATTERN
+        core::FloatParam height;  // SL_HEIGHT
+        core::FloatParam pad_size;  // SL_PAD_SIZE
+        core::FloatParam plat_hmax;  // SL_PLAT_HMAX
+        core::FloatParam on_step;  // SL_ON_STEP
+        core::FloatParam off_step;  // SL_OFF_STEP
+        core::FloatParam speed;  // SL_SPEED
+        core::FloatParam fine_speed;  // SL_FINE_SPEED
+        core::FloatParam cone_rad;  // SL_CONE_RAD
+        core::FloatParam range_min;  // SL_RANGE_MIN
+        core::FloatParam range_max;  // SL_RANGE_MAX
+        core::FloatParam cruise_spd;  // SL_CRUISE_SPD
+        core::FloatParam ctr_sigma;  // SL_CTR_SIGMA
+        core::FloatParam edge_sigma;  // SL_EDGE_SIGMA
+        core::FloatParam plat_hmin;  // SL_PLAT_HMIN
+        core::FloatParam pos_gain;  // POS_GAIN, another module's (kUses)
+    };
+
     static constexpr uint16_t kRateHz = 20;
     // sonar_landing_status.progress: the centre's estimate (NED) and its standard deviation (m,
     // the larger axis); at the descend state, what the descent was decided on.
@@ -31,19 +55,7 @@ public:
     static constexpr int kProgressEast = 1;
     static constexpr int kProgressSigma = 2;
 
-    struct Topics {
-        const core::Topic<msg::MissionStatus>& mission;
-        const core::Topic<msg::DistanceSensor>& sonar;
-        const core::Topic<msg::VehicleLocalPosition>& position;
-        const core::Topic<msg::VehicleAttitude>& attitude;
-        const core::Topic<msg::VehicleLandDetected>& land_detected;
-        const core::Topic<msg::VehicleStatus>& status;
-        core::Topic<msg::PositionSetpoint>& setpoint;
-        core::Topic<msg::VehicleCommand, 8>& command;
-        core::Topic<msg::PhaseReport>& report;
-    };
-
-    SonarLandingModule(const Topics& topics, core::ParamRegistry& params, const hal::Clock& clock);
+    explicit SonarLandingModule(const modules::ModuleContext& context);
     bool init();
     void update();
     const SonarLandingController& controller() const { return controller_; }
@@ -63,8 +75,8 @@ private:
     core::Topic<msg::PhaseReport>& report_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[18];
+    core::ParamBinding params_;
+    Params p_;
     SonarLandingController controller_;
     uint32_t active_seq_ = 0;
     bool active_ = false;

@@ -8,54 +8,49 @@
 namespace tracking {
 
 namespace {
-enum Param : int {
-    kSigPx, kSigPy, kSigPz, kSigVx, kSigVy, kSigVz, kInitVarP, kInitVarV, kLostTime, kModel, kSigW, kInitVarW,
-    kCamDelay, kNisGate, kGateReset, kManoeuvreAcc, kManoeuvreNis
-};
-const core::ParamDef kParams[] = {
-    {"TRK_SIG_PX", core::ParamType::Float, 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on north position"},
-    {"TRK_SIG_PY", core::ParamType::Float, 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on east position"},
-    {"TRK_SIG_PZ", core::ParamType::Float, 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on down position"},
-    {"TRK_SIG_VX", core::ParamType::Float, 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on north velocity"},
-    {"TRK_SIG_VY", core::ParamType::Float, 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on east velocity"},
+constexpr core::ParamField<TargetTracker::Params> kParams[] = {
+    core::param(&TargetTracker::Params::sig_px, "TRK_SIG_PX", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on north position"),
+    core::param(&TargetTracker::Params::sig_py, "TRK_SIG_PY", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on east position"),
+    core::param(&TargetTracker::Params::sig_pz, "TRK_SIG_PZ", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on down position"),
+    core::param(&TargetTracker::Params::sig_vx, "TRK_SIG_VX", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on north velocity"),
+    core::param(&TargetTracker::Params::sig_vy, "TRK_SIG_VY", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on east velocity"),
     // A road vehicle's height hardly changes: a small vertical noise lets the track learn the
     // bed's height from many rays, and every later ray then meets that plane in the update.
     // 0.1 -> 0.02 took the tracking error near the truck from 0.29 to 0.24 m (median, 10 seeds).
-    {"TRK_SIG_VZ", core::ParamType::Float, 0.02f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"},
-    {"TRK_INIT_VAR_P", core::ParamType::Float, 25.f, 0.01f, 1e4f, "m^2", "initial position variance"},
-    {"TRK_INIT_VAR_V", core::ParamType::Float, 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"},
-    {"TRK_LOST_TIME", core::ParamType::Float, 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"},
-    {"TRK_MODEL", core::ParamType::Int32, 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"},
-    {"TRK_SIG_W", core::ParamType::Float, 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"},
-    {"TRK_INIT_VAR_W", core::ParamType::Float, 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"},
-    {"TRK_CAM_DELAY", core::ParamType::Float, 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"},
-    {"TRK_NIS_GATE", core::ParamType::Float, 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"},
-    {"TRK_GATE_RESET", core::ParamType::Int32, 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"},
-    {"TRK_MAN_ACC", core::ParamType::Float, 1.f, 0.f, 20.f, "m/s^2", "turn model: manoeuvre an unlikely detection may mean (0 off)"},
-    {"TRK_MAN_NIS", core::ParamType::Float, 11.3f, 1.f, 1000.f, "", "turn model: NIS above which a manoeuvre is asked (11.3: 99 %)"},
+    core::param(&TargetTracker::Params::sig_vz, "TRK_SIG_VZ", 0.02f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
+    core::param(&TargetTracker::Params::init_var_p, "TRK_INIT_VAR_P", 25.f, 0.01f, 1e4f, "m^2", "initial position variance"),
+    core::param(&TargetTracker::Params::init_var_v, "TRK_INIT_VAR_V", 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"),
+    core::param(&TargetTracker::Params::lost_time, "TRK_LOST_TIME", 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"),
+    core::param(&TargetTracker::Params::model, "TRK_MODEL", 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"),
+    core::param(&TargetTracker::Params::sig_w, "TRK_SIG_W", 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
+    core::param(&TargetTracker::Params::init_var_w, "TRK_INIT_VAR_W", 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"),
+    core::param(&TargetTracker::Params::cam_delay, "TRK_CAM_DELAY", 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"),
+    core::param(&TargetTracker::Params::nis_gate, "TRK_NIS_GATE", 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"),
+    core::param(&TargetTracker::Params::gate_reset, "TRK_GATE_RESET", 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"),
+    core::param(&TargetTracker::Params::man_acc, "TRK_MAN_ACC", 1.f, 0.f, 20.f, "m/s^2", "turn model: manoeuvre an unlikely detection may mean (0 off)"),
+    core::param(&TargetTracker::Params::man_nis, "TRK_MAN_NIS", 11.3f, 1.f, 1000.f, "", "turn model: NIS above which a manoeuvre is asked (11.3: 99 %)"),
 };
-static_assert(sizeof(kParams) / sizeof(kParams[0]) == kManoeuvreNis + 1, "one handle per parameter");
 
 uint64_t seconds_to_us(float s) { return static_cast<uint64_t>(std::lround(std::fmax(0.f, s) * 1e6f)); }
 float us_to_seconds(int64_t us) { return static_cast<float>(us) * 1e-6f; }
 }  // namespace
 
-TargetTracker::TargetTracker(const core::Topic<msg::TargetPositionNed>& detections,
-                             core::Topic<msg::TargetPositionNedFiltered>& estimate, core::ParamRegistry& params,
-                             const hal::Clock& clock)
-    : detections_(detections), estimate_(estimate), registry_(params), clock_(clock) {}
+TargetTracker::TargetTracker(const modules::ModuleContext& c)
+    : detections_(c.topics.target_position_ned), estimate_(c.topics.target_position_ned_filtered),
+      registry_(c.params), clock_(c.clock) {}
 
 bool TargetTracker::init() {
-    if (!table_.add(registry_, kParams, handles_)) return false;
+    if (!params_.add(registry_, kParams, p_)) return false;
     ct_.set_measurement_model(Eigen::Matrix<float, 3, kTurnStates>::Identity());
     refresh_params();
     return true;
 }
 
 void TargetTracker::refresh_params() {
-    if (!table_.changed()) return;
+    if (!params_.changed()) return;
     TargetFilter::StateVector w;
-    for (int i = 0; i < 6; ++i) w(i) = table_.f(handles_[kSigPx + i]);
+    w << params_.get(p_.sig_px), params_.get(p_.sig_py), params_.get(p_.sig_pz), params_.get(p_.sig_vx),
+        params_.get(p_.sig_vy), params_.get(p_.sig_vz);
     if (!configured_) {
         cv_.init(constant_velocity_f(), position_measurement_h(), 1.f / kRateHz, TargetFilter::StateVector::Zero(),
                  TargetFilter::StateVector::Ones(), w);
@@ -68,8 +63,8 @@ void TargetTracker::refresh_params() {
     }
     turn_noise_.sigma_position = w.head<3>();
     turn_noise_.sigma_velocity = w.tail<3>();
-    turn_noise_.sigma_turn_rate = table_.f(handles_[kSigW]);
-    const Model m = table_.i(handles_[kModel]) == 0 ? Model::ConstantVelocity : Model::ConstantTurn;
+    turn_noise_.sigma_turn_rate = params_.get(p_.sig_w);
+    const Model m = params_.get(p_.model) == 0 ? Model::ConstantVelocity : Model::ConstantTurn;
     if (m != model_) {
         model_ = m;
         initialised_ = false;  // the other filter has no track: start one on the next detection
@@ -79,17 +74,17 @@ void TargetTracker::refresh_params() {
 }
 
 uint64_t TargetTracker::latency_us() const {
-    return seconds_to_us(table_.f(handles_[kCamDelay]) + kDetectorLatencyS);
+    return seconds_to_us(params_.get(p_.cam_delay) + kDetectorLatencyS);
 }
 
 bool TargetTracker::fresh(uint64_t now_us) const {
     if (last_correction_us_ == 0 || now_us < last_correction_us_) return last_correction_us_ != 0;
-    return us_to_seconds(static_cast<int64_t>(now_us - last_correction_us_)) <= table_.f(handles_[kLostTime]);
+    return us_to_seconds(static_cast<int64_t>(now_us - last_correction_us_)) <= params_.get(p_.lost_time);
 }
 
 void TargetTracker::start_track(const PendingDetection& d) {
-    const float var_p = table_.f(handles_[kInitVarP]);
-    const float var_v = table_.f(handles_[kInitVarV]);
+    const float var_p = params_.get(p_.init_var_p);
+    const float var_v = params_.get(p_.init_var_v);
     if (model_ == Model::ConstantVelocity) {
         TargetFilter::StateVector x = TargetFilter::StateVector::Zero();
         x.head<3>() = d.position;
@@ -102,7 +97,7 @@ void TargetTracker::start_track(const PendingDetection& d) {
         x.head<3>() = d.position;
         ct_.set_state(x);
         TurnVector var;
-        var << var_p, var_p, var_p, var_v, var_v, var_v, table_.f(handles_[kInitVarW]);
+        var << var_p, var_p, var_p, var_v, var_v, var_v, params_.get(p_.init_var_w);
         ct_.set_covariance(var.asDiagonal());
     }
     queue_.clear();
@@ -144,9 +139,9 @@ void TargetTracker::fuse(const PendingDetection& d) {
         DC_LOG_WARN("tracking", "detection refused: covariance not positive definite");
         return;
     }
-    const float gate = table_.f(handles_[kNisGate]);
-    const float manoeuvre_acc = table_.f(handles_[kManoeuvreAcc]);
-    if (nis > table_.f(handles_[kManoeuvreNis]) && model_ == Model::ConstantTurn && manoeuvre_acc > 0.f &&
+    const float gate = params_.get(p_.nis_gate);
+    const float manoeuvre_acc = params_.get(p_.man_acc);
+    if (nis > params_.get(p_.man_nis) && model_ == Model::ConstantTurn && manoeuvre_acc > 0.f &&
         last_correction_us_ != 0) {
         // A confident track contradicted: an outlier, or the truck changed its curve while the
         // track coasted on the old one (2 Hz detections; at 6 m/s a figure-eight's crossing
@@ -169,7 +164,7 @@ void TargetTracker::fuse(const PendingDetection& d) {
     last_nis_ = nis;
     if (nis > gate) {
         ++gated_;
-        if (++gated_in_a_row_ >= static_cast<uint32_t>(table_.i(handles_[kGateReset]))) {
+        if (++gated_in_a_row_ >= static_cast<uint32_t>(params_.get(p_.gate_reset))) {
             ++resets_;
             DC_LOG_WARN("tracking", "%lu detections gated in a row: new track", static_cast<unsigned long>(gated_in_a_row_));
             start_track(d);

@@ -3,13 +3,14 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
-#include "firmware/modules/param_cache.hpp"
+#include "firmware/core/param_set.hpp"
 #include "firmware/modules/tracking/constant_velocity_model.hpp"
 #include "firmware/modules/tracking/detection_queue.hpp"
 #include "firmware/modules/tracking/turn_model.hpp"
 #include "firmware/msg/target_position_ned.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
 #include "hal/clock.hpp"
+#include "firmware/modules/module_context.hpp"
 
 namespace tracking {
 
@@ -28,6 +29,27 @@ namespace tracking {
 // freedom); TRK_GATE_RESET gated in a row means the track is wrong, and the next starts a new one.
 class TargetTracker {
 public:
+    // Every parameter of the module, named as the table in the .cpp names it.
+    struct Params {
+        core::FloatParam sig_px;  // TRK_SIG_PX
+        core::FloatParam sig_py;  // TRK_SIG_PY
+        core::FloatParam sig_pz;  // TRK_SIG_PZ
+        core::FloatParam sig_vx;  // TRK_SIG_VX
+        core::FloatParam sig_vy;  // TRK_SIG_VY
+        core::FloatParam sig_vz;  // TRK_SIG_VZ
+        core::FloatParam init_var_p;  // TRK_INIT_VAR_P
+        core::FloatParam init_var_v;  // TRK_INIT_VAR_V
+        core::FloatParam lost_time;  // TRK_LOST_TIME
+        core::IntParam model;  // TRK_MODEL
+        core::FloatParam sig_w;  // TRK_SIG_W
+        core::FloatParam init_var_w;  // TRK_INIT_VAR_W
+        core::FloatParam cam_delay;  // TRK_CAM_DELAY
+        core::FloatParam nis_gate;  // TRK_NIS_GATE
+        core::IntParam gate_reset;  // TRK_GATE_RESET
+        core::FloatParam man_acc;  // TRK_MAN_ACC
+        core::FloatParam man_nis;  // TRK_MAN_NIS
+    };
+
     static constexpr uint16_t kRateHz = 50;
     static constexpr float kNoiseTolerance = 1e-5f;  // relative, see noise_changed()
     // The detector runs at 20 Hz: a detection waits up to one of its periods to be published.
@@ -35,9 +57,7 @@ public:
     enum class Model : uint8_t { ConstantVelocity = 0, ConstantTurn = 1 };
     using TurnFilter = KalmanFilter<kTurnStates, 3>;
 
-    TargetTracker(const core::Topic<msg::TargetPositionNed>& detections,
-                  core::Topic<msg::TargetPositionNedFiltered>& estimate, core::ParamRegistry& params,
-                  const hal::Clock& clock);
+    explicit TargetTracker(const modules::ModuleContext& context);
 
     bool init();
     void update();
@@ -69,8 +89,8 @@ private:
     core::Topic<msg::TargetPositionNedFiltered>& estimate_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
-    modules::ParamTable table_;
-    core::ParamHandle handles_[17];
+    core::ParamBinding params_;
+    Params p_;
 
     TargetFilter cv_;
     TurnFilter ct_;

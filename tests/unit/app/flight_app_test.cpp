@@ -37,23 +37,29 @@ TEST_F(App, BootsWithBannerAndAnswersParamShow) {
     boot();
     EXPECT_NE(fb.serial.output.find("dronecourse firmware on test board"), std::string::npos) << fb.serial.output;
     EXPECT_NE(fb.serial.output.find("store empty, defaults in use"), std::string::npos);
-    std::string out = type("param show SCHED*\n");
-    EXPECT_NE(out.find("SCHED_RATE_HZ"), std::string::npos) << out;
+    std::string out = type("param show SYS*\n");
+    EXPECT_NE(out.find("SYS_LOG_LEVEL"), std::string::npos) << out;
 }
 
-TEST_F(App, BaseRateComesFromTheStoredParameter) {
-    {
-        FakeBoard first;
-        app::FlightApp a(first.board);
-        ASSERT_TRUE(a.init());
-        ASSERT_EQ(a.params().set("SCHED_RATE_HZ", 500.f), core::ParamSetResult::Ok);
-        core::ParamStorage(a.params(), first.store).save();
-        fb.store.bytes = first.store.bytes;
-    }
+// One second of ticks at the base rate runs every row of the table as often as its rate says
+// (the console and telemetry rows below the base rate, the base-rate rows every tick).
+TEST_F(App, EveryTaskRunsAtItsTableRate) {
     boot();
-    EXPECT_EQ(flight.base_rate_hz(), 500u);
+    EXPECT_EQ(flight.base_rate_hz(), 250u);
     run_for_us(1000000);
-    EXPECT_EQ(fb.io.calls, 250);  // the io task keeps its own rate
+    const core::Scheduler& s = flight.scheduler();
+    ASSERT_GT(s.task_count(), 10u);
+    for (size_t k = 0; k < s.task_count(); ++k) {
+        EXPECT_NEAR(static_cast<double>(s.stats(k).runs), s.task(k).rate_hz, 1.0) << s.task(k).name;
+    }
+    EXPECT_EQ(fb.io.calls, 250);
+}
+
+// The base rate is fixed at build time (the loops' dt is): setting it is refused by name.
+TEST_F(App, BaseRateIsNotAParameter) {
+    boot();
+    std::string out = type("param set SCHED_RATE_HZ 500\n");
+    EXPECT_NE(out.find("unknown parameter 'SCHED_RATE_HZ'"), std::string::npos) << out;
 }
 
 TEST_F(App, CorruptStoreFallsBackToDefaultsAndSaysSo) {

@@ -18,14 +18,8 @@ namespace {
 // The control and land detector modules flying the rigid body through the topics, with the true
 // state as the estimate: take-off, hold, offboard velocity, land, disarm by the land detector.
 struct ControlLoop : ::testing::Test, test_support::ModuleFixture {
-    ControlModule control{ControlModule::Topics{topics.vehicle_command, topics.velocity_setpoint,
-                                                topics.vehicle_local_position, topics.vehicle_attitude,
-                                                topics.vehicle_land_detected, topics.vehicle_status,
-                                                topics.attitude_setpoint, topics.rates_setpoint,
-                                                topics.actuator_controls, topics.actuator_outputs},
-                          params, clock};
-    LandDetectorModule land{topics.vehicle_status, topics.actuator_controls, topics.vehicle_local_position,
-                            topics.vehicle_land_detected, params, clock};
+    ControlModule control{context()};
+    LandDetectorModule land{context()};
     test_support::RigidBody body;
     float max_throttle = 0.f;
     float min_throttle_in_flight = 1.f;

@@ -4,6 +4,7 @@ dc_add_test(core_tests
     crc32_test.cpp
     format_test.cpp
     param_storage_test.cpp
+    param_set_test.cpp
     params_test.cpp
     scheduler_test.cpp
     topic_test.cpp

@@ -78,14 +78,6 @@ TEST_F(Params, ResetRestoresDefaults) {
     EXPECT_TRUE(reg.is_default(reg.find("POS_GAIN")));
 }
 
-TEST_F(Params, CachedHandleFollowsChanges) {
-    core::ParamFloat gain(reg, "POS_GAIN");
-    ASSERT_TRUE(gain.valid());
-    reg.set("POS_GAIN", 4.f);
-    EXPECT_FLOAT_EQ(gain.get(), 4.f);
-    EXPECT_FALSE(core::ParamFloat(reg, "ABSENT").valid());
-}
-
 TEST(ParamPattern, Globbing) {
     EXPECT_TRUE(core::param_name_matches("*", "POS_GAIN"));
     EXPECT_TRUE(core::param_name_matches("POS_*", "POS_GAIN"));

@@ -78,14 +78,3 @@ TEST(TopicList, FindsByNameInOrder) {
     EXPECT_EQ(list.first()->next(), &b);
 }
 
-TEST(TopicList, LatestAsChecksTheType) {
-    core::Topic<Sample> a("alpha");
-    core::TopicList list;
-    list.add(a);
-    a.publish({5, 2.5f});
-    const Sample* s = core::latest_as<Sample>(list, "alpha");
-    ASSERT_NE(s, nullptr);
-    EXPECT_FLOAT_EQ(s->value, 2.5f);
-    EXPECT_EQ(core::latest_as<int>(list, "alpha"), nullptr);
-    EXPECT_EQ(core::latest_as<Sample>(list, "beta"), nullptr);
-}

@@ -7,10 +7,7 @@ using detection::TargetDetector;
 
 namespace {
 struct DetectorTest : ::testing::Test, test_support::ModuleFixture {
-    TargetDetector detector{TargetDetector::Topics{topics.target_position_image, topics.vehicle_attitude,
-                                                   topics.vehicle_local_position, topics.distance_sensor,
-                                                   topics.target_position_ned_filtered, topics.target_position_ned},
-                            params, clock};
+    TargetDetector detector{context()};
     void SetUp() override { ASSERT_TRUE(detector.init()); }
 };
 }  // namespace

@@ -8,10 +8,7 @@ namespace {
 
 // The estimator task between its topics, fed IMU samples at rest.
 struct EstimatorTask : ::testing::Test, test_support::ModuleFixture {
-    estimator::EstimatorModule module{{topics.sensor_imu, topics.sensor_position_fix, topics.sensor_mag,
-                                       topics.vehicle_attitude, topics.vehicle_local_position,
-                                       topics.estimator_status},
-                                      params, clock};
+    estimator::EstimatorModule module{context()};
     void SetUp() override { ASSERT_TRUE(module.init()); }
     // One sample stamped t_us; true when the task published an attitude from it.
     bool sample(uint64_t t_us) {

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <vector>
 
+#include "firmware/app/flight_app.hpp"
 #include "firmware/core/scheduler.hpp"
 #include "firmware/modules/flight_stack.hpp"
 #include "module_fixture.hpp"
@@ -114,20 +115,27 @@ struct BodyBoard {
     }
 };
 
+// The flight stack as the application runs it: its task table, its scheduler.
 struct FlightStackTest : ::testing::Test {
     BodyBoard b;
-    core::ParamRegistry params;
-    core::TopicList list;
-    modules::FlightStack stack{b.board, params};
-    core::Scheduler scheduler{b.clock, 250};
-    core::TaskDef table[core::Scheduler::kMaxTasks];
+    app::FlightApp app{b.board};
+    modules::FlightStack& stack = app.stack();
+    core::ParamRegistry& params = app.params();
+    core::TopicList& list = app.topics();
+    core::Scheduler& scheduler = app.scheduler();
     core::NullPrinter out;
 
     void SetUp() override {
-        ASSERT_TRUE(stack.init(list));
-        const size_t n = stack.add_tasks(table, core::Scheduler::kMaxTasks);
-        ASSERT_GT(n, 10u);
-        ASSERT_TRUE(scheduler.set_tasks(table, n));
+        ASSERT_TRUE(app.init());
+        ASSERT_TRUE(app.start());
+        ASSERT_GT(scheduler.task_count(), 10u);
+    }
+    const core::TaskStats& stats(const char* task) const {
+        for (size_t k = 0; k < scheduler.task_count(); ++k) {
+            if (std::strcmp(scheduler.task(k).name, task) == 0) return scheduler.stats(k);
+        }
+        ADD_FAILURE() << "no task " << task;
+        return scheduler.stats(0);
     }
     bool console(const char* line) {
         static char buf[128];
@@ -144,7 +152,7 @@ struct FlightStackTest : ::testing::Test {
             for (int i = 0; i < 4; ++i) thr(i) = b.motors_cmd.armed ? b.motors_cmd.throttle[i] : 0.f;
             b.body.step(thr, 0.004f);
             ++b.ticks;
-            scheduler.tick();
+            app.tick();
         }
     }
 };
@@ -174,7 +182,7 @@ TEST_F(FlightStackTest, DronecoursePosFliesThereFromTheGround) {
     const msg::VehicleLocalPosition& lp = stack.topics().vehicle_local_position.latest();
     EXPECT_LT((Eigen::Vector3f(lp.position_m[0], lp.position_m[1], lp.position_m[2]) - b.body.p).norm(), 0.2f);
     EXPECT_EQ(stack.topics().mission_status.latest().phase, msg::MissionPhase::Done);
-    EXPECT_EQ(scheduler.stats(0).runs, scheduler.stats(2).runs);  // sensors and control at the base rate
+    EXPECT_EQ(stats("sensors").runs, stats("control").runs);  // sensors and control at the base rate
 }
 
 TEST_F(FlightStackTest, NoMagnetometerNoSensorMag) {

@@ -10,8 +10,7 @@ using gimbal::GimbalController;
 
 namespace {
 struct GimbalTest : ::testing::Test, test_support::ModuleFixture {
-    GimbalController g{topics.gimbal_request, topics.target_position_ned_filtered, topics.vehicle_attitude,
-                       topics.vehicle_local_position, topics.gimbal_command, params, clock};
+    GimbalController g{context()};
     void SetUp() override { ASSERT_TRUE(g.init()); }
 };
 }  // namespace

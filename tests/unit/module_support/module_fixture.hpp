@@ -3,6 +3,7 @@
 
 #include "firmware/core/params.hpp"
 #include "firmware/modules/flight_topics.hpp"
+#include "firmware/modules/module_context.hpp"
 #include "hal/clock.hpp"
 
 namespace test_support {
@@ -19,6 +20,7 @@ struct ModuleFixture {
     modules::FlightTopics topics;
     core::ParamRegistry params;
     ManualClock clock;
+    modules::ModuleContext context() { return {topics, params, clock}; }
 };
 
 }  // namespace test_support

@@ -8,9 +8,7 @@ namespace {
 
 // The module between its topics: a setpoint, a valid position, and the clock the test owns.
 struct PositionModule : ::testing::Test, test_support::ModuleFixture {
-    position_control::PositionControlModule module{topics.position_setpoint, topics.vehicle_local_position,
-                                                   topics.velocity_setpoint, topics.position_control_status,
-                                                   params, clock};
+    position_control::PositionControlModule module{context()};
     void SetUp() override { ASSERT_TRUE(module.init()); }
     void publish_position() {
         msg::VehicleLocalPosition lp;

@@ -10,7 +10,7 @@ using tracking::TargetTracker;
 
 namespace {
 struct TrackerTest : ::testing::Test, test_support::ModuleFixture {
-    TargetTracker tracker{topics.target_position_ned, topics.target_position_ned_filtered, params, clock};
+    TargetTracker tracker{context()};
     void SetUp() override { ASSERT_TRUE(tracker.init()); }
     void tick() {
         clock.now += 1000000 / TargetTracker::kRateHz;

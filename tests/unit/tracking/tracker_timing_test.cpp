@@ -38,7 +38,7 @@ struct StochasticTruck {
 };
 
 struct TimingTest : ::testing::Test, test_support::ModuleFixture {
-    TargetTracker tracker{topics.target_position_ned, topics.target_position_ned_filtered, params, clock};
+    TargetTracker tracker{context()};
     core::Subscription<msg::TargetPositionNedFiltered> out{topics.target_position_ned_filtered};
     void SetUp() override { ASSERT_TRUE(tracker.init()); }
     void publish_detection(uint64_t stamp_us, const Eigen::Vector3f& p, const Eigen::Matrix3f& r) {
