@@ -49,6 +49,7 @@ endfunction()
 add_subdirectory(hal)
 add_subdirectory(firmware)
 add_subdirectory(drivers)
+add_subdirectory(boards/common/network)
 
 if(CMAKE_CROSSCOMPILING)
   if(NOT DC_BOARD)

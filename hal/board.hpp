@@ -23,14 +23,20 @@ public:
     virtual void service(uint64_t now_us) = 0;
 };
 
-// Everything the firmware may touch, chosen by a board's main() (or the SITL's). can_status may
-// be null on a board without a CAN network, telemetry on one without a downlink, magnetometer on
-// one without a compass (the estimator then has no heading reference). The magnetometer comes
-// last so that a board without one can leave it out of its initialiser.
-struct Board {
+// What the firmware has from power-up, before its parameters are read: time, the console and the
+// parameter store. A board's main() (or the SITL's) hands it to the application at construction.
+struct Platform {
     Clock& clock;
     Serial& console;
     ParamStore& param_store;
+    const char* name = "unnamed board";  // printed in the boot banner
+};
+
+// The devices the firmware senses and drives, chosen once the parameters are loaded (a CAN
+// driver needs its node- and subject-IDs) and handed to the application when it starts.
+// can_status may be null on a board without a CAN network, telemetry on one without a downlink,
+// magnetometer on one without a compass (the estimator then has no heading reference).
+struct Devices {
     Imu& imu;
     PositionFix& position_fix;
     Motors& motors;
@@ -38,9 +44,8 @@ struct Board {
     RangeFinder& range_finder;
     Gimbal& gimbal;
     IoService& io;
-    CanNetworkStatus* can_status;
-    Telemetry* telemetry;
-    const char* name = "unnamed board";  // printed in the boot banner
+    CanNetworkStatus* can_status = nullptr;
+    Telemetry* telemetry = nullptr;
     Magnetometer* magnetometer = nullptr;
 };
 

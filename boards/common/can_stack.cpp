@@ -2,29 +2,21 @@
 
 namespace boards {
 
-void CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& config) {
-    if (built()) return;
+const hal::Devices& CanStack::build(hal::CanBus& bus, const can_network::CanNetworkConfig& config) {
+    if (devices_) return *devices_;
     cyphal::Node& node = node_.emplace(bus, config.node);
     sonar::CyphalSonar& sonar = sonar_.emplace(node, config.sonar);
-    gimbal::CyphalGimbal& gimbal = gimbal_driver_.emplace(node, config.gimbal);
+    gimbal::CyphalGimbal& gimbal = gimbal_.emplace(node, config.gimbal);
     nav::CyphalNav& nav = nav_.emplace(node, config.nav);
     mag::CyphalMag& mag = mag_.emplace(node, config.mag);
     esc::CyphalMotors& esc = esc_.emplace(node, config.esc);
-    camera::CyphalCamera& camera = camera_driver_.emplace(node, config.camera);
-    telemetry::CyphalTelemetry& telemetry = telemetry_driver_.emplace(node, config.telemetry);
+    camera::CyphalCamera& camera = camera_.emplace(node, config.camera);
+    telemetry::CyphalTelemetry& telemetry = telemetry_.emplace(node, config.telemetry);
     io_.add(node);
     io_.add(sonar);
     io_.add(gimbal);
     io_.add(esc);
-    range_finder_.attach(sonar);
-    gimbal_.attach(gimbal);
-    imu_.attach(nav);
-    position_fix_.attach(nav);
-    magnetometer_.attach(mag);
-    motors_.attach(esc);
-    camera_.attach(camera);
-    telemetry_.attach(telemetry);
-    status_.attach(node);
+    return devices_.emplace(hal::Devices{nav, nav, esc, camera, sonar, gimbal, io_, &node, &telemetry, &mag});
 }
 
 }  // namespace boards

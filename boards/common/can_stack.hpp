@@ -1,6 +1,6 @@
 #pragma once
-#include "boards/common/device_slots.hpp"
-#include "boards/common/late.hpp"
+#include <optional>
+
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
@@ -17,48 +17,34 @@
 namespace boards {
 
 // The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and on the
-// node the sonar, gimbal, navigation (IMU + position fix), magnetometer, camera and ESC drivers and the
-// telemetry downlink: everything the board senses, drives or reports crosses the bus, as on a vehicle built from CAN peripherals (and in
-// HIL). The Board refers to the slots and to io() from the start; build() creates the drivers
-// from the parameters once they are loaded and attaches them.
+// node the sonar, gimbal, navigation (IMU + position fix), magnetometer, camera and ESC drivers
+// and the telemetry downlink: everything the board senses, drives or reports crosses the bus, as
+// on a vehicle built from CAN peripherals (and in HIL). The drivers need their node- and
+// subject-IDs, so they are built once the parameters are loaded, in place (std::optional: static
+// storage, no heap), and handed to the application as its hal::Devices.
 class CanStack {
 public:
-    RangeFinderSlot& range_finder() { return range_finder_; }
-    GimbalSlot& gimbal() { return gimbal_; }
-    ImuSlot& imu() { return imu_; }
-    PositionFixSlot& position_fix() { return position_fix_; }
-    MagnetometerSlot& magnetometer() { return magnetometer_; }
-    MotorsSlot& motors() { return motors_; }
-    CameraSlot& camera() { return camera_; }
-    TelemetrySlot& telemetry() { return telemetry_; }
-    CanStatusSlot& status() { return status_; }
-    hal::IoService& io() { return io_; }
+    // User-provided on purpose: a constant-initialised CanStack would be placed in .data, its
+    // ~10 KiB image copied from flash; built at start-up it lives in .bss.
+    CanStack() {}
 
     // Once, after the parameters are loaded (a change takes effect at the next start).
-    void build(hal::CanBus& bus, const can_network::CanNetworkConfig& config);
-    bool built() const { return static_cast<bool>(node_); }
-    cyphal::Node* node() const { return node_.get(); }
+    const hal::Devices& build(hal::CanBus& bus, const can_network::CanNetworkConfig& config);
+    cyphal::Node* node() { return node_ ? &*node_ : nullptr; }
+    hal::IoService& io() { return io_; }
 
 private:
-    RangeFinderSlot range_finder_;
-    GimbalSlot gimbal_;
-    ImuSlot imu_;
-    PositionFixSlot position_fix_;
-    MagnetometerSlot magnetometer_;
-    MotorsSlot motors_;
-    CameraSlot camera_;
-    TelemetrySlot telemetry_;
-    CanStatusSlot status_;
     // Node first: received transfers reach the drivers before they judge staleness.
     cyphal::IoServiceGroup<4> io_;
-    Late<cyphal::Node> node_;
-    Late<sonar::CyphalSonar> sonar_;
-    Late<gimbal::CyphalGimbal> gimbal_driver_;
-    Late<nav::CyphalNav> nav_;
-    Late<mag::CyphalMag> mag_;
-    Late<esc::CyphalMotors> esc_;
-    Late<camera::CyphalCamera> camera_driver_;
-    Late<telemetry::CyphalTelemetry> telemetry_driver_;
+    std::optional<cyphal::Node> node_;
+    std::optional<sonar::CyphalSonar> sonar_;
+    std::optional<gimbal::CyphalGimbal> gimbal_;
+    std::optional<nav::CyphalNav> nav_;
+    std::optional<mag::CyphalMag> mag_;
+    std::optional<esc::CyphalMotors> esc_;
+    std::optional<camera::CyphalCamera> camera_;
+    std::optional<telemetry::CyphalTelemetry> telemetry_;
+    std::optional<hal::Devices> devices_;
 };
 
 }  // namespace boards

@@ -4,15 +4,14 @@
 
 namespace boards {
 
-const core::ParamDef kHilParams[] = {
-    {"HIL_LOCKSTEP", core::ParamType::Int32, 0.f, 0.f, 1.f, "",
-     "1: run one tick per simulator time message instead of SysTick (HIL); next start"},
-    {"HIL_TIME_SUBJ", core::ParamType::Int32, 1500.f, 0.f, 8191.f, "",
-     "subject of the simulator's time (uavcan.time.SynchronizedTimestamp.1.0)"},
-    {"HIL_DONE_SUBJ", core::ParamType::Int32, 1501.f, 0.f, 8191.f, "",
-     "subject on which the board reports each lockstep tick done (same type)"},
+const core::ParamField<HilParams> kHilParams[3] = {
+    core::param(&HilParams::lockstep, "HIL_LOCKSTEP", 0.f, 0.f, 1.f, "",
+                "1: run one tick per simulator time message instead of SysTick (HIL); next start"),
+    core::param(&HilParams::time_subject, "HIL_TIME_SUBJ", 1500.f, 0.f, 8191.f, "",
+                "subject of the simulator's time (uavcan.time.SynchronizedTimestamp.1.0)"),
+    core::param(&HilParams::done_subject, "HIL_DONE_SUBJ", 1501.f, 0.f, 8191.f, "",
+                "subject on which the board reports each lockstep tick done (same type)"),
 };
-const size_t kHilParamCount = sizeof(kHilParams) / sizeof(kHilParams[0]);
 
 bool LockstepClock::attach(cyphal::Node& node, uint16_t time_subject_id, uint16_t done_subject_id) {
     node_ = &node;

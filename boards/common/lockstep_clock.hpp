@@ -4,7 +4,7 @@
 
 #include "boards/common/spsc_ring.hpp"
 #include "drivers/cyphal/node.hpp"
-#include "firmware/core/params.hpp"
+#include "firmware/core/param_set.hpp"
 #include "hal/clock.hpp"
 
 namespace boards {
@@ -61,7 +61,7 @@ private:
     uint32_t rejected_ = 0;
 };
 
-// The clock a hal::Board carries on a board that can run either way: SysTick (flight, and the
+// The clock a hal::Platform carries on a board that can run either way: SysTick (flight, and the
 // default) or, when HIL_LOCKSTEP is set, the simulator's time. Chosen once at start.
 class BoardClock : public hal::Clock {
 public:
@@ -77,7 +77,21 @@ private:
 };
 
 // HIL_LOCKSTEP (0/1), HIL_TIME_SUBJ, HIL_DONE_SUBJ; read at start like the CAN port parameters.
-extern const core::ParamDef kHilParams[];
-extern const size_t kHilParamCount;
+struct HilParams {
+    core::IntParam lockstep, time_subject, done_subject;
+};
+extern const core::ParamField<HilParams> kHilParams[3];
+
+class HilSettings {
+public:
+    bool add(core::ParamRegistry& registry) { return binding_.add(registry, kHilParams, p_); }
+    bool lockstep() const { return binding_.get(p_.lockstep) != 0; }
+    uint16_t time_subject() const { return static_cast<uint16_t>(binding_.get(p_.time_subject)); }
+    uint16_t done_subject() const { return static_cast<uint16_t>(binding_.get(p_.done_subject)); }
+
+private:
+    core::ParamBinding binding_;
+    HilParams p_;
+};
 
 }  // namespace boards

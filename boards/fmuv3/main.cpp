@@ -1,5 +1,5 @@
 // Pixhawk FMUv3-class flight controller (STM32F427VI): builds the board's hal implementations
-// into a hal::Board and hands it to the flight application. Nothing else belongs here.
+// (a hal::Platform, then the CAN stack's hal::Devices) and hands them to the flight application. Nothing else belongs here.
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
@@ -12,8 +12,7 @@
 #include "boards/fmuv3/stm32_flash_sector.hpp"
 #include "boards/fmuv3/stm32f4_regs.hpp"
 #include "boards/fmuv3/usart.hpp"
-#include "drivers/can_network/can_network_config.hpp"
-#include "drivers/cyphal/cyphal_params.hpp"
+#include "boards/common/network/can_network_params.hpp"
 #include "firmware/app/flight_app.hpp"
 
 namespace {
@@ -34,21 +33,8 @@ fmuv3::Bxcan can1(board_clock);
 // the stack is built once the parameters are loaded.
 boards::CanStack can_stack;
 
-hal::Board board{board_clock,
-                 console_uart,
-                 param_store,
-                 can_stack.imu(),
-                 can_stack.position_fix(),
-                 can_stack.motors(),
-                 can_stack.camera(),
-                 can_stack.range_finder(),
-                 can_stack.gimbal(),
-                 can_stack.io(),
-                 &can_stack.status(),
-                 &can_stack.telemetry(),
-                 "fmuv3",
-                 &can_stack.magnetometer()};
-app::FlightApp flight_app(board);
+const hal::Platform platform{board_clock, console_uart, param_store, "fmuv3"};
+app::FlightApp flight_app(platform);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
 boards::BoardStatus board_status{"fmuv3 (STM32F427VI)", fmuv3::kSysclkHz, board_clock, "UART7 115200 8N1",
@@ -78,21 +64,19 @@ int main() {
     start_console_uart();
     if (!clocks.crystal) boards::panic_write("warning: 24 MHz crystal did not start, PLL from HSI\r\n");
     if (!clocks.pll_running) boards::panic_write("warning: PLL not running: core at 16 MHz, all rates wrong\r\n");
-    if (!flight_app.params().add(kCyphalParams, kCyphalParamCount) ||
-        !flight_app.params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount)) {
-        boards::panic("CAN parameters rejected");
-    }
+    boards::CanNetworkSettings network;
+    if (!network.add(flight_app.params())) boards::panic("CAN parameters rejected");
     if (!flight_app.init()) boards::panic("flight application init failed");
     // Accept every extended data frame: the Cyphal node filters by port in software, and one
     // hardware filter keeps the configuration independent of the subject-ID parameters.
     if (!can1.start(fmuv3::kApb1Hz, kCanBitrate, fmuv3::bxcan::accept_all_extended())) {
         boards::panic_write("warning: CAN1 did not join the bus (no transceiver or bus?); CAN stays down\r\n");
     }
-    can_stack.build(can1, can_network::read_can_network_config(flight_app.params()));
+    const hal::Devices& devices = can_stack.build(can1, network.config());
     board_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
     flight_app.console().add(boards::board_command(board_status));
     flight_app.console().add(boards::reboot_command());
-    if (!flight_app.start()) boards::panic("flight application start failed");
+    if (!flight_app.start(devices)) boards::panic("flight application start failed");
     uint32_t last_tick = board_clock.ticks();
     for (;;) {
         while (board_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();

@@ -1,5 +1,5 @@
 // MPS2 AN386 (the Cortex-M4F board QEMU emulates): builds the board's hal implementations into
-// a hal::Board and hands it to the flight application. Nothing else belongs here.
+// a hal::Platform, then the CAN stack's hal::Devices, and hands them to the flight application. Nothing else belongs here.
 //
 // UART0: the console. UART1: the CAN link as SLCAN lines (QEMU has no CAN controller for this
 // board), carrying the Cyphal node and every CAN peripheral's driver.
@@ -12,8 +12,7 @@
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/mps2-an386/cmsdk_uart.hpp"
-#include "drivers/can_network/can_network_config.hpp"
-#include "drivers/cyphal/cyphal_params.hpp"
+#include "boards/common/network/can_network_params.hpp"
 #include "drivers/slcan/slcan_bus.hpp"
 #include "firmware/app/flight_app.hpp"
 
@@ -35,21 +34,8 @@ boards::RetainedParamStore<kParamStoreBytes> param_store(retained_params);
 slcan::SlcanBus can_bus(can_uart, &board_clock);
 boards::CanStack can_stack;
 
-hal::Board board{board_clock,
-                 console_uart,
-                 param_store,
-                 can_stack.imu(),
-                 can_stack.position_fix(),
-                 can_stack.motors(),
-                 can_stack.camera(),
-                 can_stack.range_finder(),
-                 can_stack.gimbal(),
-                 can_stack.io(),
-                 &can_stack.status(),
-                 &can_stack.telemetry(),
-                 "mps2-an386",
-                 &can_stack.magnetometer()};
-app::FlightApp flight_app(board);
+const hal::Platform platform{board_clock, console_uart, param_store, "mps2-an386"};
+app::FlightApp flight_app(platform);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
 void print_can_link(core::Printer& out) {
@@ -64,8 +50,6 @@ void print_can_link(core::Printer& out) {
 }
 boards::BoardStatus board_status{"mps2-an386", kSysclkHz,          systick_clock,
                                  "UART0 115200 8N1", &console_rx_overruns, &print_can_link};
-
-int32_t param_int(const char* name) { return flight_app.params().get_int(flight_app.params().find(name)); }
 
 // Free-running: one scheduler tick per SysTick, sleeping in between.
 [[noreturn]] void run_on_systick() {
@@ -107,17 +91,14 @@ void boards::panic_write(const char* text) { console_uart.write_blocking(text); 
 int main() {
     console_uart.start(kSysclkHz, kBaud);
     can_uart.start(kSysclkHz, kBaud);
-    if (!flight_app.params().add(kCyphalParams, kCyphalParamCount) ||
-        !flight_app.params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount) ||
-        !flight_app.params().add(boards::kHilParams, boards::kHilParamCount)) {
-        boards::panic("board parameters rejected");
-    }
+    boards::CanNetworkSettings network;
+    boards::HilSettings hil;
+    if (!network.add(flight_app.params()) || !hil.add(flight_app.params())) boards::panic("board parameters rejected");
     if (!flight_app.init()) boards::panic("flight application init failed");
-    can_stack.build(can_bus, can_network::read_can_network_config(flight_app.params()));
-    const bool lockstep = param_int("HIL_LOCKSTEP") != 0;
+    const hal::Devices& devices = can_stack.build(can_bus, network.config());
+    const bool lockstep = hil.lockstep();
     if (lockstep) {
-        if (!lockstep_clock.attach(*can_stack.node(), static_cast<uint16_t>(param_int("HIL_TIME_SUBJ")),
-                                   static_cast<uint16_t>(param_int("HIL_DONE_SUBJ")))) {
+        if (!lockstep_clock.attach(*can_stack.node(), hil.time_subject(), hil.done_subject())) {
             boards::panic("HIL time subscription refused");
         }
         board_clock.follow(lockstep_clock);
@@ -127,9 +108,9 @@ int main() {
     flight_app.console().add(boards::reboot_command());
     if (lockstep) {
         flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
-                                    static_cast<long>(param_int("HIL_TIME_SUBJ")));
+                                    static_cast<long>(hil.time_subject()));
     }
-    if (!flight_app.start()) boards::panic("flight application start failed");
+    if (!flight_app.start(devices)) boards::panic("flight application start failed");
     if (lockstep) run_in_lockstep();
     run_on_systick();
 }

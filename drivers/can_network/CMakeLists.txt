@@ -1,3 +1,4 @@
-add_library(dc_can_network STATIC can_network_config.cpp)
-target_link_libraries(dc_can_network PUBLIC dc_cyphal dc_cyphal_params dc_sonar dc_gimbal dc_nav dc_mag dc_esc dc_camera dc_telemetry dc_core)
-dc_firmware_target(dc_can_network)
+# Every driver's configuration in one struct (header only; no parameters here: drivers do not
+# include the firmware).
+add_library(dc_can_network INTERFACE)
+target_link_libraries(dc_can_network INTERFACE dc_cyphal dc_sonar dc_gimbal dc_nav dc_mag dc_esc dc_camera dc_telemetry)

@@ -5,7 +5,7 @@
 
 namespace cyphal {
 
-// Bundles several hal::IoService objects into the one a hal::Board carries. Order matters and is
+// Bundles several hal::IoService objects into the one hal::Devices carries. Order matters and is
 // the order of add(): put the Node first so received transfers reach the drivers before they
 // judge staleness, then the drivers (their publications go out at once through the node).
 template <size_t N>

@@ -12,17 +12,17 @@ core::TaskDef g_tasks[core::Scheduler::kMaxTasks];
 
 }  // namespace
 
-FlightApp::FlightApp(hal::Board& board)
-    : board_(board),
-      printer_(board.console),
-      storage_(params_, board.param_store),
-      stack_(board, params_),
-      scheduler_(board.clock, modules::kBaseRateHz),
-      console_(board.console, printer_),
-      builtin_{params_, storage_, stack_.topics().list, scheduler_, board.can_status} {}
+FlightApp::FlightApp(const hal::Platform& platform)
+    : platform_(platform),
+      printer_(platform.console),
+      storage_(params_, platform.param_store),
+      stack_(platform.clock, params_),
+      scheduler_(platform.clock, modules::kBaseRateHz),
+      console_(platform.console, printer_),
+      builtin_{params_, storage_, stack_.topics().list, scheduler_, nullptr} {}
 
 bool FlightApp::init() {
-    core::Log::attach(&printer_, &board_.clock);
+    core::Log::attach(&printer_, &platform_.clock);
     if (!params_binding_.add(params_, kSystemParams, system_)) return false;
     // The modules add their parameter tables before the store is read, so saved values apply.
     if (!stack_.init()) return false;
@@ -39,7 +39,10 @@ bool FlightApp::init() {
     return true;
 }
 
-bool FlightApp::start() {
+bool FlightApp::start(const hal::Devices& devices) {
+    devices_ = &devices;
+    stack_.attach(devices);
+    builtin_.can = devices.can_status;
     size_t n = build_task_table(*this, g_tasks, core::Scheduler::kMaxTasks);
     if (n == 0 || !scheduler_.set_tasks(g_tasks, n)) {
         DC_LOG_ERROR("app", "task table rejected (too many tasks or a rate above %lu Hz)",
@@ -50,7 +53,7 @@ bool FlightApp::start() {
         DC_LOG_ERROR("app", "console command table full");
         return false;
     }
-    printer_.printf("dronecourse firmware on %s: %u tasks at %lu Hz, %u parameters, %u topics\n", board_.name,
+    printer_.printf("dronecourse firmware on %s: %u tasks at %lu Hz, %u parameters, %u topics\n", platform_.name,
                     static_cast<unsigned>(n), static_cast<unsigned long>(scheduler_.base_rate_hz()),
                     static_cast<unsigned>(params_.size()), static_cast<unsigned>(stack_.topics().list.size()));
     printer_.print("nsh> ");
@@ -62,7 +65,7 @@ void FlightApp::tick() {
     if (started_) scheduler_.tick();
 }
 
-void FlightApp::run_io() { board_.io.service(board_.clock.now_us()); }
+void FlightApp::run_io() { devices_->io.service(platform_.clock.now_us()); }
 
 void FlightApp::run_console() { console_.poll(); }
 

@@ -14,23 +14,23 @@
 
 namespace app {
 
-// The whole flight application: one object, built once by a board's main() (or the SITL's) around
-// the hal::Board it is handed. Start-up is three steps so that main() can register its drivers'
-// parameters and read them back before the first tick:
-//   FlightApp app(board);
-//   app.params().add(driver_params, n);   // optional
+// The whole flight application: one object, built once by a board's main() (or the SITL's) on
+// the hal::Platform it is handed. Start-up is three steps so that main() can register its
+// drivers' parameters and build the drivers from them before the first tick:
+//   FlightApp app(platform);
+//   network.add(app.params());            // the drivers' parameters, optional
 //   app.init();                           // firmware parameters + `param load` from the store
-//   ... configure drivers from app.params() ...
-//   app.start();                          // task table, banner, prompt
+//   ... build the drivers from the loaded parameters ...
+//   app.start(devices);                   // the devices, task table, banner, prompt
 //   loop: app.tick() once per base period (app.base_rate_hz())
 class FlightApp {
 public:
-    explicit FlightApp(hal::Board& board);
+    explicit FlightApp(const hal::Platform& platform);
     FlightApp(const FlightApp&) = delete;
     FlightApp& operator=(const FlightApp&) = delete;
 
     bool init();
-    bool start();
+    bool start(const hal::Devices& devices);
     void tick();
 
     core::ParamRegistry& params() { return params_; }
@@ -47,7 +47,8 @@ public:
     void run_console();
 
 private:
-    hal::Board& board_;
+    const hal::Platform platform_;
+    const hal::Devices* devices_ = nullptr;
     core::SerialPrinter printer_;
     core::ParamRegistry params_;
     core::ParamStorage storage_;

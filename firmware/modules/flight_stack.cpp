@@ -6,20 +6,20 @@
 
 namespace modules {
 
-FlightStack::FlightStack(hal::Board& board, core::ParamRegistry& params)
-    : board_(board),
-      estimator({topics_, params, board.clock}),
-      control({topics_, params, board.clock}),
-      land_detector({topics_, params, board.clock}),
-      position_control({topics_, params, board.clock}),
-      trajectory({topics_, params, board.clock}),
-      sonar_landing({topics_, params, board.clock}),
-      detection({topics_, params, board.clock}),
-      tracking({topics_, params, board.clock}),
-      gimbal({topics_, params, board.clock}),
-      following({topics_, params, board.clock}),
-      mission({topics_, params, board.clock}),
-      dronecourse_{topics_.mission_command, topics_.gimbal_request, board.clock} {}
+FlightStack::FlightStack(const hal::Clock& clock, core::ParamRegistry& params)
+    : clock_(clock),
+      estimator({topics_, params, clock}),
+      control({topics_, params, clock}),
+      land_detector({topics_, params, clock}),
+      position_control({topics_, params, clock}),
+      trajectory({topics_, params, clock}),
+      sonar_landing({topics_, params, clock}),
+      detection({topics_, params, clock}),
+      tracking({topics_, params, clock}),
+      gimbal({topics_, params, clock}),
+      following({topics_, params, clock}),
+      mission({topics_, params, clock}),
+      dronecourse_{topics_.mission_command, topics_.gimbal_request, clock} {}
 
 bool FlightStack::init() {
     // The position controller before the modules that use its parameters (kUses).
@@ -31,7 +31,7 @@ bool FlightStack::init() {
 }
 
 void FlightStack::send_telemetry() {
-    if (board_.telemetry == nullptr) return;
+    if (devices_->telemetry == nullptr) return;
     const msg::TargetPositionNedFiltered& t = topics_.target_position_ned_filtered.latest();
     const bool track = t.initialised && t.corrections > 0;
     if (!track && !telemetry_had_track_) return;  // nothing to tell, and nothing was told
@@ -44,12 +44,12 @@ void FlightStack::send_telemetry() {
         e.var_position_m2[i] = t.var_position_m2[i];
     }
     e.valid = track;
-    board_.telemetry->send_target(e, board_.clock.now_us());
+    devices_->telemetry->send_target(e, clock_.now_us());
 }
 
 void FlightStack::read_sensors() {
     hal::ImuSample imu;
-    if (board_.imu.read(imu)) {
+    if (devices_->imu.read(imu)) {
         msg::SensorImu m;
         m.timestamp_us = imu.timestamp_us;
         for (int i = 0; i < 3; ++i) {
@@ -59,7 +59,7 @@ void FlightStack::read_sensors() {
         topics_.sensor_imu.publish(m);
     }
     hal::PositionFixSample fix;
-    if (board_.position_fix.read(fix)) {
+    if (devices_->position_fix.read(fix)) {
         msg::SensorPositionFix m;
         m.timestamp_us = fix.timestamp_us;
         for (int i = 0; i < 3; ++i) {
@@ -72,14 +72,14 @@ void FlightStack::read_sensors() {
         topics_.sensor_position_fix.publish(m);
     }
     hal::MagSample mag;
-    if (board_.magnetometer != nullptr && board_.magnetometer->read(mag)) {
+    if (devices_->magnetometer != nullptr && devices_->magnetometer->read(mag)) {
         msg::SensorMag m;
         m.timestamp_us = mag.timestamp_us;
         for (int i = 0; i < 3; ++i) m.field_gauss[i] = mag.field_gauss[i];
         topics_.sensor_mag.publish(m);
     }
     hal::RangeSample range;
-    if (board_.range_finder.read(range)) {
+    if (devices_->range_finder.read(range)) {
         msg::DistanceSensor m;
         m.timestamp_us = range.timestamp_us;
         m.current_distance_m = range.distance_m;
@@ -89,7 +89,7 @@ void FlightStack::read_sensors() {
         topics_.distance_sensor.publish(m);
     }
     hal::CameraDetection det;
-    if (board_.camera.read(det)) {
+    if (devices_->camera.read(det)) {
         msg::TargetPositionImage m;
         m.timestamp_us = det.timestamp_us;
         m.u_px = det.u_px;
@@ -102,7 +102,7 @@ void FlightStack::read_sensors() {
         m.gimbal_yaw_rad = det.gimbal_yaw_rad;
         topics_.target_position_image.publish(m);
     }
-    const hal::GimbalStatus gs = board_.gimbal.status();
+    const hal::GimbalStatus gs = devices_->gimbal.status();
     if (gs.timestamp_us != topics_.gimbal_status.latest().timestamp_us) {
         msg::GimbalStatus m;
         m.timestamp_us = gs.timestamp_us;
@@ -116,16 +116,16 @@ void FlightStack::read_sensors() {
 void FlightStack::write_outputs() {
     const msg::ActuatorOutputs& out = topics_.actuator_outputs.latest();
     hal::MotorCommand cmd;
-    cmd.timestamp_us = board_.clock.now_us();
+    cmd.timestamp_us = clock_.now_us();
     cmd.armed = out.armed;
     for (int i = 0; i < hal::MotorCommand::kCount; ++i) {
         const float t = out.throttle[i];
         cmd.throttle[i] = out.armed && std::isfinite(t) ? std::fmax(0.f, std::fmin(1.f, t)) : 0.f;
     }
-    board_.motors.write(cmd);
+    devices_->motors.write(cmd);
     if (topics_.gimbal_command.generation() != 0) {
         const msg::GimbalCommand& g = topics_.gimbal_command.latest();
-        board_.gimbal.command(g.pitch_rad, g.yaw_rad);
+        devices_->gimbal.command(g.pitch_rad, g.yaw_rad);
     }
 }
 

@@ -25,17 +25,19 @@ namespace modules {
 
 // The flight stack as one object the application creates once: every topic, every module, the
 // bridge between the board's HAL and the sensor/actuator topics, and the `dronecourse` command.
-//   FlightStack stack(board, params);
+//   FlightStack stack(clock, params);
 //   stack.init()                      -> adds every module's parameters
+//   stack.attach(devices)             -> the devices, once the parameters have chosen them
 //   console.add(stack.dronecourse().console_command())
 // Its modules' rows of the schedule are in firmware/app/task_table.cpp.
 class FlightStack {
 public:
-    FlightStack(hal::Board& board, core::ParamRegistry& params);
+    FlightStack(const hal::Clock& clock, core::ParamRegistry& params);
     FlightStack(const FlightStack&) = delete;
     FlightStack& operator=(const FlightStack&) = delete;
 
     bool init();
+    void attach(const hal::Devices& devices) { devices_ = &devices; }
 
     FlightTopics& topics() { return topics_; }
     mission::DronecourseCommand& dronecourse() { return dronecourse_; }
@@ -51,7 +53,8 @@ public:
     uint32_t sensor_rejects() const { return sensor_rejects_; }
 
 private:
-    hal::Board& board_;
+    const hal::Clock& clock_;
+    const hal::Devices* devices_ = nullptr;  // before attach() no task runs
     FlightTopics topics_;  // before the modules: they keep references to it
 
 public:

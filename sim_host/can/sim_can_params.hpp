@@ -1,7 +1,7 @@
 #pragma once
 #include <cstddef>
 
-#include "firmware/core/params.hpp"
+#include "firmware/core/param_set.hpp"
 #include "sim_host/can/fault_plan.hpp"
 
 namespace simcan {
@@ -15,10 +15,22 @@ namespace simcan {
 //   SIM_CAN_BOFF_EP  -1    endpoint that goes bus-off (0 flight controller, 1 sonar, 2 gimbal in the SITL)
 //   SIM_CAN_BOFF_S   10    when it goes bus-off, s
 //   SIM_CAN_BOFF_MS  100   how long it stays bus-off, ms
-extern const core::ParamDef kSimCanParams[];
-extern const size_t kSimCanParamCount;
+struct SimCanParams {
+    core::FloatParam drop, corrupt, flip, babble_s, babble_d, bus_off_s;
+    core::IntParam bus_off_ep, bus_off_ms;
+};
 
-// registry must hold kSimCanParams.
-FaultPlan fault_plan_from_params(const core::ParamRegistry& registry);
+extern const core::ParamField<SimCanParams> kSimCanParams[8];
+
+// The table bound to a registry, and the fault plan it describes.
+class SimCanSettings {
+public:
+    bool add(core::ParamRegistry& registry) { return binding_.add(registry, kSimCanParams, p_); }
+    FaultPlan plan() const;
+
+private:
+    core::ParamBinding binding_;
+    SimCanParams p_;
+};
 
 }  // namespace simcan

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "drivers/cyphal/can_id.hpp"
-#include "drivers/cyphal/cyphal_params.hpp"
+#include "boards/common/network/can_network_params.hpp"
 #include "firmware/core/params.hpp"
 #include "firmware/modules/base_rate.hpp"
 #include "sim_host/hil/peripheral_configs.hpp"
@@ -28,14 +28,14 @@ std::string last_lines(const std::string& text, size_t n = 6) {
 HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     // The network the board will be told to use: defaults plus --set, as the board reads them.
     core::ParamRegistry net;
-    net.add(kCyphalParams, kCyphalParamCount);
-    net.add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
+    boards::CanNetworkSettings network;
+    network.add(net);
     const uint32_t base_rate = modules::kBaseRateHz;
     for (const auto& [name, value] : setup.firmware_sets) {
         if (net.find(name.c_str()).valid()) net.set_from_text(name.c_str(), value.c_str());
         if (name == "HIL_DONE_SUBJ") done_subject_ = static_cast<uint16_t>(std::stoi(value));
     }
-    can_network::CanNetworkConfig can = can_network::read_can_network_config(net);
+    can_network::CanNetworkConfig can = network.config();
     board_node_id_ = can.node.node_id;
 
     std::string error;

@@ -4,8 +4,6 @@
 #include <limits>
 #include <stdexcept>
 
-#include "drivers/can_network/can_network_config.hpp"
-#include "drivers/cyphal/cyphal_params.hpp"
 #include "sim_host/hil/peripheral_configs.hpp"
 #include "sim_host/world/compass_calibration.hpp"
 #include "sim_host/world/sim_params.hpp"
@@ -13,13 +11,9 @@
 namespace sitl {
 namespace {
 
-// The firmware parameters a vehicle boots with: the CAN network's come from --set before the
-// drivers exist, everything else is applied after boot through the firmware's own registry, so
-// a refused value is reported exactly as `param set` would.
-void apply_sets(core::ParamRegistry& registry, const std::vector<std::pair<std::string, std::string>>& sets,
-                bool only_known) {
+// --set on the firmware's own registry, after boot and before the drivers are built.
+void apply_sets(core::ParamRegistry& registry, const std::vector<std::pair<std::string, std::string>>& sets) {
     for (const auto& [name, value] : sets) {
-        if (only_known && !registry.find(name.c_str()).valid()) continue;
         core::ParamSetResult r = registry.set_from_text(name.c_str(), value.c_str());
         if (r == core::ParamSetResult::Ok) continue;
         char buf[256];
@@ -47,12 +41,22 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
         bus_->add_tap(*candump_);
     }
 
-    // The CAN network as the parameters describe it (defaults plus --set).
-    core::ParamRegistry boot;
-    boot.add(kCyphalParams, kCyphalParamCount);
-    boot.add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
-    apply_sets(boot, setup.firmware_sets, true);
-    can_network::CanNetworkConfig can = can_network::read_can_network_config(boot);
+    // The firmware on its platform first, as a board's main() does: its parameters (the CAN
+    // network's among them) are loaded and --set applied before any driver exists, so a refused
+    // value is reported exactly as `param set` would.
+    if (setup.interactive_console) {
+        serial_ = std::make_unique<simhal::StdioSerial>();
+    } else {
+        auto captured = std::make_unique<simhal::CapturedSerial>(setup.echo_console);
+        captured_ = captured.get();
+        serial_ = std::move(captured);
+    }
+    platform_ = std::make_unique<hal::Platform>(hal::Platform{clock_, *serial_, store_, "sitl"});
+    app_ = std::make_unique<app::FlightApp>(*platform_);
+    if (!network_.add(app_->params())) throw std::runtime_error("CAN parameters rejected: " + console_tail());
+    if (!app_->init()) throw std::runtime_error("firmware init failed: " + console_tail());
+    apply_sets(app_->params(), sim::with_compass_calibration(setup.sim_config.magnetometer, setup.firmware_sets));
+    const can_network::CanNetworkConfig can = network_.config();
 
     sonar_node_ = std::make_unique<simcan::SimSonarNode>(
         bus_->add_endpoint("sonar"), simhil::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
@@ -84,26 +88,13 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
         telemetry_ = std::make_unique<telemetry::CyphalTelemetry>(*node_, can.telemetry);
         io_.add(*esc_);
     }
-
-    if (setup.interactive_console) {
-        serial_ = std::make_unique<simhal::StdioSerial>();
-    } else {
-        auto captured = std::make_unique<simhal::CapturedSerial>(setup.echo_console);
-        captured_ = captured.get();
-        serial_ = std::move(captured);
-    }
     hal::Imu& imu = vehicle_bus_ ? static_cast<hal::Imu&>(*nav_) : imu_;
     hal::PositionFix& fix = vehicle_bus_ ? static_cast<hal::PositionFix&>(*nav_) : fix_;
     hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
     hal::Camera& camera = vehicle_bus_ ? static_cast<hal::Camera&>(*camera_driver_) : camera_;
     hal::Magnetometer* mag = vehicle_bus_ ? static_cast<hal::Magnetometer*>(mag_driver_.get()) : &mag_;
-    board_ = std::unique_ptr<hal::Board>(new hal::Board{clock_, *serial_, store_, imu, fix, motors, camera, *sonar_,
-                                                        *gimbal_, io_, node_.get(), telemetry_.get(), "sitl", mag});
-    app_ = std::make_unique<app::FlightApp>(*board_);
-    app_->params().add(kCyphalParams, kCyphalParamCount);
-    app_->params().add(can_network::kVehicleBusParams, can_network::kVehicleBusParamCount);
-    if (!app_->init()) throw std::runtime_error("firmware init failed: " + console_tail());
-    apply_sets(app_->params(), sim::with_compass_calibration(setup.sim_config.magnetometer, setup.firmware_sets), false);
+    devices_ = std::make_unique<hal::Devices>(
+        hal::Devices{imu, fix, motors, camera, *sonar_, *gimbal_, io_, node_.get(), telemetry_.get(), mag});
 
     uint64_t dt_us = sim_->config().world.step_us;
     tick_us_ = 1000000u / app_->base_rate_hz();
@@ -114,7 +105,7 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     }
     steps_per_tick_ = static_cast<int>(tick_us_ / dt_us);
     clock_.set_us(sim_->time_us());
-    if (!app_->start()) throw std::runtime_error("firmware start failed: " + console_tail());
+    if (!app_->start(*devices_)) throw std::runtime_error("firmware start failed: " + console_tail());
 }
 
 SitlVehicle::~SitlVehicle() = default;

@@ -4,6 +4,7 @@
 #include <utility>
 #include <vector>
 
+#include "boards/common/network/can_network_params.hpp"
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
@@ -104,7 +105,9 @@ private:
     std::unique_ptr<sonar::CyphalSonar> sonar_;
     std::unique_ptr<gimbal::CyphalGimbal> gimbal_;
     cyphal::IoServiceGroup<5> io_;
-    std::unique_ptr<hal::Board> board_;
+    boards::CanNetworkSettings network_;
+    std::unique_ptr<hal::Platform> platform_;
+    std::unique_ptr<hal::Devices> devices_;
     std::unique_ptr<app::FlightApp> app_;
 
     uint64_t tick_us_ = 4000;

@@ -47,7 +47,8 @@ struct FakeBoard {
     NullRange range;
     NullGimbal gimbal;
     CountingIo io;
-    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, nullptr, "test board"};
+    hal::Platform platform{clock, serial, store, "test board"};
+    hal::Devices devices{imu, fix, motors, camera, range, gimbal, io};
 
     void advance_us(uint64_t us) { clock.now += us; }
 };

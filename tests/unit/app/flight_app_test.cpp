@@ -10,11 +10,11 @@ namespace {
 
 struct App : ::testing::Test {
     FakeBoard fb;
-    app::FlightApp flight{fb.board};
+    app::FlightApp flight{fb.platform};
 
     void boot() {
         ASSERT_TRUE(flight.init());
-        ASSERT_TRUE(flight.start());
+        ASSERT_TRUE(flight.start(fb.devices));
     }
     void run_for_us(uint64_t us) {
         uint64_t period = 1000000u / flight.base_rate_hz();

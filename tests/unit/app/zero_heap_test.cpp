@@ -8,9 +8,9 @@
 // traffic, under a counting allocator.
 TEST(ZeroHeap, NoAllocationAcrossTenThousandTicks) {
     FakeBoard fb;
-    app::FlightApp flight(fb.board);
+    app::FlightApp flight(fb.platform);
     ASSERT_TRUE(flight.init());
-    ASSERT_TRUE(flight.start());
+    ASSERT_TRUE(flight.start(fb.devices));
     fb.serial.input = "param show\nlistener\ntop\nparam set SYS_LOG_LEVEL 2\nbogus command\n";
     fb.serial.output.reserve(1 << 20);  // the fake's own capture buffer must not count
 

@@ -1,1 +1,1 @@
-dc_add_test(can_network_tests SOURCES can_network_config_test.cpp LIBS dc_can_network)
+dc_add_test(can_network_tests SOURCES can_network_params_test.cpp LIBS dc_can_network_params)

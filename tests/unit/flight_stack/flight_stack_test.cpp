@@ -107,7 +107,8 @@ struct BodyBoard {
             sent_at.push_back(now_us);
         }
     } downlink;
-    hal::Board board{clock, serial, store, imu, fix, motors, camera, range, gimbal, io, nullptr, &downlink, "body board"};
+    hal::Platform platform{clock, serial, store, "body board"};
+    hal::Devices devices{imu, fix, motors, camera, range, gimbal, io, nullptr, &downlink};
 
     BodyBoard() {
         imu.b = fix.b = mag.b = motors.b = range.b = gimbal.b = this;
@@ -118,7 +119,7 @@ struct BodyBoard {
 // The flight stack as the application runs it: its task table, its scheduler.
 struct FlightStackTest : ::testing::Test {
     BodyBoard b;
-    app::FlightApp app{b.board};
+    app::FlightApp app{b.platform};
     modules::FlightStack& stack = app.stack();
     core::ParamRegistry& params = app.params();
     core::TopicList& list = app.topics();
@@ -127,7 +128,7 @@ struct FlightStackTest : ::testing::Test {
 
     void SetUp() override {
         ASSERT_TRUE(app.init());
-        ASSERT_TRUE(app.start());
+        ASSERT_TRUE(app.start(b.devices));
         ASSERT_GT(scheduler.task_count(), 10u);
     }
     const core::TaskStats& stats(const char* task) const {
@@ -192,7 +193,7 @@ TEST_F(FlightStackTest, NoMagnetometerNoSensorMag) {
 }
 
 TEST_F(FlightStackTest, MagnetometerSamplesArePublishedOnSensorMag) {
-    b.board.magnetometer = &b.mag;
+    b.devices.magnetometer = &b.mag;
     run_s(1.f);
     EXPECT_EQ(stack.topics().sensor_mag.generation(), 50u);
     const msg::SensorMag& m = stack.topics().sensor_mag.latest();

@@ -2,7 +2,7 @@
 
 #include <random>
 
-#include "drivers/cyphal/cyphal_params.hpp"
+#include "boards/common/network/can_network_params.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "firmware/core/params.hpp"
 #include "sim_host/can/can_bridge.hpp"
@@ -18,9 +18,11 @@ std::function<double()> uniform_from(std::mt19937_64& g) {
 
 TEST(SimCanParams, TablesRegisterAndPlanFollowsParameters) {
     core::ParamRegistry r;
-    ASSERT_TRUE(r.add(kCyphalParams, kCyphalParamCount));  // names <= 16 chars, defaults in range
-    ASSERT_TRUE(r.add(simcan::kSimCanParams, simcan::kSimCanParamCount));
-    const simcan::FaultPlan defaults = simcan::fault_plan_from_params(r);
+    boards::CanNetworkSettings network;
+    simcan::SimCanSettings sim_can;
+    ASSERT_TRUE(network.add(r));  // names <= 16 chars, defaults in range, no name twice
+    ASSERT_TRUE(sim_can.add(r));
+    const simcan::FaultPlan defaults = sim_can.plan();
     EXPECT_EQ(defaults.drop_rate, 0.0);
     EXPECT_LT(defaults.babble_start_us, 0);
     EXPECT_LT(defaults.bus_off_endpoint, 0);
@@ -30,7 +32,7 @@ TEST(SimCanParams, TablesRegisterAndPlanFollowsParameters) {
     ASSERT_EQ(r.set("SIM_CAN_BOFF_EP", 1.f), core::ParamSetResult::Ok);
     ASSERT_EQ(r.set("SIM_CAN_BOFF_S", 1.f), core::ParamSetResult::Ok);
     ASSERT_EQ(r.set("SIM_CAN_BOFF_MS", 50.f), core::ParamSetResult::Ok);
-    const simcan::FaultPlan p = simcan::fault_plan_from_params(r);
+    const simcan::FaultPlan p = sim_can.plan();
     EXPECT_DOUBLE_EQ(p.drop_rate, 0.25);
     EXPECT_EQ(p.babble_start_us, 500000);
     EXPECT_EQ(p.babble_duration_us, 200000u);

@@ -1,0 +1,71 @@
+#include "boards/common/network/can_network_params.hpp"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+struct Network : ::testing::Test {
+    core::ParamRegistry r;
+    boards::CanNetworkSettings settings;
+    void SetUp() override { ASSERT_TRUE(settings.add(r)); }
+};
+
+}  // namespace
+
+TEST_F(Network, DefaultsMatchTheDriversOwnDefaults) {
+    const can_network::CanNetworkConfig c = settings.config();
+    const can_network::CanNetworkConfig drivers;  // each driver's config as it defaults itself
+    EXPECT_EQ(c.node.node_id, 1);
+    EXPECT_EQ(c.sonar.subject_id, drivers.sonar.subject_id);
+    EXPECT_EQ(c.sonar.source_node_id, drivers.sonar.source_node_id);
+    EXPECT_EQ(c.sonar.timeout_us, drivers.sonar.timeout_us);
+    EXPECT_FLOAT_EQ(c.sonar.min_range_m, drivers.sonar.min_range_m);
+    EXPECT_FLOAT_EQ(c.sonar.max_range_m, drivers.sonar.max_range_m);
+    EXPECT_EQ(c.gimbal.command_subject_id, drivers.gimbal.command_subject_id);
+    EXPECT_EQ(c.gimbal.status_subject_id, drivers.gimbal.status_subject_id);
+    EXPECT_EQ(c.gimbal.command_period_us, drivers.gimbal.command_period_us);
+    EXPECT_EQ(c.gimbal.timeout_us, drivers.gimbal.timeout_us);
+    EXPECT_EQ(c.nav.source_node_id, drivers.nav.source_node_id);
+    EXPECT_EQ(c.nav.gyro_subject_id, drivers.nav.gyro_subject_id);
+    EXPECT_EQ(c.nav.accel_subject_id, drivers.nav.accel_subject_id);
+    EXPECT_EQ(c.nav.fix_subject_id, drivers.nav.fix_subject_id);
+    EXPECT_EQ(c.mag.subject_id, drivers.mag.subject_id);
+    EXPECT_EQ(c.esc.setpoint_subject_id, drivers.esc.setpoint_subject_id);
+    EXPECT_EQ(c.esc.readiness_subject_id, drivers.esc.readiness_subject_id);
+    EXPECT_EQ(c.camera.source_node_id, drivers.camera.source_node_id);
+    EXPECT_EQ(c.camera.subject_id, drivers.camera.subject_id);
+    EXPECT_EQ(c.telemetry.target_subject_id, drivers.telemetry.target_subject_id);
+}
+
+TEST_F(Network, ParametersReachTheConfigs) {
+    r.set("CAN_NODE_ID", 42);
+    r.set("CAN_SONAR_SUBJ", 2000);
+    r.set("CAN_GMB_RATE_HZ", 25);
+    r.set("CAN_SONAR_TMO_MS", 350);
+    r.set("CAN_FIX_SUBJ", 777);
+    r.set("CAN_ESC_SP_SUBJ", 888);
+    r.set("CAN_NAV_NODE", 30);
+    r.set("CAN_CAM_NODE", 31);
+    r.set("CAN_CAM_SUBJ", 999);
+    r.set("CAN_TGT_EST_SUBJ", 1234);
+    r.set("CAN_MAG_SUBJ", 1444);
+    const can_network::CanNetworkConfig c = settings.config();
+    EXPECT_EQ(c.node.node_id, 42);
+    EXPECT_EQ(c.sonar.subject_id, 2000);
+    EXPECT_EQ(c.gimbal.command_period_us, 40000u);  // 1 / 25 Hz
+    EXPECT_EQ(c.sonar.timeout_us, 350000u);
+    EXPECT_EQ(c.nav.fix_subject_id, 777);
+    EXPECT_EQ(c.esc.setpoint_subject_id, 888);
+    EXPECT_EQ(c.nav.source_node_id, 30);
+    EXPECT_EQ(c.camera.source_node_id, 31);
+    EXPECT_EQ(c.camera.subject_id, 999);
+    EXPECT_EQ(c.telemetry.target_subject_id, 1234);
+    EXPECT_EQ(c.mag.subject_id, 1444);
+    EXPECT_EQ(c.mag.source_node_id, 30);  // the magnetometer speaks as the navigation node
+}
+
+TEST_F(Network, OutOfRangeIdsAreRefusedWithTheirRange) {
+    EXPECT_EQ(r.set("CAN_NODE_ID", 128), core::ParamSetResult::OutOfRange);
+    EXPECT_EQ(r.set("CAN_SONAR_SUBJ", 6144), core::ParamSetResult::OutOfRange);
+    EXPECT_EQ(settings.config().node.node_id, 1);
+}
