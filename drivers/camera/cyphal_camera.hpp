@@ -13,11 +13,6 @@ struct CyphalCameraConfig {
     static constexpr uint8_t kAnySource = 0xFF;
 };
 
-// hal::CameraDetection and dronecourse.vision.Detection field for field: one mapping for the
-// camera node that publishes and the driver that receives.
-cyphal::Detection to_message(const hal::CameraDetection& detection);
-hal::CameraDetection from_message(const cyphal::Detection& message);
-
 // hal::Camera over Cyphal, for a camera node that runs its own vision pipeline and publishes
 // detections of the target (and for the HIL set-up, where the simulator is that node). The
 // detection keeps the capture timestamp and gimbal angles the camera node sent: they describe

@@ -6,7 +6,7 @@
 namespace cyphal {
 
 size_t serialize(const Detection& msg, uint8_t* out, size_t capacity) {
-    if (capacity < Detection::kSize) return 0;
+    if (capacity < kDetectionSize) return 0;
     DsdlWriter w(out, capacity);
     w.put_uint(msg.timestamp_us & 0x00FFFFFFFFFFFFFFull, 7);
     w.put_float32(msg.u_px);

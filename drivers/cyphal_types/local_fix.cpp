@@ -6,7 +6,7 @@
 namespace cyphal {
 
 size_t serialize(const LocalFix& msg, uint8_t* out, size_t capacity) {
-    if (capacity < LocalFix::kSize) return 0;
+    if (capacity < kLocalFixSize) return 0;
     DsdlWriter w(out, capacity);
     w.put_uint(msg.timestamp_us & 0x00FFFFFFFFFFFFFFull, 7);
     for (float v : msg.position_m) w.put_float32(v);

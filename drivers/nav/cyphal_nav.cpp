@@ -9,7 +9,7 @@ CyphalNav::CyphalNav(cyphal::Node& node, const CyphalNavConfig& config) : config
                                  "uavcan.si.sample.angular_velocity.Vector3.1.0", &CyphalNav::on_gyro, this) &&
                   node.subscribe(config.accel_subject_id, cyphal::Vector3Sample::kSize,
                                  "uavcan.si.sample.acceleration.Vector3.1.0", &CyphalNav::on_accel, this) &&
-                  node.subscribe(config.fix_subject_id, cyphal::LocalFix::kSize, "dronecourse.nav.LocalFix.1.0",
+                  node.subscribe(config.fix_subject_id, cyphal::kLocalFixSize, "dronecourse.nav.LocalFix.1.0",
                                  &CyphalNav::on_fix, this);
 }
 
@@ -64,18 +64,11 @@ void CyphalNav::try_pair(uint64_t received_us) {
 void CyphalNav::on_fix(void* context, const cyphal::Transfer& t) {
     auto* self = static_cast<CyphalNav*>(context);
     if (!self->accept(t)) return;
-    cyphal::LocalFix f = cyphal::deserialize_local_fix(t.payload, t.size);
     hal::PositionFixSample& s = self->fix_;
+    s = cyphal::deserialize_local_fix(t.payload, t.size);
     // When the fix was measured, not when it arrived: a receiver's solution is tens of
     // milliseconds old by the time it is on the bus, and a filter must fuse it at its own time.
-    s.timestamp_us = cyphal::measurement_time_us(f.timestamp_us, t.timestamp_us);
-    for (int i = 0; i < 3; ++i) {
-        s.position_m[i] = f.position_m[i];
-        s.velocity_m_s[i] = f.velocity_m_s[i];
-    }
-    s.position_std_m = f.position_std_m;
-    s.velocity_std_m_s = f.velocity_std_m_s;
-    s.valid = f.valid;
+    s.timestamp_us = cyphal::measurement_time_us(s.timestamp_us, t.timestamp_us);
     self->fix_fresh_ = true;
 }
 

@@ -48,69 +48,22 @@ void FlightStack::send_telemetry() {
 }
 
 void FlightStack::read_sensors() {
-    hal::ImuSample imu;
-    if (devices_->imu.read(imu)) {
-        msg::SensorImu m;
-        m.timestamp_us = imu.timestamp_us;
-        for (int i = 0; i < 3; ++i) {
-            m.gyro_rad_s[i] = imu.gyro_rad_s[i];
-            m.accel_m_s2[i] = imu.accel_m_s2[i];
-        }
-        topics_.sensor_imu.publish(m);
-    }
-    hal::PositionFixSample fix;
-    if (devices_->position_fix.read(fix)) {
-        msg::SensorPositionFix m;
-        m.timestamp_us = fix.timestamp_us;
-        for (int i = 0; i < 3; ++i) {
-            m.position_m[i] = fix.position_m[i];
-            m.velocity_m_s[i] = fix.velocity_m_s[i];
-        }
-        m.position_std_m = fix.position_std_m;
-        m.velocity_std_m_s = fix.velocity_std_m_s;
-        m.valid = fix.valid;
-        topics_.sensor_position_fix.publish(m);
-    }
-    hal::MagSample mag;
-    if (devices_->magnetometer != nullptr && devices_->magnetometer->read(mag)) {
-        msg::SensorMag m;
-        m.timestamp_us = mag.timestamp_us;
-        for (int i = 0; i < 3; ++i) m.field_gauss[i] = mag.field_gauss[i];
-        topics_.sensor_mag.publish(m);
-    }
-    hal::RangeSample range;
+    // Each sample is its topic's message (firmware/msg): read it, publish it.
+    msg::SensorImu imu;
+    if (devices_->imu.read(imu)) topics_.sensor_imu.publish(imu);
+    msg::SensorPositionFix fix;
+    if (devices_->position_fix.read(fix)) topics_.sensor_position_fix.publish(fix);
+    msg::SensorMag mag;
+    if (devices_->magnetometer != nullptr && devices_->magnetometer->read(mag)) topics_.sensor_mag.publish(mag);
+    msg::DistanceSensor range;
     if (devices_->range_finder.read(range)) {
-        msg::DistanceSensor m;
-        m.timestamp_us = range.timestamp_us;
-        m.current_distance_m = range.distance_m;
-        m.min_distance_m = range.min_range_m;
-        m.max_distance_m = range.max_range_m;
-        m.valid = range.valid && std::isfinite(range.distance_m);
-        topics_.distance_sensor.publish(m);
+        range.valid = range.valid && std::isfinite(range.distance_m);  // whatever the driver
+        topics_.distance_sensor.publish(range);
     }
-    hal::CameraDetection det;
-    if (devices_->camera.read(det)) {
-        msg::TargetPositionImage m;
-        m.timestamp_us = det.timestamp_us;
-        m.u_px = det.u_px;
-        m.v_px = det.v_px;
-        m.distance_m = det.distance_m;
-        m.var_u_px2 = det.var_u_px2;
-        m.var_v_px2 = det.var_v_px2;
-        m.var_distance_m2 = det.var_distance_m2;
-        m.gimbal_pitch_rad = det.gimbal_pitch_rad;
-        m.gimbal_yaw_rad = det.gimbal_yaw_rad;
-        topics_.target_position_image.publish(m);
-    }
-    const hal::GimbalStatus gs = devices_->gimbal.status();
-    if (gs.timestamp_us != topics_.gimbal_status.latest().timestamp_us) {
-        msg::GimbalStatus m;
-        m.timestamp_us = gs.timestamp_us;
-        m.pitch_rad = gs.pitch_rad;
-        m.yaw_rad = gs.yaw_rad;
-        m.online = gs.online;
-        topics_.gimbal_status.publish(m);
-    }
+    msg::TargetPositionImage image;
+    if (devices_->camera.read(image)) topics_.target_position_image.publish(image);
+    const msg::GimbalStatus angles = devices_->gimbal.status();
+    if (angles.timestamp_us != topics_.gimbal_status.latest().timestamp_us) topics_.gimbal_status.publish(angles);
 }
 
 void FlightStack::write_outputs() {

@@ -2,23 +2,24 @@
 #include <cstdint>
 
 #include "firmware/msg/print_helpers.hpp"
+#include "hal/range_finder.hpp"
 
 namespace msg {
 
 // The downward sonar. valid is false outside [min, max] (its dead zones) or when stale.
-struct DistanceSensor {
-    uint64_t timestamp_us = 0;
-    float current_distance_m = 0.f;
-    float min_distance_m = 0.f;
-    float max_distance_m = 0.f;
-    bool valid = false;
-};
-
-inline void print_fields(const DistanceSensor& m, core::Printer& out) {
-    print_float(out, "distance_m", m.current_distance_m);
-    print_float(out, "min_m", m.min_distance_m);
-    print_float(out, "max_m", m.max_distance_m);
-    print_bool(out, "valid", m.valid);
-}
+// One struct from the driver to the topic: the HAL's sample is the message.
+using DistanceSensor = hal::RangeSample;
 
 }  // namespace msg
+
+// Printed by `listener` (found by argument-dependent lookup on the HAL type).
+namespace hal {
+
+inline void print_fields(const RangeSample& m, core::Printer& out) {
+    msg::print_float(out, "distance_m", m.distance_m);
+    msg::print_float(out, "min_m", m.min_range_m);
+    msg::print_float(out, "max_m", m.max_range_m);
+    msg::print_bool(out, "valid", m.valid);
+}
+
+}  // namespace hal

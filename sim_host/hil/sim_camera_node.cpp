@@ -10,9 +10,8 @@ SimCameraNode::SimCameraNode(hal::CanBus& bus, const camera::CyphalCameraConfig&
 }
 
 void SimCameraNode::publish(const hal::CameraDetection& d, uint64_t now_us) {
-    const cyphal::Detection m = camera::to_message(d);
-    uint8_t buf[cyphal::Detection::kSize];
-    if (node_.publish(pub_, buf, cyphal::serialize(m, buf, sizeof buf), now_us)) ++published_;
+    uint8_t buf[cyphal::kDetectionSize];
+    if (node_.publish(pub_, buf, cyphal::serialize(d, buf, sizeof buf), now_us)) ++published_;
 }
 
 }  // namespace simhil

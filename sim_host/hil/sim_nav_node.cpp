@@ -30,17 +30,8 @@ void SimNavNode::publish_imu(const hal::ImuSample& s, uint64_t now_us) {
 }
 
 void SimNavNode::publish_fix(const hal::PositionFixSample& s, uint64_t now_us) {
-    cyphal::LocalFix f;
-    f.timestamp_us = s.timestamp_us;
-    for (int i = 0; i < 3; ++i) {
-        f.position_m[i] = s.position_m[i];
-        f.velocity_m_s[i] = s.velocity_m_s[i];
-    }
-    f.position_std_m = s.position_std_m;
-    f.velocity_std_m_s = s.velocity_std_m_s;
-    f.valid = s.valid;
-    uint8_t buf[cyphal::LocalFix::kSize];
-    node_.publish(fix_pub_, buf, cyphal::serialize(f, buf, sizeof buf), now_us);
+    uint8_t buf[cyphal::kLocalFixSize];
+    node_.publish(fix_pub_, buf, cyphal::serialize(s, buf, sizeof buf), now_us);
 }
 
 void SimNavNode::publish_mag(const hal::MagSample& s, uint64_t now_us) {

@@ -99,7 +99,7 @@ void TargetDetector::observe_bed() {
     const Eigen::Quaternionf q = Eigen::Quaternionf(att.q[0], att.q[1], att.q[2], att.q[3]).normalized();
     BedPlane::Reading r;
     r.sonar_valid = ds.valid;
-    r.sonar_distance_m = ds.current_distance_m;
+    r.sonar_distance_m = ds.distance_m;
     r.cos_tilt = q.toRotationMatrix()(2, 2);
     r.vehicle_down_m = pos.position_m[2];
     r.track_valid = t.valid;

@@ -108,7 +108,7 @@ void TargetFollower::update() {
     const msg::DistanceSensor& ds = sonar_.peek();
     // A sonar reading older than half a second is no reading.
     in.sonar_valid = sonar_.published() && ds.valid && now - ds.timestamp_us < 500000u;
-    in.sonar_distance_m = ds.current_distance_m;
+    in.sonar_distance_m = ds.distance_m;
     in.landed = land_.published() && land_.peek().landed;
     in.armed = status_.published() && status_.peek().armed;
 

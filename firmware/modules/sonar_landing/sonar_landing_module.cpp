@@ -101,7 +101,7 @@ void SonarLandingModule::update() {
     msg::DistanceSensor ds;
     in.sonar_updated = sonar_.update(ds);
     in.sonar_age_s = ds.timestamp_us <= now ? static_cast<float>(now - ds.timestamp_us) * 1e-6f : 0.f;
-    in.sonar_distance_m = ds.current_distance_m;
+    in.sonar_distance_m = ds.distance_m;
     in.sonar_valid = ds.valid;
     in.landed = land_.published() && land_.peek().landed;
     in.armed = status_.published() && status_.peek().armed;

@@ -82,7 +82,7 @@ TEST(LocalFix, RoundTripAndImplicitZeroExtension) {
     f.position_std_m = 0.05f;
     f.velocity_std_m_s = 0.1f;
     f.valid = true;
-    uint8_t b[cyphal::LocalFix::kSize];
+    uint8_t b[cyphal::kLocalFixSize];
     ASSERT_EQ(cyphal::serialize(f, b, sizeof b), 36u);
     EXPECT_EQ(b[35], 1);  // the bool, last byte
     cyphal::LocalFix g = cyphal::deserialize_local_fix(b, sizeof b);
@@ -130,7 +130,7 @@ TEST(Detection, BytesAsTheDefinitionLaysThemOut) {
     d.var_distance_m2 = 17.64f;
     d.gimbal_pitch_rad = -1.25f;
     d.gimbal_yaw_rad = 3.0f;
-    uint8_t b[cyphal::Detection::kSize];
+    uint8_t b[cyphal::kDetectionSize];
     ASSERT_EQ(cyphal::serialize(d, b, sizeof b), 33u);
     const uint8_t expect[33] = {0x08, 0x07, 0x06, 0x05, 0x04, 0x03, 0x02, 0x00, 0x40, 0xA0, 0x43,
                                 0x00, 0x00, 0x44, 0xC1, 0x00, 0x00, 0x28, 0x42, 0x00, 0x4C, 0x00,

@@ -29,9 +29,9 @@ struct CameraRig : TwoNodes {
         d.gimbal_yaw_rad = 2.5f;
         return d;
     }
-    void send(const cyphal::Detection& d, size_t size = cyphal::Detection::kSize) {
-        uint8_t buf[cyphal::Detection::kSize];
-        ASSERT_EQ(cyphal::serialize(d, buf, sizeof buf), cyphal::Detection::kSize);
+    void send(const cyphal::Detection& d, size_t size = cyphal::kDetectionSize) {
+        uint8_t buf[cyphal::kDetectionSize];
+        ASSERT_EQ(cyphal::serialize(d, buf, sizeof buf), cyphal::kDetectionSize);
         ASSERT_TRUE(b.publish(pub, buf, size, now));
     }
 };
@@ -92,7 +92,7 @@ TEST(CyphalCamera, OtherSourcesAreIgnored) {
     int pub = r.b.advertise(c.subject_id, "detection");
     cyphal::Detection det;
     det.distance_m = 10.f;
-    uint8_t buf[cyphal::Detection::kSize];
+    uint8_t buf[cyphal::kDetectionSize];
     ASSERT_TRUE(r.b.publish(pub, buf, cyphal::serialize(det, buf, sizeof buf), r.now));
     r.run_ms(3);
     hal::CameraDetection d;

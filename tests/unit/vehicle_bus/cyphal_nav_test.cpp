@@ -66,7 +66,7 @@ TEST(CyphalNav, PositionFixRoundTrip) {
     f.velocity_m_s[0] = 0.5f;
     f.position_std_m = 0.05f;
     f.valid = true;
-    uint8_t buf[cyphal::LocalFix::kSize];
+    uint8_t buf[cyphal::kLocalFixSize];
     ASSERT_TRUE(r.b.publish(r.fix_pub, buf, cyphal::serialize(f, buf, sizeof buf), r.now));
     r.run_ms(3);
     hal::PositionFixSample s;
@@ -85,7 +85,7 @@ TEST(CyphalNav, PositionFixCarriesItsMeasurementTime) {
     cyphal::LocalFix f;
     f.timestamp_us = 50000;  // measured 100 ms before it is sent
     f.valid = true;
-    uint8_t buf[cyphal::LocalFix::kSize];
+    uint8_t buf[cyphal::kLocalFixSize];
     ASSERT_TRUE(r.b.publish(r.fix_pub, buf, cyphal::serialize(f, buf, sizeof buf), r.now));
     r.run_ms(3);
     hal::PositionFixSample s;
