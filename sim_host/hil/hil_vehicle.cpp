@@ -9,7 +9,7 @@
 #include "boards/common/network/can_network_params.hpp"
 #include "firmware/core/params.hpp"
 #include "firmware/modules/base_rate.hpp"
-#include "sim_host/hil/peripheral_configs.hpp"
+#include "sim_host/can/peripheral_configs.hpp"
 #include "sim_host/world/compass_calibration.hpp"
 
 namespace simhil {
@@ -90,13 +90,13 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
         candump_ = std::make_unique<simcan::CandumpWriter>(setup.candump, "vcan0");
         bus_->add_tap(*candump_);
     }
-    nav_ = std::make_unique<SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
-    esc_ = std::make_unique<SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
+    nav_ = std::make_unique<simcan::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
+    esc_ = std::make_unique<simcan::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
     sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"),
-                                                    sonar_node_config(can, setup.sim_config.sonar.rate_hz));
-    gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), gimbal_node_config(can));
-    camera_ = std::make_unique<SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
-    ground_ = std::make_unique<GroundStationNode>(bus_->add_endpoint("ground_station"), kGroundStationNodeId,
+                                                    simcan::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
+    gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simcan::gimbal_node_config(can));
+    camera_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
+    ground_ = std::make_unique<simcan::GroundStationNode>(bus_->add_endpoint("ground_station"), kGroundStationNodeId,
                                                   board_node_id_, can.telemetry);
     for (const auto& [name, value] : setup.firmware_sets) {
         if (name == "HIL_TIME_SUBJ") time_subject_ = static_cast<uint16_t>(std::stoi(value));

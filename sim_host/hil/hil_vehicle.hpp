@@ -11,11 +11,11 @@
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
 #include "sim_host/hil/fd_serial.hpp"
-#include "sim_host/hil/ground_station_node.hpp"
+#include "sim_host/can/ground_station_node.hpp"
 #include "sim_host/hil/qemu_board.hpp"
-#include "sim_host/hil/sim_camera_node.hpp"
-#include "sim_host/hil/sim_esc_node.hpp"
-#include "sim_host/hil/sim_nav_node.hpp"
+#include "sim_host/can/sim_camera_node.hpp"
+#include "sim_host/can/sim_esc_node.hpp"
+#include "sim_host/can/sim_nav_node.hpp"
 #include "sim_host/world/simulation.hpp"
 
 namespace simhil {
@@ -67,12 +67,12 @@ private:
     simcan::VirtualBus::Endpoint* bridge_ = nullptr;
     std::unique_ptr<simcan::PcapWriter> pcap_;
     std::unique_ptr<simcan::CandumpWriter> candump_;
-    std::unique_ptr<SimNavNode> nav_;
-    std::unique_ptr<SimEscNode> esc_;
+    std::unique_ptr<simcan::SimNavNode> nav_;
+    std::unique_ptr<simcan::SimEscNode> esc_;
     std::unique_ptr<simcan::SimSonarNode> sonar_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_;
-    std::unique_ptr<SimCameraNode> camera_;
-    std::unique_ptr<GroundStationNode> ground_;
+    std::unique_ptr<simcan::SimCameraNode> camera_;
+    std::unique_ptr<simcan::GroundStationNode> ground_;
     int time_pub_ = -1;
     uint16_t time_subject_ = 1500;
     uint16_t done_subject_ = 1501;

@@ -4,7 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "sim_host/hil/peripheral_configs.hpp"
+#include "sim_host/can/peripheral_configs.hpp"
 #include "sim_host/world/compass_calibration.hpp"
 #include "sim_host/world/sim_params.hpp"
 
@@ -59,8 +59,8 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     const can_network::CanNetworkConfig can = network_.config();
 
     sonar_node_ = std::make_unique<simcan::SimSonarNode>(
-        bus_->add_endpoint("sonar"), simhil::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
-    gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simhil::gimbal_node_config(can));
+        bus_->add_endpoint("sonar"), simcan::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
+    gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simcan::gimbal_node_config(can));
 
     if (setup.can_backend.rfind("socketcan:", 0) == 0) {
         std::string iface = setup.can_backend.substr(10);
@@ -78,9 +78,9 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     io_.add(*gimbal_);
     vehicle_bus_ = setup.vehicle_bus;
     if (vehicle_bus_) {
-        nav_node_ = std::make_unique<simhil::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
-        esc_node_ = std::make_unique<simhil::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
-        camera_node_ = std::make_unique<simhil::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
+        nav_node_ = std::make_unique<simcan::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
+        esc_node_ = std::make_unique<simcan::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
+        camera_node_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
         nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
         mag_driver_ = std::make_unique<mag::CyphalMag>(*node_, can.mag);
         esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);

@@ -18,9 +18,9 @@
 #include "drivers/telemetry/cyphal_telemetry.hpp"
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
-#include "sim_host/hil/sim_camera_node.hpp"
-#include "sim_host/hil/sim_esc_node.hpp"
-#include "sim_host/hil/sim_nav_node.hpp"
+#include "sim_host/can/sim_camera_node.hpp"
+#include "sim_host/can/sim_esc_node.hpp"
+#include "sim_host/can/sim_nav_node.hpp"
 #include "sim_host/can/sim_gimbal_node.hpp"
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
@@ -82,9 +82,9 @@ private:
     std::unique_ptr<simcan::CandumpWriter> candump_;
     std::unique_ptr<socketcan::SocketCanBus> socketcan_;
     std::unique_ptr<simcan::CanBridge> bridge_;
-    std::unique_ptr<simhil::SimNavNode> nav_node_;
-    std::unique_ptr<simhil::SimEscNode> esc_node_;
-    std::unique_ptr<simhil::SimCameraNode> camera_node_;
+    std::unique_ptr<simcan::SimNavNode> nav_node_;
+    std::unique_ptr<simcan::SimEscNode> esc_node_;
+    std::unique_ptr<simcan::SimCameraNode> camera_node_;
     std::unique_ptr<nav::CyphalNav> nav_;
     std::unique_ptr<mag::CyphalMag> mag_driver_;
     std::unique_ptr<esc::CyphalMotors> esc_;

@@ -8,7 +8,7 @@
 #include "hal/magnetometer.hpp"
 #include "hal/position_fix.hpp"
 
-namespace simhil {
+namespace simcan {
 
 // The simulator as the vehicle's navigation node: each IMU sample goes out as an
 // angular_velocity.Vector3 and an acceleration.Vector3 transfer with the same sample timestamp,
@@ -36,4 +36,4 @@ private:
     uint32_t imu_published_ = 0;
 };
 
-}  // namespace simhil
+}  // namespace simcan

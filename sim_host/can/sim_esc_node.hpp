@@ -5,7 +5,7 @@
 #include "drivers/esc/cyphal_motors.hpp"
 #include "hal/motors.hpp"
 
-namespace simhil {
+namespace simcan {
 
 // The four ESCs as one Cyphal node, as a 4-in-1 ESC board would be: takes the UDRAL setpoints
 // and readiness, and spins the motors only while readiness says ENGAGED and was heard within the
@@ -34,4 +34,4 @@ private:
     uint32_t setpoints_ = 0;
 };
 
-}  // namespace simhil
+}  // namespace simcan

@@ -5,7 +5,7 @@
 #include "drivers/cyphal/node.hpp"
 #include "hal/camera.hpp"
 
-namespace simhil {
+namespace simcan {
 
 // The simulator as the vehicle's camera node: the camera model's detections of the target go
 // out as dronecourse.vision.Detection.1.0 (capture time and gimbal angles included), plus the
@@ -25,4 +25,4 @@ private:
     uint32_t published_ = 0;
 };
 
-}  // namespace simhil
+}  // namespace simcan

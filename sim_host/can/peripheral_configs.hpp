@@ -5,7 +5,7 @@
 #include "sim_host/can/sim_gimbal_node.hpp"
 #include "sim_host/can/sim_sonar_node.hpp"
 
-namespace simhil {
+namespace simcan {
 
 // The simulated sonar and gimbal speak on the IDs the flight controller is configured to hear:
 // one place derives them from its CAN network configuration, for the SITL and the HIL alike.
@@ -25,4 +25,4 @@ inline simcan::SimGimbalNodeConfig gimbal_node_config(const can_network::CanNetw
     return c;
 }
 
-}  // namespace simhil
+}  // namespace simcan

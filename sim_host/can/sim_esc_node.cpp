@@ -1,8 +1,8 @@
-#include "sim_host/hil/sim_esc_node.hpp"
+#include "sim_host/can/sim_esc_node.hpp"
 
 #include "drivers/cyphal_types/actuator_setpoint.hpp"
 
-namespace simhil {
+namespace simcan {
 
 SimEscNode::SimEscNode(hal::CanBus& bus, uint8_t node_id, const esc::CyphalMotorsConfig& subjects,
                        uint64_t readiness_timeout_us)
@@ -39,4 +39,4 @@ hal::MotorCommand SimEscNode::command() const {
     return c;
 }
 
-}  // namespace simhil
+}  // namespace simcan

@@ -1,9 +1,9 @@
-#include "sim_host/hil/sim_nav_node.hpp"
+#include "sim_host/can/sim_nav_node.hpp"
 
 #include "drivers/cyphal_types/local_fix.hpp"
 #include "drivers/cyphal_types/vector3_sample.hpp"
 
-namespace simhil {
+namespace simcan {
 
 SimNavNode::SimNavNode(hal::CanBus& bus, const nav::CyphalNavConfig& subjects, const mag::CyphalMagConfig& mag_config)
     : node_(bus, cyphal::NodeConfig::with_id(subjects.source_node_id)) {
@@ -39,4 +39,4 @@ void SimNavNode::publish_mag(const hal::MagSample& s, uint64_t now_us) {
     node_.publish(mag_pub_, buf, cyphal::serialize(mag::to_message(s), buf, sizeof buf), now_us);
 }
 
-}  // namespace simhil
+}  // namespace simcan

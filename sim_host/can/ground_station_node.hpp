@@ -5,7 +5,7 @@
 #include "drivers/cyphal_types/target_estimate.hpp"
 #include "drivers/telemetry/cyphal_telemetry.hpp"
 
-namespace simhil {
+namespace simcan {
 
 // A listener on the vehicle bus, as a ground station or logger plugged into it would be: keeps
 // the flight controller's latest telemetry (its target estimate), for the referee in HIL,
@@ -29,4 +29,4 @@ private:
     uint32_t estimates_ = 0;
 };
 
-}  // namespace simhil
+}  // namespace simcan

@@ -5,18 +5,18 @@
 #include "drivers/mag/cyphal_mag.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/telemetry/cyphal_telemetry.hpp"
-#include "sim_host/hil/ground_station_node.hpp"
-#include "sim_host/hil/sim_camera_node.hpp"
-#include "sim_host/hil/sim_esc_node.hpp"
-#include "sim_host/hil/sim_nav_node.hpp"
+#include "sim_host/can/ground_station_node.hpp"
+#include "sim_host/can/sim_camera_node.hpp"
+#include "sim_host/can/sim_esc_node.hpp"
+#include "sim_host/can/sim_nav_node.hpp"
 #include "two_nodes.hpp"
 
 // The whole vehicle bus of the HIL set-up, end to end: the simulator's navigation and ESC nodes
 // on one side, the flight controller's drivers on the other.
 TEST(VehicleBus, ImuFixAndMotorsCrossTheBus) {
     TwoNodes r;  // node a: flight controller (id 1); b is unused here
-    simhil::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{}, mag::CyphalMagConfig{});
-    simhil::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{});
+    simcan::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{}, mag::CyphalMagConfig{});
+    simcan::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{});
     nav::CyphalNav nav(r.a, nav::CyphalNavConfig{});
     esc::CyphalMotors motors(r.a, esc::CyphalMotorsConfig{});
 
@@ -66,7 +66,7 @@ TEST(VehicleBus, ImuFixAndMotorsCrossTheBus) {
 // time it was measured: a fix 100 ms old, a magnetometer sample of this instant.
 TEST(VehicleBus, MagnetometerAndDelayedFixKeepTheirMeasurementTimes) {
     TwoNodes r;
-    simhil::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{}, mag::CyphalMagConfig{});
+    simcan::SimNavNode nav_node(r.bus.add_endpoint("nav"), nav::CyphalNavConfig{}, mag::CyphalMagConfig{});
     nav::CyphalNav nav(r.a, nav::CyphalNavConfig{});
     mag::CyphalMag mag(r.a, mag::CyphalMagConfig{});
     ASSERT_TRUE(mag.subscribed());
@@ -96,7 +96,7 @@ TEST(VehicleBus, MagnetometerAndDelayedFixKeepTheirMeasurementTimes) {
 
 TEST(VehicleBus, EscsStopWhenTheFlightControllerGoesSilent) {
     TwoNodes r;
-    simhil::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{}, 300000);
+    simcan::SimEscNode esc_node(r.bus.add_endpoint("esc"), 30, esc::CyphalMotorsConfig{}, 300000);
     esc::CyphalMotors motors(r.a, esc::CyphalMotorsConfig{});
     hal::MotorCommand c;
     c.armed = true;
@@ -121,7 +121,7 @@ TEST(VehicleBus, EscsStopWhenTheFlightControllerGoesSilent) {
 TEST(VehicleBus, CameraDetectionsCrossTheBus) {
     TwoNodes r;
     camera::CyphalCameraConfig config;  // defaults: node 23, subject 1310, as CAN_CAM_*
-    simhil::SimCameraNode camera_node(r.bus.add_endpoint("camera"), config);
+    simcan::SimCameraNode camera_node(r.bus.add_endpoint("camera"), config);
     camera::CyphalCamera driver(r.a, config);
     int received = 0;
     for (int k = 0; k < 10; ++k) {  // 2 Hz for 5 s
@@ -160,7 +160,7 @@ TEST(VehicleBus, TargetTelemetryReachesTheGroundStation) {
     telemetry::CyphalTelemetryConfig config;
     telemetry::CyphalTelemetry fc(r.a, config);
     telemetry::CyphalTelemetry impostor(r.b, config);
-    simhil::GroundStationNode ground(r.bus.add_endpoint("ground"), 100, 1, config);
+    simcan::GroundStationNode ground(r.bus.add_endpoint("ground"), 100, 1, config);
     ASSERT_TRUE(fc.advertised());
     cyphal::TargetEstimate got;
     EXPECT_FALSE(ground.latest_target(got));

@@ -1,8 +1,8 @@
-#include "sim_host/hil/sim_camera_node.hpp"
+#include "sim_host/can/sim_camera_node.hpp"
 
 #include "drivers/cyphal_types/detection.hpp"
 
-namespace simhil {
+namespace simcan {
 
 SimCameraNode::SimCameraNode(hal::CanBus& bus, const camera::CyphalCameraConfig& subject)
     : node_(bus, cyphal::NodeConfig::with_id(subject.source_node_id)) {
@@ -14,4 +14,4 @@ void SimCameraNode::publish(const hal::CameraDetection& d, uint64_t now_us) {
     if (node_.publish(pub_, buf, cyphal::serialize(d, buf, sizeof buf), now_us)) ++published_;
 }
 
-}  // namespace simhil
+}  // namespace simcan

@@ -1,6 +1,6 @@
-#include "sim_host/hil/ground_station_node.hpp"
+#include "sim_host/can/ground_station_node.hpp"
 
-namespace simhil {
+namespace simcan {
 
 GroundStationNode::GroundStationNode(hal::CanBus& bus, uint8_t node_id, uint8_t flight_controller_id,
                                      const telemetry::CyphalTelemetryConfig& subjects)
@@ -21,4 +21,4 @@ bool GroundStationNode::latest_target(cyphal::TargetEstimate& out) const {
     return estimates_ > 0;
 }
 
-}  // namespace simhil
+}  // namespace simcan
