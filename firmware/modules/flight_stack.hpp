@@ -6,11 +6,11 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/control/control_module.hpp"
-#include "firmware/modules/detection/target_detector.hpp"
+#include "firmware/modules/detection/detection_module.hpp"
 #include "firmware/modules/estimator/estimator_module.hpp"
 #include "firmware/modules/flight_topics.hpp"
-#include "firmware/modules/following/target_follower.hpp"
-#include "firmware/modules/gimbal/gimbal_controller.hpp"
+#include "firmware/modules/following/following_module.hpp"
+#include "firmware/modules/gimbal/gimbal_module.hpp"
 #include "firmware/modules/land_detector/land_detector_module.hpp"
 #include "firmware/modules/mission/dronecourse_command.hpp"
 #include "firmware/modules/mission/mission_module.hpp"
@@ -18,7 +18,7 @@
 #include "firmware/modules/position_control/position_control_module.hpp"
 #include "firmware/modules/position_control/trajectory_module.hpp"
 #include "firmware/modules/sonar_landing/sonar_landing_module.hpp"
-#include "firmware/modules/tracking/target_tracker.hpp"
+#include "firmware/modules/tracking/tracking_module.hpp"
 #include "hal/board.hpp"
 
 namespace modules {
@@ -64,10 +64,10 @@ public:
     position_control::PositionControlModule position_control;
     position_control::TrajectoryModule trajectory;
     sonar_landing::SonarLandingModule sonar_landing;
-    detection::TargetDetector detection;
-    tracking::TargetTracker tracking;
-    gimbal::GimbalController gimbal;
-    following::TargetFollower following;
+    detection::DetectionModule detection;
+    tracking::TrackingModule tracking;
+    gimbal::GimbalModule gimbal;
+    following::FollowingModule following;
     mission::MissionModule mission;
 
 private:

@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "firmware/core/topic.hpp"
-#include "firmware/modules/following/target_follower.hpp"
+#include "firmware/modules/following/following_module.hpp"
 #include "firmware/modules/sonar_landing/sonar_landing_module.hpp"
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
@@ -184,7 +184,7 @@ RunResult fly(const RunSettings& s) {
         camera.fill(sim, in);
         if (topics.follower_status.generation() > 0) {
             const msg::PhaseReport& fr = topics.follower_status.latest();
-            in.follower_aborts = static_cast<int>(fr.progress[following::TargetFollower::kProgressAborts]);
+            in.follower_aborts = static_cast<int>(fr.progress[following::FollowingModule::kProgressAborts]);
         }
         if (topics.sonar_landing_status.generation() > 0) {
             const msg::PhaseReport& sr = topics.sonar_landing_status.latest();

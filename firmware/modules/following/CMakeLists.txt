@@ -2,6 +2,6 @@ add_library(dc_following_algo STATIC follower_logic.cpp intercept_guidance.cpp d
 target_link_libraries(dc_following_algo PUBLIC dc_hal dc_tracking_algo Eigen3::Eigen)
 dc_firmware_target(dc_following_algo)
 
-add_library(dc_mod_following STATIC target_follower.cpp)
+add_library(dc_mod_following STATIC following_module.cpp)
 target_link_libraries(dc_mod_following PUBLIC dc_following_algo dc_flight_topics)
 dc_firmware_target(dc_mod_following)

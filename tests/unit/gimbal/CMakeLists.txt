@@ -1,3 +1,3 @@
 dc_add_test(gimbal_unit_tests SOURCES cyphal_gimbal_test.cpp LIBS dc_gimbal)
-dc_add_test(test_gimbal_pointing SOURCES pointing_test.cpp yaw_hold_test.cpp gimbal_pointer_test.cpp gimbal_controller_test.cpp LIBS dc_mod_gimbal dc_detection_algo)
+dc_add_test(test_gimbal_pointing SOURCES pointing_test.cpp yaw_hold_test.cpp gimbal_pointer_test.cpp gimbal_module_test.cpp LIBS dc_mod_gimbal dc_detection_algo)
 target_include_directories(test_gimbal_pointing PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/module_support)

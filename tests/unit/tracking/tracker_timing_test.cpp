@@ -6,10 +6,10 @@
 
 #include <Eigen/Cholesky>
 
-#include "firmware/modules/tracking/target_tracker.hpp"
+#include "firmware/modules/tracking/tracking_module.hpp"
 #include "module_fixture.hpp"
 
-using tracking::TargetTracker;
+using tracking::TrackingModule;
 
 namespace {
 
@@ -38,7 +38,7 @@ struct StochasticTruck {
 };
 
 struct TimingTest : ::testing::Test, test_support::ModuleFixture {
-    TargetTracker tracker{context()};
+    TrackingModule tracker{context()};
     core::Subscription<msg::TargetPositionNedFiltered> out{topics.target_position_ned_filtered};
     void SetUp() override { ASSERT_TRUE(tracker.init()); }
     void publish_detection(uint64_t stamp_us, const Eigen::Vector3f& p, const Eigen::Matrix3f& r) {
@@ -118,7 +118,7 @@ TEST_F(TimingTest, TurnModelNisInsideItsBandOnABend) {
     const double k = 3.0 * samples;
     EXPECT_GT(nis, chi2_quantile(-1.96, k) / samples);
     EXPECT_LT(nis, chi2_quantile(1.96, k) / samples);
-    EXPECT_EQ(tracker.model(), TargetTracker::Model::ConstantTurn);
+    EXPECT_EQ(tracker.model(), TrackingModule::Model::ConstantTurn);
     EXPECT_EQ(tracker.resets(), 0u);
 }
 

@@ -1,4 +1,4 @@
-#include "firmware/modules/gimbal/gimbal_controller.hpp"
+#include "firmware/modules/gimbal/gimbal_module.hpp"
 
 #include <cmath>
 
@@ -7,23 +7,23 @@
 namespace gimbal {
 
 namespace {
-constexpr core::ParamField<GimbalController::Params> kParams[] = {
-    core::param(&GimbalController::Params::pitch_min, "GMB_PITCH_MIN", -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"),
-    core::param(&GimbalController::Params::pitch_max, "GMB_PITCH_MAX", 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"),
-    core::param(&GimbalController::Params::yaw_rate, "GMB_YAW_RATE", 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"),
-    core::param(&GimbalController::Params::watch, "GMB_WATCH", 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"),
-    core::param(&GimbalController::Params::rest_pitch, "GMB_REST_PITCH", -0.5f, -1.5708f, 0.5f, "rad", "pitch held with nothing to look at (yaw 0)"),
+constexpr core::ParamField<GimbalModule::Params> kParams[] = {
+    core::param(&GimbalModule::Params::pitch_min, "GMB_PITCH_MIN", -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"),
+    core::param(&GimbalModule::Params::pitch_max, "GMB_PITCH_MAX", 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"),
+    core::param(&GimbalModule::Params::yaw_rate, "GMB_YAW_RATE", 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"),
+    core::param(&GimbalModule::Params::watch, "GMB_WATCH", 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"),
+    core::param(&GimbalModule::Params::rest_pitch, "GMB_REST_PITCH", -0.5f, -1.5708f, 0.5f, "rad", "pitch held with nothing to look at (yaw 0)"),
 };
 }  // namespace
 
-GimbalController::GimbalController(const modules::ModuleContext& c)
+GimbalModule::GimbalModule(const modules::ModuleContext& c)
     : request_(c.topics.gimbal_request), target_(c.topics.target_position_ned_filtered),
       attitude_(c.topics.vehicle_attitude), position_(c.topics.vehicle_local_position),
       out_(c.topics.gimbal_command), registry_(c.params), clock_(c.clock) {}
 
-bool GimbalController::init() { return params_.add(registry_, kParams, p_); }
+bool GimbalModule::init() { return params_.add(registry_, kParams, p_); }
 
-void GimbalController::set_command(float pitch_rad, float yaw_rad) {
+void GimbalModule::set_command(float pitch_rad, float yaw_rad) {
     if (!std::isfinite(pitch_rad) || !std::isfinite(yaw_rad)) return;
     commanded_ = true;
     automatic_ = false;
@@ -31,12 +31,12 @@ void GimbalController::set_command(float pitch_rad, float yaw_rad) {
     yaw_ = yaw_rad;
 }
 
-void GimbalController::set_automatic() {
+void GimbalModule::set_automatic() {
     commanded_ = true;
     automatic_ = true;
 }
 
-void GimbalController::update() {
+void GimbalModule::update() {
     msg::GimbalRequest req;
     if (request_.update(req)) {
         if (req.automatic) set_automatic();
@@ -70,9 +70,9 @@ void GimbalController::update() {
     out_.publish(out);
 }
 
-bool GimbalController::watching() const { return !commanded_ && params_.get(p_.watch) != 0; }
+bool GimbalModule::watching() const { return !commanded_ && params_.get(p_.watch) != 0; }
 
-void GimbalController::point_at(const msg::TargetPositionNedFiltered& t, uint64_t now, float dt) {
+void GimbalModule::point_at(const msg::TargetPositionNedFiltered& t, uint64_t now, float dt) {
     const msg::VehicleAttitude& a = attitude_.peek();
     const msg::VehicleLocalPosition& p = position_.peek();
     if (!pointing_) pointer_.reset(pitch_, yaw_);

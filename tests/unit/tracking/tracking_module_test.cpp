@@ -3,17 +3,17 @@
 #include <cmath>
 #include <random>
 
-#include "firmware/modules/tracking/target_tracker.hpp"
+#include "firmware/modules/tracking/tracking_module.hpp"
 #include "module_fixture.hpp"
 
-using tracking::TargetTracker;
+using tracking::TrackingModule;
 
 namespace {
 struct TrackerTest : ::testing::Test, test_support::ModuleFixture {
-    TargetTracker tracker{context()};
+    TrackingModule tracker{context()};
     void SetUp() override { ASSERT_TRUE(tracker.init()); }
     void tick() {
-        clock.now += 1000000 / TargetTracker::kRateHz;
+        clock.now += 1000000 / TrackingModule::kRateHz;
         tracker.update();
     }
     void detect(const Eigen::Vector3f& p, float var) {
@@ -45,7 +45,7 @@ TEST_F(TrackerTest, RediscretisesOnlyOnRealNoiseChange) {
     tick();
     EXPECT_EQ(tracker.discretisations(), 2u);
     // The new Q is the one for the new noise: Q_vv = sigma^2 dt.
-    EXPECT_NEAR(tracker.filter().q()(3, 3), 1.5f * 1.5f / TargetTracker::kRateHz, 1e-6f);
+    EXPECT_NEAR(tracker.filter().q()(3, 3), 1.5f * 1.5f / TrackingModule::kRateHz, 1e-6f);
     for (int i = 0; i < 10; ++i) tick();
     EXPECT_EQ(tracker.discretisations(), 2u);
 }
@@ -60,7 +60,7 @@ TEST_F(TrackerTest, TracksMovingTargetOverTopics) {
     Eigen::Vector3f p(0.f, -50.f, 0.f);
     uint32_t published = 0;
     for (int k = 0; k < 50 * 40; ++k) {
-        p += v / TargetTracker::kRateHz;
+        p += v / TrackingModule::kRateHz;
         if (k % 25 == 0) detect(p + Eigen::Vector3f(n(rng), n(rng), 0.3f * n(rng)), 1.f);
         tick();
         if (sub.updated()) ++published;

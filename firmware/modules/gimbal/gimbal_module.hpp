@@ -21,7 +21,7 @@ namespace gimbal {
 // (GMB_WATCH): it points at any track corrected lately and otherwise rests looking ahead, so a
 // truck seen in passing, in any phase, stays in view and its track stays fresh. Publishes
 // gimbal_command every run, angles clamped to the gimbal's range.
-class GimbalController {
+class GimbalModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
@@ -34,7 +34,7 @@ public:
 
     static constexpr uint16_t kRateHz = 50;
 
-    explicit GimbalController(const modules::ModuleContext& context);
+    explicit GimbalModule(const modules::ModuleContext& context);
 
     bool init();
     void update();

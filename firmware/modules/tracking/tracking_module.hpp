@@ -27,7 +27,7 @@ namespace tracking {
 // published is the horizon's state carried forward to now by the model, with its covariance.
 // Each detection passes an innovation gate first (NIS against TRK_NIS_GATE, 3 degrees of
 // freedom); TRK_GATE_RESET gated in a row means the track is wrong, and the next starts a new one.
-class TargetTracker {
+class TrackingModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
@@ -57,7 +57,7 @@ public:
     enum class Model : uint8_t { ConstantVelocity = 0, ConstantTurn = 1 };
     using TurnFilter = KalmanFilter<kTurnStates, 3>;
 
-    explicit TargetTracker(const modules::ModuleContext& context);
+    explicit TrackingModule(const modules::ModuleContext& context);
 
     bool init();
     void update();

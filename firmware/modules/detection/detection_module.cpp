@@ -1,4 +1,4 @@
-#include "firmware/modules/detection/target_detector.hpp"
+#include "firmware/modules/detection/detection_module.hpp"
 
 #include "firmware/core/log.hpp"
 #include "firmware/modules/detection/ray_plane.hpp"
@@ -6,26 +6,26 @@
 namespace detection {
 
 namespace {
-constexpr core::ParamField<TargetDetector::Params> kParams[] = {
-    core::param(&TargetDetector::Params::hfov, "CAM_HFOV", 1.0f, 0.1f, 3.f, "rad", "camera horizontal field of view"),
-    core::param(&TargetDetector::Params::width, "CAM_WIDTH", 640.f, 16.f, 8192.f, "px", "image width"),
-    core::param(&TargetDetector::Params::height, "CAM_HEIGHT", 480.f, 16.f, 8192.f, "px", "image height"),
-    core::param(&TargetDetector::Params::plane_en, "DET_PLANE_EN", 1.f, 0.f, 1.f, "", "intersect rays with the sonar-measured bed plane (0 off)"),
-    core::param(&TargetDetector::Params::bed_radius, "DET_BED_RADIUS", 0.5f, 0.05f, 2.f, "m", "sonar reads the bed within this of the track's centre"),
-    core::param(&TargetDetector::Params::plane_sd, "DET_PLANE_SD", 0.05f, 0.005f, 2.f, "m", "uncertainty of the measured bed height"),
-    core::param(&TargetDetector::Params::plane_rng, "DET_PLANE_RNG", 3.f, 0.1f, 10.f, "m", "longest sonar reading taken as one of the bed"),
+constexpr core::ParamField<DetectionModule::Params> kParams[] = {
+    core::param(&DetectionModule::Params::hfov, "CAM_HFOV", 1.0f, 0.1f, 3.f, "rad", "camera horizontal field of view"),
+    core::param(&DetectionModule::Params::width, "CAM_WIDTH", 640.f, 16.f, 8192.f, "px", "image width"),
+    core::param(&DetectionModule::Params::height, "CAM_HEIGHT", 480.f, 16.f, 8192.f, "px", "image height"),
+    core::param(&DetectionModule::Params::plane_en, "DET_PLANE_EN", 1.f, 0.f, 1.f, "", "intersect rays with the sonar-measured bed plane (0 off)"),
+    core::param(&DetectionModule::Params::bed_radius, "DET_BED_RADIUS", 0.5f, 0.05f, 2.f, "m", "sonar reads the bed within this of the track's centre"),
+    core::param(&DetectionModule::Params::plane_sd, "DET_PLANE_SD", 0.05f, 0.005f, 2.f, "m", "uncertainty of the measured bed height"),
+    core::param(&DetectionModule::Params::plane_rng, "DET_PLANE_RNG", 3.f, 0.1f, 10.f, "m", "longest sonar reading taken as one of the bed"),
 };
 }  // namespace
 
-TargetDetector::TargetDetector(const modules::ModuleContext& c)
+DetectionModule::DetectionModule(const modules::ModuleContext& c)
     : image_(c.topics.target_position_image), attitude_(c.topics.vehicle_attitude),
       position_(c.topics.vehicle_local_position), sonar_(c.topics.distance_sensor),
       track_(c.topics.target_position_ned_filtered), out_(c.topics.target_position_ned), registry_(c.params),
       clock_(c.clock) {}
 
-bool TargetDetector::init() { return params_.add(registry_, kParams, p_); }
+bool DetectionModule::init() { return params_.add(registry_, kParams, p_); }
 
-void TargetDetector::refresh_params() {
+void DetectionModule::refresh_params() {
     if (!params_.changed()) return;
     camera_ = make_camera(params_.get(p_.hfov), params_.get(p_.width), params_.get(p_.height));
     plane_enabled_ = params_.get(p_.plane_en) != 0;
@@ -36,7 +36,7 @@ void TargetDetector::refresh_params() {
     plane_.configure(c);
 }
 
-void TargetDetector::update() {
+void DetectionModule::update() {
     refresh_params();
     record_pose();
     observe_bed();
@@ -76,7 +76,7 @@ void TargetDetector::update() {
     ++published_;
 }
 
-void TargetDetector::record_pose() {
+void DetectionModule::record_pose() {
     if (!position_.published() || !attitude_.published()) return;
     const msg::VehicleLocalPosition& pos = position_.peek();
     const msg::VehicleAttitude& att = attitude_.peek();
@@ -89,7 +89,7 @@ void TargetDetector::record_pose() {
     if (p.q_body_to_ned.coeffs().allFinite() && p.position_ned.allFinite()) history_.push(p);
 }
 
-void TargetDetector::observe_bed() {
+void DetectionModule::observe_bed() {
     msg::DistanceSensor ds;
     if (!sonar_.update(ds) || !position_.published() || !attitude_.published() || !track_.published()) return;
     const msg::VehicleLocalPosition& pos = position_.peek();

@@ -24,7 +24,7 @@ namespace following {
 // the filtered target, the vehicle's position and the sonar; publishes position_setpoint (with the
 // target's velocity as feed-forward), gimbal_request (sweep while searching, automatic otherwise),
 // Offboard/Disarm commands, and follower_status.
-class TargetFollower {
+class FollowingModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
@@ -56,7 +56,7 @@ public:
     static constexpr int kProgressHeight = 0;
     static constexpr int kProgressAborts = 1;
 
-    explicit TargetFollower(const modules::ModuleContext& context);
+    explicit FollowingModule(const modules::ModuleContext& context);
     bool init();
     void update();
     const FollowerLogic& logic() const { return logic_; }

@@ -3,14 +3,14 @@
 #include <cmath>
 
 #include "firmware/modules/detection/frames.hpp"
-#include "firmware/modules/gimbal/gimbal_controller.hpp"
+#include "firmware/modules/gimbal/gimbal_module.hpp"
 #include "module_fixture.hpp"
 
-using gimbal::GimbalController;
+using gimbal::GimbalModule;
 
 namespace {
 struct GimbalTest : ::testing::Test, test_support::ModuleFixture {
-    GimbalController g{context()};
+    GimbalModule g{context()};
     void SetUp() override { ASSERT_TRUE(g.init()); }
 };
 }  // namespace

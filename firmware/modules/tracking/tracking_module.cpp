@@ -1,4 +1,4 @@
-#include "firmware/modules/tracking/target_tracker.hpp"
+#include "firmware/modules/tracking/tracking_module.hpp"
 
 #include <cmath>
 
@@ -8,45 +8,45 @@
 namespace tracking {
 
 namespace {
-constexpr core::ParamField<TargetTracker::Params> kParams[] = {
-    core::param(&TargetTracker::Params::sig_px, "TRK_SIG_PX", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on north position"),
-    core::param(&TargetTracker::Params::sig_py, "TRK_SIG_PY", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on east position"),
-    core::param(&TargetTracker::Params::sig_pz, "TRK_SIG_PZ", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on down position"),
-    core::param(&TargetTracker::Params::sig_vx, "TRK_SIG_VX", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on north velocity"),
-    core::param(&TargetTracker::Params::sig_vy, "TRK_SIG_VY", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on east velocity"),
+constexpr core::ParamField<TrackingModule::Params> kParams[] = {
+    core::param(&TrackingModule::Params::sig_px, "TRK_SIG_PX", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on north position"),
+    core::param(&TrackingModule::Params::sig_py, "TRK_SIG_PY", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on east position"),
+    core::param(&TrackingModule::Params::sig_pz, "TRK_SIG_PZ", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on down position"),
+    core::param(&TrackingModule::Params::sig_vx, "TRK_SIG_VX", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on north velocity"),
+    core::param(&TrackingModule::Params::sig_vy, "TRK_SIG_VY", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on east velocity"),
     // A road vehicle's height hardly changes: a small vertical noise lets the track learn the
     // bed's height from many rays, and every later ray then meets that plane in the update.
     // 0.1 -> 0.02 took the tracking error near the truck from 0.29 to 0.24 m (median, 10 seeds).
-    core::param(&TargetTracker::Params::sig_vz, "TRK_SIG_VZ", 0.02f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
-    core::param(&TargetTracker::Params::init_var_p, "TRK_INIT_VAR_P", 25.f, 0.01f, 1e4f, "m^2", "initial position variance"),
-    core::param(&TargetTracker::Params::init_var_v, "TRK_INIT_VAR_V", 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"),
-    core::param(&TargetTracker::Params::lost_time, "TRK_LOST_TIME", 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"),
-    core::param(&TargetTracker::Params::model, "TRK_MODEL", 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"),
-    core::param(&TargetTracker::Params::sig_w, "TRK_SIG_W", 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
-    core::param(&TargetTracker::Params::init_var_w, "TRK_INIT_VAR_W", 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"),
-    core::param(&TargetTracker::Params::cam_delay, "TRK_CAM_DELAY", 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"),
-    core::param(&TargetTracker::Params::nis_gate, "TRK_NIS_GATE", 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"),
-    core::param(&TargetTracker::Params::gate_reset, "TRK_GATE_RESET", 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"),
-    core::param(&TargetTracker::Params::man_acc, "TRK_MAN_ACC", 1.f, 0.f, 20.f, "m/s^2", "turn model: manoeuvre an unlikely detection may mean (0 off)"),
-    core::param(&TargetTracker::Params::man_nis, "TRK_MAN_NIS", 11.3f, 1.f, 1000.f, "", "turn model: NIS above which a manoeuvre is asked (11.3: 99 %)"),
+    core::param(&TrackingModule::Params::sig_vz, "TRK_SIG_VZ", 0.02f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
+    core::param(&TrackingModule::Params::init_var_p, "TRK_INIT_VAR_P", 25.f, 0.01f, 1e4f, "m^2", "initial position variance"),
+    core::param(&TrackingModule::Params::init_var_v, "TRK_INIT_VAR_V", 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"),
+    core::param(&TrackingModule::Params::lost_time, "TRK_LOST_TIME", 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"),
+    core::param(&TrackingModule::Params::model, "TRK_MODEL", 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"),
+    core::param(&TrackingModule::Params::sig_w, "TRK_SIG_W", 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
+    core::param(&TrackingModule::Params::init_var_w, "TRK_INIT_VAR_W", 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"),
+    core::param(&TrackingModule::Params::cam_delay, "TRK_CAM_DELAY", 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"),
+    core::param(&TrackingModule::Params::nis_gate, "TRK_NIS_GATE", 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"),
+    core::param(&TrackingModule::Params::gate_reset, "TRK_GATE_RESET", 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"),
+    core::param(&TrackingModule::Params::man_acc, "TRK_MAN_ACC", 1.f, 0.f, 20.f, "m/s^2", "turn model: manoeuvre an unlikely detection may mean (0 off)"),
+    core::param(&TrackingModule::Params::man_nis, "TRK_MAN_NIS", 11.3f, 1.f, 1000.f, "", "turn model: NIS above which a manoeuvre is asked (11.3: 99 %)"),
 };
 
 uint64_t seconds_to_us(float s) { return static_cast<uint64_t>(std::lround(std::fmax(0.f, s) * 1e6f)); }
 float us_to_seconds(int64_t us) { return static_cast<float>(us) * 1e-6f; }
 }  // namespace
 
-TargetTracker::TargetTracker(const modules::ModuleContext& c)
+TrackingModule::TrackingModule(const modules::ModuleContext& c)
     : detections_(c.topics.target_position_ned), estimate_(c.topics.target_position_ned_filtered),
       registry_(c.params), clock_(c.clock) {}
 
-bool TargetTracker::init() {
+bool TrackingModule::init() {
     if (!params_.add(registry_, kParams, p_)) return false;
     ct_.set_measurement_model(Eigen::Matrix<float, 3, kTurnStates>::Identity());
     refresh_params();
     return true;
 }
 
-void TargetTracker::refresh_params() {
+void TrackingModule::refresh_params() {
     if (!params_.changed()) return;
     TargetFilter::StateVector w;
     w << params_.get(p_.sig_px), params_.get(p_.sig_py), params_.get(p_.sig_pz), params_.get(p_.sig_vx),
@@ -73,16 +73,16 @@ void TargetTracker::refresh_params() {
     }
 }
 
-uint64_t TargetTracker::latency_us() const {
+uint64_t TrackingModule::latency_us() const {
     return seconds_to_us(params_.get(p_.cam_delay) + kDetectorLatencyS);
 }
 
-bool TargetTracker::fresh(uint64_t now_us) const {
+bool TrackingModule::fresh(uint64_t now_us) const {
     if (last_correction_us_ == 0 || now_us < last_correction_us_) return last_correction_us_ != 0;
     return us_to_seconds(static_cast<int64_t>(now_us - last_correction_us_)) <= params_.get(p_.lost_time);
 }
 
-void TargetTracker::start_track(const PendingDetection& d) {
+void TrackingModule::start_track(const PendingDetection& d) {
     const float var_p = params_.get(p_.init_var_p);
     const float var_v = params_.get(p_.init_var_v);
     if (model_ == Model::ConstantVelocity) {
@@ -108,7 +108,7 @@ void TargetTracker::start_track(const PendingDetection& d) {
     ++corrections_;
 }
 
-void TargetTracker::advance_to(uint64_t horizon_us) {
+void TrackingModule::advance_to(uint64_t horizon_us) {
     if (horizon_us <= filter_time_us_) return;
     if (model_ == Model::ConstantVelocity) {
         cv_.predict();  // the Van Loan step of one task period, which is how far the horizon moves
@@ -120,7 +120,7 @@ void TargetTracker::advance_to(uint64_t horizon_us) {
     filter_time_us_ = horizon_us;
 }
 
-void TargetTracker::fuse(const PendingDetection& d) {
+void TrackingModule::fuse(const PendingDetection& d) {
     // The horizon moves in task periods, so it is up to one past the exposure: the measurement is
     // carried that far along the track's velocity, its covariance grown by the velocity's
     // uncertainty over the gap. A detection later than the horizon (a full queue) is carried the
@@ -181,7 +181,7 @@ void TargetTracker::fuse(const PendingDetection& d) {
     ++corrections_;
 }
 
-void TargetTracker::horizon_state(TurnVector& x, TurnMatrix& p) const {
+void TrackingModule::horizon_state(TurnVector& x, TurnMatrix& p) const {
     if (model_ == Model::ConstantTurn) {
         x = ct_.state();
         p = ct_.covariance();
@@ -193,7 +193,7 @@ void TargetTracker::horizon_state(TurnVector& x, TurnMatrix& p) const {
     p.topLeftCorner<6, 6>() = cv_.covariance();
 }
 
-void TargetTracker::update() {
+void TrackingModule::update() {
     refresh_params();
     const uint64_t now = clock_.now_us();
 
@@ -223,7 +223,7 @@ void TargetTracker::update() {
     publish(now);
 }
 
-void TargetTracker::publish(uint64_t now_us) {
+void TrackingModule::publish(uint64_t now_us) {
     msg::TargetPositionNedFiltered out;
     out.timestamp_us = now_us;
     out.model = static_cast<uint8_t>(model_);

@@ -25,7 +25,7 @@ namespace detection {
 // (BedPlane), the ray is intersected with the bed's plane and combined with the distance by
 // their variances (intersect_with_plane). Implausible detections (non-finite, non-positive
 // distance) and detections with no pose for their exposure are counted and dropped.
-class TargetDetector {
+class DetectionModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
@@ -40,7 +40,7 @@ public:
 
     static constexpr uint16_t kRateHz = 20;
 
-    explicit TargetDetector(const modules::ModuleContext& context);
+    explicit DetectionModule(const modules::ModuleContext& context);
 
     bool init();
     void update();

@@ -1,13 +1,13 @@
 #include <gtest/gtest.h>
 
-#include "firmware/modules/detection/target_detector.hpp"
+#include "firmware/modules/detection/detection_module.hpp"
 #include "module_fixture.hpp"
 
-using detection::TargetDetector;
+using detection::DetectionModule;
 
 namespace {
 struct DetectorTest : ::testing::Test, test_support::ModuleFixture {
-    TargetDetector detector{context()};
+    DetectionModule detector{context()};
     void SetUp() override { ASSERT_TRUE(detector.init()); }
 };
 }  // namespace

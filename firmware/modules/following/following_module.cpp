@@ -1,4 +1,4 @@
-#include "firmware/modules/following/target_follower.hpp"
+#include "firmware/modules/following/following_module.hpp"
 
 #include <cmath>
 
@@ -7,45 +7,45 @@
 namespace following {
 
 namespace {
-constexpr core::ParamField<TargetFollower::Params> kParams[] = {
-    core::param(&TargetFollower::Params::search_h, "FOL_SEARCH_H", 12.f, 2.f, 100.f, "m", "search height above the take-off level"),
-    core::param(&TargetFollower::Params::height, "FOL_HEIGHT", 6.f, 1.f, 50.f, "m", "follow height above the target"),
-    core::param(&TargetFollower::Params::land_h, "FOL_LAND_H", 3.0f, 0.3f, 4.f, "m", "height above the target where the sonar takes over"),
-    core::param(&TargetFollower::Params::desc_speed, "FOL_DESC_SPEED", 0.6f, 0.05f, 3.f, "m/s", "descent speed over the target"),
-    core::param(&TargetFollower::Params::var_gate, "FOL_VAR_GATE", 10.f, 0.01f, 100.f, "m^2", "largest horizontal position variance followed"),
-    core::param(&TargetFollower::Params::stale_time, "FOL_STALE_TIME", 2.5f, 0.2f, 30.f, "s", "track older than this is lost"),
-    core::param(&TargetFollower::Params::sonar_step, "FOL_SONAR_STEP", 0.5f, 0.05f, 3.f, "m", "sonar step that means truck below"),
-    core::param(&TargetFollower::Params::follow_time, "FOL_FOLLOW_TIME", 0.5f, 0.f, 60.f, "s", "inside the descent gate this long before descending"),
-    core::param(&TargetFollower::Params::max_speed, "FOL_MAX_SPEED", 12.f, 0.5f, 20.f, "m/s", "the vehicle's speed limit while following"),
-    core::param(&TargetFollower::Params::max_accel, "FOL_MAX_ACCEL", 3.f, 0.2f, 10.f, "m/s^2", "acceleration spent closing on the target"),
-    core::param(&TargetFollower::Params::lead_time, "FOL_LEAD_TIME", 0.f, 0.f, 2.f, "s", "track predicted this far past now"),
-    core::param(&TargetFollower::Params::gate_r_hi, "FOL_GATE_R_HI", 1.0f, 0.05f, 10.f, "m", "descent gate offset at the follow height"),
-    core::param(&TargetFollower::Params::gate_r_lo, "FOL_GATE_R_LO", 0.35f, 0.05f, 2.f, "m", "descent gate offset in the final metre"),
-    core::param(&TargetFollower::Params::gate_v_hi, "FOL_GATE_V_HI", 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"),
-    core::param(&TargetFollower::Params::gate_v_lo, "FOL_GATE_V_LO", 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"),
-    core::param(&TargetFollower::Params::int_gain, "FOL_INT_GAIN", 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"),
-    core::param(&TargetFollower::Params::var_v_gate, "FOL_VAR_V_GATE", 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"),
-    core::param(&TargetFollower::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
-    core::param(&TargetFollower::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
+constexpr core::ParamField<FollowingModule::Params> kParams[] = {
+    core::param(&FollowingModule::Params::search_h, "FOL_SEARCH_H", 12.f, 2.f, 100.f, "m", "search height above the take-off level"),
+    core::param(&FollowingModule::Params::height, "FOL_HEIGHT", 6.f, 1.f, 50.f, "m", "follow height above the target"),
+    core::param(&FollowingModule::Params::land_h, "FOL_LAND_H", 3.0f, 0.3f, 4.f, "m", "height above the target where the sonar takes over"),
+    core::param(&FollowingModule::Params::desc_speed, "FOL_DESC_SPEED", 0.6f, 0.05f, 3.f, "m/s", "descent speed over the target"),
+    core::param(&FollowingModule::Params::var_gate, "FOL_VAR_GATE", 10.f, 0.01f, 100.f, "m^2", "largest horizontal position variance followed"),
+    core::param(&FollowingModule::Params::stale_time, "FOL_STALE_TIME", 2.5f, 0.2f, 30.f, "s", "track older than this is lost"),
+    core::param(&FollowingModule::Params::sonar_step, "FOL_SONAR_STEP", 0.5f, 0.05f, 3.f, "m", "sonar step that means truck below"),
+    core::param(&FollowingModule::Params::follow_time, "FOL_FOLLOW_TIME", 0.5f, 0.f, 60.f, "s", "inside the descent gate this long before descending"),
+    core::param(&FollowingModule::Params::max_speed, "FOL_MAX_SPEED", 12.f, 0.5f, 20.f, "m/s", "the vehicle's speed limit while following"),
+    core::param(&FollowingModule::Params::max_accel, "FOL_MAX_ACCEL", 3.f, 0.2f, 10.f, "m/s^2", "acceleration spent closing on the target"),
+    core::param(&FollowingModule::Params::lead_time, "FOL_LEAD_TIME", 0.f, 0.f, 2.f, "s", "track predicted this far past now"),
+    core::param(&FollowingModule::Params::gate_r_hi, "FOL_GATE_R_HI", 1.0f, 0.05f, 10.f, "m", "descent gate offset at the follow height"),
+    core::param(&FollowingModule::Params::gate_r_lo, "FOL_GATE_R_LO", 0.35f, 0.05f, 2.f, "m", "descent gate offset in the final metre"),
+    core::param(&FollowingModule::Params::gate_v_hi, "FOL_GATE_V_HI", 0.8f, 0.05f, 10.f, "m/s", "descent gate relative speed, follow height"),
+    core::param(&FollowingModule::Params::gate_v_lo, "FOL_GATE_V_LO", 0.5f, 0.05f, 5.f, "m/s", "descent gate relative speed, final metre"),
+    core::param(&FollowingModule::Params::int_gain, "FOL_INT_GAIN", 0.4f, 0.f, 5.f, "1/s^2", "integral gain on the offset from the target"),
+    core::param(&FollowingModule::Params::var_v_gate, "FOL_VAR_V_GATE", 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"),
+    core::param(&FollowingModule::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
+    core::param(&FollowingModule::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
 };
 // Used from other tables (the position controller's gain: the intercept closes at its rate).
-constexpr core::ParamUse<TargetFollower::Params> kUses[] = {core::uses(&TargetFollower::Params::pos_gain, "POS_GAIN")};
+constexpr core::ParamUse<FollowingModule::Params> kUses[] = {core::uses(&FollowingModule::Params::pos_gain, "POS_GAIN")};
 }  // namespace
 
-TargetFollower::TargetFollower(const modules::ModuleContext& c)
+FollowingModule::FollowingModule(const modules::ModuleContext& c)
     : mission_(c.topics.mission_status), target_(c.topics.target_position_ned_filtered),
       position_(c.topics.vehicle_local_position), sonar_(c.topics.distance_sensor),
       land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), setpoint_(c.topics.position_setpoint),
       gimbal_(c.topics.gimbal_request), command_(c.topics.vehicle_command), report_(c.topics.follower_status),
       registry_(c.params), clock_(c.clock) {}
 
-bool TargetFollower::init() {
+bool FollowingModule::init() {
     if (!params_.add(registry_, kParams, p_) || !params_.use(registry_, kUses, p_)) return false;
     // The guidance turns its correction into a setpoint through the position controller's gain.
     return true;
 }
 
-void TargetFollower::update() {
+void FollowingModule::update() {
     const msg::MissionStatus& ms = mission_.peek();
     const bool mine = mission_.published() && ms.phase == msg::MissionPhase::TargetFollowing;
     if (!mine) {
