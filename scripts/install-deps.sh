@@ -6,12 +6,12 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libode-dev libgtest-dev libgmock-dev libbenchmark-dev
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format-14 clang-tidy-14
   gcc-arm-none-eabi binutils-arm-none-eabi libstdc++-arm-none-eabi-newlib libnewlib-arm-none-eabi
   qemu-system-arm
   can-utils tshark iproute2 kmod
   python3 python3-can python3-serial python3-matplotlib
-  valgrind
+  valgrind gcovr
 )
 
 missing=()
