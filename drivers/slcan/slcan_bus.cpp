@@ -36,7 +36,8 @@ bool SlcanBus::send_command(const char* command) {
     if (n + 1 > sizeof line) {
         return false;
     }
-    std::memcpy(line, command, n);
+    // A line for the wire, ended by CR: not a C string, so no terminating NUL.
+    std::memcpy(line, command, n);  // NOLINT(bugprone-not-null-terminated-result)
     line[n] = '\r';
     return queue(line, n + 1);
 }

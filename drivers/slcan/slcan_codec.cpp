@@ -94,7 +94,7 @@ DecodeResult decode_frame(const char* line, size_t length, hal::CanFrame& out) {
     f.flags = (ext ? hal::CanFrame::kExtendedFlag : 0u) | (remote ? hal::CanFrame::kRemoteFlag : 0u);
     f.len = len;
     if (!remote) {
-        if (length - pos < 2u * len) {
+        if (length - pos < size_t{2} * len) {
             return DecodeResult::BadData;
         }
         for (uint8_t i = 0; i < len; ++i) {

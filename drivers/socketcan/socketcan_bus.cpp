@@ -24,36 +24,37 @@ void SocketCanBus::close() {
     }
 }
 
-bool SocketCanBus::open(const char* name, char* error, size_t cap, const hal::Clock* clock) {
+bool SocketCanBus::open(const char* interface_name, char* error, size_t error_capacity, const hal::Clock* clock) {
     close();
     clock_ = clock;
     const int fd = ::socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (fd < 0) {
         const int e = errno;
         if (e == EAFNOSUPPORT || e == EPROTONOSUPPORT) {
-            snprintf(error, cap,
+            snprintf(error, error_capacity,
                      "socketcan: this kernel has no CAN support (socket(PF_CAN): %s); load it with "
                      "'modprobe can_raw vcan' or use the virtual bus (--can virtual)",
                      strerror(e));
         } else {
-            snprintf(error, cap, "socketcan: cannot create a CAN socket: %s", strerror(e));
+            snprintf(error, error_capacity, "socketcan: cannot create a CAN socket: %s", strerror(e));
         }
         return false;
     }
-    const unsigned index = if_nametoindex(name);
+    const unsigned index = if_nametoindex(interface_name);
     if (index == 0) {
-        snprintf(error, cap,
+        snprintf(error, error_capacity,
                  "socketcan: no CAN interface '%s'; create a virtual one with 'modprobe vcan; ip link add dev %s "
                  "type vcan; ip link set up %s'",
-                 name, name, name);
+                 interface_name, interface_name, interface_name);
         ::close(fd);
         return false;
     }
     struct ifreq ifr;
     memset(&ifr, 0, sizeof ifr);
-    strncpy(ifr.ifr_name, name, IFNAMSIZ - 1);
+    strncpy(ifr.ifr_name, interface_name, IFNAMSIZ - 1);
     if (ioctl(fd, SIOCGIFFLAGS, &ifr) == 0 && (ifr.ifr_flags & IFF_UP) == 0) {
-        snprintf(error, cap, "socketcan: interface '%s' is down; bring it up with 'ip link set up %s'", name, name);
+        snprintf(error, error_capacity, "socketcan: interface '%s' is down; bring it up with 'ip link set up %s'",
+                 interface_name, interface_name);
         ::close(fd);
         return false;
     }
@@ -66,7 +67,7 @@ bool SocketCanBus::open(const char* name, char* error, size_t cap, const hal::Cl
     addr.can_family = AF_CAN;
     addr.can_ifindex = static_cast<int>(index);
     if (bind(fd, reinterpret_cast<struct sockaddr*>(&addr), sizeof addr) != 0) {
-        snprintf(error, cap, "socketcan: cannot bind to '%s': %s", name, strerror(errno));
+        snprintf(error, error_capacity, "socketcan: cannot bind to '%s': %s", interface_name, strerror(errno));
         ::close(fd);
         return false;
     }
