@@ -47,6 +47,7 @@ fi
 summary="$dir/coverage-summary.json"
 gcovr_args=(--root "$root" --object-directory "$dir" --gcov-executable gcov
             --filter '(firmware|drivers|hal|boards|sim_host)/'
+            --exclude-directories '.*/CMakeFiles/[0-9][^/]*'
             --exclude-unreachable-branches -j "$jobs")
 gcovr "${gcovr_args[@]}" --json-summary "$summary" > /dev/null
 if [[ -n "$html" ]]; then
