@@ -98,13 +98,15 @@ ParamSetResult ParamRegistry::set_from_text(const char* name, const char* text) 
     float value = 0.f;
     if (defs_[h.index]->type == ParamType::Int32) {
         int32_t i = 0;
-        if (!parse_int(text, i)) {
+        if (parse_int(text, i)) {
+            // Integers beyond float's exact range never pass the range check anyway.
+            value = static_cast<float>(i);
+        } else {
             if (!parse_float(text, value)) return ParamSetResult::NotANumber;
-            // A whole number too large for int32 is simply out of range.
-            return is_integral(value) ? ParamSetResult::OutOfRange : ParamSetResult::NotAnInteger;
+            // A whole number written as a float (1e1) is that number, and its range decides (one
+            // too large for int32 is simply out of range).
+            if (!is_integral(value)) return ParamSetResult::NotAnInteger;
         }
-        // Integers beyond float's exact range never pass the range check anyway.
-        value = static_cast<float>(i);
     } else if (!parse_float(text, value)) {
         return ParamSetResult::NotANumber;
     }

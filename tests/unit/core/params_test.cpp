@@ -78,6 +78,15 @@ TEST_F(Params, ResetRestoresDefaults) {
     EXPECT_TRUE(reg.is_default(reg.find("POS_GAIN")));
 }
 
+// A whole number in float notation is that number for an integer parameter: its range decides.
+TEST_F(Params, AnIntegerWrittenAsAFloatIsJudgedByItsRange) {
+    EXPECT_EQ(reg.set_from_text("CAN_NODE_ID", "1e1"), core::ParamSetResult::Ok);
+    EXPECT_EQ(reg.get_int(reg.find("CAN_NODE_ID")), 10);
+    EXPECT_EQ(reg.set_from_text("CAN_NODE_ID", "2e2"), core::ParamSetResult::OutOfRange);  // 200 > 127
+    EXPECT_EQ(reg.set_from_text("CAN_NODE_ID", "1.5e0"), core::ParamSetResult::NotAnInteger);
+    EXPECT_EQ(reg.get_int(reg.find("CAN_NODE_ID")), 10);
+}
+
 TEST(ParamPattern, Globbing) {
     EXPECT_TRUE(core::param_name_matches("*", "POS_GAIN"));
     EXPECT_TRUE(core::param_name_matches("POS_*", "POS_GAIN"));

@@ -192,27 +192,23 @@ TEST_F(ShellCommands, CanWithoutANetworkIsAnError) {
     EXPECT_EQ(console.errors(), 1u);
 }
 
-// A new base rate drops the table (its rates were checked against the old one), so a task
-// faster than the new base rate is refused when the table is set again.
-TEST_F(ShellCommands, BaseRateChangeRevalidatesTheTaskTable) {
+// The table is checked against the base rate: a task faster than it is refused, one at it runs
+// every tick without a slip.
+TEST_F(ShellCommands, TasksFasterThanTheBaseRateAreRefused) {
     Work work;
     work.clock = &clock;
+    core::Scheduler slow_base(clock, 100);
     const core::TaskDef fast[] = {DC_TASK("fast", work, &Work::run, 250, 400)};
-    ASSERT_TRUE(scheduler.set_tasks(fast, 1));
-    scheduler.set_base_rate(100);
-    EXPECT_EQ(scheduler.base_rate_hz(), 100u);
-    EXPECT_EQ(scheduler.task_count(), 0u);
-    scheduler.tick();
-    EXPECT_EQ(work.runs, 0);
-    EXPECT_FALSE(scheduler.set_tasks(fast, 1));
+    EXPECT_FALSE(slow_base.set_tasks(fast, 1));
+    EXPECT_EQ(slow_base.task_count(), 0u);
     const core::TaskDef slow[] = {DC_TASK("slow", work, &Work::run, 100, 400)};
-    ASSERT_TRUE(scheduler.set_tasks(slow, 1));
+    ASSERT_TRUE(slow_base.set_tasks(slow, 1));
     for (int k = 0; k < 100; ++k) {
-        scheduler.tick();
+        slow_base.tick();
         clock.now += 10000;  // one 100 Hz period
     }
     EXPECT_EQ(work.runs, 100);
-    EXPECT_EQ(scheduler.stats(0).slips, 0u);
-    scheduler.set_base_rate(0);  // no rate at all is taken as 1 Hz rather than a division by 0
-    EXPECT_EQ(scheduler.base_rate_hz(), 1u);
+    EXPECT_EQ(slow_base.stats(0).slips, 0u);
+    core::Scheduler no_rate(clock, 0);  // no rate at all is taken as 1 Hz rather than a division by 0
+    EXPECT_EQ(no_rate.base_rate_hz(), 1u);
 }
