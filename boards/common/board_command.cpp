@@ -11,7 +11,7 @@ bool run_board(void* context, const core::Args&, core::Printer& out) {
     out.printf("board %s: core clock %lu Hz, SysTick %lu Hz\n", s.name, static_cast<unsigned long>(s.core_hz),
                static_cast<unsigned long>(s.clock.tick_hz()));
     out.printf("profile clock: %s\n", s.clock.uses_cycle_counter() ? "DWT cycle counter"
-                                                                    : "SysTick count (no running DWT cycle counter)");
+                                                                   : "SysTick count (no running DWT cycle counter)");
     out.printf("main stack: high water %u of %u bytes\n", static_cast<unsigned>(stack_high_water_bytes()),
                static_cast<unsigned>(stack_size_bytes()));
     out.printf("console: %s, %lu receive bytes lost\n", s.console_port,

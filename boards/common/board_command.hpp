@@ -12,8 +12,8 @@ struct BoardStatus {
     const char* name;
     uint32_t core_hz;
     const SysTickClock& clock;
-    const char* console_port;         // e.g. "UART0 115200 8N1"
-    uint32_t (*console_rx_overruns)();  // bytes lost on console receive
+    const char* console_port;                          // e.g. "UART0 115200 8N1"
+    uint32_t (*console_rx_overruns)();                 // bytes lost on console receive
     void (*print_more)(core::Printer& out) = nullptr;  // board-specific lines, may be null
 };
 

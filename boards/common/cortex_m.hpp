@@ -11,9 +11,9 @@ inline volatile uint32_t& reg(uint32_t address) { return *reinterpret_cast<volat
 constexpr uint32_t kScbIcsr = 0xE000ED04;
 constexpr uint32_t kScbIcsrPendstset = 1u << 26;  // SysTick exception pending
 constexpr uint32_t kScbVtor = 0xE000ED08;
-constexpr uint32_t kScbCpacr = 0xE000ED88;   // coprocessor access: CP10/CP11 = the FPU
-constexpr uint32_t kScbShpr3 = 0xE000ED20;   // priorities of PendSV (bits 16-23) and SysTick (24-31)
-constexpr uint32_t kScbCfsr = 0xE000ED28;    // configurable fault status
+constexpr uint32_t kScbCpacr = 0xE000ED88;  // coprocessor access: CP10/CP11 = the FPU
+constexpr uint32_t kScbShpr3 = 0xE000ED20;  // priorities of PendSV (bits 16-23) and SysTick (24-31)
+constexpr uint32_t kScbCfsr = 0xE000ED28;   // configurable fault status
 constexpr uint32_t kScbHfsr = 0xE000ED2C;
 constexpr uint32_t kScbMmfar = 0xE000ED34;
 constexpr uint32_t kScbBfar = 0xE000ED38;
@@ -49,20 +49,27 @@ inline void nvic_set_priority(uint32_t irq, uint8_t priority) {
     *reinterpret_cast<volatile uint8_t*>(kNvicIpr + irq) = static_cast<uint8_t>(priority << 4);
 }
 
-inline void enable_interrupts() { __asm volatile("cpsie i" ::: "memory"); }
-inline void wait_for_interrupt() { __asm volatile("wfi" ::: "memory"); }
-inline void data_sync_barrier() { __asm volatile("dsb 0xF" ::: "memory"); }
-inline void instruction_sync_barrier() { __asm volatile("isb 0xF" ::: "memory"); }
+inline void enable_interrupts() { __asm volatile("cpsie i" ::
+                                                     : "memory"); }
+inline void wait_for_interrupt() { __asm volatile("wfi" ::
+                                                      : "memory"); }
+inline void data_sync_barrier() { __asm volatile("dsb 0xF" ::
+                                                     : "memory"); }
+inline void instruction_sync_barrier() { __asm volatile("isb 0xF" ::
+                                                            : "memory"); }
 
 // Disables interrupts for the lifetime of the object and restores the previous PRIMASK, so it
 // nests and is safe inside handlers.
 class InterruptLock {
 public:
     InterruptLock() {
-        __asm volatile("mrs %0, primask" : "=r"(saved_));
-        __asm volatile("cpsid i" ::: "memory");
+        __asm volatile("mrs %0, primask"
+                       : "=r"(saved_));
+        __asm volatile("cpsid i" ::
+                           : "memory");
     }
-    ~InterruptLock() { __asm volatile("msr primask, %0" ::"r"(saved_) : "memory"); }
+    ~InterruptLock() { __asm volatile("msr primask, %0" ::"r"(saved_)
+                                      : "memory"); }
     InterruptLock(const InterruptLock&) = delete;
     InterruptLock& operator=(const InterruptLock&) = delete;
 

@@ -22,14 +22,16 @@ void dc_main_returned(void) __attribute__((noreturn));
 void dc_reset_handler(void) {
     /* FPU first: full access to CP10 and CP11, before any code that might use an FP register. */
     SCB_CPACR |= (0xFu << 20);
-    __asm volatile("dsb 0xF\n isb 0xF" ::: "memory");
+    __asm volatile("dsb 0xF\n isb 0xF" ::
+                       : "memory");
 
     for (uint32_t *src = &_sidata, *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
     for (uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
 
     /* Paint the unused stack below the current frame. */
     uint32_t* sp;
-    __asm volatile("mov %0, sp" : "=r"(sp));
+    __asm volatile("mov %0, sp"
+                   : "=r"(sp));
     for (volatile uint32_t* p = &_sstack; p < sp - 16;) *p++ = STACK_PAINT;
 
     for (void (**f)(void) = __preinit_array_start; f < __preinit_array_end; ++f) (*f)();

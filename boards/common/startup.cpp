@@ -28,7 +28,8 @@ void write_hex(const char* label, uint32_t value) {
 }  // namespace
 
 [[noreturn]] void panic(const char* reason) {
-    __asm volatile("cpsid i" ::: "memory");
+    __asm volatile("cpsid i" ::
+                       : "memory");
     panic_write("\r\n*** PANIC: ");
     panic_write(reason);
     panic_write("\r\n");
@@ -52,7 +53,8 @@ size_t stack_high_water_bytes() {
 
 extern "C" [[noreturn]] void dc_fault_handler() {
     uint32_t ipsr;
-    __asm volatile("mrs %0, ipsr" : "=r"(ipsr));
+    __asm volatile("mrs %0, ipsr"
+                   : "=r"(ipsr));
     const char* what = "unexpected interrupt";
     switch (ipsr & 0x1FF) {
         case 2: what = "NMI"; break;

@@ -172,7 +172,7 @@ void Bxcan::on_rx0_interrupt() {
     was_bus_off_ = false;  // receiving again: any bus-off is over
     while (reg(kRf0r) & kRf0rFmp0Mask) {
         const bxcan::MailboxImage m{reg(kRxFifo0), reg(kRxFifo0 + 4), reg(kRxFifo0 + 8), reg(kRxFifo0 + 12)};
-        reg(kRf0r) = kRf0rRfom0;  // release the FIFO slot
+        reg(kRf0r) = kRf0rRfom0;                                                // release the FIFO slot
         if (rx_ring_.push(bxcan::decode(m, now))) rx_frames_ = rx_frames_ + 1;  // a full ring counts itself
     }
 }

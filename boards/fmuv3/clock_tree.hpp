@@ -33,7 +33,7 @@ static_assert(kPllFromHse.usb_hz() == 48000000 && kPllFromHsi.usb_hz() == 480000
 static_assert(kApb1Hz <= 45000000 && kApb2Hz <= 90000000, "APB limits");
 
 struct ClockTreeStatus {
-    bool crystal = false;     // false: the PLL runs from HSI
+    bool crystal = false;      // false: the PLL runs from HSI
     bool pll_running = false;  // false: the core stayed on HSI at 16 MHz and every rate is wrong
 };
 

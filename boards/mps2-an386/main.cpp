@@ -48,7 +48,7 @@ void print_can_link(core::Printer& out) {
                    static_cast<unsigned long>(lockstep_clock.overruns()));
     }
 }
-boards::BoardStatus board_status{"mps2-an386", kSysclkHz,          systick_clock,
+boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
                                  "UART0 115200 8N1", &console_rx_overruns, &print_can_link};
 
 // Free-running: one scheduler tick per SysTick, sleeping in between.

@@ -36,12 +36,12 @@ extern "C" __attribute__((section(".isr_vector"), used)) const Handler dc_vector
     FAULT,  // PendSV (unused)
     &board_systick_handler,
     // External interrupts.
-    &board_uart0_rx_handler,  // 0  UART0 RX
-    &board_uart0_tx_handler,  // 1  UART0 TX
-    &board_uart1_rx_handler,  // 2  UART1 RX
-    &board_uart1_tx_handler,  // 3  UART1 TX
-    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 4..9
+    &board_uart0_rx_handler,                                               // 0  UART0 RX
+    &board_uart0_tx_handler,                                               // 1  UART0 TX
+    &board_uart1_rx_handler,                                               // 2  UART1 RX
+    &board_uart1_tx_handler,                                               // 3  UART1 TX
+    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,                              // 4..9
     FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 10..19
     FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 20..29
-    FAULT, FAULT,  // 30..31
+    FAULT, FAULT,                                                          // 30..31
 };

@@ -18,10 +18,10 @@ struct CanNetworkConfig {
     cyphal::NodeConfig node;
     sonar::CyphalSonarConfig sonar;
     gimbal::CyphalGimbalConfig gimbal;
-    nav::CyphalNavConfig nav;    // IMU and position fix, when they sit on the bus (HIL)
-    mag::CyphalMagConfig mag;    // the magnetometer, on the navigation node
+    nav::CyphalNavConfig nav;  // IMU and position fix, when they sit on the bus (HIL)
+    mag::CyphalMagConfig mag;  // the magnetometer, on the navigation node
     esc::CyphalMotorsConfig esc;
-    camera::CyphalCameraConfig camera;  // target detections from a camera node (HIL)
+    camera::CyphalCameraConfig camera;           // target detections from a camera node (HIL)
     telemetry::CyphalTelemetryConfig telemetry;  // what the flight controller reports
 };
 

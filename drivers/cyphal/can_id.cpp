@@ -3,11 +3,11 @@
 namespace cyphal {
 namespace {
 constexpr uint32_t kServiceBit = 1u << 25;
-constexpr uint32_t kAnonymousBit = 1u << 24;      // messages
-constexpr uint32_t kRequestBit = 1u << 24;        // services
+constexpr uint32_t kAnonymousBit = 1u << 24;  // messages
+constexpr uint32_t kRequestBit = 1u << 24;    // services
 constexpr uint32_t kReserved23 = 1u << 23;
 constexpr uint32_t kReserved22and21 = 3u << 21;  // messages: transmitted as 1 (UAVCAN v0 compatibility)
-constexpr uint32_t kReserved7 = 1u << 7;          // messages
+constexpr uint32_t kReserved7 = 1u << 7;         // messages
 
 uint32_t priority_bits(Priority p) { return (static_cast<uint32_t>(p) & 7u) << 26; }
 }  // namespace

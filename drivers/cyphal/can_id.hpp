@@ -21,7 +21,9 @@ constexpr uint16_t kMaxServiceId = 511;
 constexpr uint8_t kMaxNodeId = 127;
 constexpr uint8_t kTransferIdModulo = 32;
 
-enum class FrameKind : uint8_t { Message, Request, Response };
+enum class FrameKind : uint8_t { Message,
+                                 Request,
+                                 Response };
 
 // Everything the identifier carries. For messages destination is unused; anonymous messages
 // carry a pseudo source-ID that means nothing to the receiver.
@@ -38,7 +40,8 @@ uint32_t encode_message_id(Priority priority, uint16_t subject_id, uint8_t sourc
 uint32_t encode_service_id(Priority priority, bool request, uint16_t service_id, uint8_t destination_node_id,
                            uint8_t source_node_id);
 
-enum class IdDecodeResult : uint8_t { Ok, ReservedBitSet };
+enum class IdDecodeResult : uint8_t { Ok,
+                                      ReservedBitSet };
 
 // Decodes a 29-bit identifier. Frames whose reserved bit 23 (or, for messages, bit 7) is set
 // belong to a future protocol version and are refused, as the specification asks.

@@ -34,7 +34,7 @@ const char* error_name(Error error) {
 }
 
 uint32_t ErrorCounters::abandoned_transfers() const {
-    const Error transfer_level[] = {Error::BadToggle,     Error::ShortFrame,  Error::Oversize, Error::BadCrc,
+    const Error transfer_level[] = {Error::BadToggle, Error::ShortFrame, Error::Oversize, Error::BadCrc,
                                     Error::ShortTransfer, Error::Interrupted, Error::Timeout};
     uint32_t sum = 0;
     for (Error e : transfer_level) {

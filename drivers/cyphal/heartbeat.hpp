@@ -5,8 +5,14 @@
 namespace cyphal {
 
 // uavcan.node.Heartbeat.1.0 (definition in dsdl/uavcan/node/7509.Heartbeat.1.0.dsdl).
-enum class Health : uint8_t { Nominal = 0, Advisory = 1, Caution = 2, Warning = 3 };
-enum class Mode : uint8_t { Operational = 0, Initialization = 1, Maintenance = 2, SoftwareUpdate = 3 };
+enum class Health : uint8_t { Nominal = 0,
+                              Advisory = 1,
+                              Caution = 2,
+                              Warning = 3 };
+enum class Mode : uint8_t { Operational = 0,
+                            Initialization = 1,
+                            Maintenance = 2,
+                            SoftwareUpdate = 3 };
 
 struct Heartbeat {
     static constexpr uint16_t kFixedSubjectId = 7509;

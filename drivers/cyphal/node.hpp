@@ -16,12 +16,12 @@ namespace cyphal {
 using TransferHandler = void (*)(void* context, const Transfer& transfer);
 
 struct NodeConfig {
-    uint8_t node_id = 1;                          // 0..127
-    uint64_t heartbeat_period_us = 1000000;       // Heartbeat.1.0 at 1 Hz
-    uint64_t transfer_id_timeout_us = 2000000;    // specification's default
-    uint64_t node_lost_timeout_us = 3000000;      // a node silent this long is lost
-    uint64_t tx_deadline_us = 500000;             // queued frames older than this are dropped
-    uint64_t rate_window_us = 1000000;            // per-port rate measurement window
+    uint8_t node_id = 1;                        // 0..127
+    uint64_t heartbeat_period_us = 1000000;     // Heartbeat.1.0 at 1 Hz
+    uint64_t transfer_id_timeout_us = 2000000;  // specification's default
+    uint64_t node_lost_timeout_us = 3000000;    // a node silent this long is lost
+    uint64_t tx_deadline_us = 500000;           // queued frames older than this are dropped
+    uint64_t rate_window_us = 1000000;          // per-port rate measurement window
 
     // This node-ID with every other setting at its default (simulated peripherals, tests).
     static NodeConfig with_id(uint8_t id) {

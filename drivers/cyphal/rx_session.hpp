@@ -49,7 +49,7 @@ private:
     bool busy_ = false;
     bool expected_toggle_ = true;
     uint8_t transfer_id_ = 0;
-    size_t size_ = 0;       // bytes in buffer (payload + CRC while in progress)
+    size_t size_ = 0;  // bytes in buffer (payload + CRC while in progress)
     uint16_t crc_ = 0;
     uint64_t start_us_ = 0;
     uint64_t last_activity_us_ = 0;

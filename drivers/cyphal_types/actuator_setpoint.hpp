@@ -13,7 +13,9 @@ struct ActuatorSetpoint4 {
 
 // reg.udral.service.common.Readiness.0.1: uint2 (SLEEP 0, STANDBY 2, ENGAGED 3), 1 byte. An ESC
 // spins only while ENGAGED and stops when readiness goes silent.
-enum class Readiness : uint8_t { Sleep = 0, Standby = 2, Engaged = 3 };
+enum class Readiness : uint8_t { Sleep = 0,
+                                 Standby = 2,
+                                 Engaged = 3 };
 
 size_t serialize(const ActuatorSetpoint4& msg, uint8_t* out, size_t capacity);
 ActuatorSetpoint4 deserialize_actuator_setpoint4(const uint8_t* data, size_t size);

@@ -15,7 +15,9 @@ void CyphalMotors::write(const hal::MotorCommand& command) {
     cyphal::ActuatorSetpoint4 sp;
     for (int i = 0; i < 4; ++i) {
         float v = command.armed ? command.throttle[i] : 0.f;
-        sp.value[i] = v != v ? 0.f : v < 0.f ? 0.f : v > 1.f ? 1.f : v;  // NaN and overshoot clamp to safe
+        sp.value[i] = v != v ? 0.f : v < 0.f ? 0.f
+                               : v > 1.f     ? 1.f
+                                             : v;  // NaN and overshoot clamp to safe
     }
     uint8_t buf[cyphal::ActuatorSetpoint4::kSize];
     size_t n = cyphal::serialize(sp, buf, sizeof buf);

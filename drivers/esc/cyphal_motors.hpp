@@ -9,9 +9,9 @@
 namespace esc {
 
 struct CyphalMotorsConfig {
-    uint16_t setpoint_subject_id = 1400;   // CAN_ESC_SP_SUBJ: reg.udral.service.actuator.common.sp.Vector4.0.1
-    uint16_t readiness_subject_id = 1401;  // CAN_ESC_RDY_SUBJ: reg.udral.service.common.Readiness.0.1
-    uint64_t readiness_period_us = 100000; // 10 Hz: the ESCs disengage when it stops
+    uint16_t setpoint_subject_id = 1400;    // CAN_ESC_SP_SUBJ: reg.udral.service.actuator.common.sp.Vector4.0.1
+    uint16_t readiness_subject_id = 1401;   // CAN_ESC_RDY_SUBJ: reg.udral.service.common.Readiness.0.1
+    uint64_t readiness_period_us = 100000;  // 10 Hz: the ESCs disengage when it stops
 };
 
 // hal::Motors over Cyphal the UDRAL way: every write() publishes the four setpoints at once

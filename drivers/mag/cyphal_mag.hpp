@@ -8,8 +8,8 @@
 namespace mag {
 
 struct CyphalMagConfig {
-    uint8_t source_node_id = 22;   // CAN_NAV_NODE: the magnetometer sits on the navigation node
-    uint16_t subject_id = 1303;    // CAN_MAG_SUBJ: uavcan.si.sample.magnetic_field_strength.Vector3.1.0
+    uint8_t source_node_id = 22;  // CAN_NAV_NODE: the magnetometer sits on the navigation node
+    uint16_t subject_id = 1303;   // CAN_MAG_SUBJ: uavcan.si.sample.magnetic_field_strength.Vector3.1.0
     static constexpr uint8_t kAnySource = 0xFF;
 };
 

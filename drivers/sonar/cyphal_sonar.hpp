@@ -8,11 +8,11 @@
 namespace sonar {
 
 struct CyphalSonarConfig {
-    uint16_t subject_id = 1100;        // CAN_SONAR_SUBJ
-    uint8_t source_node_id = 20;       // CAN_SONAR_NODE; kAnySource accepts every publisher
-    uint64_t timeout_us = 200000;      // CAN_SONAR_TMO_MS
-    float min_range_m = 0.02f;         // CAN_SONAR_MIN_M
-    float max_range_m = 5.0f;          // CAN_SONAR_MAX_M
+    uint16_t subject_id = 1100;    // CAN_SONAR_SUBJ
+    uint8_t source_node_id = 20;   // CAN_SONAR_NODE; kAnySource accepts every publisher
+    uint64_t timeout_us = 200000;  // CAN_SONAR_TMO_MS
+    float min_range_m = 0.02f;     // CAN_SONAR_MIN_M
+    float max_range_m = 5.0f;      // CAN_SONAR_MAX_M
     static constexpr uint8_t kAnySource = 0xFF;
 };
 

@@ -64,7 +64,9 @@ void emit_unsigned(Sink& out, const Spec& spec, uint64_t value, unsigned base, b
     char reversed[24];
     for (int k = 0; k < n; ++k) reversed[k] = digits[n - 1 - k];
     const char minus = '-', plus = '+', space = ' ';
-    const char* sign = negative ? &minus : spec.plus ? &plus : spec.space ? &space : nullptr;
+    const char* sign = negative ? &minus : spec.plus ? &plus
+                                     : spec.space    ? &space
+                                                     : nullptr;
     int zeros = spec.precision > n ? spec.precision - n : 0;
     Spec s = spec;
     if (spec.precision >= 0) s.zero = false;
@@ -77,7 +79,9 @@ void emit_fixed(Sink& out, const Spec& spec, double value, int precision) {
     const char minus = '-', plus = '+', space = ' ';
     bool negative = value < 0 || (value == 0 && 1.0 / value < 0);
     if (negative) value = -value;
-    const char* sign = negative ? &minus : spec.plus ? &plus : spec.space ? &space : nullptr;
+    const char* sign = negative ? &minus : spec.plus ? &plus
+                                     : spec.space    ? &space
+                                                     : nullptr;
     if (precision > 9) precision = 9;
     double scale = 1;
     for (int k = 0; k < precision; ++k) scale *= 10;
@@ -112,11 +116,20 @@ void emit_exponent(Sink& out, const Spec& spec, double value, int precision, boo
     double v = negative ? -value : value;
     int exponent = 0;
     if (v != 0) {
-        while (v >= 10) { v /= 10; ++exponent; }
-        while (v < 1) { v *= 10; --exponent; }
+        while (v >= 10) {
+            v /= 10;
+            ++exponent;
+        }
+        while (v < 1) {
+            v *= 10;
+            --exponent;
+        }
         double rounding = 0.5;
         for (int k = 0; k < precision; ++k) rounding /= 10;
-        if (v + rounding >= 10) { v /= 10; ++exponent; }
+        if (v + rounding >= 10) {
+            v /= 10;
+            ++exponent;
+        }
     }
     char text[48];
     Sink mantissa{text, sizeof(text)};
@@ -226,7 +239,10 @@ int vformat(char* buffer, size_t size, const char* fmt, va_list args) {
         }
         if (*p == '*') {
             spec.width = va_arg(args, int);
-            if (spec.width < 0) { spec.left = true; spec.width = -spec.width; }
+            if (spec.width < 0) {
+                spec.left = true;
+                spec.width = -spec.width;
+            }
             ++p;
         } else {
             while (*p >= '0' && *p <= '9') spec.width = spec.width * 10 + (*p++ - '0');
@@ -241,10 +257,19 @@ int vformat(char* buffer, size_t size, const char* fmt, va_list args) {
                 while (*p >= '0' && *p <= '9') spec.precision = spec.precision * 10 + (*p++ - '0');
             }
         }
-        int longness = 0;  // 0 int, 1 long, 2 long long, 3 size_t
+        int longness = 0;       // 0 int, 1 long, 2 long long, 3 size_t
         while (*p == 'h') ++p;  // promoted to int anyway
-        if (*p == 'l') { longness = 1; ++p; if (*p == 'l') { longness = 2; ++p; } }
-        else if (*p == 'z') { longness = 3; ++p; }
+        if (*p == 'l') {
+            longness = 1;
+            ++p;
+            if (*p == 'l') {
+                longness = 2;
+                ++p;
+            }
+        } else if (*p == 'z') {
+            longness = 3;
+            ++p;
+        }
         char c = *p;
         if (c == '\0') break;
         switch (c) {

@@ -6,7 +6,11 @@
 
 namespace core {
 
-enum class LogLevel : uint8_t { Debug = 0, Info = 1, Warn = 2, Error = 3, Off = 4 };
+enum class LogLevel : uint8_t { Debug = 0,
+                                Info = 1,
+                                Warn = 2,
+                                Error = 3,
+                                Off = 4 };
 
 // One process-wide log sink, like PX4_INFO: lines go to the console printer with the mission time
 // and level. Before attach() messages are dropped; nothing allocates.

@@ -10,7 +10,12 @@ namespace core {
 // over the entries) then one record per non-default parameter: its name and its value's bits.
 // Saving by name, not index, keeps a store valid when a firmware update adds parameters.
 struct ParamLoadReport {
-    enum class Status : uint8_t { Loaded, Empty, BadMagic, BadVersion, Truncated, BadCrc };
+    enum class Status : uint8_t { Loaded,
+                                  Empty,
+                                  BadMagic,
+                                  BadVersion,
+                                  Truncated,
+                                  BadCrc };
     Status status = Status::Empty;
     uint16_t applied = 0;
     uint16_t unknown = 0;   // names this firmware does not have: skipped

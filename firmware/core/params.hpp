@@ -6,7 +6,8 @@
 
 namespace core {
 
-enum class ParamType : uint8_t { Float, Int32 };
+enum class ParamType : uint8_t { Float,
+                                 Int32 };
 
 // One row of a module's static parameter table. Integer parameters keep their bounds in the
 // float fields too (exact up to 2^24, far beyond any node-ID or rate).
@@ -27,7 +28,11 @@ struct ParamHandle {
     bool valid() const { return index != kInvalid; }
 };
 
-enum class ParamSetResult : uint8_t { Ok, UnknownName, OutOfRange, NotANumber, NotAnInteger };
+enum class ParamSetResult : uint8_t { Ok,
+                                      UnknownName,
+                                      OutOfRange,
+                                      NotANumber,
+                                      NotAnInteger };
 
 // The parameter table of the whole vehicle. Modules add their static ParamDef arrays at init;
 // values live here. Every accepted change bumps generation(), so a module re-reads its cached

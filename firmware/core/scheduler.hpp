@@ -24,9 +24,9 @@ void call_member(void* context) {
     (static_cast<T*>(context)->*Method)();
 }
 #define DC_TASK(name, object, method, rate_hz, budget_us)                                         \
-    ::core::TaskDef {                                                                               \
+    ::core::TaskDef {                                                                             \
         name, &::core::call_member<std::remove_reference_t<decltype(object)>, method>, &(object), \
-            rate_hz, budget_us                                                                      \
+            rate_hz, budget_us                                                                    \
     }
 
 struct TaskStats {

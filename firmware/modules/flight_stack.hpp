@@ -55,7 +55,7 @@ public:
 private:
     const hal::Clock& clock_;
     const hal::Devices* devices_ = nullptr;  // before attach() no task runs
-    FlightTopics topics_;  // before the modules: they keep references to it
+    FlightTopics topics_;                    // before the modules: they keep references to it
 
 public:
     estimator::EstimatorModule estimator;

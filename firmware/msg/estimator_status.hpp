@@ -53,9 +53,9 @@ struct EstimatorStatus {
     uint32_t rejected_samples = 0;  // IMU/fix/mag samples with non-finite values or bad time steps
     bool tilt_aligned = false;
     bool yaw_aligned = false;
-    bool mag_used = false;       // heading from the magnetometer (else from the fix's velocity)
+    bool mag_used = false;           // heading from the magnetometer (else from the fix's velocity)
     bool mag_disturbed_now = false;  // the latest magnetometer sample was disturbed
-    bool healthy = false;        // aligned, and no measurement rejected for longer than its timeout
+    bool healthy = false;            // aligned, and no measurement rejected for longer than its timeout
 };
 
 inline void print_fields(const EstimatorStatus& m, core::Printer& out) {

@@ -8,7 +8,10 @@ namespace msg {
 
 // What a `dronecourse ...` console command asks of the mission module.
 struct MissionCommand {
-    enum class Request : uint8_t { None = 0, StartPhase, FullMission, Abort };
+    enum class Request : uint8_t { None = 0,
+                                   StartPhase,
+                                   FullMission,
+                                   Abort };
     uint64_t timestamp_us = 0;
     Request request = Request::None;
     MissionPhase phase = MissionPhase::Idle;

@@ -21,13 +21,13 @@ struct TargetPositionNedFiltered {
     float sigma_vel[3] = {};  // model noise, m/s/sqrt(s)
     uint64_t last_correction_us = 0;
     uint32_t corrections = 0;
-    uint32_t rejected = 0;  // detections refused (non-finite or non-positive-definite covariance)
-    uint32_t gated = 0;     // detections refused by the innovation gate (NIS above TRK_NIS_GATE)
-    float nis = 0.f;        // normalised innovation squared of the newest detection (3 dof)
-    float accel_m_s2[3] = {};       // the model's acceleration now (zero for constant velocity)
-    float turn_rate_rad_s = 0.f;    // the model's horizontal turn rate (zero for constant velocity)
-    float var_turn_rate = 0.f;      // its variance, (rad/s)^2
-    uint8_t model = 0;              // TRK_MODEL: 0 constant velocity, 1 constant turn rate
+    uint32_t rejected = 0;        // detections refused (non-finite or non-positive-definite covariance)
+    uint32_t gated = 0;           // detections refused by the innovation gate (NIS above TRK_NIS_GATE)
+    float nis = 0.f;              // normalised innovation squared of the newest detection (3 dof)
+    float accel_m_s2[3] = {};     // the model's acceleration now (zero for constant velocity)
+    float turn_rate_rad_s = 0.f;  // the model's horizontal turn rate (zero for constant velocity)
+    float var_turn_rate = 0.f;    // its variance, (rad/s)^2
+    uint8_t model = 0;            // TRK_MODEL: 0 constant velocity, 1 constant turn rate
     bool initialised = false;
     // Initialised and corrected within TRK_LOST_TIME: a track that is only being coasted for
     // longer than that is lost, and the next detection starts a new one.

@@ -7,7 +7,13 @@ namespace msg {
 
 // A request to the control module's flight-mode logic (arming, take-off, hold, land, offboard).
 struct VehicleCommand {
-    enum class Command : uint8_t { None = 0, Arm, Disarm, Takeoff, Hold, Land, Offboard };
+    enum class Command : uint8_t { None = 0,
+                                   Arm,
+                                   Disarm,
+                                   Takeoff,
+                                   Hold,
+                                   Land,
+                                   Offboard };
     uint64_t timestamp_us = 0;
     Command command = Command::None;
     float param = 0.f;  // Takeoff: height above the take-off point in metres (positive up)

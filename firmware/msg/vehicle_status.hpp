@@ -7,7 +7,12 @@ namespace msg {
 
 // Arming state and flight mode, published by the control module.
 struct VehicleStatus {
-    enum class Mode : uint8_t { Disarmed = 0, Idle, Takeoff, Hold, Offboard, Land };
+    enum class Mode : uint8_t { Disarmed = 0,
+                                Idle,
+                                Takeoff,
+                                Hold,
+                                Offboard,
+                                Land };
     uint64_t timestamp_us = 0;
     Mode mode = Mode::Disarmed;
     bool armed = false;

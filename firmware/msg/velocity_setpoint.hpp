@@ -10,7 +10,7 @@ struct VelocitySetpoint {
     uint64_t timestamp_us = 0;
     float velocity_m_s[3] = {};
     float accel_ff_m_s2[3] = {};  // fed forward past the velocity loop's PID (a turning target's)
-    float yaw_rad = 0.f;  // NaN: yaw left free
+    float yaw_rad = 0.f;          // NaN: yaw left free
 };
 
 inline void print_fields(const VelocitySetpoint& m, core::Printer& out) {

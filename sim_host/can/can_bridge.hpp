@@ -15,10 +15,12 @@ public:
     void pump() {
         hal::CanFrame f;
         for (int i = 0; i < kMaxPerPump && a_.receive(f); ++i) {
-            if (b_.send(f)) ++a_to_b_; else ++dropped_;
+            if (b_.send(f)) ++a_to_b_;
+            else ++dropped_;
         }
         for (int i = 0; i < kMaxPerPump && b_.receive(f); ++i) {
-            if (a_.send(f)) ++b_to_a_; else ++dropped_;
+            if (a_.send(f)) ++b_to_a_;
+            else ++dropped_;
         }
     }
     uint64_t forwarded_a_to_b() const { return a_to_b_; }

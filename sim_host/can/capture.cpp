@@ -65,9 +65,9 @@ PcapWriter::PcapWriter(std::FILE* out, uint64_t epoch_offset_us, bool flush_each
     put_le32(h, 0xA1B2C3D4u);  // microsecond timestamps, written little-endian
     put_le16(h + 4, 2);
     put_le16(h + 6, 4);
-    put_le32(h + 8, 0);   // thiszone
-    put_le32(h + 12, 0);  // sigfigs
-    put_le32(h + 16, 16); // snaplen: a whole struct can_frame
+    put_le32(h + 8, 0);    // thiszone
+    put_le32(h + 12, 0);   // sigfigs
+    put_le32(h + 16, 16);  // snaplen: a whole struct can_frame
     put_le32(h + 20, kLinkTypeCanSocketCan);
     std::fwrite(h, 1, sizeof h, out_);
     if (flush_each_) std::fflush(out_);

@@ -16,7 +16,7 @@ struct FaultPlan {
     int64_t babble_start_us = -1;  // < 0: never
     uint64_t babble_duration_us = 0;
     uint32_t babble_id = 0;
-    int bus_off_endpoint = -1;     // endpoint index (order of add_endpoint), < 0: none
+    int bus_off_endpoint = -1;  // endpoint index (order of add_endpoint), < 0: none
     int64_t bus_off_at_us = -1;
     uint64_t bus_off_recovery_us = 100000;
 };

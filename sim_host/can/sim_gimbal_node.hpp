@@ -8,10 +8,10 @@
 namespace simcan {
 
 struct SimGimbalNodeConfig {
-    uint8_t node_id = 21;                 // CAN_GMBL_NODE
-    uint16_t command_subject_id = 1200;   // CAN_GMB_CMD_SUBJ
-    uint16_t status_subject_id = 1201;    // CAN_GMB_ST_SUBJ
-    uint64_t status_period_us = 20000;    // 50 Hz
+    uint8_t node_id = 21;                // CAN_GMBL_NODE
+    uint16_t command_subject_id = 1200;  // CAN_GMB_CMD_SUBJ
+    uint16_t status_subject_id = 1201;   // CAN_GMB_ST_SUBJ
+    uint64_t status_period_us = 20000;   // 50 Hz
 };
 
 // The CAN gimbal of the SITL: receives dronecourse.gimbal.AngularCommand.1.0, exposes the last

@@ -7,9 +7,9 @@
 namespace simcan {
 
 struct SimSonarNodeConfig {
-    uint8_t node_id = 20;          // CAN_SONAR_NODE
-    uint16_t subject_id = 1100;    // CAN_SONAR_SUBJ
-    uint64_t period_us = 50000;    // 20 Hz, the sonar's rate
+    uint8_t node_id = 20;        // CAN_SONAR_NODE
+    uint16_t subject_id = 1100;  // CAN_SONAR_SUBJ
+    uint64_t period_us = 50000;  // 20 Hz, the sonar's rate
 };
 
 // The CAN sonar of the SITL: a Cyphal node of its own on a bus endpoint. The simulator sets the

@@ -14,23 +14,28 @@ namespace simcan {
 
 struct VirtualBusConfig {
     uint32_t bitrate = 1000000;
-    size_t tx_queue_frames = 32;    // per endpoint, like a controller's mailboxes plus a FIFO
-    size_t rx_queue_frames = 256;   // per endpoint
+    size_t tx_queue_frames = 32;   // per endpoint, like a controller's mailboxes plus a FIFO
+    size_t rx_queue_frames = 256;  // per endpoint
     uint64_t bus_off_recovery_us = 50000;
     uint64_t load_window_us = 1000000;
 };
 
 // Faults injected on the wire; probabilities are per frame.
 struct FaultConfig {
-    double drop_rate = 0.0;         // the frame vanishes for every receiver (the sender thinks it went)
-    double corrupt_rate = 0.0;      // bits corrupted and caught by the CAN CRC: error frame, retransmission
+    double drop_rate = 0.0;                // the frame vanishes for every receiver (the sender thinks it went)
+    double corrupt_rate = 0.0;             // bits corrupted and caught by the CAN CRC: error frame, retransmission
     double undetected_corrupt_rate = 0.0;  // one data bit flipped and delivered (tests the transfer CRC)
-    bool babbling = false;          // a phantom node sending back-to-back frames
-    uint32_t babble_id = 0;         // 29-bit; 0 wins every arbitration
+    bool babbling = false;                 // a phantom node sending back-to-back frames
+    uint32_t babble_id = 0;                // 29-bit; 0 wins every arbitration
 };
 
 // What became of a frame that won arbitration; reported to observers (fault accounting in tests).
-enum class FrameFate : uint8_t { Delivered, Dropped, CorruptedRetransmitted, CorruptedDelivered, FlushedBusOff, Babble };
+enum class FrameFate : uint8_t { Delivered,
+                                 Dropped,
+                                 CorruptedRetransmitted,
+                                 CorruptedDelivered,
+                                 FlushedBusOff,
+                                 Babble };
 
 class FrameObserver {
 public:
@@ -42,13 +47,13 @@ public:
 struct VirtualBusStats {
     uint64_t frames_delivered = 0;
     uint64_t frames_dropped = 0;
-    uint64_t frames_corrupted = 0;         // caught by CAN, retransmitted
+    uint64_t frames_corrupted = 0;  // caught by CAN, retransmitted
     uint64_t frames_corrupted_delivered = 0;
     uint64_t frames_flushed_bus_off = 0;
     uint64_t babble_frames = 0;
-    uint64_t busy_ns = 0;                  // total wire time used
-    double load = 0.0;                     // busy fraction over the last complete window
-    uint64_t max_latency_us = 0;           // longest queue-to-wire delay of a delivered frame
+    uint64_t busy_ns = 0;         // total wire time used
+    double load = 0.0;            // busy fraction over the last complete window
+    uint64_t max_latency_us = 0;  // longest queue-to-wire delay of a delivered frame
 };
 
 // A classic CAN bus shared by any number of nodes, advanced in lockstep with the simulation.

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
         } else if (a == "-h" || a == "--help") {
             usage(stdout);
             return 0;
-        } else if (a.size() > 1 && a[0] == '-' ) {
+        } else if (a.size() > 1 && a[0] == '-') {
             std::fprintf(stderr, "dronecourse-can: unknown option '%s'\n", a.c_str());
             usage(stderr);
             return 2;

@@ -7,7 +7,10 @@
 
 namespace cantool {
 
-enum class PortType { Heartbeat, LengthScalar, GimbalCommand, GimbalStatus };
+enum class PortType { Heartbeat,
+                      LengthScalar,
+                      GimbalCommand,
+                      GimbalStatus };
 
 // Which subject carries which type. The heartbeat's 7509 is fixed; the others default to the
 // firmware parameters' defaults (CAN_SONAR_SUBJ, CAN_GMB_CMD_SUBJ, CAN_GMB_ST_SUBJ).

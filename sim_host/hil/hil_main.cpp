@@ -66,9 +66,10 @@ int main(int argc, char** argv) {
     std::string error;
     if (!sitl::parse_options(static_cast<int>(rest.size()), rest.data(), options, error)) return usage_error(error);
     if (options.help) {
-        std::printf("usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
-                    "--top prints the board's task timing (its `top`) after the flight, on stderr.\n%s",
-                    sitl::usage_text());
+        std::printf(
+            "usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
+            "--top prints the board's task timing (its `top`) after the flight, on stderr.\n%s",
+            sitl::usage_text());
         return 0;
     }
     if (setup.firmware.empty()) return usage_error("--firmware FILE.elf is required (the mps2-an386 flight binary)");

@@ -97,7 +97,7 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simcan::gimbal_node_config(can));
     camera_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
     ground_ = std::make_unique<simcan::GroundStationNode>(bus_->add_endpoint("ground_station"), kGroundStationNodeId,
-                                                  board_node_id_, can.telemetry);
+                                                          board_node_id_, can.telemetry);
     for (const auto& [name, value] : setup.firmware_sets) {
         if (name == "HIL_TIME_SUBJ") time_subject_ = static_cast<uint16_t>(std::stoi(value));
     }

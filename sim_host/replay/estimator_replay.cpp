@@ -28,11 +28,7 @@ bool find_columns(const CsvReader& csv, Columns& c, std::string& error) {
     struct Need {
         int* slot;
         const char* name;
-    } needs[] = {{&c.t, "t_s"},           {&c.imu_t, "imu_t_us"},       {&c.gyro, "gyro_x"},
-                 {&c.acc, "acc_x"},        {&c.fix_t, "fix_t_us"},       {&c.fix_valid, "fix_valid"},
-                 {&c.fix_p, "fix_x"},      {&c.fix_v, "fix_vx"},         {&c.fix_pos_std, "fix_pos_std"},
-                 {&c.fix_vel_std, "fix_vel_std"}, {&c.mag_t, "mag_t_us"}, {&c.mag, "mag_x"},
-                 {&c.est_q, "est_q_w"},    {&c.est_p, "est_x"}};
+    } needs[] = {{&c.t, "t_s"}, {&c.imu_t, "imu_t_us"}, {&c.gyro, "gyro_x"}, {&c.acc, "acc_x"}, {&c.fix_t, "fix_t_us"}, {&c.fix_valid, "fix_valid"}, {&c.fix_p, "fix_x"}, {&c.fix_v, "fix_vx"}, {&c.fix_pos_std, "fix_pos_std"}, {&c.fix_vel_std, "fix_vel_std"}, {&c.mag_t, "mag_t_us"}, {&c.mag, "mag_x"}, {&c.est_q, "est_q_w"}, {&c.est_p, "est_x"}};
     for (const Need& n : needs) {
         *n.slot = csv.column(n.name);
         if (*n.slot < 0) {

@@ -8,8 +8,8 @@ namespace replay {
 
 struct ReplayResult {
     long rows = 0;
-    long compared = 0;   // rows with an estimate in the log
-    long identical = 0;  // ... whose replayed attitude and position print exactly as logged
+    long compared = 0;             // rows with an estimate in the log
+    long identical = 0;            // ... whose replayed attitude and position print exactly as logged
     std::string first_difference;  // where and what, empty when none
 };
 

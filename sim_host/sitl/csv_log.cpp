@@ -22,17 +22,18 @@ bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& w
         return false;
     }
     waypoints_ = waypoints;
-    std::fputs("t_s,phase,armed,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_vx,est_vy,est_vz,est_roll,est_pitch,est_yaw,"
-               "sonar_m,gimbal_pitch,gimbal_yaw,m1,m2,m3,m4,"
-               "truck_x,truck_y,truck_z,truck_vx,truck_vy,trk_x,trk_y,trk_z,trk_vx,trk_vy,trk_vz,trk_var_x,"
-               "platform_x,platform_y,platform_z,"
-               "q_w,q_x,q_y,q_z,est_q_w,est_q_x,est_q_y,est_q_z,"
-               "err_tilt,err_yaw,err_pos,err_vel,nees_att,nees_vel,nees_pos,"
-               "imu_t_us,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,"
-               "fix_t_us,fix_valid,fix_x,fix_y,fix_z,fix_vx,fix_vy,fix_vz,fix_pos_std,fix_vel_std,"
-               "mag_t_us,mag_x,mag_y,mag_z,"
-               "bed_x,bed_y,bed_z,bed_rel_speed,bed_in_view,fol_aborts",
-               file_);
+    std::fputs(
+        "t_s,phase,armed,x,y,z,vx,vy,vz,roll,pitch,yaw,est_x,est_y,est_z,est_vx,est_vy,est_vz,est_roll,est_pitch,est_yaw,"
+        "sonar_m,gimbal_pitch,gimbal_yaw,m1,m2,m3,m4,"
+        "truck_x,truck_y,truck_z,truck_vx,truck_vy,trk_x,trk_y,trk_z,trk_vx,trk_vy,trk_vz,trk_var_x,"
+        "platform_x,platform_y,platform_z,"
+        "q_w,q_x,q_y,q_z,est_q_w,est_q_x,est_q_y,est_q_z,"
+        "err_tilt,err_yaw,err_pos,err_vel,nees_att,nees_vel,nees_pos,"
+        "imu_t_us,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,"
+        "fix_t_us,fix_valid,fix_x,fix_y,fix_z,fix_vx,fix_vy,fix_vz,fix_pos_std,fix_vel_std,"
+        "mag_t_us,mag_x,mag_y,mag_z,"
+        "bed_x,bed_y,bed_z,bed_rel_speed,bed_in_view,fol_aborts",
+        file_);
     for (size_t k = 0; k < waypoints_.size(); ++k) std::fprintf(file_, ",wp%zu_x,wp%zu_y,wp%zu_z", k + 1, k + 1, k + 1);
     std::fputc('\n', file_);
     return true;

@@ -21,8 +21,8 @@ Eigen::Vector3d attitude_error_ned(const Eigen::Quaterniond& q_true, const Eigen
 Eigen::Matrix3d symmetric_from_upper(const float p[6]) {
     Eigen::Matrix3d m;
     m << p[0], p[1], p[2],
-         p[1], p[3], p[4],
-         p[2], p[4], p[5];
+        p[1], p[3], p[4],
+        p[2], p[4], p[5];
     return m;
 }
 

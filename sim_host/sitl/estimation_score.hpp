@@ -37,8 +37,8 @@ struct HorizonEstimate {
 // This tick's errors (truth - estimate), NaN where there was nothing to judge.
 struct EstimationErrors {
     double tilt_rad = NAN;
-    double yaw_rad = NAN;        // signed, wrapped to [-pi, pi]
-    double position_m = NAN;     // norm of the 3-D error
+    double yaw_rad = NAN;     // signed, wrapped to [-pi, pi]
+    double position_m = NAN;  // norm of the 3-D error
     double velocity_m_s = NAN;
     double nees_attitude = NAN;  // only on a tick with a new estimator_status
     double nees_velocity = NAN;

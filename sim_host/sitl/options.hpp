@@ -6,7 +6,11 @@
 
 namespace sitl {
 
-enum class MissionKind { Full, Waypoints, SonarLanding, TargetFollowing, Hover };
+enum class MissionKind { Full,
+                         Waypoints,
+                         SonarLanding,
+                         TargetFollowing,
+                         Hover };
 
 const char* mission_name(MissionKind kind);
 
@@ -15,12 +19,12 @@ struct Options {
     uint64_t seed = 1;
     uint32_t batch = 1;
     std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
-    double time_limit_s = 0;  // 0: the mission's own default
+    double time_limit_s = 0;                                // 0: the mission's own default
     std::string log_path;
-    std::string capture_path;  // pcap, "-" for stdout
-    std::string candump_path;  // candump -L, "-" for stdout
+    std::string capture_path;             // pcap, "-" for stdout
+    std::string candump_path;             // candump -L, "-" for stdout
     std::string can_backend = "virtual";  // or "socketcan:IFACE"
-    bool vehicle_bus = false;  // IMU, fix and motors over CAN as on the HIL board
+    bool vehicle_bus = false;             // IMU, fix and motors over CAN as on the HIL board
     bool realtime = false;
     bool console = false;
     bool json = false;

@@ -207,8 +207,8 @@ void Referee::fill(RunResult& r, bool timed_out) const {
     r.truck_touchdown_offset_m = truck_offset_;
     r.tracking_rms_m = tracking_samples_ > 0 ? std::sqrt(tracking_sq_sum_ / static_cast<double>(tracking_samples_)) : NAN;
     r.tracking_rms_near_m = tracking_near_samples_ > 0
-                                ? std::sqrt(tracking_near_sq_sum_ / static_cast<double>(tracking_near_samples_))
-                                : NAN;
+                              ? std::sqrt(tracking_near_sq_sum_ / static_cast<double>(tracking_near_samples_))
+                              : NAN;
     r.hover_max_error_m = hover_max_error_;
     const bool touched_down = truck_landed_ && std::isfinite(descent_contact_time_);
     r.first_detection_to_touchdown_s = touched_down ? descent_contact_time_ - first_detection_time_ : NAN;

@@ -49,14 +49,14 @@ struct RefereeInput {
 struct RefereeConfig {
     std::vector<Eigen::Vector3d> waypoints;
     double acceptance_radius_m = 2.0;
-    double settle_speed_m_s = 0.3;   // at rest on a surface
-    double settle_time_s = 1.0;      // ... for this long, disarmed, counts as landed
-    double hover_settle_s = 8.0;     // hover: ignore the climb
+    double settle_speed_m_s = 0.3;  // at rest on a surface
+    double settle_time_s = 1.0;     // ... for this long, disarmed, counts as landed
+    double hover_settle_s = 8.0;    // hover: ignore the climb
     // The follower's height above the bed (FOL_HEIGHT): the final descent is the stretch from the
     // last instant at or above it (less a margin for the height hold's ripple) to touchdown.
     double follow_height_m = 6.0;
     double follow_height_margin_m = 0.2;
-    double near_radius_m = 10.0;     // tracking_rms_near_m: vehicle this close to the truck, horizontally
+    double near_radius_m = 10.0;  // tracking_rms_near_m: vehicle this close to the truck, horizontally
     // The sonar landing's search region (SL_AREA_*): arrival is the first instant over it.
     Eigen::Vector2d search_region_centre = Eigen::Vector2d(0.0, 100.0);
     double search_region_size_m = 3.0;
@@ -83,7 +83,11 @@ public:
     const EstimationErrors& estimation_errors() const { return estimation_.last(); }
 
 private:
-    enum class Surface { None, Ground, Platform, TruckBed, TruckCab };
+    enum class Surface { None,
+                         Ground,
+                         Platform,
+                         TruckBed,
+                         TruckCab };
     void on_landed(const RefereeInput& in, Surface s);
     bool in_following_phase() const;
     void observe_descent(const RefereeInput& in);

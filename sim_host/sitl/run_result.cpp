@@ -35,9 +35,9 @@ std::string format_truck_landing(const RunResult& r) {
                       "; tracking RMS within 10 m " + metric(r.tracking_rms_near_m, "m") +
                       "; truck in view in the final descent ";
     out += std::isfinite(r.final_descent_in_view_fraction)
-               ? number(100.0 * r.final_descent_in_view_fraction, 1) + " % of " +
-                     std::to_string(r.final_descent_captures) + " captures"
-               : std::string("-");
+             ? number(100.0 * r.final_descent_in_view_fraction, 1) + " % of " +
+                   std::to_string(r.final_descent_captures) + " captures"
+             : std::string("-");
     out += "; aborted descents " + (r.aborted_descents < 0 ? std::string("n/a") : std::to_string(r.aborted_descents));
     return out + "\n";
 }
@@ -100,7 +100,9 @@ std::string format_summary(const RunResult& r) {
         auto at = [](double t) { return std::isfinite(t) ? number(t, 1) + " s" : std::string("-"); };
         std::string when = p.reached ? at(p.start_s) + " .. " + at(p.end_s) : "not reached";
         std::snprintf(line, sizeof(line), "  %-18s %-8s %-24s %s\n", p.name.c_str(),
-                      !p.reached ? "-" : p.success ? "ok" : "FAILED", when.c_str(), p.detail.c_str());
+                      !p.reached ? "-" : p.success ? "ok"
+                                                   : "FAILED",
+                      when.c_str(), p.detail.c_str());
         out += line;
     }
     std::snprintf(line, sizeof(line),

@@ -9,12 +9,12 @@
 namespace sitl {
 
 struct PhaseResult {
-    std::string name;       // "takeoff", "waypoints", "sonar_landing", ...
-    bool reached = false;   // the phase started
+    std::string name;      // "takeoff", "waypoints", "sonar_landing", ...
+    bool reached = false;  // the phase started
     bool success = false;
     double start_s = NAN;
     double end_s = NAN;
-    std::string detail;     // why it failed, or a short measurement
+    std::string detail;  // why it failed, or a short measurement
 };
 
 // What one flight produced, measured against the simulator's truth.
@@ -35,19 +35,19 @@ struct RunResult {
     double platform_estimate_sigma_m = NAN;
     double platform_true_north_m = NAN;
     double platform_true_east_m = NAN;
-    double platform_estimate_error_m = NAN;   // horizontal, estimate to truth
-    double truck_touchdown_offset_m = NAN;    // touchdown point to cargo-bed centre, horizontal
-    double tracking_rms_m = NAN;              // filtered target estimate vs truck truth, while the track is valid
-    double tracking_rms_near_m = NAN;         // ... at the instants within 10 m of the truck, horizontally
+    double platform_estimate_error_m = NAN;  // horizontal, estimate to truth
+    double truck_touchdown_offset_m = NAN;   // touchdown point to cargo-bed centre, horizontal
+    double tracking_rms_m = NAN;             // filtered target estimate vs truck truth, while the track is valid
+    double tracking_rms_near_m = NAN;        // ... at the instants within 10 m of the truck, horizontally
     // Touchdown on the bed: the first contact of the final descent (NaN: no touchdown on the bed).
     double first_detection_to_touchdown_s = NAN;  // from the first detection of the following phase
     double touchdown_relative_speed_m_s = NAN;    // vehicle relative to the bed at that contact
     // Camera captures of the final descent (below the follow height, to that contact) that had the
     // bed's centre inside the image; NaN when there was no such capture or no touchdown on the bed.
     double final_descent_in_view_fraction = NAN;
-    int64_t final_descent_captures = -1;          // how many captures that fraction is over (-1: none)
-    int64_t aborted_descents = -1;                // the firmware follower's count (-1: not known)
-    double hover_max_error_m = NAN;           // hover mission: worst distance from the hold point
+    int64_t final_descent_captures = -1;  // how many captures that fraction is over (-1: none)
+    int64_t aborted_descents = -1;        // the firmware follower's count (-1: not known)
+    double hover_max_error_m = NAN;       // hover mission: worst distance from the hold point
     // The navigation estimate the controller flew on against the truth (NaN: not known, as in HIL).
     // Attitude error: rotation vector in NED, q_true = exp(dtheta) * q_est; tilt its N, E part.
     double est_tilt_rms_rad = NAN;

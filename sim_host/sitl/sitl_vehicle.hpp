@@ -40,7 +40,7 @@ struct VehicleSetup {
     std::vector<std::pair<std::string, std::string>> firmware_sets;  // NAME, VALUE
     bool interactive_console = false;
     bool echo_console = false;
-    std::FILE* pcap = nullptr;     // capture taps on the virtual bus (not owned)
+    std::FILE* pcap = nullptr;  // capture taps on the virtual bus (not owned)
     std::FILE* candump = nullptr;
     // "virtual", or "socketcan:IFACE" to join the virtual bus to a real interface (candump sees it).
     std::string can_backend = "virtual";

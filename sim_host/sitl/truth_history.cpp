@@ -25,7 +25,8 @@ bool TruthHistory::at(uint64_t t, TruthSample& out) const {
     size_t lo = 0, hi = count_ - 1;
     while (lo < hi) {
         size_t mid = (lo + hi) / 2;
-        if (nth(mid).time_us < t) lo = mid + 1; else hi = mid;
+        if (nth(mid).time_us < t) lo = mid + 1;
+        else hi = mid;
     }
     const TruthSample& b = nth(lo);
     if (b.time_us == t || lo == 0) {

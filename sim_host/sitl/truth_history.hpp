@@ -37,7 +37,7 @@ private:
 
     uint64_t span_us_;
     std::vector<TruthSample> ring_;
-    size_t head_ = 0;   // index of the oldest sample
+    size_t head_ = 0;  // index of the oldest sample
     size_t count_ = 0;
 };
 

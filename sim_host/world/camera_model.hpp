@@ -15,11 +15,11 @@ struct CameraConfig {
     double hfov_rad = 1.0;
     double width_px = 640;
     double height_px = 480;
-    double pixel_noise_px = 4.0;        // standard deviation on u and on v
-    double distance_noise = 0.1;        // standard deviation as a fraction of the distance
+    double pixel_noise_px = 4.0;  // standard deviation on u and on v
+    double distance_noise = 0.1;  // standard deviation as a fraction of the distance
     double min_range_m = 0.3;
     double max_range_m = 80.0;
-    double delay_s = 0.1;               // exposure to delivery: image processing and transport
+    double delay_s = 0.1;  // exposure to delivery: image processing and transport
 };
 
 // The course's "vision pipeline": at each capture, if the target point projects inside the image

@@ -20,7 +20,7 @@ FigureEightRoad::Point FigureEightRoad::at(double s) const {
     // and B's west point (a = -pi/2).
     Point p;
     double centre_e, a;
-    int sense;  // +1 clockwise (angle grows with s), -1 counter-clockwise
+    int sense;           // +1 clockwise (angle grows with s), -1 counter-clockwise
     if (s < M_PI * r) {  // first half of A
         centre_e = start_east_ + r, a = -M_PI / 2 + s / r, sense = +1;
     } else if (s < 3 * M_PI * r) {  // all of B, counter-clockwise

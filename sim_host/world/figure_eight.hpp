@@ -17,8 +17,8 @@ public:
     struct Point {
         double north_m = 0;
         double east_m = 0;
-        double heading_rad = 0;    // direction of travel, NED yaw (0 north, pi/2 east)
-        double curvature = 0;      // 1/m, positive when turning right (clockwise from above)
+        double heading_rad = 0;  // direction of travel, NED yaw (0 north, pi/2 east)
+        double curvature = 0;    // 1/m, positive when turning right (clockwise from above)
     };
 
     // s is the arc length from the start, any real value (the road repeats every length()).

@@ -7,10 +7,10 @@
 namespace sim {
 
 struct GimbalConfig {
-    double rate_rad_s = 2.0;            // slew rate limit of each axis
+    double rate_rad_s = 2.0;           // slew rate limit of each axis
     double pitch_min_rad = -M_PI / 2;  // straight down
     double pitch_max_rad = 0.5;
-    double yaw_limit_rad = M_PI;        // yaw within +-limit (no slip ring)
+    double yaw_limit_rad = M_PI;  // yaw within +-limit (no slip ring)
     double initial_pitch_rad = 0.0;
     double initial_yaw_rad = 0.0;
 };

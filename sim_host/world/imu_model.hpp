@@ -10,12 +10,12 @@ namespace sim {
 
 struct ImuConfig {
     double rate_hz = 250.0;
-    double gyro_noise_rad_s = 0.003;    // white noise per sample, standard deviation
-    double gyro_bias_rad_s = 0.002;     // standard deviation of the constant bias drawn at start
+    double gyro_noise_rad_s = 0.003;  // white noise per sample, standard deviation
+    double gyro_bias_rad_s = 0.002;   // standard deviation of the constant bias drawn at start
     double accel_noise_m_s2 = 0.05;
     double accel_bias_m_s2 = 0.05;
-    double gyro_range_rad_s = 34.9;     // +-2000 deg/s: readings saturate there
-    double accel_range_m_s2 = 156.9;    // +-16 g
+    double gyro_range_rad_s = 34.9;   // +-2000 deg/s: readings saturate there
+    double accel_range_m_s2 = 156.9;  // +-16 g
 };
 
 // Gyro and accelerometer in body FRD. Each sample is the mean of the physics steps since the

@@ -10,16 +10,16 @@ namespace sim {
 
 struct MagnetometerConfig {
     double rate_hz = 50.0;
-    double strength_gauss = 0.5;      // total intensity of the Earth's field
-    double declination_deg = 3.0;     // east of true north
-    double inclination_deg = 60.0;    // below the horizontal (northern hemisphere: positive)
-    double noise_gauss = 0.003;       // white noise per axis and sample, standard deviation
+    double strength_gauss = 0.5;    // total intensity of the Earth's field
+    double declination_deg = 3.0;   // east of true north
+    double inclination_deg = 60.0;  // below the horizontal (northern hemisphere: positive)
+    double noise_gauss = 0.003;     // white noise per axis and sample, standard deviation
     // Hard iron: the airframe's own constant field, fixed in the body. Given rather than drawn,
     // so that a seed's random sequence does not depend on whether the magnetometer is modelled.
     Vec3 bias_gauss = Vec3(0.02, -0.01, 0.015);
     // A field near the ground (steel in a slab, cables): horizontal, towards disturbance_azimuth
     // (from north), full strength on the ground, fading linearly to nothing at disturbance_height.
-    double disturbance_gauss = 0.0;   // 0 = off
+    double disturbance_gauss = 0.0;  // 0 = off
     double disturbance_height_m = 1.0;
     double disturbance_azimuth_deg = 90.0;
 };

@@ -10,10 +10,10 @@ namespace sim {
 // The landing platform of the sonar task: a box standing on the ground, its height and the
 // centre of its square top drawn at random (in that order) when the world is built.
 struct PlatformConfig {
-    double region_north_m = 0.0;    // centre of the square search region, local NED
+    double region_north_m = 0.0;  // centre of the square search region, local NED
     double region_east_m = 100.0;
-    double region_size_m = 3.0;     // side of the square the platform centre is drawn in
-    double top_size_m = 2.0;        // side of the square top
+    double region_size_m = 3.0;  // side of the square the platform centre is drawn in
+    double top_size_m = 2.0;     // side of the square top
     double height_min_m = 0.8;
     double height_max_m = 1.3;
 };

@@ -12,7 +12,7 @@ namespace sim {
 
 struct PositionFixConfig {
     double rate_hz = 10.0;
-    double position_noise_m = 0.05;     // per axis, standard deviation
+    double position_noise_m = 0.05;  // per axis, standard deviation
     double velocity_noise_m_s = 0.05;
     // From the instant measured to the instant the firmware may read it (receiver processing and
     // transport). The sample keeps its measurement time as its timestamp.

@@ -20,21 +20,21 @@ namespace sim {
 // needs mass * g / (4 * thrust_max_n) = 0.500 throttle.
 struct QuadrotorConfig {
     double mass_kg = 1.5;
-    double arm_m = 0.25;                    // centre to rotor axis, arms at +-45 deg from forward
+    double arm_m = 0.25;                               // centre to rotor axis, arms at +-45 deg from forward
     Vec3 inertia_kg_m2{0.029125, 0.029125, 0.055225};  // FRD principal moments (Iris)
-    double thrust_max_n = 7.355;            // per rotor at full throttle
-    double motor_tau_s = 0.02;              // rotor speed first-order time constant
-    double torque_per_thrust_m = 0.016;     // rotor drag torque / thrust
-    double drag_xy_n_s_m = 0.25;            // linear body drag, horizontal body axes
-    double drag_z_n_s_m = 0.35;             // linear body drag, body z
-    double angular_drag_n_m_s = 0.005;      // rotor and airframe damping of rotation
-    Vec3 box_size_m{0.47, 0.47, 0.11};      // collision box centred on the body origin
+    double thrust_max_n = 7.355;                       // per rotor at full throttle
+    double motor_tau_s = 0.02;                         // rotor speed first-order time constant
+    double torque_per_thrust_m = 0.016;                // rotor drag torque / thrust
+    double drag_xy_n_s_m = 0.25;                       // linear body drag, horizontal body axes
+    double drag_z_n_s_m = 0.35;                        // linear body drag, body z
+    double angular_drag_n_m_s = 0.005;                 // rotor and airframe damping of rotation
+    Vec3 box_size_m{0.47, 0.47, 0.11};                 // collision box centred on the body origin
 };
 
 struct VehicleState {
     Vec3 position_ned = Vec3::Zero();
     Vec3 velocity_ned = Vec3::Zero();
-    Mat3 attitude = Mat3::Identity();       // R_ned_frd
+    Mat3 attitude = Mat3::Identity();  // R_ned_frd
     Vec3 angular_velocity_frd = Vec3::Zero();
 };
 

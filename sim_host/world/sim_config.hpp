@@ -21,7 +21,7 @@ struct VehicleStart {
     double east_m = 0.0;
     double altitude_m = 0.0;  // of the airframe's underside above the ground; 0 = standing on it
     double yaw_rad = 0.0;
-    double throttle = 0.0;    // rotors already spinning at this throttle's steady speed
+    double throttle = 0.0;  // rotors already spinning at this throttle's steady speed
 };
 
 // Everything the simulator can be told. Every field has a SIM_ parameter (sim_params.hpp).

@@ -10,13 +10,13 @@ namespace sim {
 
 namespace {
 
-#define SIM_PARAM(NAME, FIELD, DEF, MIN, MAX, UNIT, DESC)                                      \
-    SimParamDef {                                                                              \
-        NAME, DEF, MIN, MAX, std::is_integral_v<std::decay_t<decltype(SimConfig{}.FIELD)>>,    \
-            UNIT, DESC, [](const SimConfig& c) { return static_cast<double>(c.FIELD); },        \
-            [](SimConfig& c, double v) {                                                       \
-                c.FIELD = static_cast<std::decay_t<decltype(c.FIELD)>>(v);                     \
-            }                                                                                  \
+#define SIM_PARAM(NAME, FIELD, DEF, MIN, MAX, UNIT, DESC)                                   \
+    SimParamDef {                                                                           \
+        NAME, DEF, MIN, MAX, std::is_integral_v<std::decay_t<decltype(SimConfig{}.FIELD)>>, \
+            UNIT, DESC, [](const SimConfig& c) { return static_cast<double>(c.FIELD); },    \
+            [](SimConfig& c, double v) {                                                    \
+                c.FIELD = static_cast<std::decay_t<decltype(c.FIELD)>>(v);                  \
+            }                                                                               \
     }
 
 const SimParamDef kTable[] = {

@@ -23,7 +23,11 @@ struct SimParamDef {
     void (*set)(SimConfig&, double);
 };
 
-enum class SimParamResult { Ok, UnknownName, OutOfRange, NotANumber, NotAnInteger };
+enum class SimParamResult { Ok,
+                            UnknownName,
+                            OutOfRange,
+                            NotANumber,
+                            NotAnInteger };
 
 const SimParamDef* sim_param_table();
 size_t sim_param_count();

@@ -11,18 +11,18 @@
 namespace sim {
 
 struct TruckConfig {
-    double start_north_m = 0.0;     // start point of the road (its loop A's west point)
+    double start_north_m = 0.0;  // start point of the road (its loop A's west point)
     double start_east_m = -50.0;
-    double start_s_m = 0.0;         // where on the road the truck starts, arc length
+    double start_s_m = 0.0;  // where on the road the truck starts, arc length
     double road_radius_m = 50.0;
-    double speed_m_s = 2.0;         // nominal speed; 0 parks the truck at its start
-    double speed_variation = 0.25;  // speed stays within nominal * (1 +- this)
-    double speed_period_s = 40.0;   // typical period of the speed variation
-    double lateral_max_m = 1.0;     // lateral bias from the road centre line stays within this
-    double lateral_period_m = 120.0; // typical distance over which the lateral bias swings
-    Vec3 bed_size_m{3.0, 2.0, 0.7};  // length, width, thickness of the cargo bed
-    double bed_top_m = 1.0;          // height of the bed's top face above the road
-    Vec3 cab_size_m{1.5, 2.0, 1.9};  // in front of the bed, standing on the bed's underside
+    double speed_m_s = 2.0;           // nominal speed; 0 parks the truck at its start
+    double speed_variation = 0.25;    // speed stays within nominal * (1 +- this)
+    double speed_period_s = 40.0;     // typical period of the speed variation
+    double lateral_max_m = 1.0;       // lateral bias from the road centre line stays within this
+    double lateral_period_m = 120.0;  // typical distance over which the lateral bias swings
+    Vec3 bed_size_m{3.0, 2.0, 0.7};   // length, width, thickness of the cargo bed
+    double bed_top_m = 1.0;           // height of the bed's top face above the road
+    Vec3 cab_size_m{1.5, 2.0, 1.9};   // in front of the bed, standing on the bed's underside
 };
 
 // A sum of three sinusoids with random weights, frequencies and phases, scaled so that it never
@@ -41,13 +41,13 @@ private:
 };
 
 struct TruckState {
-    Vec3 position_ned = Vec3::Zero();       // road-level point under the bed's centre
-    Vec3 bed_top_centre_ned = Vec3::Zero(); // where the drone lands
+    Vec3 position_ned = Vec3::Zero();        // road-level point under the bed's centre
+    Vec3 bed_top_centre_ned = Vec3::Zero();  // where the drone lands
     Vec3 velocity_ned = Vec3::Zero();
-    double yaw_rad = 0;                     // NED heading of the truck's nose
+    double yaw_rad = 0;  // NED heading of the truck's nose
     double yaw_rate_rad_s = 0;
-    double road_s_m = 0;                    // arc length along the road
-    double lateral_m = 0;                   // offset to the right of the centre line
+    double road_s_m = 0;   // arc length along the road
+    double lateral_m = 0;  // offset to the right of the centre line
 };
 
 // The truck is kinematic: its motion is a function of time, imposed on an ODE kinematic body.

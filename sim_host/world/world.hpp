@@ -11,17 +11,23 @@ namespace sim {
 
 // What a collision geometry belongs to, so contacts can be reported as "the vehicle touches the
 // truck bed" rather than as raw ODE handles.
-enum class BodyKind : uint8_t { None = 0, Ground, Platform, TruckBed, TruckCab, Vehicle, Count };
+enum class BodyKind : uint8_t { None = 0,
+                                Ground,
+                                Platform,
+                                TruckBed,
+                                TruckCab,
+                                Vehicle,
+                                Count };
 
 struct ContactConfig {
-    double friction = 1.0;    // Coulomb coefficient (ODE friction pyramid, dContactApprox1)
-    double soft_erp = 0.2;    // fraction of penetration corrected per step
-    double soft_cfm = 1e-5;   // constraint softness, keeps resting contacts stable
-    int max_per_pair = 8;     // contact points kept per colliding pair of geoms
+    double friction = 1.0;   // Coulomb coefficient (ODE friction pyramid, dContactApprox1)
+    double soft_erp = 0.2;   // fraction of penetration corrected per step
+    double soft_cfm = 1e-5;  // constraint softness, keeps resting contacts stable
+    int max_per_pair = 8;    // contact points kept per colliding pair of geoms
 };
 
 struct WorldConfig {
-    uint32_t step_us = 2000;      // fixed physics step
+    uint32_t step_us = 2000;  // fixed physics step
     double gravity_m_s2 = 9.80665;
     ContactConfig contact;
 };

@@ -1,9 +1,11 @@
 # Habits in the tree (#12): every C/C++ file of the project's own folders formatted
 # (scripts/format.sh --check) and no clang-tidy finding in firmware/, drivers/, hal/
 # (scripts/tidy.sh, on this build folder's compile_commands.json). Label `habits`, not `unit`.
-# Off until the tree has been formatted and the firmware/ findings fixed: configure with
-# -DDC_HABITS=ON (or set the default below to ON) to make them part of the suite.
-option(DC_HABITS "test formatting (clang-format) and clang-tidy findings, label habits" OFF)
+# The tree is formatted, so the format check is part of the suite. clang-tidy still has 14
+# findings in firmware/ (listed in the README) and takes ~10 min: it joins the suite with
+# -DDC_TIDY=ON once they are fixed.
+option(DC_HABITS "test formatting (clang-format), label habits" ON)
+option(DC_TIDY "test clang-tidy findings too (label habits)" OFF)
 
 if(DC_HABITS)
   find_program(DC_CLANG_FORMAT NAMES clang-format-14 clang-format)
@@ -16,7 +18,9 @@ if(DC_HABITS)
   else()
     dc_missing_tool_test(habits.format "clang-format not found (Debian package clang-format-14)" habits)
   endif()
-  if(DC_CLANG_TIDY)
+  if(NOT DC_TIDY)
+    # not part of the suite yet (see above)
+  elseif(DC_CLANG_TIDY)
     # Two clang-tidy processes of its own: run alone so it does not oversubscribe the machine.
     add_test(NAME habits.tidy
              COMMAND ${CMAKE_COMMAND} -E env CLANG_TIDY=${DC_CLANG_TIDY}

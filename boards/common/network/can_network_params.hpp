@@ -9,27 +9,27 @@ namespace boards {
 // drivers are built, which is why a change takes effect at the next start. Subject-IDs are from
 // the unregulated range (0..6143); 7509 (heartbeat) is fixed by the standard.
 struct CanNetworkParams {
-    core::IntParam node_id;         // CAN_NODE_ID
-    core::IntParam sonar_node;      // CAN_SONAR_NODE
-    core::IntParam sonar_subj;      // CAN_SONAR_SUBJ
-    core::IntParam sonar_tmo_ms;    // CAN_SONAR_TMO_MS
-    core::FloatParam sonar_min_m;   // CAN_SONAR_MIN_M
-    core::FloatParam sonar_max_m;   // CAN_SONAR_MAX_M
-    core::IntParam gimbal_node;     // CAN_GMBL_NODE
+    core::IntParam node_id;          // CAN_NODE_ID
+    core::IntParam sonar_node;       // CAN_SONAR_NODE
+    core::IntParam sonar_subj;       // CAN_SONAR_SUBJ
+    core::IntParam sonar_tmo_ms;     // CAN_SONAR_TMO_MS
+    core::FloatParam sonar_min_m;    // CAN_SONAR_MIN_M
+    core::FloatParam sonar_max_m;    // CAN_SONAR_MAX_M
+    core::IntParam gimbal_node;      // CAN_GMBL_NODE
     core::IntParam gimbal_cmd_subj;  // CAN_GMB_CMD_SUBJ
-    core::IntParam gimbal_st_subj;  // CAN_GMB_ST_SUBJ
-    core::IntParam gimbal_rate_hz;  // CAN_GMB_RATE_HZ
-    core::IntParam gimbal_tmo_ms;   // CAN_GMB_TMO_MS
-    core::IntParam nav_node;        // CAN_NAV_NODE
-    core::IntParam gyro_subj;       // CAN_GYRO_SUBJ
-    core::IntParam accel_subj;      // CAN_ACCEL_SUBJ
-    core::IntParam fix_subj;        // CAN_FIX_SUBJ
-    core::IntParam mag_subj;        // CAN_MAG_SUBJ
-    core::IntParam esc_sp_subj;     // CAN_ESC_SP_SUBJ
-    core::IntParam esc_rdy_subj;    // CAN_ESC_RDY_SUBJ
-    core::IntParam cam_node;        // CAN_CAM_NODE
-    core::IntParam cam_subj;        // CAN_CAM_SUBJ
-    core::IntParam tgt_est_subj;    // CAN_TGT_EST_SUBJ
+    core::IntParam gimbal_st_subj;   // CAN_GMB_ST_SUBJ
+    core::IntParam gimbal_rate_hz;   // CAN_GMB_RATE_HZ
+    core::IntParam gimbal_tmo_ms;    // CAN_GMB_TMO_MS
+    core::IntParam nav_node;         // CAN_NAV_NODE
+    core::IntParam gyro_subj;        // CAN_GYRO_SUBJ
+    core::IntParam accel_subj;       // CAN_ACCEL_SUBJ
+    core::IntParam fix_subj;         // CAN_FIX_SUBJ
+    core::IntParam mag_subj;         // CAN_MAG_SUBJ
+    core::IntParam esc_sp_subj;      // CAN_ESC_SP_SUBJ
+    core::IntParam esc_rdy_subj;     // CAN_ESC_RDY_SUBJ
+    core::IntParam cam_node;         // CAN_CAM_NODE
+    core::IntParam cam_subj;         // CAN_CAM_SUBJ
+    core::IntParam tgt_est_subj;     // CAN_TGT_EST_SUBJ
 };
 
 extern const core::ParamField<CanNetworkParams> kCanNetworkParams[21];

@@ -35,31 +35,31 @@ class ControlModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam hover_thr;  // MPC_HOVER_THR
-        core::FloatParam velxy_p;  // MPC_VELXY_P
-        core::FloatParam velxy_i;  // MPC_VELXY_I
-        core::FloatParam velxy_d;  // MPC_VELXY_D
-        core::FloatParam velz_p;  // MPC_VELZ_P
-        core::FloatParam velz_i;  // MPC_VELZ_I
-        core::FloatParam tiltmax;  // MPC_TILTMAX
-        core::FloatParam thr_min;  // MPC_THR_MIN
-        core::FloatParam thr_max;  // MPC_THR_MAX
-        core::FloatParam hold_p;  // MPC_HOLD_P
-        core::FloatParam tko_speed;  // MPC_TKO_SPEED
+        core::FloatParam hover_thr;   // MPC_HOVER_THR
+        core::FloatParam velxy_p;     // MPC_VELXY_P
+        core::FloatParam velxy_i;     // MPC_VELXY_I
+        core::FloatParam velxy_d;     // MPC_VELXY_D
+        core::FloatParam velz_p;      // MPC_VELZ_P
+        core::FloatParam velz_i;      // MPC_VELZ_I
+        core::FloatParam tiltmax;     // MPC_TILTMAX
+        core::FloatParam thr_min;     // MPC_THR_MIN
+        core::FloatParam thr_max;     // MPC_THR_MAX
+        core::FloatParam hold_p;      // MPC_HOLD_P
+        core::FloatParam tko_speed;   // MPC_TKO_SPEED
         core::FloatParam land_speed;  // MPC_LAND_SPEED
         core::FloatParam sp_timeout;  // MPC_SP_TIMEOUT
-        core::FloatParam roll_p;  // MC_ROLL_P
-        core::FloatParam pitch_p;  // MC_PITCH_P
-        core::FloatParam yaw_p;  // MC_YAW_P
-        core::FloatParam rr_p;  // MC_RR_P
-        core::FloatParam rr_i;  // MC_RR_I
-        core::FloatParam rr_d;  // MC_RR_D
-        core::FloatParam pr_p;  // MC_PR_P
-        core::FloatParam pr_i;  // MC_PR_I
-        core::FloatParam pr_d;  // MC_PR_D
-        core::FloatParam yr_p;  // MC_YR_P
-        core::FloatParam yr_i;  // MC_YR_I
-        core::FloatParam idle_thr;  // MC_IDLE_THR
+        core::FloatParam roll_p;      // MC_ROLL_P
+        core::FloatParam pitch_p;     // MC_PITCH_P
+        core::FloatParam yaw_p;       // MC_YAW_P
+        core::FloatParam rr_p;        // MC_RR_P
+        core::FloatParam rr_i;        // MC_RR_I
+        core::FloatParam rr_d;        // MC_RR_D
+        core::FloatParam pr_p;        // MC_PR_P
+        core::FloatParam pr_i;        // MC_PR_I
+        core::FloatParam pr_d;        // MC_PR_D
+        core::FloatParam yr_p;        // MC_YR_P
+        core::FloatParam yr_i;        // MC_YR_I
+        core::FloatParam idle_thr;    // MC_IDLE_THR
     };
 
     static constexpr uint16_t kRateHz = modules::kBaseRateHz;  // every tick

@@ -26,10 +26,10 @@ public:
     struct Reading {
         bool sonar_valid = false;
         float sonar_distance_m = 0.f;
-        float cos_tilt = 1.f;             // the body z axis' vertical component (R_22)
-        float vehicle_down_m = 0.f;       // estimated, NED down from the home (ground) level
+        float cos_tilt = 1.f;        // the body z axis' vertical component (R_22)
+        float vehicle_down_m = 0.f;  // estimated, NED down from the home (ground) level
         bool track_valid = false;
-        float track_offset_m = 0.f;       // horizontal distance vehicle - track centre
+        float track_offset_m = 0.f;  // horizontal distance vehicle - track centre
         float track_down_m = 0.f;
         float track_var_down_m2 = 0.f;
     };
@@ -37,7 +37,10 @@ public:
     void configure(const Config& c) { config_ = c; }
     // True when the reading was taken as one of the bed.
     bool observe(const Reading& r);
-    void reset() { samples_ = 0; sum_ = 0.f; }
+    void reset() {
+        samples_ = 0;
+        sum_ = 0.f;
+    }
 
     bool known() const { return samples_ > 0; }
     float down_m() const { return samples_ > 0 ? sum_ / static_cast<float>(samples_) : 0.f; }

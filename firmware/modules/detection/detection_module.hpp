@@ -29,13 +29,13 @@ class DetectionModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam hfov;  // CAM_HFOV
-        core::FloatParam width;  // CAM_WIDTH
-        core::FloatParam height;  // CAM_HEIGHT
-        core::IntParam plane_en;  // DET_PLANE_EN
+        core::FloatParam hfov;        // CAM_HFOV
+        core::FloatParam width;       // CAM_WIDTH
+        core::FloatParam height;      // CAM_HEIGHT
+        core::IntParam plane_en;      // DET_PLANE_EN
         core::FloatParam bed_radius;  // DET_BED_RADIUS
-        core::FloatParam plane_sd;  // DET_PLANE_SD
-        core::FloatParam plane_rng;  // DET_PLANE_RNG
+        core::FloatParam plane_sd;    // DET_PLANE_SD
+        core::FloatParam plane_rng;   // DET_PLANE_RNG
     };
 
     static constexpr uint16_t kRateHz = 20;

@@ -25,34 +25,34 @@ class EstimatorModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam gyr_noise;  // EST_GYR_NOISE
-        core::FloatParam acc_noise;  // EST_ACC_NOISE
-        core::FloatParam gb_noise;  // EST_GB_NOISE
-        core::FloatParam ab_noise;  // EST_AB_NOISE
-        core::FloatParam pos_noise;  // EST_POS_NOISE
-        core::FloatParam vel_noise;  // EST_VEL_NOISE
-        core::FloatParam hdg_noise;  // EST_HDG_NOISE
-        core::FloatParam pos_gate;  // EST_POS_GATE
-        core::FloatParam vel_gate;  // EST_VEL_GATE
-        core::FloatParam hdg_gate;  // EST_HDG_GATE
-        core::FloatParam fix_delay;  // EST_FIX_DELAY
-        core::FloatParam reset_time;  // EST_RESET_TIME
-        core::FloatParam cov_dt;  // EST_COV_DT
-        core::IntParam mag_en;  // EST_MAG_EN
-        core::FloatParam mag_decl;  // EST_MAG_DECL
-        core::FloatParam mag_xoff;  // CAL_MAG_XOFF
-        core::FloatParam mag_yoff;  // CAL_MAG_YOFF
-        core::FloatParam mag_zoff;  // CAL_MAG_ZOFF
-        core::FloatParam align_time;  // EST_ALIGN_TIME
-        core::FloatParam gb_init;  // EST_GB_INIT
-        core::FloatParam ab_init;  // EST_AB_INIT
-        core::FloatParam acc_clip;  // EST_ACC_CLIP
-        core::FloatParam clip_noise;  // EST_CLIP_NOISE
-        core::FloatParam mag_str;  // EST_MAG_STR
-        core::FloatParam mag_incl;  // EST_MAG_INCL
+        core::FloatParam gyr_noise;    // EST_GYR_NOISE
+        core::FloatParam acc_noise;    // EST_ACC_NOISE
+        core::FloatParam gb_noise;     // EST_GB_NOISE
+        core::FloatParam ab_noise;     // EST_AB_NOISE
+        core::FloatParam pos_noise;    // EST_POS_NOISE
+        core::FloatParam vel_noise;    // EST_VEL_NOISE
+        core::FloatParam hdg_noise;    // EST_HDG_NOISE
+        core::FloatParam pos_gate;     // EST_POS_GATE
+        core::FloatParam vel_gate;     // EST_VEL_GATE
+        core::FloatParam hdg_gate;     // EST_HDG_GATE
+        core::FloatParam fix_delay;    // EST_FIX_DELAY
+        core::FloatParam reset_time;   // EST_RESET_TIME
+        core::FloatParam cov_dt;       // EST_COV_DT
+        core::IntParam mag_en;         // EST_MAG_EN
+        core::FloatParam mag_decl;     // EST_MAG_DECL
+        core::FloatParam mag_xoff;     // CAL_MAG_XOFF
+        core::FloatParam mag_yoff;     // CAL_MAG_YOFF
+        core::FloatParam mag_zoff;     // CAL_MAG_ZOFF
+        core::FloatParam align_time;   // EST_ALIGN_TIME
+        core::FloatParam gb_init;      // EST_GB_INIT
+        core::FloatParam ab_init;      // EST_AB_INIT
+        core::FloatParam acc_clip;     // EST_ACC_CLIP
+        core::FloatParam clip_noise;   // EST_CLIP_NOISE
+        core::FloatParam mag_str;      // EST_MAG_STR
+        core::FloatParam mag_incl;     // EST_MAG_INCL
         core::FloatParam mag_str_tol;  // EST_MAG_STR_TOL
         core::FloatParam mag_inc_tol;  // EST_MAG_INC_TOL
-        core::FloatParam mag_clean;  // EST_MAG_CLEAN
+        core::FloatParam mag_clean;    // EST_MAG_CLEAN
     };
 
     static constexpr uint16_t kRateHz = modules::kBaseRateHz;  // every tick

@@ -11,26 +11,26 @@ namespace estimator {
 
 struct NavEstimatorConfig {
     NavFilterConfig filter;
-    float fix_delay_s = 0.1f;      // the fix's age when it arrives: the fusion horizon's delay
-    float pos_noise_m = 0.05f;     // floors under the fix's own reported standard deviations
+    float fix_delay_s = 0.1f;   // the fix's age when it arrives: the fusion horizon's delay
+    float pos_noise_m = 0.05f;  // floors under the fix's own reported standard deviations
     float vel_noise_m_s = 0.05f;
     float heading_noise_rad = 0.012f;  // 0.003 G of noise across a 0.25 G horizontal field
-    float declination_rad = 0.f;   // of the Earth's field at the flying site
-    float pos_gate = 5.f;          // standard deviations
+    float declination_rad = 0.f;       // of the Earth's field at the flying site
+    float pos_gate = 5.f;              // standard deviations
     float vel_gate = 5.f;
     float heading_gate = 5.f;
-    float reset_timeout_s = 5.f;   // a measurement rejected this long resets its state group
-    float align_time_s = 0.2f;     // accelerometer averaged this long at start for roll and pitch
-    float yaw_aligned_sd = 0.1f;   // without a magnetometer: yaw counts as aligned below this
-    float accel_clip_m_s2 = 150.f; // an accelerometer axis at or beyond this counts as clipped
+    float reset_timeout_s = 5.f;    // a measurement rejected this long resets its state group
+    float align_time_s = 0.2f;      // accelerometer averaged this long at start for roll and pitch
+    float yaw_aligned_sd = 0.1f;    // without a magnetometer: yaw counts as aligned below this
+    float accel_clip_m_s2 = 150.f;  // an accelerometer axis at or beyond this counts as clipped
     bool use_mag = true;
     // The Earth's field where the vehicle flies (what a flight controller takes from a world
     // magnetic model); a sample whose strength or inclination in NED is further than the
     // tolerances from it is disturbed (steel, currents, the ground) and not used at all. A
     // strength tolerance <= 0 turns the check off.
     float mag_strength_gauss = 0.5f;
-    float mag_inclination_rad = 1.0472f;  // 60 deg, field below the horizontal positive
-    float mag_strength_tol_gauss = 0.02f; // noise 0.003 G per axis
+    float mag_inclination_rad = 1.0472f;      // 60 deg, field below the horizontal positive
+    float mag_strength_tol_gauss = 0.02f;     // noise 0.003 G per axis
     float mag_inclination_tol_rad = 0.0524f;  // 3 deg; noise 0.35 deg
     // Before its first use (yaw alignment), the field must have passed the check this long:
     // a disturbance near the ground fades with height, and its edge still bends the heading
@@ -118,9 +118,9 @@ private:
     NavEstimatorConfig config_;
     uint64_t delay_us_ = 100000;  // config_.fix_delay_s, in the IMU's time unit
     NavFilter filter_;
-    core::RingBuffer<ImuDelta, kImuHistory> imu_;     // newer than the horizon
-    ImuDelta horizon_imu_;                            // the last one the filter advanced on
-    core::RingBuffer<FixMeasurement, 8> fixes_;       // not yet fused
+    core::RingBuffer<ImuDelta, kImuHistory> imu_;  // newer than the horizon
+    ImuDelta horizon_imu_;                         // the last one the filter advanced on
+    core::RingBuffer<FixMeasurement, 8> fixes_;    // not yet fused
     core::RingBuffer<MagMeasurement, 16> mags_;
     NavState output_;
     Eigen::Vector3f rates_ = Eigen::Vector3f::Zero();

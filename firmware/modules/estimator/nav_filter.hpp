@@ -16,18 +16,18 @@ struct NavFilterConfig {
     // floor that keeps the bias variances from collapsing. A real IMU drifts with temperature and
     // needs PX4-like walks (1e-3 rad/s^2, 3e-3 m/s^3); larger values than the sensor's make the
     // filter pessimistic (its NEES low), which is what the earlier 5-7 times inflated noises did.
-    float gyro_noise = 0.003f;        // rad/s
-    float accel_noise = 0.05f;        // m/s^2
-    float gyro_bias_noise = 1e-6f;    // rad/s^2
-    float accel_bias_noise = 3e-5f;   // m/s^3
-    float clip_velocity_sd = 0.5f;    // m/s, velocity uncertainty added by one clipped sample
-    float cov_interval_s = 0.02f;     // covariance prediction period (decimated)
-    float init_tilt_sd = 0.002f;      // rad, of the levelling at rest beyond the accel bias (noise)
-    float init_yaw_sd = 0.5f;         // rad, when no heading reference aligned it
-    float init_velocity_sd = 0.5f;    // m/s
-    float init_position_sd = 0.5f;    // m
-    float init_gyro_bias_sd = 0.002f; // rad/s (SIM_GYR_BIAS)
-    float init_accel_bias_sd = 0.05f; // m/s^2 (SIM_ACC_BIAS)
+    float gyro_noise = 0.003f;         // rad/s
+    float accel_noise = 0.05f;         // m/s^2
+    float gyro_bias_noise = 1e-6f;     // rad/s^2
+    float accel_bias_noise = 3e-5f;    // m/s^3
+    float clip_velocity_sd = 0.5f;     // m/s, velocity uncertainty added by one clipped sample
+    float cov_interval_s = 0.02f;      // covariance prediction period (decimated)
+    float init_tilt_sd = 0.002f;       // rad, of the levelling at rest beyond the accel bias (noise)
+    float init_yaw_sd = 0.5f;          // rad, when no heading reference aligned it
+    float init_velocity_sd = 0.5f;     // m/s
+    float init_position_sd = 0.5f;     // m
+    float init_gyro_bias_sd = 0.002f;  // rad/s (SIM_GYR_BIAS)
+    float init_accel_bias_sd = 0.05f;  // m/s^2 (SIM_ACC_BIAS)
 };
 
 // Result of one scalar fusion: the innovation, its variance and whether it was applied.
@@ -49,7 +49,11 @@ public:
     static constexpr int kStates = 15;
     using Matrix = Eigen::Matrix<float, kStates, kStates>;
     using Vector = Eigen::Matrix<float, kStates, 1>;
-    enum Index : int { kAtt = 0, kVel = 3, kPos = 6, kGyroBias = 9, kAccelBias = 12 };
+    enum Index : int { kAtt = 0,
+                       kVel = 3,
+                       kPos = 6,
+                       kGyroBias = 9,
+                       kAccelBias = 12 };
 
     void configure(const NavFilterConfig& c) { config_ = c; }
     const NavFilterConfig& config() const { return config_; }

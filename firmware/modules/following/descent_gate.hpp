@@ -19,20 +19,25 @@ public:
         float speed_low_m_s = 0.5f;   // ... at height_low and below
         float height_high_m = 6.f;
         float height_low_m = 1.f;
-        float var_max_m2 = 0.5f;      // largest horizontal position variance of the track
+        float var_max_m2 = 0.5f;  // largest horizontal position variance of the track
         float dwell_s = 0.5f;
     };
     struct Inputs {
-        Eigen::Vector2f offset = Eigen::Vector2f::Zero();          // vehicle minus bed, horizontal
+        Eigen::Vector2f offset = Eigen::Vector2f::Zero();  // vehicle minus bed, horizontal
         Eigen::Vector2f relative_velocity = Eigen::Vector2f::Zero();
         float var_horizontal_m2 = 1e6f;  // the track's larger horizontal position variance
         float height_m = 0.f;            // above the bed
         bool track_fresh = false;
     };
-    enum class Verdict : uint8_t { Open, Closed, Lost };
+    enum class Verdict : uint8_t { Open,
+                                   Closed,
+                                   Lost };
 
     void configure(const Config& c) { config_ = c; }
-    void reset() { inside_s_ = 0.f; outside_s_ = 0.f; }
+    void reset() {
+        inside_s_ = 0.f;
+        outside_s_ = 0.f;
+    }
     Verdict update(const Inputs& in, float dt);
     // The limits at a height (for tests and logs).
     float radius_at(float height_m) const;

@@ -24,21 +24,21 @@ namespace following {
 class FollowerLogic {
 public:
     struct Config {
-        float search_height_m = 12.f;   // above the take-off level
-        float follow_height_m = 6.f;    // above the target
-        float land_height_m = 3.0f;     // below this height above the target: Land (sonar-checked)
-        float final_height_m = 1.0f;    // below this, a closed gate aborts
+        float search_height_m = 12.f;  // above the take-off level
+        float follow_height_m = 6.f;   // above the target
+        float land_height_m = 3.0f;    // below this height above the target: Land (sonar-checked)
+        float final_height_m = 1.0f;   // below this, a closed gate aborts
         float descend_speed_m_s = 0.6f;
         float land_speed_m_s = 0.8f;
         float approach_radius_m = 1.5f;
         float stale_time_s = 2.5f;
-        float var_gate_m2 = 10.f;       // largest horizontal variance followed at all
+        float var_gate_m2 = 10.f;  // largest horizontal variance followed at all
         // Largest horizontal velocity variance an approach starts on. A young track seen from
         // 50 m (distance noise 10 %: 5 m) had its velocity 7-11 m/s off; flying a 12 m/s
         // intercept on it lost the truck, and the search (which holds its place) waited 350 s
         // for it to come back (6 m/s, seed 25). Until then the camera stays on the truck.
         float var_velocity_gate_m2_s2 = 1.f;
-        float sonar_step_m = 0.5f;      // ground minus reading above which something is below
+        float sonar_step_m = 0.5f;  // ground minus reading above which something is below
         // The track is predicted to now (the published state may be older) plus this lead.
         // One follower period (0.02 s, the setpoint's life) looked right but measured worse at
         // 6 m/s (touchdown median 0.21 vs 0.14 m over 20 seeds, with the integral): the
@@ -99,7 +99,13 @@ public:
         bool request_disarm = false;
         DescentGate::Verdict gate = DescentGate::Verdict::Lost;
     };
-    enum class State : uint8_t { Search, Approach, Follow, Descend, Land, Abort, Done };
+    enum class State : uint8_t { Search,
+                                 Approach,
+                                 Follow,
+                                 Descend,
+                                 Land,
+                                 Abort,
+                                 Done };
 
     void configure(const Config& c);
     void start(uint64_t now_us);

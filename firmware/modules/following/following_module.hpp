@@ -28,26 +28,26 @@ class FollowingModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam search_h;  // FOL_SEARCH_H
-        core::FloatParam height;  // FOL_HEIGHT
-        core::FloatParam land_h;  // FOL_LAND_H
-        core::FloatParam desc_speed;  // FOL_DESC_SPEED
-        core::FloatParam var_gate;  // FOL_VAR_GATE
-        core::FloatParam stale_time;  // FOL_STALE_TIME
-        core::FloatParam sonar_step;  // FOL_SONAR_STEP
+        core::FloatParam search_h;     // FOL_SEARCH_H
+        core::FloatParam height;       // FOL_HEIGHT
+        core::FloatParam land_h;       // FOL_LAND_H
+        core::FloatParam desc_speed;   // FOL_DESC_SPEED
+        core::FloatParam var_gate;     // FOL_VAR_GATE
+        core::FloatParam stale_time;   // FOL_STALE_TIME
+        core::FloatParam sonar_step;   // FOL_SONAR_STEP
         core::FloatParam follow_time;  // FOL_FOLLOW_TIME
-        core::FloatParam max_speed;  // FOL_MAX_SPEED
-        core::FloatParam max_accel;  // FOL_MAX_ACCEL
-        core::FloatParam lead_time;  // FOL_LEAD_TIME
-        core::FloatParam gate_r_hi;  // FOL_GATE_R_HI
-        core::FloatParam gate_r_lo;  // FOL_GATE_R_LO
-        core::FloatParam gate_v_hi;  // FOL_GATE_V_HI
-        core::FloatParam gate_v_lo;  // FOL_GATE_V_LO
-        core::FloatParam int_gain;  // FOL_INT_GAIN
-        core::FloatParam var_v_gate;  // FOL_VAR_V_GATE
-        core::FloatParam gate_var;  // FOL_GATE_VAR
-        core::IntParam acc_ff;  // FOL_ACC_FF
-        core::FloatParam pos_gain;  // POS_GAIN, another module's (kUses)
+        core::FloatParam max_speed;    // FOL_MAX_SPEED
+        core::FloatParam max_accel;    // FOL_MAX_ACCEL
+        core::FloatParam lead_time;    // FOL_LEAD_TIME
+        core::FloatParam gate_r_hi;    // FOL_GATE_R_HI
+        core::FloatParam gate_r_lo;    // FOL_GATE_R_LO
+        core::FloatParam gate_v_hi;    // FOL_GATE_V_HI
+        core::FloatParam gate_v_lo;    // FOL_GATE_V_LO
+        core::FloatParam int_gain;     // FOL_INT_GAIN
+        core::FloatParam var_v_gate;   // FOL_VAR_V_GATE
+        core::FloatParam gate_var;     // FOL_GATE_VAR
+        core::IntParam acc_ff;         // FOL_ACC_FF
+        core::FloatParam pos_gain;     // POS_GAIN, another module's (kUses)
     };
 
     static constexpr uint16_t kRateHz = 50;

@@ -20,15 +20,15 @@ namespace following {
 class InterceptGuidance {
 public:
     struct Config {
-        float max_speed_m_s = 12.f;     // the vehicle's horizontal speed limit
-        float max_accel_m_s2 = 3.f;     // acceleration spent on closing the gap
-        float position_gain_1_s = 0.8f; // the position controller's gain (POS_GAIN)
+        float max_speed_m_s = 12.f;      // the vehicle's horizontal speed limit
+        float max_accel_m_s2 = 3.f;      // acceleration spent on closing the gap
+        float position_gain_1_s = 0.8f;  // the position controller's gain (POS_GAIN)
         // With the gain 0.8: 0.63 rad/s, damping 0.63. 0.2 (critically damped) was too slow for
         // the truck's speed changes (6 m/s: touchdown median 0.21 m, 0.4: 0.12, 0.8: 0.29 and a
         // timeout; 20 seeds each).
         float integral_gain_1_s2 = 0.4f;
         float integral_radius_m = 3.f;
-        float integral_max_m_s = 2.f;     // largest velocity the integral may add
+        float integral_max_m_s = 2.f;  // largest velocity the integral may add
     };
     struct Outputs {
         Eigen::Vector2f setpoint = Eigen::Vector2f::Zero();
@@ -52,7 +52,7 @@ public:
 private:
     Config config_;
     Eigen::Vector2f correction_ = Eigen::Vector2f::Zero();  // the last correction velocity
-    Eigen::Vector2f integral_ = Eigen::Vector2f::Zero();     // m/s, the integral's velocity
+    Eigen::Vector2f integral_ = Eigen::Vector2f::Zero();    // m/s, the integral's velocity
     bool correction_valid_ = false;
 };
 

@@ -25,10 +25,10 @@ class GimbalModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam pitch_min;  // GMB_PITCH_MIN
-        core::FloatParam pitch_max;  // GMB_PITCH_MAX
-        core::FloatParam yaw_rate;  // GMB_YAW_RATE
-        core::IntParam watch;  // GMB_WATCH
+        core::FloatParam pitch_min;   // GMB_PITCH_MIN
+        core::FloatParam pitch_max;   // GMB_PITCH_MAX
+        core::FloatParam yaw_rate;    // GMB_YAW_RATE
+        core::IntParam watch;         // GMB_WATCH
         core::FloatParam rest_pitch;  // GMB_REST_PITCH
     };
 

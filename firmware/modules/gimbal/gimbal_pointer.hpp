@@ -25,7 +25,7 @@ class GimbalPointer {
 public:
     struct Config {
         YawHold::Config hold{0.1f, 0.15f};
-        float yaw_rate_rad_s = 2.f;       // the servo's slew rate (SIM_GMB_RATE); 0: no limit
+        float yaw_rate_rad_s = 2.f;         // the servo's slew rate (SIM_GMB_RATE); 0: no limit
         float yaw_limit_rad = 3.14159265f;  // the yaw stays within +-this (no slip ring)
     };
 

@@ -20,9 +20,9 @@ class LandDetectorModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam low_thr;  // LND_LOW_THR
-        core::FloatParam vz_max;  // LND_VZ_MAX
-        core::FloatParam az_max;  // LND_AZ_MAX
+        core::FloatParam low_thr;    // LND_LOW_THR
+        core::FloatParam vz_max;     // LND_VZ_MAX
+        core::FloatParam az_max;     // LND_AZ_MAX
         core::FloatParam trig_time;  // LND_TRIG_TIME
     };
 

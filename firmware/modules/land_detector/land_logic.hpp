@@ -10,7 +10,7 @@ namespace land_detector {
 class LandLogic {
 public:
     struct Config {
-        float low_thrust = 0.3f;        // normalised collective thrust
+        float low_thrust = 0.3f;           // normalised collective thrust
         float max_vertical_speed = 0.25f;  // m/s
         float max_vertical_accel = 1.0f;   // m/s^2
         float trigger_time_s = 1.0f;

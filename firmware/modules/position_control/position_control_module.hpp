@@ -22,9 +22,9 @@ class PositionControlModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam gain;  // POS_GAIN
+        core::FloatParam gain;        // POS_GAIN
         core::FloatParam accept_rad;  // POS_ACCEPT_RAD
-        core::FloatParam max_speed;  // POS_MAX_SPEED
+        core::FloatParam max_speed;   // POS_MAX_SPEED
         core::FloatParam sp_timeout;  // POS_SP_TIMEOUT
     };
 

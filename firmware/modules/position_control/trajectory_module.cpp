@@ -40,9 +40,9 @@ void TrajectoryModule::load_route() {
     route_.clear();
     const int32_t n = params_.get(p_.wp_count);
     const core::FloatParam* slots[][3] = {{&p_.wp1_x, &p_.wp1_y, &p_.wp1_z},
-                                           {&p_.wp2_x, &p_.wp2_y, &p_.wp2_z},
-                                           {&p_.wp3_x, &p_.wp3_y, &p_.wp3_z},
-                                           {&p_.wp4_x, &p_.wp4_y, &p_.wp4_z}};
+                                          {&p_.wp2_x, &p_.wp2_y, &p_.wp2_z},
+                                          {&p_.wp3_x, &p_.wp3_y, &p_.wp3_z},
+                                          {&p_.wp4_x, &p_.wp4_y, &p_.wp4_z}};
     for (int32_t k = 0; k < n; ++k) {
         route_.add(Eigen::Vector3f(params_.get(*slots[k][0]), params_.get(*slots[k][1]), params_.get(*slots[k][2])));
     }

@@ -21,19 +21,19 @@ class TrajectoryModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::IntParam wp_count;  // TRJ_WP_COUNT
-        core::FloatParam wp1_x;  // TRJ_WP1_X
-        core::FloatParam wp1_y;  // TRJ_WP1_Y
-        core::FloatParam wp1_z;  // TRJ_WP1_Z
-        core::FloatParam wp2_x;  // TRJ_WP2_X
-        core::FloatParam wp2_y;  // TRJ_WP2_Y
-        core::FloatParam wp2_z;  // TRJ_WP2_Z
-        core::FloatParam wp3_x;  // TRJ_WP3_X
-        core::FloatParam wp3_y;  // TRJ_WP3_Y
-        core::FloatParam wp3_z;  // TRJ_WP3_Z
-        core::FloatParam wp4_x;  // TRJ_WP4_X
-        core::FloatParam wp4_y;  // TRJ_WP4_Y
-        core::FloatParam wp4_z;  // TRJ_WP4_Z
+        core::IntParam wp_count;          // TRJ_WP_COUNT
+        core::FloatParam wp1_x;           // TRJ_WP1_X
+        core::FloatParam wp1_y;           // TRJ_WP1_Y
+        core::FloatParam wp1_z;           // TRJ_WP1_Z
+        core::FloatParam wp2_x;           // TRJ_WP2_X
+        core::FloatParam wp2_y;           // TRJ_WP2_Y
+        core::FloatParam wp2_z;           // TRJ_WP2_Z
+        core::FloatParam wp3_x;           // TRJ_WP3_X
+        core::FloatParam wp3_y;           // TRJ_WP3_Y
+        core::FloatParam wp3_z;           // TRJ_WP3_Z
+        core::FloatParam wp4_x;           // TRJ_WP4_X
+        core::FloatParam wp4_y;           // TRJ_WP4_Y
+        core::FloatParam wp4_z;           // TRJ_WP4_Z
         core::FloatParam pos_accept_rad;  // POS_ACCEPT_RAD, another module's (kUses)
     };
 

@@ -32,10 +32,12 @@ public:
         float on_step_m = 0.5f;
         float off_step_m = 0.3f;
         uint8_t confirm_samples = 2;
-        float ground_rate = 0.05f;  // per reading: the reference's time constant is 20 readings
-        float ground_pull_m = 0.2f; // the largest difference one reading pulls it by
+        float ground_rate = 0.05f;   // per reading: the reference's time constant is 20 readings
+        float ground_pull_m = 0.2f;  // the largest difference one reading pulls it by
     };
-    enum class Edge : uint8_t { None, Rising, Falling };
+    enum class Edge : uint8_t { None,
+                                Rising,
+                                Falling };
 
     void configure(const Config& config, const SonarGeometry& sonar) {
         config_ = config;

@@ -4,7 +4,8 @@
 
 namespace sonar_landing {
 
-enum class PatternType : int { LawnMower = 0, Spiral = 1 };
+enum class PatternType : int { LawnMower = 0,
+                               Spiral = 1 };
 
 // The square the platform's centre is known to lie in, and how wide a swath one pass covers:
 // the platform is seen while any of its top is inside the sonar's footprint, so a pass detects a

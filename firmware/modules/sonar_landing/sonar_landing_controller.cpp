@@ -265,7 +265,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                     // The search leg is the first pass: it goes on across the pad.
                     begin_pass(axis, dir, hit, 0.f, config_.search_speed_m_s);
                     const Eigen::Vector2f end = hit + unit(axis) * (dir * (2.f * reach + 0.5f +
-                                                                          config_.search_speed_m_s / config_.position_gain));
+                                                                           config_.search_speed_m_s / config_.position_gain));
                     pass_end_ = Eigen::Vector3f(end.x(), end.y(), search_z());
                     pass_rise_seen_ = true;
                     pass_rise_ = edge_coordinate(true, config_.search_speed_m_s);

@@ -25,30 +25,30 @@ public:
         PatternType pattern = PatternType::LawnMower;
         SonarGeometry sonar;
         PlatformDetector::Config detector;
-        float search_height_m = 3.5f;   // above the ground (take-off level)
+        float search_height_m = 3.5f;  // above the ground (take-off level)
         float pad_size_m = 2.f;
         float platform_min_height_m = 0.8f;  // sets the step thresholds (at most 5/8 and 3/8 of it)
         float platform_max_height_m = 1.3f;  // raises the search height if need be
         float overlap = 0.8f;
-        float cruise_speed_m_s = 8.f;   // to the search region
+        float cruise_speed_m_s = 8.f;  // to the search region
         float search_speed_m_s = 3.f;
-        float fine_speed_m_s = 1.5f;    // the planned passes
+        float fine_speed_m_s = 1.5f;  // the planned passes
         float accept_radius_m = 0.25f;
-        float centre_sigma_m = 0.03f;   // descend once the centre is known this well (each axis)
-        float edge_sigma_m = 0.03f;     // one edge crossing: navigation error, cone's raggedness
-        float position_gain = 0.8f;     // the position controller's (it slows this far before a goal)
+        float centre_sigma_m = 0.03f;  // descend once the centre is known this well (each axis)
+        float edge_sigma_m = 0.03f;    // one edge crossing: navigation error, cone's raggedness
+        float position_gain = 0.8f;    // the position controller's (it slows this far before a goal)
         uint8_t max_passes = 8;
-        float hover_radius_m = 0.04f;   // over the centre within this, and slower than 0.1 m/s
-        float flare_height_m = 0.4f;    // above the top, where the Land mode takes over
+        float hover_radius_m = 0.04f;  // over the centre within this, and slower than 0.1 m/s
+        float flare_height_m = 0.4f;   // above the top, where the Land mode takes over
         float descend_speed_m_s = 1.5f;
     };
     struct Inputs {
         uint64_t now_us = 0;
-        Eigen::Vector3f position = Eigen::Vector3f::Zero();  // NED
-        Eigen::Vector3f velocity = Eigen::Vector3f::Zero();  // NED
+        Eigen::Vector3f position = Eigen::Vector3f::Zero();    // NED
+        Eigen::Vector3f velocity = Eigen::Vector3f::Zero();    // NED
         Eigen::Vector3f body_down = Eigen::Vector3f::UnitZ();  // the body's z axis (the sonar's) in NED
         float sonar_distance_m = 0.f;
-        float sonar_age_s = 0.f;       // now minus the reading's timestamp
+        float sonar_age_s = 0.f;  // now minus the reading's timestamp
         bool sonar_valid = false;
         bool sonar_updated = false;
         bool landed = false;
@@ -60,7 +60,17 @@ public:
         bool request_land = false;
         bool request_disarm = false;
     };
-    enum class State : uint8_t { Idle, Climb, Transit, Search, PassStart, Pass, Centre, Descend, Land, Done, Failed };
+    enum class State : uint8_t { Idle,
+                                 Climb,
+                                 Transit,
+                                 Search,
+                                 PassStart,
+                                 Pass,
+                                 Centre,
+                                 Descend,
+                                 Land,
+                                 Done,
+                                 Failed };
 
     static constexpr size_t kMaxPatternPoints = 64;
 
@@ -111,15 +121,15 @@ private:
     float pass_dir_ = 1.f;
     float last_dir_[2] = {-1.f, -1.f};
     float pass_speed_ = 1.f;
-    bool pass_first_ = false;       // the search's own chord: midpoint only
+    bool pass_first_ = false;  // the search's own chord: midpoint only
     Eigen::Vector3f pass_start_ = Eigen::Vector3f::Zero();
     Eigen::Vector3f pass_end_ = Eigen::Vector3f::Zero();
     bool pass_rise_seen_ = false;
     float pass_rise_ = 0.f;
     float pass_rise_raw_ = 0.f;
     float pass_cross_ = 0.f;
-    float top_distance_ = 0.f;      // the sonar's latest reading of the top
-    float top_step_ = 0.f;          // ... and the step it made (the platform's height)
+    float top_distance_ = 0.f;  // the sonar's latest reading of the top
+    float top_step_ = 0.f;      // ... and the step it made (the platform's height)
     uint32_t passes_ = 0;
 
     Eigen::Vector3f hold_ = Eigen::Vector3f::Zero();

@@ -27,25 +27,25 @@ class SonarLandingModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam area_n;  // SL_AREA_N
-        core::FloatParam area_e;  // SL_AREA_E
-        core::FloatParam area_size;  // SL_AREA_SIZE
-        core::IntParam pattern;  // SL_PATTERN
-        core::FloatParam height;  // SL_HEIGHT
-        core::FloatParam pad_size;  // SL_PAD_SIZE
-        core::FloatParam plat_hmax;  // SL_PLAT_HMAX
-        core::FloatParam on_step;  // SL_ON_STEP
-        core::FloatParam off_step;  // SL_OFF_STEP
-        core::FloatParam speed;  // SL_SPEED
+        core::FloatParam area_n;      // SL_AREA_N
+        core::FloatParam area_e;      // SL_AREA_E
+        core::FloatParam area_size;   // SL_AREA_SIZE
+        core::IntParam pattern;       // SL_PATTERN
+        core::FloatParam height;      // SL_HEIGHT
+        core::FloatParam pad_size;    // SL_PAD_SIZE
+        core::FloatParam plat_hmax;   // SL_PLAT_HMAX
+        core::FloatParam on_step;     // SL_ON_STEP
+        core::FloatParam off_step;    // SL_OFF_STEP
+        core::FloatParam speed;       // SL_SPEED
         core::FloatParam fine_speed;  // SL_FINE_SPEED
-        core::FloatParam cone_rad;  // SL_CONE_RAD
-        core::FloatParam range_min;  // SL_RANGE_MIN
-        core::FloatParam range_max;  // SL_RANGE_MAX
+        core::FloatParam cone_rad;    // SL_CONE_RAD
+        core::FloatParam range_min;   // SL_RANGE_MIN
+        core::FloatParam range_max;   // SL_RANGE_MAX
         core::FloatParam cruise_spd;  // SL_CRUISE_SPD
-        core::FloatParam ctr_sigma;  // SL_CTR_SIGMA
+        core::FloatParam ctr_sigma;   // SL_CTR_SIGMA
         core::FloatParam edge_sigma;  // SL_EDGE_SIGMA
-        core::FloatParam plat_hmin;  // SL_PLAT_HMIN
-        core::FloatParam pos_gain;  // POS_GAIN, another module's (kUses)
+        core::FloatParam plat_hmin;   // SL_PLAT_HMIN
+        core::FloatParam pos_gain;    // POS_GAIN, another module's (kUses)
     };
 
     static constexpr uint16_t kRateHz = 20;

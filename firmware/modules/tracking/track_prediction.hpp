@@ -16,8 +16,8 @@ struct TrackState {
     Eigen::Vector3f cov_position_velocity = Eigen::Vector3f::Zero();
     Eigen::Vector3f sigma_position = Eigen::Vector3f::Zero();  // m/sqrt(s), TRK_SIG_P*
     Eigen::Vector3f sigma_velocity = Eigen::Vector3f::Zero();  // m/s/sqrt(s), TRK_SIG_V*
-    float turn_rate = 0.f;      // rad/s, zero for the constant-velocity model
-    float var_turn_rate = 0.f;  // (rad/s)^2
+    float turn_rate = 0.f;                                     // rad/s, zero for the constant-velocity model
+    float var_turn_rate = 0.f;                                 // (rad/s)^2
 };
 
 // Where the bed will be tau_s after the estimate, and how sure that is: the constant-velocity

@@ -133,7 +133,7 @@ void TrackingModule::fuse(const PendingDetection& d) {
     const Eigen::Matrix3f r = d.covariance + gap * gap * p.block<3, 3>(3, 3);
     float nis = 0.f;
     const bool ok = model_ == Model::ConstantVelocity ? cv_.normalised_innovation(z, r, nis)
-                                                       : ct_.normalised_innovation(z, r, nis);
+                                                      : ct_.normalised_innovation(z, r, nis);
     if (!ok) {
         ++rejected_;
         DC_LOG_WARN("tracking", "detection refused: covariance not positive definite");

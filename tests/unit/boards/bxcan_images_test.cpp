@@ -86,10 +86,10 @@ TEST(BxcanImages, SubjectFilterAcceptsItsSubjectFromAnyNodeAndPriorityOnly) {
             EXPECT_TRUE(heartbeat.accepts(identifier_image(id, true, false)));
         }
     }
-    EXPECT_FALSE(heartbeat.accepts(identifier_image(0x107D562A, true, false)));  // subject 7510
+    EXPECT_FALSE(heartbeat.accepts(identifier_image(0x107D562A, true, false)));               // subject 7510
     EXPECT_FALSE(heartbeat.accepts(identifier_image(0x107D552A | (1u << 25), true, false)));  // a service
-    EXPECT_FALSE(heartbeat.accepts(identifier_image(0x107D552A, true, true)));  // remote frame
-    EXPECT_FALSE(heartbeat.accepts(identifier_image(0x52A, false, false)));     // standard frame
+    EXPECT_FALSE(heartbeat.accepts(identifier_image(0x107D552A, true, true)));                // remote frame
+    EXPECT_FALSE(heartbeat.accepts(identifier_image(0x52A, false, false)));                   // standard frame
 }
 
 TEST(BxcanImages, ServiceFilterAcceptsRequestsAndResponsesToItsNodeOnly) {

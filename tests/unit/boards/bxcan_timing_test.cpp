@@ -70,7 +70,7 @@ TEST(BxcanTiming, RefusesWhatTheClockCannotMakeExactly) {
     EXPECT_FALSE(compute_bxcan_timing(7000000, 1000000, t));   // only 7 cycles: too few quanta
     EXPECT_FALSE(compute_bxcan_timing(42000000, 2000000, t));  // above classic CAN
     EXPECT_FALSE(compute_bxcan_timing(42000000, 0, t));
-    EXPECT_FALSE(compute_bxcan_timing(42000000, 5000, t));     // below 10 kbit/s
+    EXPECT_FALSE(compute_bxcan_timing(42000000, 5000, t));  // below 10 kbit/s
     EXPECT_EQ(t.prescaler, 99u) << "a refused computation must leave the output alone";
 }
 

@@ -104,11 +104,11 @@ TEST_F(SchedulerTest, LateTickCountsSlipAndDoesNotBurst) {
 TEST_F(SchedulerTest, ExactlyOnePeriodLateIsASlip) {
     const core::TaskDef tasks[] = {DC_TASK("control", fast, &Counter::run, 250, 1000)};
     ASSERT_TRUE(scheduler.set_tasks(tasks, 1));
-    run_ticks(10);          // the task is due now
-    clock.now += 3999;      // a stall 1 us short of a period: late, not a slip
-    run_ticks(1);           // ran 3999 us late; due again 4000 us after its old due time
+    run_ticks(10);      // the task is due now
+    clock.now += 3999;  // a stall 1 us short of a period: late, not a slip
+    run_ticks(1);       // ran 3999 us late; due again 4000 us after its old due time
     EXPECT_EQ(scheduler.stats(0).slips, 0u);
-    clock.now += 1;         // now 3999 + 1 us past that due time: exactly one period late
+    clock.now += 1;  // now 3999 + 1 us past that due time: exactly one period late
     run_ticks(1);
     EXPECT_EQ(scheduler.stats(0).slips, 1u);
     EXPECT_EQ(fast.calls, 12);

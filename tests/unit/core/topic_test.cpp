@@ -77,4 +77,3 @@ TEST(TopicList, FindsByNameInOrder) {
     EXPECT_EQ(list.first(), &a);
     EXPECT_EQ(list.first()->next(), &b);
 }
-

@@ -74,10 +74,10 @@ TEST(CyphalCanId, ReservedBitsAreRefused) {
 }
 
 TEST(CyphalTail, GoldenBytesAndRoundTrip) {
-    EXPECT_EQ(encode_tail({true, true, true, 3}), 0xE3);   // single frame, transfer-ID 3
-    EXPECT_EQ(encode_tail({true, false, true, 31}), 0xBF);  // first of several
-    EXPECT_EQ(encode_tail({false, false, false, 0}), 0x00); // middle, toggle 0
-    EXPECT_EQ(encode_tail({false, true, true, 7}), 0x67);   // last, toggle 1
+    EXPECT_EQ(encode_tail({true, true, true, 3}), 0xE3);     // single frame, transfer-ID 3
+    EXPECT_EQ(encode_tail({true, false, true, 31}), 0xBF);   // first of several
+    EXPECT_EQ(encode_tail({false, false, false, 0}), 0x00);  // middle, toggle 0
+    EXPECT_EQ(encode_tail({false, true, true, 7}), 0x67);    // last, toggle 1
     for (int b = 0; b < 256; ++b) {
         EXPECT_EQ(encode_tail(decode_tail(static_cast<uint8_t>(b))), b);
     }

@@ -42,8 +42,8 @@ TEST(CyphalNode, SendsHeartbeatAtOneHertzWithUptimeAndTransferId) {
     for (size_t i = 0; i < 4; ++i) {
         EXPECT_EQ(bus.sent[i].id, 0x107D552Au);
         EXPECT_EQ(bus.sent[i].len, 8);
-        EXPECT_EQ(bus.sent[i].data[0], i);           // uptime in seconds
-        EXPECT_EQ(bus.sent[i].data[7], 0xE0u | i);   // single frame, transfer-ID counts per port
+        EXPECT_EQ(bus.sent[i].data[0], i);          // uptime in seconds
+        EXPECT_EQ(bus.sent[i].data[7], 0xE0u | i);  // single frame, transfer-ID counts per port
     }
 }
 

@@ -17,8 +17,8 @@ TEST(Float16, GoldenValuesOfTheStandard) {
     EXPECT_EQ(float16_from_float(1.0f), 0x3C00);
     EXPECT_EQ(float16_from_float(-2.0f), 0xC000);
     EXPECT_EQ(float16_from_float(0.5f), 0x3800);
-    EXPECT_EQ(float16_from_float(65504.0f), 0x7BFF);       // largest half
-    EXPECT_EQ(float16_from_float(65520.0f), 0x7C00);       // rounds past it: infinity
+    EXPECT_EQ(float16_from_float(65504.0f), 0x7BFF);               // largest half
+    EXPECT_EQ(float16_from_float(65520.0f), 0x7C00);               // rounds past it: infinity
     EXPECT_EQ(float16_from_float(std::ldexp(1.0f, -24)), 0x0001);  // smallest subnormal
     EXPECT_EQ(float16_from_float(std::ldexp(1.0f, -14)), 0x0400);  // smallest normal
     EXPECT_EQ(float16_from_float(0.1f), 0x2E66);
@@ -50,7 +50,8 @@ TEST(Float16, ExhaustiveRoundTrip) {
         ASSERT_EQ(float16_from_float(f), half) << std::hex << h;
         int e = (half >> 10) & 0x1F;
         int m = half & 0x3FF;
-        double expect = e == 0 ? std::ldexp(m, -24) : e == 31 ? INFINITY : std::ldexp(1024 + m, e - 25);
+        double expect = e == 0 ? std::ldexp(m, -24) : e == 31 ? INFINITY
+                                                              : std::ldexp(1024 + m, e - 25);
         if (half & 0x8000) expect = -expect;
         ASSERT_EQ(static_cast<double>(f), expect) << std::hex << h;
     }

@@ -110,7 +110,7 @@ TEST(BedPlane, TakesOnlyReadingsOfTheBed) {
     BedPlane::Reading r;
     r.sonar_valid = true;
     r.cos_tilt = std::cos(0.1f);
-    r.vehicle_down_m = -3.f;               // 3 m above the ground
+    r.vehicle_down_m = -3.f;                // 3 m above the ground
     r.sonar_distance_m = 2.f / r.cos_tilt;  // 2 m down to the bed: bed top at -1 m
     r.track_valid = true;
     r.track_offset_m = 0.2f;

@@ -50,7 +50,7 @@ TEST(NavEstimator, DisturbedMagneticFieldIsNotUsed) {
     EXPECT_TRUE(st.mag_disturbed_now);
     EXPECT_GE(st.mag_disturbed, 100u);  // 50 Hz for 2.3 s after alignment
     yaw_error_after_disturbance(true, 3.8, st);
-    EXPECT_FALSE(st.mag_used);          // clean for 0.8 s only
+    EXPECT_FALSE(st.mag_used);  // clean for 0.8 s only
     const double aligned = yaw_error_after_disturbance(true, 5.0, st);
     EXPECT_TRUE(st.mag_used);
     EXPECT_FALSE(st.mag_disturbed_now);
@@ -79,7 +79,7 @@ TEST(NavEstimator, StaticAlignmentFindsThePose) {
     // rest then shares its noise between yaw and the tilt about north (the field's vertical part
     // leaks into the heading), within the 0.01 rad prior the alignment starts from.
     EXPECT_LT(e.head<2>().norm(), 0.01);
-    EXPECT_LT(std::fabs(e.z()), 0.02);     // 0.003 G noise on a 0.25 G horizontal field
+    EXPECT_LT(std::fabs(e.z()), 0.02);  // 0.003 G noise on a 0.25 G horizontal field
 }
 
 // Without a magnetometer the heading is unknown: reported as not aligned.

@@ -29,8 +29,8 @@ struct SceneConfig {
     double imu_rate_hz = 250.0;
     double fix_rate_hz = 10.0;
     double mag_rate_hz = 50.0;
-    double fix_delay_s = 0.0;       // true delay of the fix
-    double gyro_noise = 0.003;      // per sample
+    double fix_delay_s = 0.0;   // true delay of the fix
+    double gyro_noise = 0.003;  // per sample
     double accel_noise = 0.05;
     Eigen::Vector3d gyro_bias = Eigen::Vector3d::Zero();
     Eigen::Vector3d accel_bias = Eigen::Vector3d::Zero();
@@ -165,7 +165,7 @@ inline Trajectory coordinated_turn(double v, double a_lat, double t_start) {
             const double ramp = 8.0, ts = t_start - ramp;
             s.p = Eigen::Vector3d(-v * ramp * 0.5, 0, -10);
             if (t > ts) {
-                const double x = (t - ts) / ramp;  // 0..1
+                const double x = (t - ts) / ramp;                                // 0..1
                 const double acc = v / ramp * 30.0 * x * x * (1 - x) * (1 - x);  // integral: v * smoothstep
                 const double vel = v * (10 * x * x * x - 15 * x * x * x * x + 6 * x * x * x * x * x);
                 const double pos = v * ramp * (2.5 * std::pow(x, 4) - 3 * std::pow(x, 5) + std::pow(x, 6));

@@ -27,7 +27,7 @@ TEST(LandLogic, AirborneOnTakeoffLandedAfterTriggerTime) {
     l.configure(LandLogic::Config{});
     l.update(at(0, true, 0.6f, -0.5f, -2.f));  // climbing out
     EXPECT_FALSE(l.landed());
-    l.update(at(100, true, 0.5f, 0.f, 0.f));   // hovering: hover thrust is not low
+    l.update(at(100, true, 0.5f, 0.f, 0.f));  // hovering: hover thrust is not low
     EXPECT_FALSE(l.landed());
     // Touchdown: the velocity loop winds the thrust down, no vertical motion.
     l.update(at(1000, true, 0.2f, 0.05f, 0.1f));

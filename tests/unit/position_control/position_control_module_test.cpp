@@ -35,7 +35,7 @@ TEST_F(PositionModule, StaleSetpointIsNotActedOn) {
     sp.timestamp_us = clock.now;
     sp.position_m[0] = 10.f;  // 10 m north of the vehicle at the origin
     topics.position_setpoint.publish(sp);
-    ASSERT_TRUE(step(20000));  // taken in at this run: its age counts from here
+    ASSERT_TRUE(step(20000));                                           // taken in at this run: its age counts from here
     EXPECT_GT(topics.velocity_setpoint.latest().velocity_m_s[0], 0.f);  // towards it
     int commanded = 0;
     for (int k = 0; k < 49; ++k) commanded += step(20000) ? 1 : 0;  // to 0.98 s old
@@ -48,6 +48,6 @@ TEST_F(PositionModule, StaleSetpointIsNotActedOn) {
     EXPECT_TRUE(step(20000));
     // The timeout is the parameter's: at 0.1 s a setpoint is stale after 0.12 s.
     ASSERT_EQ(params.set("POS_SP_TIMEOUT", 0.1f), core::ParamSetResult::Ok);
-    EXPECT_TRUE(step(20000));   // 0.02 s old
+    EXPECT_TRUE(step(20000));    // 0.02 s old
     EXPECT_FALSE(step(100000));  // 0.12 s old
 }

@@ -51,7 +51,8 @@ TEST(SimCanParams, TablesRegisterAndPlanFollowsParameters) {
         bus.advance_to(t);
         runner.apply(bus, t);
         if (bus.faults().babbling) {
-            (t < 500000 ? babbled_early : t < 700000 ? babbled_in_window : babbled_late) = true;
+            (t < 500000 ? babbled_early : t < 700000 ? babbled_in_window
+                                                     : babbled_late) = true;
         }
         if (sonar.counters().bus_off && bus_off_from == 0) bus_off_from = t;
         if (!sonar.counters().bus_off && bus_off_from != 0 && bus_off_to == 0) bus_off_to = t;

@@ -120,7 +120,7 @@ TEST(CyphalFaultRoundTrip, DropsCorruptionBusOffBabbleAllAccounted) {
     f.corrupt_rate = 0.05;
     const Outcome o = run(42, f, true, 0);
     EXPECT_EQ(o.corrupted_accepted, 0u);
-    EXPECT_GT(o.sent, 400u);  // of 520: bus-off and babbling fill the node's queue for a while
+    EXPECT_GT(o.sent, 400u);         // of 520: bus-off and babbling fill the node's queue for a while
     EXPECT_LT(o.delivered, o.sent);  // the faults did cost something
     EXPECT_GT(o.delivered, o.sent / 2);
     // Each lost transfer was either seen in part and abandoned (counted once by the node), or its

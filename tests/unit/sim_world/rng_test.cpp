@@ -46,8 +46,8 @@ TEST(SimRng, UniformRangeAndMoments) {
     }
     const double mean = sum / kN;
     const double var = sum2 / kN - mean * mean;
-    EXPECT_NEAR(mean, 1.0, 0.02);          // (a+b)/2
-    EXPECT_NEAR(var, 36.0 / 12.0, 0.03);   // (b-a)^2/12
+    EXPECT_NEAR(mean, 1.0, 0.02);         // (a+b)/2
+    EXPECT_NEAR(var, 36.0 / 12.0, 0.03);  // (b-a)^2/12
 }
 
 TEST(SimRng, GaussianMomentsAndTail) {

@@ -215,7 +215,9 @@ TEST(SimSimulation, RejectsAnInconsistentConfig) {
 struct Trace {
     std::vector<double> values;
     void add(const Vec3& v) { values.insert(values.end(), {v.x(), v.y(), v.z()}); }
-    void add(const float* p, int n) { for (int i = 0; i < n; ++i) values.push_back(p[i]); }
+    void add(const float* p, int n) {
+        for (int i = 0; i < n; ++i) values.push_back(p[i]);
+    }
 };
 
 struct Flight {

@@ -48,19 +48,19 @@ TEST(SimSonar, TiltedByTheHalfAngleReadsHeightTimesCosine) {
 TEST(SimSonar, StepOverThePlatformEdge) {
     const auto c = quiet_config();
     sim::Simulation sim(c, 1);
-    const double H = 3.0;                // apex above the ground
-    const double top = H - 1.0;          // apex above the platform top
+    const double H = 3.0;        // apex above the ground
+    const double top = H - 1.0;  // apex above the platform top
     const double tan_half = 1.34 / 5.0;
-    const double edge_north = -1.0;      // the platform spans north -1 .. 1 at east 100
-    auto read_at = [&](double gap) {     // gap: horizontal distance south of the edge
+    const double edge_north = -1.0;   // the platform spans north -1 .. 1 at east 100
+    auto read_at = [&](double gap) {  // gap: horizontal distance south of the edge
         return sim.sonar_model().cast(apex_at(c, Vec3(edge_north - gap, 100, -H)));
     };
-    EXPECT_NEAR(read_at(-1.0), top, 1e-9);                // over the top
-    EXPECT_NEAR(read_at(0.9 * top * tan_half), top, 1e-9); // the outer ray reaches the top face
+    EXPECT_NEAR(read_at(-1.0), top, 1e-9);                  // over the top
+    EXPECT_NEAR(read_at(0.9 * top * tan_half), top, 1e-9);  // the outer ray reaches the top face
     // Between: the outer ray meets the platform's side at depth gap / tan(half).
     const double gap = 0.5 * (top + H) * tan_half;
     EXPECT_NEAR(read_at(gap), gap / tan_half, 1e-9);
-    EXPECT_NEAR(read_at(1.1 * H * tan_half), H, 1e-9);    // the cone misses the platform
+    EXPECT_NEAR(read_at(1.1 * H * tan_half), H, 1e-9);  // the cone misses the platform
 }
 
 TEST(SimSonar, SeesTheTruckBedAndItsCab) {

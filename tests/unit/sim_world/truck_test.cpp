@@ -12,18 +12,20 @@ using sim::Vec3;
 TEST(SimRoad, FigureEightByHand) {
     const sim::FigureEightRoad road(0, -50, 50);
     const double r = 50;
-    struct Expect { double s, n, e, heading; };
+    struct Expect {
+        double s, n, e, heading;
+    };
     // Loop A is centred on (0, 0), loop B on (0, 100); they touch at (0, 50).
     const Expect expect[] = {
-        {0, 0, -50, 0},                          // start, heading north
-        {M_PI * r / 2, 50, 0, M_PI / 2},         // north point of A, heading east
-        {M_PI * r, 0, 50, M_PI},                 // touching point, heading south
-        {1.5 * M_PI * r, -50, 100, M_PI / 2},    // south point of B, heading east
-        {2 * M_PI * r, 0, 150, 0},               // east point of B, heading north
-        {2.5 * M_PI * r, 50, 100, -M_PI / 2},    // north point of B, heading west
-        {3 * M_PI * r, 0, 50, M_PI},             // touching point again, heading south
-        {3.5 * M_PI * r, -50, 0, -M_PI / 2},     // south point of A, heading west
-        {4 * M_PI * r, 0, -50, 0},               // back at the start
+        {0, 0, -50, 0},                        // start, heading north
+        {M_PI * r / 2, 50, 0, M_PI / 2},       // north point of A, heading east
+        {M_PI * r, 0, 50, M_PI},               // touching point, heading south
+        {1.5 * M_PI * r, -50, 100, M_PI / 2},  // south point of B, heading east
+        {2 * M_PI * r, 0, 150, 0},             // east point of B, heading north
+        {2.5 * M_PI * r, 50, 100, -M_PI / 2},  // north point of B, heading west
+        {3 * M_PI * r, 0, 50, M_PI},           // touching point again, heading south
+        {3.5 * M_PI * r, -50, 0, -M_PI / 2},   // south point of A, heading west
+        {4 * M_PI * r, 0, -50, 0},             // back at the start
     };
     for (const auto& x : expect) {
         const auto p = road.at(x.s);

@@ -151,9 +151,9 @@ TEST(PlatformDetector, StepWithHysteresisAndDeadZones) {
     // break a confirming run, and nothing switches.
     const uint32_t ignored = d.ignored_samples();
     EXPECT_EQ(d.update(2.5f, true, 3.5f, p0), PlatformDetector::Edge::None);
-    EXPECT_EQ(d.update(0.05f, true, 3.5f, p1), PlatformDetector::Edge::None);   // inside the near dead zone
-    EXPECT_EQ(d.update(2.5f, false, 3.5f, p1), PlatformDetector::Edge::None);   // invalid
-    EXPECT_EQ(d.update(2.5f, true, 6.0f, p1), PlatformDetector::Edge::None);    // ground beyond range
+    EXPECT_EQ(d.update(0.05f, true, 3.5f, p1), PlatformDetector::Edge::None);  // inside the near dead zone
+    EXPECT_EQ(d.update(2.5f, false, 3.5f, p1), PlatformDetector::Edge::None);  // invalid
+    EXPECT_EQ(d.update(2.5f, true, 6.0f, p1), PlatformDetector::Edge::None);   // ground beyond range
     EXPECT_EQ(d.update(NAN, true, 3.5f, p1), PlatformDetector::Edge::None);
     EXPECT_EQ(d.ignored_samples(), ignored + 4);
     EXPECT_EQ(d.update(2.5f, true, 3.5f, p2), PlatformDetector::Edge::Rising);
