@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 
 namespace sonar_landing {
@@ -14,6 +15,16 @@ struct SonarGeometry {
 
     // Radius of the cone's footprint at a distance: it grows linearly from the sonar.
     float footprint_radius(float distance_m) const { return cone_radius_at_max_m * distance_m / max_range_m; }
+    // What the sonar reads over flat ground, as a fraction of its height, tilted by tilt_rad: the
+    // nearest echo projected on the axis. A ground point at horizontal offset t from below the
+    // apex projects to h cos(tilt) - (t . u) sin(tilt), u the horizontal direction away from the
+    // lean; least at the rim on that side, whose ray is half_angle - tilt from the vertical:
+    // cos(half_angle) / cos(half_angle - tilt), for every tilt (level 1; 0.14 rad 0.973, which is
+    // 6 cm short of h cos(tilt) at 3.5 m, about a 5 cm platform's step).
+    float flat_ground_factor(float tilt_rad) const {
+        const float half_angle = std::atan(cone_radius_at_max_m / max_range_m);
+        return std::cos(half_angle) / std::cos(half_angle - tilt_rad);
+    }
     bool usable(float distance_m) const {
         return distance_m >= min_range_m + dead_zone_margin_m && distance_m <= max_range_m - dead_zone_margin_m;
     }

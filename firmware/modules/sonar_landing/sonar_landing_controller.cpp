@@ -188,14 +188,12 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                                                              : Eigen::Vector2f::Zero();
         const float age = std::fmax(in.sonar_age_s, 0.f);
         const Eigen::Vector2f taken = here - in.velocity.head<2>() * age + lean * depth;
-        // Over flat ground a tilted cone reads its most vertical ray's echo projected on its
-        // axis: the height times cos(tilt) while the vertical is inside the cone, less beyond.
-        // That, not the height, is what a step is measured from; tilted more than in steady flight
-        // at search speed (braking, turning: the discrete rays then read several centimetres off
-        // the model) or climbing, the reading is no evidence either way.
+        // Over flat ground a tilted cone reads its nearest echo projected on its axis: the ray
+        // at its rim on the side away from the lean (flat_ground_factor), not the vertical ray.
+        // That, not the height, is what a step is measured from; tilted more than in steady
+        // flight at search speed (braking, turning) or climbing, the reading is no evidence.
         const float tilt = std::acos(std::fmin(std::fmax(in.body_down.z(), -1.f), 1.f));
-        const float half_angle = std::atan(config_.sonar.cone_radius_at_max_m / config_.sonar.max_range_m);
-        const float seen = tilt <= half_angle ? std::cos(tilt) : std::cos(half_angle) / std::cos(tilt - half_angle);
+        const float seen = config_.sonar.flat_ground_factor(tilt);
         const float ground = -(in.position.z() - in.velocity.z() * age) * seen;  // the height then
         // Only a low platform needs that care: a tall one's step dwarfs those centimetres, and
         // skipping the readings of a turn would move its edges to the turn's end.

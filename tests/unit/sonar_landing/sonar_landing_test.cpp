@@ -160,6 +160,46 @@ TEST(PlatformDetector, StepWithHysteresisAndDeadZones) {
     EXPECT_EQ(d.edge_position(), p0);
 }
 
+// Over flat ground, a tilted cone's reading is its nearest echo projected on its axis. A Monte
+// Carlo of that geometry, independent of the closed form: directions drawn uniformly inside the
+// cone (by solid angle), each ray cast to the ground plane h below the apex, its hit projected on
+// the axis; the least projection over 200000 rays must match h cos(half) / cos(half - tilt) to
+// within the sampling's shortfall (the rim is reached only in the limit: a millimetre at 3.5 m),
+// and never be below it. The old model, h cos(tilt), is 6 cm off at 0.14 rad, 3.5 m: as much as
+// a 5 cm platform's step.
+TEST(SonarGeometry, FlatGroundReadingIsTheNearestEchoOnTheAxis) {
+    const SonarGeometry sonar;
+    const float half = std::atan(sonar.cone_radius_at_max_m / sonar.max_range_m);
+    const double h = 3.5;
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> u01(0.0, 1.0);
+    for (double tilt : {0.0, 0.03, 0.08, 0.14, 0.2, 0.26, 0.35}) {
+        // Axis in the x-z plane, leaning towards +x by tilt; z down.
+        const double ax = std::sin(tilt), az = std::cos(tilt);
+        // An orthonormal pair across the axis.
+        const double e1x = std::cos(tilt), e1z = -std::sin(tilt);  // the other, (0, 1, 0), has no part in x or z
+        double least = 1e9;
+        for (int i = 0; i < 200000; ++i) {
+            const double c = 1.0 - u01(rng) * (1.0 - std::cos(static_cast<double>(half)));  // cos of the angle off the axis
+            const double sn = std::sqrt(1.0 - c * c), phi = 2.0 * M_PI * u01(rng);
+            const double dx = c * ax + sn * (std::cos(phi) * e1x);
+            const double dz = c * az + sn * (std::cos(phi) * e1z);
+            if (dz <= 0.0) continue;  // never reaches the ground
+            const double t = h / dz;  // along the ray to the plane z = h
+            const double along_axis = t * (dx * ax + dz * az);
+            least = std::fmin(least, along_axis);
+        }
+        const double expected = h * sonar.flat_ground_factor(static_cast<float>(tilt));
+        SCOPED_TRACE(testing::Message() << "tilt " << tilt);
+        EXPECT_GE(least, expected - 1e-4);
+        EXPECT_LE(least, expected + 2e-3);
+        if (tilt >= 0.14 && tilt <= 0.2) {
+            EXPECT_GT(h * std::cos(tilt) - least, 0.04);
+        }
+    }
+    EXPECT_FLOAT_EQ(sonar.flat_ground_factor(0.f), 1.f);
+}
+
 TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
     const float spacing = track_spacing(0.5f, 2.f, 0.8f);
     EXPECT_NEAR(spacing, 2.f * 1.5f * 0.8f, 1e-6f);
