@@ -5,8 +5,7 @@
 #include <random>
 #include <string>
 
-#include "fakes.hpp"
-#include "firmware/core/builtin_commands.hpp"
+#include "shell_fixture.hpp"
 
 namespace {
 
@@ -29,30 +28,15 @@ const core::ParamDef kDefs[] = {
     {"TRK_SIG_VX", core::ParamType::Float, 1.f, 0.f, 10.f, "m/s", "velocity noise"},
 };
 
-struct ConsoleTest : ::testing::Test {
-    FakeSerial serial;
-    core::SerialPrinter printer{serial};
-    core::Console console{serial, printer};
+struct ConsoleTest : ::testing::Test, ShellFixture {
     Echo echo;
-    FakeClock clock;
-    core::ParamRegistry params;
-    RamParamStore store;
-    core::ParamStorage storage{params, store};
-    core::TopicList topics;
-    core::Scheduler scheduler{clock, 250};
-    core::BuiltinContext builtin{params, storage, topics, scheduler, nullptr};
 
     void SetUp() override {
         ASSERT_TRUE(console.add({"echo", "echo WORDS", &Echo::run, &echo}));
         ASSERT_TRUE(params.add(kDefs, 3));
         ASSERT_TRUE(core::add_builtin_commands(console, builtin));
     }
-    std::string type(const std::string& text) {
-        serial.output.clear();
-        serial.input += text;
-        console.poll();
-        return serial.output;
-    }
+    std::string type(const std::string& text) { return type_text(text); }
 };
 
 }  // namespace

@@ -6,9 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "fakes.hpp"
-#include "firmware/core/builtin_commands.hpp"
-#include "firmware/core/console.hpp"
+#include "shell_fixture.hpp"
 
 namespace {
 
@@ -18,29 +16,13 @@ const core::ParamDef kDefs[] = {
     {"CAN_NODE_ID", core::ParamType::Int32, 10.f, 1.f, 127.f, "", "Cyphal node-ID"},
 };
 
-struct ParamCommand : ::testing::Test {
-    FakeSerial serial;
-    core::SerialPrinter printer{serial};
-    core::Console console{serial, printer};
-    FakeClock clock;
-    core::ParamRegistry params;
-    RamParamStore store;
-    core::ParamStorage storage{params, store};
-    core::TopicList topics;
-    core::Scheduler scheduler{clock, 250};
-    core::BuiltinContext builtin{params, storage, topics, scheduler, nullptr};
-
+struct ParamCommand : ::testing::Test, ShellFixture {
     void SetUp() override {
         ASSERT_TRUE(params.add(kDefs, 3));
         ASSERT_TRUE(core::add_builtin_commands(console, builtin));
         console.set_prompt("");
     }
-    std::string type(const std::string& line) {
-        serial.output.clear();
-        serial.input += line + "\n";
-        console.poll();
-        return serial.output;
-    }
+    std::string type(const std::string& line) { return type_text(line + "\n"); }
     float gain() const { return params.get_float(params.find("POS_GAIN")); }
     int32_t node_id() const { return params.get_int(params.find("CAN_NODE_ID")); }
     void expect_defaults() const {

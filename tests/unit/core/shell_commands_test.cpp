@@ -4,9 +4,7 @@
 
 #include <string>
 
-#include "fakes.hpp"
-#include "firmware/core/builtin_commands.hpp"
-#include "firmware/core/console.hpp"
+#include "shell_fixture.hpp"
 
 namespace {
 
@@ -73,33 +71,19 @@ struct FakeNetwork : hal::CanNetworkStatus {
     bool bus_off = false;
 };
 
-struct ShellCommands : ::testing::Test {
-    FakeSerial serial;
-    core::SerialPrinter printer{serial};
-    core::Console console{serial, printer};
-    FakeClock clock;
-    core::ParamRegistry params;
-    RamParamStore store;
-    core::ParamStorage storage{params, store};
-    core::TopicList topics;
-    core::Scheduler scheduler{clock, 250};
+struct ShellCommands : ::testing::Test, ShellFixture {
     FakeNetwork network;
-    core::BuiltinContext builtin{params, storage, topics, scheduler, &network};
     core::Topic<Reading> sonar{"sonar_range"};
     core::Topic<Reading, 2> quiet{"quiet"};
 
     void SetUp() override {
+        builtin.can = &network;
         ASSERT_TRUE(core::add_builtin_commands(console, builtin));
         console.set_prompt("");
         topics.add(sonar);
         topics.add(quiet);
     }
-    std::string type(const std::string& line) {
-        serial.output.clear();
-        serial.input += line + "\n";
-        console.poll();
-        return serial.output;
-    }
+    std::string type(const std::string& line) { return type_text(line + "\n"); }
 };
 
 }  // namespace
