@@ -1,5 +1,6 @@
 #include "firmware/core/format.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 namespace core {
@@ -18,7 +19,8 @@ struct Sink {
     void repeat(char c, int n) {
         for (int k = 0; k < n; ++k) put(c);
     }
-    void finish() {
+    // Not const although it changes no member: it writes the terminator into the caller's buffer.
+    void finish() {  // NOLINT(readability-make-member-function-const)
         if (size == 0) return;
         buffer[length < size ? length : size - 1] = '\0';
     }
@@ -86,7 +88,7 @@ void emit_fixed(Sink& out, const Spec& spec, double value, int precision) {
     double scale = 1;
     for (int k = 0; k < precision; ++k) scale *= 10;
     double scaled = value * scale;
-    uint64_t whole = static_cast<uint64_t>(scaled + 0.5);
+    uint64_t whole = static_cast<uint64_t>(std::floor(scaled + 0.5));  // scaled >= 0
     // An exact tie (2.5, 0.125 at two decimals) rounds to even, as the C library does.
     if (static_cast<double>(whole) - scaled == 0.5 && (whole & 1u) != 0) --whole;
     uint64_t int_part = whole / static_cast<uint64_t>(scale);
@@ -221,7 +223,8 @@ void emit_float(Sink& out, const Spec& spec, double value, char conversion) {
 
 }  // namespace
 
-int vformat(char* buffer, size_t size, const char* fmt, va_list args) {
+// buffer is written through the Sink that holds it.
+int vformat(char* buffer, size_t size, const char* fmt, va_list args) {  // NOLINT(readability-non-const-parameter)
     Sink out{buffer, size};
     for (const char* p = fmt; *p != '\0'; ++p) {
         if (*p != '%') {

@@ -1,5 +1,7 @@
 #pragma once
+#include <algorithm>
 #include <cstddef>
+#include <iterator>
 #include <cstdint>
 
 #include "firmware/core/params.hpp"
@@ -77,15 +79,9 @@ public:
     template <class Set, size_t N>
     bool use(ParamRegistry& registry, const ParamUse<Set> (&others)[N], Set& set) {
         registry_ = &registry;
-        for (const ParamUse<Set>& u : others) {
-            const ParamHandle h = registry.find(u.name);
-            if (!matches(registry, h, u.name, u.float_member != nullptr ? ParamType::Float : ParamType::Int32)) {
-                return false;
-            }
-            if (u.float_member != nullptr) (set.*u.float_member).handle = h;
-            if (u.int_member != nullptr) (set.*u.int_member).handle = h;
-        }
-        return true;
+        // Stops at the first one missing (its name logged by matches()).
+        return std::all_of(std::begin(others), std::end(others),
+                           [&](const ParamUse<Set>& u) { return bind(registry, u, set); });
     }
 
     // True once after every accepted parameter change (and on the first call).
@@ -101,6 +97,14 @@ public:
 private:
     // Logs why a used parameter cannot be bound: absent, or of the other type.
     static bool matches(const ParamRegistry& registry, ParamHandle h, const char* name, ParamType type);
+    template <class Set>
+    static bool bind(const ParamRegistry& registry, const ParamUse<Set>& u, Set& set) {
+        const ParamHandle h = registry.find(u.name);
+        if (!matches(registry, h, u.name, u.float_member != nullptr ? ParamType::Float : ParamType::Int32)) return false;
+        if (u.float_member != nullptr) (set.*u.float_member).handle = h;
+        if (u.int_member != nullptr) (set.*u.int_member).handle = h;
+        return true;
+    }
 
     const ParamRegistry* registry_ = nullptr;
     uint32_t seen_ = 0;

@@ -11,6 +11,12 @@ namespace {
 
 bool is_integral(float v) { return std::isfinite(v) && std::floor(v) == v; }
 
+uint32_t float_bits(float v) {
+    uint32_t bits = 0;
+    std::memcpy(&bits, &v, sizeof(bits));
+    return bits;
+}
+
 }  // namespace
 
 bool ParamRegistry::add(const ParamDef* defs, size_t count, size_t stride) {
@@ -121,7 +127,9 @@ void ParamRegistry::reset(ParamHandle h) {
     } else {
         v.i = static_cast<int32_t>(d.default_value);
     }
-    if (std::memcmp(&v, &values_[h.index], sizeof(v)) != 0) {
+    // Compared as the type stored; a float by its bits, so -0 and a NaN reset like any change.
+    const bool same = d.type == ParamType::Float ? float_bits(v.f) == float_bits(values_[h.index].f) : v.i == values_[h.index].i;
+    if (!same) {
         values_[h.index] = v;
         ++generation_;
     }

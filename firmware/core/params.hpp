@@ -51,7 +51,8 @@ public:
     ParamHandle find(const char* name) const;
     size_t size() const { return size_; }
     const ParamDef& def(ParamHandle h) const { return *defs_[h.index]; }
-    ParamHandle at(size_t index) const { return ParamHandle{static_cast<uint16_t>(index)}; }
+    // The index-th parameter in table order; invalid past the table.
+    ParamHandle at(size_t index) const { return index < size_ ? ParamHandle{static_cast<uint16_t>(index)} : ParamHandle{}; }
 
     float get_float(ParamHandle h) const;
     int32_t get_int(ParamHandle h) const;

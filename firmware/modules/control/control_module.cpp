@@ -159,7 +159,7 @@ void ControlModule::update() {
     const msg::VehicleAttitude& att = attitude_.peek();
     position_ = Eigen::Vector3f(lp.position_m[0], lp.position_m[1], lp.position_m[2]);
     velocity_est_ = Eigen::Vector3f(lp.velocity_m_s[0], lp.velocity_m_s[1], lp.velocity_m_s[2]);
-    const Eigen::Vector3f accel(lp.acceleration_m_s2[0], lp.acceleration_m_s2[1], lp.acceleration_m_s2[2]);
+    const Eigen::Vector3f acceleration(lp.acceleration_m_s2[0], lp.acceleration_m_s2[1], lp.acceleration_m_s2[2]);
     const Eigen::Quaternionf q = Eigen::Quaternionf(att.q[0], att.q[1], att.q[2], att.q[3]).normalized();
     const Eigen::Vector3f rates(att.rates_rad_s[0], att.rates_rad_s[1], att.rates_rad_s[2]);
     yaw_ = yaw_of(q);
@@ -174,7 +174,7 @@ void ControlModule::update() {
     // Flying without an estimate is not possible: land in place as well as we can (hold the
     // last setpoint, descend slowly) until it returns.
     Eigen::Vector3f v_sp = Eigen::Vector3f::Zero();
-    Eigen::Vector3f a_ff = Eigen::Vector3f::Zero();  // only an offboard setpoint brings one
+    Eigen::Vector3f accel_ff = Eigen::Vector3f::Zero();  // only an offboard setpoint brings one
     float yaw_sp = hold_yaw_;
     switch (mode_) {
         case Mode::Disarmed:
@@ -205,7 +205,7 @@ void ControlModule::update() {
                 v_sp = hold_velocity(hold_);
             } else {
                 v_sp = v;
-                a_ff = Eigen::Vector3f(last.accel_ff_m_s2[0], last.accel_ff_m_s2[1], last.accel_ff_m_s2[2]);
+                accel_ff = Eigen::Vector3f(last.accel_ff_m_s2[0], last.accel_ff_m_s2[1], last.accel_ff_m_s2[2]);
                 // NaN leaves the yaw free: the setpoint is where the vehicle points now, so
                 // nothing fights what turns it (a truck's bed in a bend, under a landed vehicle).
                 yaw_sp = std::isfinite(last.yaw_rad) ? last.yaw_rad : yaw_;
@@ -230,7 +230,7 @@ void ControlModule::update() {
     rsp.timestamp_us = now;
 
     if (airborne()) {
-        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, accel, dt, a_ff);
+        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, acceleration, dt, accel_ff);
         const Eigen::Quaternionf q_sp = attitude_from_thrust(thrust, yaw_sp);
         Eigen::Vector3f rates_sp = attitude_ctrl_.update(q, q_sp);
         // Standing on something (the land detector's maybe-landed): what the vehicle stands on

@@ -42,7 +42,7 @@ Eigen::Quaternionf tilt_from_accel(const Eigen::Vector3f& f) {
 void NavEstimator::configure(const NavEstimatorConfig& c) {
     config_ = c;
     filter_.configure(c.filter);
-    delay_us_ = static_cast<uint64_t>(std::fmax(0.f, c.fix_delay_s) * 1e6f + 0.5f);
+    delay_us_ = static_cast<uint64_t>(std::floor(std::fmax(0.f, c.fix_delay_s) * 1e6f + 0.5f));
 }
 
 void NavEstimator::add_fix(const FixMeasurement& m) { fixes_.push(m); }
@@ -256,7 +256,7 @@ void NavEstimator::fuse_mag(const MagMeasurement& m) {
     if (reject(hdg_, m.time_us)) filter_.reset_yaw(res.innovation, r);
 }
 
-bool NavEstimator::reject(Group& g, uint64_t time_us) {
+bool NavEstimator::reject(Group& g, uint64_t time_us) const {
     ++g.rejected;
     if (!g.rejecting) g.rejecting_since_us = time_us;
     g.rejecting = true;

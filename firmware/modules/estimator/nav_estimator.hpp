@@ -113,7 +113,7 @@ private:
     Eigen::Vector3f horizon_accel_ned() const;
     // Counts a rejection; true when the group has now been rejected for the reset timeout (the
     // caller resets the state to the measurement; the count of resets is kept here).
-    bool reject(Group& g, uint64_t time_us);
+    bool reject(Group& g, uint64_t time_us) const;
 
     NavEstimatorConfig config_;
     uint64_t delay_us_ = 100000;  // config_.fix_delay_s, in the IMU's time unit

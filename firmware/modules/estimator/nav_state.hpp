@@ -50,7 +50,7 @@ inline Eigen::Vector3f propagate(NavState& s, const ImuDelta& d) {
     const Eigen::Vector3f dtheta = d.delta_angle - s.gyro_bias * d.dt;
     const Eigen::Vector3f dvel_body = d.delta_velocity - s.accel_bias * d.dt;
     const Eigen::Quaternionf half = s.q * rotation_vector_to_quaternion(0.5f * dtheta);
-    const Eigen::Vector3f dvel_ned = half * dvel_body + Eigen::Vector3f(0.f, 0.f, kGravity * d.dt);
+    Eigen::Vector3f dvel_ned = half * dvel_body + Eigen::Vector3f(0.f, 0.f, kGravity * d.dt);
     s.q = (s.q * rotation_vector_to_quaternion(dtheta)).normalized();
     s.position += (s.velocity + 0.5f * dvel_ned) * d.dt;
     s.velocity += dvel_ned;

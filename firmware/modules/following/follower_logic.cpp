@@ -47,7 +47,7 @@ void FollowerLogic::abort(uint64_t now_us) {
     enter(State::Abort, now_us);
 }
 
-float FollowerLogic::track_age_s(const Inputs& in) const {
+float FollowerLogic::track_age_s(const Inputs& in) {
     if (!in.target.initialised || in.target.last_correction_us == 0) return 1e9f;
     if (in.now_us <= in.target.last_correction_us) return 0.f;
     return static_cast<float>(in.now_us - in.target.last_correction_us) * 1e-6f;

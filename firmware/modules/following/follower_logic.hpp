@@ -121,7 +121,7 @@ private:
     bool velocity_known(const Inputs& in) const;
     void enter(State s, uint64_t now_us);
     void abort(uint64_t now_us);
-    float track_age_s(const Inputs& in) const;  // since the newest detection in the track
+    static float track_age_s(const Inputs& in);  // since the newest detection in the track
 
     Config config_;
     InterceptGuidance guidance_;

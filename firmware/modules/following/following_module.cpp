@@ -39,11 +39,9 @@ FollowingModule::FollowingModule(const modules::ModuleContext& c)
       gimbal_(c.topics.gimbal_request), command_(c.topics.vehicle_command), report_(c.topics.follower_status),
       registry_(c.params), clock_(c.clock) {}
 
-bool FollowingModule::init() {
-    if (!params_.add(registry_, kParams, p_) || !params_.use(registry_, kUses, p_)) return false;
-    // The guidance turns its correction into a setpoint through the position controller's gain.
-    return true;
-}
+// The guidance turns its correction into a setpoint through the position controller's gain
+// (bound by name in kUses).
+bool FollowingModule::init() { return params_.add(registry_, kParams, p_) && params_.use(registry_, kUses, p_); }
 
 void FollowingModule::update() {
     const msg::MissionStatus& ms = mission_.peek();

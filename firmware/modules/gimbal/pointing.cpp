@@ -18,7 +18,7 @@ GimbalAngles point_at(const Eigen::Vector3f& target_direction_ned, const Eigen::
     const Eigen::Matrix3f r = q_body_to_ned.normalized().toRotationMatrix();
     const Eigen::Vector3f y_axis = r.col(1);
     const Eigen::Vector3f z_axis = r.col(2);
-    const Eigen::Vector3f t = target_direction_ned;
+    const Eigen::Vector3f& t = target_direction_ned;
 
     GimbalAngles out;
     out.pitch_rad = angle_between(z_axis, t) - kHalfPi;

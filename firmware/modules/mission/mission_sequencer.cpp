@@ -44,7 +44,7 @@ void MissionSequencer::next(uint64_t now_us) {
         case MissionPhase::Waypoints: enter(MissionPhase::SonarLanding, now_us); break;
         case MissionPhase::SonarLanding: enter(MissionPhase::Retakeoff, now_us); break;
         case MissionPhase::Retakeoff: enter(MissionPhase::TargetFollowing, now_us); break;
-        case MissionPhase::TargetFollowing: enter(MissionPhase::Done, now_us); break;
+        case MissionPhase::TargetFollowing:  // the last phase: done
         default: enter(MissionPhase::Done, now_us); break;
     }
 }

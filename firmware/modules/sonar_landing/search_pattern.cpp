@@ -39,11 +39,12 @@ size_t spiral(const SearchArea& area, float spacing, float margin, Eigen::Vector
     if (capacity == 0) return 0;
     out[n++] = p;
     for (int leg = 0; n < capacity; ++leg) {
-        const float length = spacing * static_cast<float>(leg / 2 + 1);
+        const int ring = leg / 2 + 1;  // every two legs the spiral grows by one spacing
+        const float length = spacing * static_cast<float>(ring);
         p += directions[leg % 4] * length;
         out[n++] = p;
         // Finished once the spiral's last full ring lies outside the area plus margin on every side.
-        if (static_cast<float>(leg / 2 + 1) * spacing * 0.5f > reach + spacing && leg % 4 == 3) break;
+        if (static_cast<float>(ring) * spacing * 0.5f > reach + spacing && leg % 4 == 3) break;
     }
     return n;
 }

@@ -18,8 +18,6 @@ constexpr core::ParamField<SonarLandingModule::Params> kParams[] = {
     core::param(&SonarLandingModule::Params::speed, "SL_SPEED", 3.f, 0.2f, 8.f, "m/s", "search pattern speed"),
     core::param(&SonarLandingModule::Params::fine_speed, "SL_FINE_SPEED", 1.5f, 0.05f, 3.f, "m/s", "speed of the planned centring passes"),
     core::param(&SonarLandingModule::Params::cone_rad, "SL_CONE_RAD", 1.34f, 0.01f, 5.f, "m", "sonar cone radius at its maximum range"),
-    core::param(&SonarLandingModule::Params::range_min, "SL_RANGE_MIN", 0.02f, 0.f, 2.f, "m", "sonar minimum usable range"),
-    core::param(&SonarLandingModule::Params::range_max, "SL_RANGE_MAX", 5.f, 0.5f, 20.f, "m", "sonar maximum usable range"),
     core::param(&SonarLandingModule::Params::cruise_spd, "SL_CRUISE_SPD", 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"),
     core::param(&SonarLandingModule::Params::ctr_sigma, "SL_CTR_SIGMA", 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"),
     core::param(&SonarLandingModule::Params::edge_sigma, "SL_EDGE_SIGMA", 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"),
@@ -51,8 +49,13 @@ SonarLandingController::Config SonarLandingModule::read_config() const {
     c.search_speed_m_s = params_.get(p_.speed);
     c.fine_speed_m_s = params_.get(p_.fine_speed);
     c.sonar.cone_radius_at_max_m = params_.get(p_.cone_rad);
-    c.sonar.min_range_m = params_.get(p_.range_min);
-    c.sonar.max_range_m = params_.get(p_.range_max);
+    // The usable range is the sensor's own (its driver's CAN_SONAR_MIN_M / _MAX_M), carried by
+    // every sample: one setting, not a copy here to keep in step.
+    const msg::DistanceSensor& ds = sonar_.peek();
+    if (sonar_.published() && ds.min_range_m < ds.max_range_m) {
+        c.sonar.min_range_m = ds.min_range_m;
+        c.sonar.max_range_m = ds.max_range_m;
+    }
     c.cruise_speed_m_s = params_.get(p_.cruise_spd);
     c.centre_sigma_m = params_.get(p_.ctr_sigma);
     c.edge_sigma_m = params_.get(p_.edge_sigma);

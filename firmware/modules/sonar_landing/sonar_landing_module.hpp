@@ -39,8 +39,6 @@ public:
         core::FloatParam speed;       // SL_SPEED
         core::FloatParam fine_speed;  // SL_FINE_SPEED
         core::FloatParam cone_rad;    // SL_CONE_RAD
-        core::FloatParam range_min;   // SL_RANGE_MIN
-        core::FloatParam range_max;   // SL_RANGE_MAX
         core::FloatParam cruise_spd;  // SL_CRUISE_SPD
         core::FloatParam ctr_sigma;   // SL_CTR_SIGMA
         core::FloatParam edge_sigma;  // SL_EDGE_SIGMA

@@ -44,6 +44,8 @@ TEST_F(ParamLimits, AHandleThatNamesNothingReadsZeroAndRefusesWrites) {
     EXPECT_EQ(reg.set("NOT_THERE", 1.f), core::ParamSetResult::UnknownName);
     // An index past the table is as invalid as no index.
     const core::ParamHandle past = reg.at(reg.size());
+    EXPECT_FALSE(past.valid());
+    EXPECT_TRUE(reg.at(reg.size() - 1).valid());
     EXPECT_EQ(reg.get_float(past), 0.f);
     EXPECT_EQ(reg.get_int(past), 0);
     EXPECT_EQ(reg.set(past, 1.f), core::ParamSetResult::UnknownName);
