@@ -2,6 +2,20 @@
 
 namespace simcan {
 
+FaultPlan fault_plan(const sim::CanFaultConfig& c) {
+    const auto us = [](double s) { return s * 1e6; };
+    FaultPlan p;
+    p.drop_rate = c.drop_rate;
+    p.corrupt_rate = c.corrupt_rate;
+    p.undetected_corrupt_rate = c.flip_rate;
+    p.babble_start_us = c.babble_start_s < 0.0 ? -1 : static_cast<int64_t>(us(c.babble_start_s));
+    p.babble_duration_us = static_cast<uint64_t>(us(c.babble_duration_s));
+    p.bus_off_endpoint = c.bus_off_endpoint;
+    p.bus_off_at_us = static_cast<int64_t>(us(c.bus_off_at_s));
+    p.bus_off_recovery_us = static_cast<uint64_t>(c.bus_off_recovery_ms) * 1000u;
+    return p;
+}
+
 void FaultPlanRunner::apply(VirtualBus& bus, uint64_t now_us) {
     FaultConfig f;
     f.drop_rate = plan_.drop_rate;

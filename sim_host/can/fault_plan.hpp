@@ -2,6 +2,7 @@
 #include <cstdint>
 
 #include "sim_host/can/virtual_bus.hpp"
+#include "sim_host/world/sim_config.hpp"
 
 namespace simcan {
 
@@ -20,6 +21,9 @@ struct FaultPlan {
     int64_t bus_off_at_us = -1;
     uint64_t bus_off_recovery_us = 100000;
 };
+
+// The plan the SIM_CAN_* parameters describe.
+FaultPlan fault_plan(const sim::CanFaultConfig& config);
 
 class FaultPlanRunner {
 public:

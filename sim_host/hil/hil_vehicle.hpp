@@ -7,6 +7,7 @@
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/slcan/slcan_bus.hpp"
 #include "sim_host/can/capture.hpp"
+#include "sim_host/can/fault_plan.hpp"
 #include "sim_host/can/sim_gimbal_node.hpp"
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
@@ -64,6 +65,7 @@ private:
     std::unique_ptr<slcan::SlcanBus> slcan_;
     std::unique_ptr<sim::Simulation> sim_;
     std::unique_ptr<simcan::VirtualBus> bus_;
+    std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*
     simcan::VirtualBus::Endpoint* bridge_ = nullptr;
     std::unique_ptr<simcan::PcapWriter> pcap_;
     std::unique_ptr<simcan::CandumpWriter> candump_;

@@ -234,6 +234,19 @@ RunResult fly(const RunSettings& s) {
         r.nis_heading_mean = es.nis_heading_mean;
         r.accel_clipped = es.accel_clipped;
     }
+    if (s.sim_config.can.any()) {
+        const simcan::VirtualBusStats& bus = v.bus().stats();
+        r.can.planned = true;
+        r.can.delivered = bus.frames_delivered;
+        r.can.dropped = bus.frames_dropped;
+        r.can.corrupted_retransmitted = bus.frames_corrupted;
+        r.can.corrupted_delivered = bus.frames_corrupted_delivered;
+        r.can.flushed_bus_off = bus.frames_flushed_bus_off;
+        r.can.babble = bus.babble_frames;
+        const cyphal::ErrorCounters& e = v.flight_controller_node().errors();
+        r.can.fc_abandoned_transfers = e.abandoned_transfers();
+        r.can.fc_bad_crc = e[cyphal::Error::BadCrc];
+    }
     r.sim_time_s = v.sim().time_s();
     r.wall_time_s = wall;
     r.ticks = v.firmware().scheduler().ticks();

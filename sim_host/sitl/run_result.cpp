@@ -123,6 +123,18 @@ std::string format_summary(const RunResult& r) {
     }
     if (r.mission == MissionKind::Full || r.mission == MissionKind::TargetFollowing) out += format_truck_landing(r);
     out += format_estimation(r);
+    if (r.can.planned) {
+        std::snprintf(line, sizeof(line),
+                      "  CAN faults: %llu frames delivered, %llu dropped, %llu corrupted and resent, %llu with a bit "
+                      "flipped, %llu flushed by bus-off, %llu babbled; flight controller abandoned %u transfers "
+                      "(%u bad CRC)\n",
+                      static_cast<unsigned long long>(r.can.delivered), static_cast<unsigned long long>(r.can.dropped),
+                      static_cast<unsigned long long>(r.can.corrupted_retransmitted),
+                      static_cast<unsigned long long>(r.can.corrupted_delivered),
+                      static_cast<unsigned long long>(r.can.flushed_bus_off), static_cast<unsigned long long>(r.can.babble),
+                      static_cast<unsigned>(r.can.fc_abandoned_transfers), static_cast<unsigned>(r.can.fc_bad_crc));
+        out += line;
+    }
     if (r.stack_size_bytes > 0) {
         std::snprintf(line, sizeof(line), "  board main stack: high water %u of %u bytes after the flight\n",
                       static_cast<unsigned>(r.stack_high_water_bytes), static_cast<unsigned>(r.stack_size_bytes));
@@ -183,6 +195,16 @@ std::string format_json(const RunResult& r) {
            ",\"nis_velocity_mean\":" + number(r.nis_velocity_mean, 4) +
            ",\"nis_heading_mean\":" + number(r.nis_heading_mean, 4) +
            ",\"accel_clipped\":" + std::to_string(r.accel_clipped);
+    if (r.can.planned) {
+        out += ",\"can_frames_delivered\":" + std::to_string(r.can.delivered) +
+               ",\"can_frames_dropped\":" + std::to_string(r.can.dropped) +
+               ",\"can_frames_corrupted_retransmitted\":" + std::to_string(r.can.corrupted_retransmitted) +
+               ",\"can_frames_corrupted_delivered\":" + std::to_string(r.can.corrupted_delivered) +
+               ",\"can_frames_flushed_bus_off\":" + std::to_string(r.can.flushed_bus_off) +
+               ",\"can_babble_frames\":" + std::to_string(r.can.babble) +
+               ",\"fc_can_abandoned_transfers\":" + std::to_string(r.can.fc_abandoned_transfers) +
+               ",\"fc_can_bad_crc\":" + std::to_string(r.can.fc_bad_crc);
+    }
     if (r.stack_size_bytes > 0) {
         out += ",\"stack_high_water_bytes\":" + std::to_string(r.stack_high_water_bytes) +
                ",\"stack_size_bytes\":" + std::to_string(r.stack_size_bytes);

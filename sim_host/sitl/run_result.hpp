@@ -72,6 +72,19 @@ struct RunResult {
     double nis_velocity_mean = NAN;
     double nis_heading_mean = NAN;
     uint32_t accel_clipped = 0;  // IMU samples with an accelerometer axis at its range
+    // With CAN faults planned (SIM_CAN_*): what the bus did to the frames, and the transfers the
+    // flight controller's node saw in part and abandoned (bad CRC, lost frames, timeouts).
+    struct CanFaultFigures {
+        bool planned = false;
+        uint64_t delivered = 0;
+        uint64_t dropped = 0;
+        uint64_t corrupted_retransmitted = 0;
+        uint64_t corrupted_delivered = 0;
+        uint64_t flushed_bus_off = 0;
+        uint64_t babble = 0;
+        uint32_t fc_abandoned_transfers = 0;
+        uint32_t fc_bad_crc = 0;
+    } can;
     // HIL: the board's main-stack high-water mark after the flight, and the stack's size (0: not known).
     uint32_t stack_high_water_bytes = 0;
     uint32_t stack_size_bytes = 0;

@@ -18,6 +18,7 @@
 #include "drivers/telemetry/cyphal_telemetry.hpp"
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
+#include "sim_host/can/fault_plan.hpp"
 #include "sim_host/can/sim_camera_node.hpp"
 #include "sim_host/can/sim_esc_node.hpp"
 #include "sim_host/can/sim_nav_node.hpp"
@@ -67,6 +68,7 @@ public:
     // The motor command the vehicle flies with (over CAN: what the ESCs were last told).
     hal::MotorCommand motor_command() const { return vehicle_bus_ ? esc_node_->command() : motors_.last(); }
     simcan::VirtualBus& bus() { return *bus_; }
+    const cyphal::Node& flight_controller_node() const { return *node_; }
     uint64_t tick_period_us() const { return tick_us_; }
     uint64_t now_us() const { return clock_.now_us(); }
     // What the firmware printed lately (headless runs), for failure reports.
@@ -75,6 +77,7 @@ public:
 private:
     std::unique_ptr<sim::Simulation> sim_;
     std::unique_ptr<simcan::VirtualBus> bus_;
+    std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*
     simcan::VirtualBus::Endpoint* fc_port_ = nullptr;
     std::unique_ptr<simcan::SimSonarNode> sonar_node_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_node_;

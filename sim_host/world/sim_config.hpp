@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <string>
 
 #include "sim_host/world/camera_model.hpp"
@@ -24,6 +25,24 @@ struct VehicleStart {
     double throttle = 0.0;  // rotors already spinning at this throttle's steady speed
 };
 
+// Faults of the simulated CAN bus (all off by default): steady per-frame rates and two timed
+// events, a babbling node and one endpoint going bus-off. simcan::fault_plan() turns them into
+// the bus's FaultPlan; the SITL and the HIL executable apply it every tick.
+struct CanFaultConfig {
+    double drop_rate = 0.0;              // a frame vanishes on the wire
+    double corrupt_rate = 0.0;           // hit and caught by the CAN CRC: error frame, retransmission
+    double flip_rate = 0.0;              // one data bit flips undetected (the transfer CRC's job)
+    double babble_start_s = -1.0;        // a phantom node floods the bus from then (< 0: never)
+    double babble_duration_s = 1.0;      // ... for this long
+    int bus_off_endpoint = -1;           // endpoint index (SITL: 0 flight controller, 1 sonar, 2 gimbal)
+    double bus_off_at_s = 10.0;          // when it goes bus-off
+    uint32_t bus_off_recovery_ms = 100;  // how long until it recovers
+
+    bool any() const {
+        return drop_rate > 0.0 || corrupt_rate > 0.0 || flip_rate > 0.0 || babble_start_s >= 0.0 || bus_off_endpoint >= 0;
+    }
+};
+
 // Everything the simulator can be told. Every field has a SIM_ parameter (sim_params.hpp).
 struct SimConfig {
     WorldConfig world;
@@ -38,6 +57,7 @@ struct SimConfig {
     GimbalConfig gimbal;
     MagnetometerConfig magnetometer;
     WindConfig wind;
+    CanFaultConfig can;
 };
 
 // Checks what single ranges cannot: pairs that must be ordered. Empty when the config is usable,

@@ -95,6 +95,18 @@ dc_sitl_truck_test(truck_6 6 11 3)
 # The same with IMU, position fix, motors and camera detections on CAN as well (the HIL board's
 # vehicle bus): the mission cannot succeed unless every one of them crosses the bus.
 dc_sitl_mission_test(full_mission_vehicle_bus --vehicle-bus --mission full --seed 1 --batch 3)
+# CAN faults from --set (SIM_CAN_*): 1 % of the frames dropped, or 0.1 % with a bit flipped, on
+# the vehicle bus: the share is the rate asked for, the flight controller counts what it lost
+# and the mission still succeeds; with no fault set the JSON has no CAN fault figures.
+foreach(kind drop flip)
+  add_test(NAME sitl.can_faults.${kind}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/can_faults.py ${kind} ${SITL}
+                   --mission full --vehicle-bus --seed 1)
+  set_tests_properties(sitl.can_faults.${kind} PROPERTIES LABELS sim TIMEOUT 600)
+endforeach()
+add_test(NAME sitl.can_faults.off
+         COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/can_faults.py off ${SITL} --mission hover --seed 1)
+set_tests_properties(sitl.can_faults.off PROPERTIES LABELS sim TIMEOUT 300)
 # --params: one namespace, the firmware's parameters and the simulator's, each with its range.
 add_test(NAME sitl.params_lists_firmware COMMAND ${EXPECT} 0 "POS_ACCEPT_RAD   = 2          [0.05 .. 50] m" -- ${SITL} --params)
 add_test(NAME sitl.params_lists_simulator COMMAND ${EXPECT} 0 "SIM_TRK_SPEED" -- ${SITL} --params)

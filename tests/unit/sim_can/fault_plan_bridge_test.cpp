@@ -2,13 +2,11 @@
 
 #include <random>
 
-#include "boards/common/network/can_network_params.hpp"
 #include "drivers/cyphal/node.hpp"
-#include "firmware/core/params.hpp"
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/fault_plan.hpp"
-#include "sim_host/can/sim_can_params.hpp"
 #include "sim_host/can/virtual_bus.hpp"
+#include "sim_host/world/sim_params.hpp"
 
 namespace {
 std::function<double()> uniform_from(std::mt19937_64& g) {
@@ -16,23 +14,25 @@ std::function<double()> uniform_from(std::mt19937_64& g) {
 }
 }  // namespace
 
-TEST(SimCanParams, TablesRegisterAndPlanFollowsParameters) {
-    core::ParamRegistry r;
-    boards::CanNetworkSettings network;
-    simcan::SimCanSettings sim_can;
-    ASSERT_TRUE(network.add(r));  // names <= 16 chars, defaults in range, no name twice
-    ASSERT_TRUE(sim_can.add(r));
-    const simcan::FaultPlan defaults = sim_can.plan();
+TEST(SimCanParams, SimParametersDescribeThePlan) {
+    // The SIM_CAN_* names are simulator parameters (--set, --params), off by default.
+    sim::SimConfig c;
+    EXPECT_FALSE(c.can.any());
+    const simcan::FaultPlan defaults = simcan::fault_plan(c.can);
     EXPECT_EQ(defaults.drop_rate, 0.0);
     EXPECT_LT(defaults.babble_start_us, 0);
     EXPECT_LT(defaults.bus_off_endpoint, 0);
-    ASSERT_EQ(r.set("SIM_CAN_DROP", 0.25f), core::ParamSetResult::Ok);
-    ASSERT_EQ(r.set("SIM_CAN_BABL_S", 0.5f), core::ParamSetResult::Ok);
-    ASSERT_EQ(r.set("SIM_CAN_BABL_D", 0.2f), core::ParamSetResult::Ok);
-    ASSERT_EQ(r.set("SIM_CAN_BOFF_EP", 1.f), core::ParamSetResult::Ok);
-    ASSERT_EQ(r.set("SIM_CAN_BOFF_S", 1.f), core::ParamSetResult::Ok);
-    ASSERT_EQ(r.set("SIM_CAN_BOFF_MS", 50.f), core::ParamSetResult::Ok);
-    const simcan::FaultPlan p = sim_can.plan();
+    ASSERT_EQ(sim::set_sim_param(c, "SIM_CAN_DROP", 0.25), sim::SimParamResult::Ok);
+    ASSERT_EQ(sim::set_sim_param(c, "SIM_CAN_BABL_S", 0.5), sim::SimParamResult::Ok);
+    ASSERT_EQ(sim::set_sim_param(c, "SIM_CAN_BABL_D", 0.2), sim::SimParamResult::Ok);
+    ASSERT_EQ(sim::set_sim_param(c, "SIM_CAN_BOFF_EP", 1), sim::SimParamResult::Ok);
+    ASSERT_EQ(sim::set_sim_param(c, "SIM_CAN_BOFF_S", 1), sim::SimParamResult::Ok);
+    ASSERT_EQ(sim::set_sim_param(c, "SIM_CAN_BOFF_MS", 50), sim::SimParamResult::Ok);
+    // Refused with the table's ranges, nothing changed.
+    EXPECT_EQ(sim::set_sim_param(c, "SIM_CAN_DROP", 1.5), sim::SimParamResult::OutOfRange);
+    EXPECT_EQ(sim::set_sim_param(c, "SIM_CAN_BOFF_MS", 2.5), sim::SimParamResult::NotAnInteger);
+    EXPECT_TRUE(c.can.any());
+    const simcan::FaultPlan p = simcan::fault_plan(c.can);
     EXPECT_DOUBLE_EQ(p.drop_rate, 0.25);
     EXPECT_EQ(p.babble_start_us, 500000);
     EXPECT_EQ(p.babble_duration_us, 200000u);
