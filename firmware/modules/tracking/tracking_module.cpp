@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/core/log.hpp"
+#include "firmware/modules/tracking/height_prior.hpp"
 #include "firmware/modules/tracking/noise_change.hpp"
 
 namespace tracking {
@@ -14,21 +15,31 @@ constexpr core::ParamField<TrackingModule::Params> kParams[] = {
     core::param(&TrackingModule::Params::sig_pz, "TRK_SIG_PZ", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on down position"),
     core::param(&TrackingModule::Params::sig_vx, "TRK_SIG_VX", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on north velocity"),
     core::param(&TrackingModule::Params::sig_vy, "TRK_SIG_VY", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on east velocity"),
-    // A road vehicle's height hardly changes: a small vertical noise lets the track learn the
-    // bed's height from many rays, and every later ray then meets that plane in the update.
-    // 0.1 -> 0.02 took the tracking error near the truck from 0.29 to 0.24 m (median, 10 seeds).
-    core::param(&TrackingModule::Params::sig_vz, "TRK_SIG_VZ", 0.02f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
+    // A road vehicle's bed on a flat road neither climbs nor sinks: its height is a constant the
+    // track learns (TRK_BED_H's prior, then every ray, then the sonar's plane over the truck), and
+    // every ray then meets that plane in the update. 0.1 -> 0.02 took the tracking error near the
+    // truck from 0.29 to 0.24 m (median, 10 seeds); 0.02 -> 0 with the prior, 0.26 -> 0.19 m
+    // (20 seeds, full mission at 4.2 m/s): with any noise the height wandered with the far rays'.
+    core::param(&TrackingModule::Params::sig_vz, "TRK_SIG_VZ", 0.f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
     core::param(&TrackingModule::Params::init_var_p, "TRK_INIT_VAR_P", 25.f, 0.01f, 1e4f, "m^2", "initial position variance"),
     core::param(&TrackingModule::Params::init_var_v, "TRK_INIT_VAR_V", 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"),
     core::param(&TrackingModule::Params::lost_time, "TRK_LOST_TIME", 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"),
     core::param(&TrackingModule::Params::model, "TRK_MODEL", 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"),
-    core::param(&TrackingModule::Params::sig_w, "TRK_SIG_W", 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
+    // The truck's turn rate between the figure-eight's crossings drifts like a random walk of
+    // 0.003-0.005 rad/s/sqrt(s) (its speed and lateral swing, measured on the simulated truck at
+    // 4.2 m/s); the crossings' jumps are what the manoeuvre test (TRK_MAN_*) is for. 0.05 let the
+    // far track's curve follow every noisy ray: 0.05 -> 0.01, all-instants tracking RMS 2.23 ->
+    // 1.79 m (full mission at 4.2 m/s, 20 seeds, with the height prior).
+    core::param(&TrackingModule::Params::sig_w, "TRK_SIG_W", 0.01f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
     core::param(&TrackingModule::Params::init_var_w, "TRK_INIT_VAR_W", 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"),
     core::param(&TrackingModule::Params::cam_delay, "TRK_CAM_DELAY", 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"),
     core::param(&TrackingModule::Params::nis_gate, "TRK_NIS_GATE", 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"),
     core::param(&TrackingModule::Params::gate_reset, "TRK_GATE_RESET", 4.f, 1.f, 100.f, "", "detections gated in a row that start a new track"),
     core::param(&TrackingModule::Params::man_acc, "TRK_MAN_ACC", 1.f, 0.f, 20.f, "m/s^2", "turn model: manoeuvre an unlikely detection may mean (0 off)"),
     core::param(&TrackingModule::Params::man_nis, "TRK_MAN_NIS", 11.3f, 1.f, 1000.f, "", "turn model: NIS above which a manoeuvre is asked (11.3: 99 %)"),
+    core::param(&TrackingModule::Params::bed_h, "TRK_BED_H", 1.f, 0.f, 10.f, "m", "cargo bed's top above the take-off ground"),
+    core::param(&TrackingModule::Params::bed_sd, "TRK_BED_SD", 0.1f, 0.f, 10.f, "m", "uncertainty of TRK_BED_H (0: no height prior)"),
+    core::param(&TrackingModule::Params::init_var_vz, "TRK_INIT_VAR_VZ", 0.01f, 1e-6f, 1e4f, "m^2/s^2", "initial vertical velocity variance with the height prior"),
 };
 
 uint64_t seconds_to_us(float s) { return static_cast<uint64_t>(std::lround(std::fmax(0.f, s) * 1e6f)); }
@@ -85,20 +96,19 @@ bool TrackingModule::fresh(uint64_t now_us) const {
 void TrackingModule::start_track(const PendingDetection& d) {
     const float var_p = params_.get(p_.init_var_p);
     const float var_v = params_.get(p_.init_var_v);
+    const float bed_sd = params_.get(p_.bed_sd);
+    TurnVector x = TurnVector::Zero();
+    x.head<3>() = d.position;
+    TurnVector var;
+    var << var_p, var_p, var_p, var_v, var_v, var_v, params_.get(p_.init_var_w);
+    TurnMatrix p = var.asDiagonal();
+    apply_height_prior(x, p, params_.get(p_.bed_h), bed_sd * bed_sd, params_.get(p_.init_var_vz));
     if (model_ == Model::ConstantVelocity) {
-        TargetFilter::StateVector x = TargetFilter::StateVector::Zero();
-        x.head<3>() = d.position;
-        cv_.set_state(x);
-        TargetFilter::StateVector var;
-        var << var_p, var_p, var_p, var_v, var_v, var_v;
-        cv_.set_covariance(var.asDiagonal());
+        cv_.set_state(x.head<6>());
+        cv_.set_covariance(p.topLeftCorner<6, 6>());
     } else {
-        TurnVector x = TurnVector::Zero();
-        x.head<3>() = d.position;
         ct_.set_state(x);
-        TurnVector var;
-        var << var_p, var_p, var_p, var_v, var_v, var_v, params_.get(p_.init_var_w);
-        ct_.set_covariance(var.asDiagonal());
+        ct_.set_covariance(p);
     }
     queue_.clear();
     filter_time_us_ = d.exposure_us;

@@ -31,23 +31,26 @@ class TrackingModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
     struct Params {
-        core::FloatParam sig_px;      // TRK_SIG_PX
-        core::FloatParam sig_py;      // TRK_SIG_PY
-        core::FloatParam sig_pz;      // TRK_SIG_PZ
-        core::FloatParam sig_vx;      // TRK_SIG_VX
-        core::FloatParam sig_vy;      // TRK_SIG_VY
-        core::FloatParam sig_vz;      // TRK_SIG_VZ
-        core::FloatParam init_var_p;  // TRK_INIT_VAR_P
-        core::FloatParam init_var_v;  // TRK_INIT_VAR_V
-        core::FloatParam lost_time;   // TRK_LOST_TIME
-        core::IntParam model;         // TRK_MODEL
-        core::FloatParam sig_w;       // TRK_SIG_W
-        core::FloatParam init_var_w;  // TRK_INIT_VAR_W
-        core::FloatParam cam_delay;   // TRK_CAM_DELAY
-        core::FloatParam nis_gate;    // TRK_NIS_GATE
-        core::IntParam gate_reset;    // TRK_GATE_RESET
-        core::FloatParam man_acc;     // TRK_MAN_ACC
-        core::FloatParam man_nis;     // TRK_MAN_NIS
+        core::FloatParam sig_px;       // TRK_SIG_PX
+        core::FloatParam sig_py;       // TRK_SIG_PY
+        core::FloatParam sig_pz;       // TRK_SIG_PZ
+        core::FloatParam sig_vx;       // TRK_SIG_VX
+        core::FloatParam sig_vy;       // TRK_SIG_VY
+        core::FloatParam sig_vz;       // TRK_SIG_VZ
+        core::FloatParam init_var_p;   // TRK_INIT_VAR_P
+        core::FloatParam init_var_v;   // TRK_INIT_VAR_V
+        core::FloatParam lost_time;    // TRK_LOST_TIME
+        core::IntParam model;          // TRK_MODEL
+        core::FloatParam sig_w;        // TRK_SIG_W
+        core::FloatParam init_var_w;   // TRK_INIT_VAR_W
+        core::FloatParam cam_delay;    // TRK_CAM_DELAY
+        core::FloatParam nis_gate;     // TRK_NIS_GATE
+        core::IntParam gate_reset;     // TRK_GATE_RESET
+        core::FloatParam man_acc;      // TRK_MAN_ACC
+        core::FloatParam man_nis;      // TRK_MAN_NIS
+        core::FloatParam bed_h;        // TRK_BED_H
+        core::FloatParam bed_sd;       // TRK_BED_SD
+        core::FloatParam init_var_vz;  // TRK_INIT_VAR_VZ
     };
 
     static constexpr uint16_t kRateHz = 50;

@@ -79,3 +79,26 @@ TEST_F(TrackerTest, TracksMovingTargetOverTopics) {
     EXPECT_EQ(sub.peek().rejected, 1u);
     EXPECT_EQ(sub.peek().corrections, 80u);
 }
+
+// A new track far from the truck takes the bed's height from TRK_BED_H (the ground it took off
+// from): a detection 2 m too high (var 25 m^2 as TRK_INIT_VAR_P) starts the track at
+// (25 * -1 + 0.01 * -3) / 25.01, within 1 mm of -1 m, with the variance 1 / (1/25 + 1/0.01) and
+// no vertical velocity; TRK_BED_SD 0 starts it where the detection is.
+TEST_F(TrackerTest, NewTrackTakesTheBedHeightPrior) {
+    core::Subscription<msg::TargetPositionNedFiltered> sub(topics.target_position_ned_filtered);
+    detect(Eigen::Vector3f(40.f, 30.f, -3.f), 25.f);
+    tick();
+    const msg::TargetPositionNedFiltered& m = sub.peek();
+    ASSERT_TRUE(m.initialised);
+    EXPECT_NEAR(m.position_m[2], (25.f * -1.f + 0.01f * -3.f) / 25.01f, 1e-3f);
+    EXPECT_NEAR(m.var_position_m2[2], 1.f / (1.f / 25.f + 1.f / 0.01f), 1e-3f);
+    EXPECT_NEAR(m.velocity_m_s[2], 0.f, 1e-6f);
+    EXPECT_NEAR(m.position_m[0], 40.f, 1e-3f);
+
+    ASSERT_EQ(params.set("TRK_BED_SD", 0.f), core::ParamSetResult::Ok);
+    ASSERT_EQ(params.set("TRK_LOST_TIME", 0.5f), core::ParamSetResult::Ok);
+    for (int k = 0; k < 50; ++k) tick();  // lost: the next detection starts a new track
+    detect(Eigen::Vector3f(40.f, 30.f, -3.f), 25.f);
+    tick();
+    EXPECT_NEAR(sub.peek().position_m[2], -3.f, 1e-3f);
+}
