@@ -66,6 +66,9 @@ double mean_nis_on_a_bend(TimingTest& t, int model, int& samples) {
     EXPECT_EQ(t.params.set("TRK_SIG_VY", static_cast<float>(truck.sigma_v)), core::ParamSetResult::Ok);
     EXPECT_EQ(t.params.set("TRK_SIG_VZ", static_cast<float>(truck.sigma_vz)), core::ParamSetResult::Ok);
     EXPECT_EQ(t.params.set("TRK_SIG_W", static_cast<float>(truck.sigma_w)), core::ParamSetResult::Ok);
+    // This truck's height wanders (sigma_vz): no flat road, so no prior on the bed's height
+    // (with it the constant-velocity model's resets start at -1 m, tens of metres off by then).
+    EXPECT_EQ(t.params.set("TRK_BED_SD", 0.f), core::ParamSetResult::Ok);
     std::mt19937 rng(11);
     std::normal_distribution<float> n(0.f, 1.f);
     Eigen::Matrix3f r;
