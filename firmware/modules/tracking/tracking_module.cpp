@@ -15,22 +15,23 @@ constexpr core::ParamField<TrackingModule::Params> kParams[] = {
     core::param(&TrackingModule::Params::sig_pz, "TRK_SIG_PZ", 0.f, 0.f, 10.f, "m/sqrt(s)", "target model noise on down position"),
     core::param(&TrackingModule::Params::sig_vx, "TRK_SIG_VX", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on north velocity"),
     core::param(&TrackingModule::Params::sig_vy, "TRK_SIG_VY", 0.2f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on east velocity"),
-    // A road vehicle's bed on a flat road neither climbs nor sinks: its height is a constant the
-    // track learns (TRK_BED_H's prior, then every ray, then the sonar's plane over the truck), and
-    // every ray then meets that plane in the update. 0.1 -> 0.02 took the tracking error near the
-    // truck from 0.29 to 0.24 m (median, 10 seeds); 0.02 -> 0 with the prior, 0.26 -> 0.19 m
-    // (20 seeds, full mission at 4.2 m/s): with any noise the height wandered with the far rays'.
-    core::param(&TrackingModule::Params::sig_vz, "TRK_SIG_VZ", 0.f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
+    // A road vehicle's height hardly changes: a small vertical noise lets the track learn the
+    // bed's height from its prior (TRK_BED_H) and many rays, and every later ray then meets that
+    // plane in the update. 0.1 -> 0.02 took the tracking error near the truck from 0.29 to 0.24 m
+    // (median, 10 seeds). 0 (a constant height) took the full mission's all-instants RMS at
+    // 4.2 m/s from 1.83 to 1.75 m with TRK_SIG_W 0.01, but target following at 6 m/s then landed
+    // 0.20 m from the bed's centre instead of 0.17 (median, 100 seeds).
+    core::param(&TrackingModule::Params::sig_vz, "TRK_SIG_VZ", 0.02f, 0.f, 20.f, "m/s/sqrt(s)", "target model noise on down velocity"),
     core::param(&TrackingModule::Params::init_var_p, "TRK_INIT_VAR_P", 25.f, 0.01f, 1e4f, "m^2", "initial position variance"),
     core::param(&TrackingModule::Params::init_var_v, "TRK_INIT_VAR_V", 16.f, 0.01f, 1e4f, "m^2/s^2", "initial velocity variance"),
     core::param(&TrackingModule::Params::lost_time, "TRK_LOST_TIME", 5.f, 0.5f, 60.f, "s", "track lost after this long without a detection"),
     core::param(&TrackingModule::Params::model, "TRK_MODEL", 1.f, 0.f, 1.f, "", "motion model: 0 constant velocity, 1 coordinated turn"),
-    // The truck's turn rate between the figure-eight's crossings drifts like a random walk of
-    // 0.003-0.005 rad/s/sqrt(s) (its speed and lateral swing, measured on the simulated truck at
-    // 4.2 m/s); the crossings' jumps are what the manoeuvre test (TRK_MAN_*) is for. 0.05 let the
-    // far track's curve follow every noisy ray: 0.05 -> 0.01, all-instants tracking RMS 2.23 ->
-    // 1.79 m (full mission at 4.2 m/s, 20 seeds, with the height prior).
-    core::param(&TrackingModule::Params::sig_w, "TRK_SIG_W", 0.01f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
+    // The simulated truck's turn rate between the figure-eight's crossings drifts like a random
+    // walk of only 0.003-0.005 rad/s/sqrt(s) (measured at 4.2 m/s), and 0.01 smooths the far
+    // track (full mission at 4.2 m/s, all-instants RMS 2.19 -> 1.83 m, 100 seeds), but the
+    // landing at 6 m/s needs the quicker curve: following at 6 m/s, touchdown 0.17 -> 0.19 m from
+    // the bed's centre (median; p90 0.29 -> 0.36 m). So 0.05 stays.
+    core::param(&TrackingModule::Params::sig_w, "TRK_SIG_W", 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
     core::param(&TrackingModule::Params::init_var_w, "TRK_INIT_VAR_W", 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"),
     core::param(&TrackingModule::Params::cam_delay, "TRK_CAM_DELAY", 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"),
     core::param(&TrackingModule::Params::nis_gate, "TRK_NIS_GATE", 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"),

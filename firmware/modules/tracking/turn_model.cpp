@@ -90,13 +90,11 @@ TurnMatrix manoeuvre_noise(const TurnVector& x, float sigma_a, float tau_s) {
         q(i, i + 3) = q(i + 3, i) = a2 * t * t * t / 2.f;
         q(i + 3, i + 3) = a2 * t * t;
     }
-    // The turn rate jumped by d_omega at the interval's start (sigma: sa / |v|, or the reversal
-    // of the curve the track is on, 2 |omega|, when that is more: an S-bend, a figure-eight's
-    // crossing): the velocity has turned since by d_omega tau along v's perpendicular, the
-    // position by half that times tau, all of it together. Rank one, so one detection corrects
-    // the turn rate at once.
+    // The turn rate jumped by d_omega at the interval's start (sigma: sa / |v|): the velocity has
+    // turned since by d_omega tau along v's perpendicular, the position by half that times tau,
+    // all of it together. Rank one, so one detection corrects the turn rate at once.
     const float speed = std::fmax(1.f, std::hypot(x(3), x(4)));
-    const float var_w = std::fmax(a2 / (speed * speed), 4.f * x(6) * x(6));
+    const float var_w = a2 / (speed * speed);
     TurnVector g = TurnVector::Zero();
     g(0) = -x(4) * t * t / 2.f;
     g(1) = x(3) * t * t / 2.f;

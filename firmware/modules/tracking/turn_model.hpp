@@ -41,8 +41,7 @@ TurnMatrix turn_process_noise(const TurnNoise& noise, float tau_s);
 // v += a tau: Q_pp = sa^2 tau^4/4, Q_pv = sa^2 tau^3/2, Q_vv = sa^2 tau^2 per horizontal axis)
 // plus a jump of the turn rate at the interval's start by what that acceleration means at the
 // track's speed (sigma sa / |v|, the speed floored at 1 m/s so a parked truck does not get an
-// infinite one), or by the curve's reversal (sigma 2 |omega|) when that is more, with the turn
-// it has put into the velocity and position since.
+// infinite one) with the turn it has put into the velocity and position since.
 TurnMatrix manoeuvre_noise(const TurnVector& x, float sigma_a, float tau_s);
 
 // The horizontal acceleration the model implies: omega x v (centripetal, towards the bend's

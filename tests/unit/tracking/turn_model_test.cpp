@@ -103,12 +103,11 @@ TEST(TurnModel, ProcessNoiseMatchesVanLoan) {
 }
 
 // The manoeuvre's covariance against a Monte Carlo of the manoeuvre itself: a constant
-// horizontal acceleration N(0, sa^2) held over tau, plus a jump of the turn rate at the
-// interval's start, N(0, (sa/|v|)^2) here, the state carried by the model's exact transition.
-// The sample covariance of the end state's spread matches the closed form to first order in the
-// jump. (The turn rate, 0.03 rad/s, is below sa / |v| / 2: the reversal's jump is the smaller.)
+// horizontal acceleration N(0, sa^2) held over tau, plus a jump of the turn rate N(0, (sa/|v|)^2)
+// at the interval's start, the state carried by the model's exact transition. The sample
+// covariance of the end state's spread matches the closed form to first order in the jump.
 TEST(TurnModel, ManoeuvreNoiseMatchesAMonteCarloOfTheManoeuvre) {
-    const TurnVector x0 = state(3.f, -2.f, 5.f, 3.f, 0.03f);
+    const TurnVector x0 = state(3.f, -2.f, 5.f, 3.f, 0.08f);
     const float sa = 0.5f, tau = 0.5f;
     const float speed = std::hypot(5.f, 3.f);
     const TurnVector nominal = tracking::turn_transition(x0, tau);
@@ -143,18 +142,4 @@ TEST(TurnModel, ManoeuvreNoiseMatchesAMonteCarloOfTheManoeuvre) {
     // Nothing vertical: the road is flat.
     EXPECT_EQ(q(2, 2), 0.f);
     EXPECT_EQ(q(5, 5), 0.f);
-}
-
-// The turn-rate jump a manoeuvre allows: what the acceleration means at the track's speed, or
-// the reversal of the current curve (omega to -omega, a jump of 2 |omega|) when that is more. On
-// a 20 m bend at 6 m/s (0.3 rad/s) the acceleration's 1 m/s^2 means only 0.17 rad/s; the
-// reversal, 0.6 rad/s, is what the S-bend of tracker_timing_test needs.
-TEST(TurnModel, ManoeuvreAllowsTheCurveToReverse) {
-    const float sa = 1.f, tau = 0.5f;
-    const TurnMatrix gentle = tracking::manoeuvre_noise(state(0.f, 0.f, 6.f, 0.f, 0.05f), sa, tau);
-    EXPECT_NEAR(gentle(6, 6), 1.f / 36.f, 1e-6f);  // (sa / |v|)^2 > (2 * 0.05)^2
-    const TurnMatrix bend = tracking::manoeuvre_noise(state(0.f, 0.f, 6.f, 0.f, -0.3f), sa, tau);
-    EXPECT_NEAR(bend(6, 6), 0.36f, 1e-6f);  // (2 * 0.3)^2
-    // The velocity turns with the jump: d v_e = v_n d_omega tau, so Cov(v_e, omega) = 6 tau var_w.
-    EXPECT_NEAR(bend(4, 6), 6.f * tau * 0.36f, 1e-5f);
 }
