@@ -23,8 +23,37 @@ void FollowerLogic::configure(const Config& c) {
     gate_.configure(c.gate);
 }
 
+float facing_yaw(const Eigen::Vector2f& to_bed, float height_m, float held_rad, float hold_rad, float release_rad,
+                 bool& facing) {
+    const float off_vertical = std::atan2(to_bed.norm(), std::fmax(0.f, height_m));
+    if (off_vertical > release_rad) facing = true;
+    else if (off_vertical < hold_rad) facing = false;
+    return facing ? std::atan2(to_bed.y(), to_bed.x()) : held_rad;
+}
+
+void FollowerLogic::face(const Eigen::Vector2f& to_bed, float height_m, float dt_s) {
+    if (!config_.face_target) {
+        yaw_sp_ = yaw_goal_ = 0.f;
+        return;
+    }
+    constexpr float kPi = 3.14159265f;
+    yaw_goal_ = facing_yaw(to_bed, height_m, yaw_goal_, config_.face_hold_rad, config_.face_release_rad, facing_);
+    float step = yaw_goal_ - yaw_sp_;
+    if (step > kPi) step -= 2.f * kPi;
+    if (step < -kPi) step += 2.f * kPi;
+    if (config_.face_rate_rad_s > 0.f) {
+        const float most = config_.face_rate_rad_s * dt_s;
+        step = std::fmax(-most, std::fmin(most, step));
+    }
+    yaw_sp_ += step;
+    if (yaw_sp_ > kPi) yaw_sp_ -= 2.f * kPi;
+    if (yaw_sp_ < -kPi) yaw_sp_ += 2.f * kPi;
+}
+
 void FollowerLogic::start(uint64_t now_us) {
     aborts_ = 0;
+    yaw_sp_ = yaw_goal_ = 0.f;
+    facing_ = false;
     last_update_us_ = 0;
     search_start_us_ = now_us;
     enter(State::Search, now_us);
@@ -216,7 +245,9 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             out.accel_ff = tracking::turn_acceleration(bed.velocity, bed.turn_rate);
         }
         out.speed_limit_m_s = g.speed_limit_m_s;
+        if (in.target.initialised) face(-offset, height, dt);
     }
+    out.yaw_rad = yaw_sp_;
     return out;
 }
 

@@ -66,6 +66,21 @@ public:
         // Feed the track's acceleration (omega x v of the turn model) forward, so the vehicle
         // turns with the truck instead of waiting for its velocity loop to find the bend.
         bool accel_feed_forward = true;
+        // The vehicle's yaw faces the bed (its bearing from the vehicle) whenever the bed is
+        // further than release_rad off the vertical, held while it is within hold_rad, and turned
+        // no faster than face_rate (a heading step of up to pi, flown at the yaw loop's 1.5 rad/s,
+        // pitched the vehicle 0.8 rad and lost the bed more often, 100 seeds: 15 runs instead of
+        // 1 at 2 m/s). With the yaw fixed north the bed sat anywhere round the vehicle, often
+        // behind it: the two-axis gimbal's yaw (+-pi, no slip ring, 2 rad/s) sat near its stop
+        // and, when the bed's bearing crossed the tail, had to turn the long way round with the
+        // camera straight down (standard set, 100 seeds: 47 runs lost a capture of the final
+        // descent; in 24 of their 53 blind stretches the short way to the bed crossed the stop).
+        // Facing it, the bed is ahead and the gimbal's yaw near the middle of its range.
+        // Off: the yaw setpoint is 0 (north), as before.
+        bool face_target = true;
+        float face_hold_rad = 0.1f;
+        float face_release_rad = 0.15f;
+        float face_rate_rad_s = 0.5f;  // the heading turns no faster (0: no limit)
         InterceptGuidance::Config guidance;
         DescentGate::Config gate;
     };
@@ -92,6 +107,7 @@ public:
         // Committed to the touchdown: the bed turns the vehicle with it, so the yaw is left free
         // (a held yaw fought the turning bed, saturated the motors and lifted it off the edge).
         bool yaw_free = false;
+        float yaw_rad = 0.f;  // the yaw setpoint while not yaw_free (face_target)
         float speed_limit_m_s = 0.f;
         bool gimbal_automatic = true;
         float gimbal_pitch_rad = 0.f;
@@ -122,6 +138,7 @@ private:
     void enter(State s, uint64_t now_us);
     void abort(uint64_t now_us);
     float track_age_s(const Inputs& in) const;  // since the newest detection in the track
+    void face(const Eigen::Vector2f& to_bed, float height_m, float dt_s);
 
     Config config_;
     InterceptGuidance guidance_;
@@ -133,7 +150,16 @@ private:
     uint32_t aborts_ = 0;
     uint8_t no_truck_samples_ = 0;
     bool committed_ = false;
+    bool facing_ = false;  // the bed far enough off the vertical for its bearing to count
     uint64_t committed_at_us_ = 0;
+    float yaw_sp_ = 0.f;
+    float yaw_goal_ = 0.f;  // where the heading turns to, at face_rate
 };
+
+// The heading that faces the bed from the vehicle, or held_rad while the bed is close to the
+// vertical below the vehicle (its bearing there is the noise of a small offset): facing turns on
+// above release_rad off the vertical and off below hold_rad. to_bed: horizontal, vehicle to bed.
+float facing_yaw(const Eigen::Vector2f& to_bed, float height_m, float held_rad, float hold_rad, float release_rad,
+                 bool& facing);
 
 }  // namespace following

@@ -27,6 +27,8 @@ constexpr core::ParamField<FollowingModule::Params> kParams[] = {
     core::param(&FollowingModule::Params::var_v_gate, "FOL_VAR_V_GATE", 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"),
     core::param(&FollowingModule::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
     core::param(&FollowingModule::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
+    core::param(&FollowingModule::Params::face, "FOL_FACE", 1.f, 0.f, 1.f, "", "yaw faces the bed off the vertical (0: yaw 0, north)"),
+    core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 0.5f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
 };
 // Used from other tables (the position controller's gain: the intercept closes at its rate).
 constexpr core::ParamUse<FollowingModule::Params> kUses[] = {core::uses(&FollowingModule::Params::pos_gain, "POS_GAIN")};
@@ -74,6 +76,8 @@ void FollowingModule::update() {
         c.var_velocity_gate_m2_s2 = params_.get(p_.var_v_gate);
         c.gate.var_max_m2 = params_.get(p_.gate_var);
         c.accel_feed_forward = params_.get(p_.acc_ff) != 0;
+        c.face_target = params_.get(p_.face) != 0;
+        c.face_rate_rad_s = params_.get(p_.face_rate);
         c.gate.height_high_m = c.follow_height_m;
         c.gate.height_low_m = c.final_height_m;
         c.guidance.position_gain_1_s = params_.get(p_.pos_gain);
@@ -139,7 +143,7 @@ void FollowingModule::update() {
             sp.accel_ff_m_s2[i] = out.accel_ff(i);
         }
         sp.max_speed_m_s = out.speed_limit_m_s;
-        sp.yaw_rad = out.yaw_free ? NAN : 0.f;
+        sp.yaw_rad = out.yaw_free ? NAN : out.yaw_rad;
         setpoint_.publish(sp);
     }
 

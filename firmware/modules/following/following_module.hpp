@@ -47,6 +47,8 @@ public:
         core::FloatParam var_v_gate;   // FOL_VAR_V_GATE
         core::FloatParam gate_var;     // FOL_GATE_VAR
         core::IntParam acc_ff;         // FOL_ACC_FF
+        core::IntParam face;           // FOL_FACE
+        core::FloatParam face_rate;    // FOL_FACE_RATE
         core::FloatParam pos_gain;     // POS_GAIN, another module's (kUses)
     };
 

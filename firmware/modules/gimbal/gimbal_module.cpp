@@ -13,6 +13,7 @@ constexpr core::ParamField<GimbalModule::Params> kParams[] = {
     core::param(&GimbalModule::Params::yaw_rate, "GMB_YAW_RATE", 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"),
     core::param(&GimbalModule::Params::watch, "GMB_WATCH", 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"),
     core::param(&GimbalModule::Params::rest_pitch, "GMB_REST_PITCH", -0.5f, -1.5708f, 0.5f, "rad", "pitch held with nothing to look at (yaw 0)"),
+    core::param(&GimbalModule::Params::lead, "GMB_LEAD", 0.5f, 0.f, 3.f, "s", "near nadir, yaw to the bed's bearing this far ahead (0: hold the yaw)"),
 };
 }  // namespace
 
@@ -87,9 +88,19 @@ void GimbalModule::point_at(const msg::TargetPositionNedFiltered& t, uint64_t no
     const float age_s =
         t.timestamp_us != 0 ? static_cast<float>(static_cast<int64_t>(now - t.timestamp_us)) * 1e-6f : 0.f;
     const Eigen::Vector3f bed = tracking::predict_track(track, age_s).position;
-    const Eigen::Vector3f dir = bed - Eigen::Vector3f(p.position_m[0], p.position_m[1], p.position_m[2]);
+    const Eigen::Vector3f vehicle(p.position_m[0], p.position_m[1], p.position_m[2]);
+    const Eigen::Vector3f dir = bed - vehicle;
     const Eigen::Quaternionf q(a.q[0], a.q[1], a.q[2], a.q[3]);
-    const GimbalAngles g = pointer_.update(dir, q, dt);
+    // Where the bed will be seen from a little later, the vehicle carried on at its velocity: near
+    // nadir the yaw turns there before the bed gets there (arriving, it passes under and out the
+    // other side; descending, a small offset becomes a large angle).
+    Eigen::Vector3f lead = Eigen::Vector3f::Constant(NAN);
+    const float lead_s = params_.get(p_.lead);
+    if (lead_s > 0.f) {
+        const Eigen::Vector3f v(p.velocity_m_s[0], p.velocity_m_s[1], p.velocity_m_s[2]);
+        lead = tracking::predict_track(track, age_s + lead_s).position - (vehicle + v * lead_s);
+    }
+    const GimbalAngles g = pointer_.update(dir, q, dt, lead);
     if (std::isfinite(g.pitch_rad) && std::isfinite(g.yaw_rad)) {
         pitch_ = g.pitch_rad;
         yaw_ = g.yaw_rad;

@@ -30,6 +30,7 @@ public:
         core::FloatParam yaw_rate;    // GMB_YAW_RATE
         core::IntParam watch;         // GMB_WATCH
         core::FloatParam rest_pitch;  // GMB_REST_PITCH
+        core::FloatParam lead;        // GMB_LEAD
     };
 
     static constexpr uint16_t kRateHz = 50;

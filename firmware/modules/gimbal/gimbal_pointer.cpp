@@ -24,10 +24,23 @@ float pitch_in_yaw_plane(const Eigen::Vector3f& d, float yaw_rad) {
     return -std::atan2(d.z(), along);
 }
 
-float nearest_yaw(float yaw_rad, float current_rad, float limit_rad) {
+float lead_yaw(const Eigen::Vector3f& lead_ned, const Eigen::Quaternionf& q_body_to_ned, float min_off_vertical_rad) {
+    if (!lead_ned.allFinite()) return NAN;
+    const float horizontal = lead_ned.head<2>().norm();
+    if (!(std::atan2(horizontal, std::fabs(lead_ned.z())) > min_off_vertical_rad)) return NAN;
+    const Eigen::Vector3f x = q_body_to_ned.normalized() * Eigen::Vector3f::UnitX();
+    const float heading = std::atan2(x.y(), x.x());
+    float yaw = std::atan2(lead_ned.y(), lead_ned.x()) - heading;
+    if (yaw > kTwoPi / 2) yaw -= kTwoPi;
+    if (yaw < -kTwoPi / 2) yaw += kTwoPi;
+    return yaw;
+}
+
+float nearest_yaw(float yaw_rad, float current_rad, float limit_rad, float tolerance_rad) {
     float best = NAN;
     for (float candidate : {yaw_rad, yaw_rad - kTwoPi, yaw_rad + kTwoPi}) {
-        if (std::fabs(candidate) > limit_rad) continue;
+        if (std::fabs(candidate) > limit_rad + tolerance_rad) continue;
+        candidate = std::fmax(-limit_rad, std::fmin(limit_rad, candidate));
         if (std::isnan(best) || std::fabs(candidate - current_rad) < std::fabs(best - current_rad)) best = candidate;
     }
     if (std::isnan(best)) best = std::fmax(-limit_rad, std::fmin(limit_rad, yaw_rad));
@@ -35,9 +48,13 @@ float nearest_yaw(float yaw_rad, float current_rad, float limit_rad) {
 }
 
 GimbalAngles GimbalPointer::update(const Eigen::Vector3f& direction_ned, const Eigen::Quaternionf& q_body_to_ned,
-                                   float dt_s) {
+                                   float dt_s, const Eigen::Vector3f& lead_ned) {
     const GimbalAngles direct = point_at(direction_ned, q_body_to_ned, yaw_);
-    const GimbalAngles wanted = hold_.choose(direction_ned, q_body_to_ned, direct, yaw_);
+    GimbalAngles wanted = hold_.choose(direction_ned, q_body_to_ned, direct, yaw_);
+    if (hold_.holding()) {
+        const float lead = lead_yaw(lead_ned, q_body_to_ned, config_.lead_min_rad);
+        if (std::isfinite(lead)) wanted.yaw_rad = lead;
+    }
     GimbalAngles out;
     out.yaw_defined = direct.yaw_defined;
     if (!std::isfinite(wanted.yaw_rad) || !std::isfinite(wanted.pitch_rad)) {
@@ -45,7 +62,7 @@ GimbalAngles GimbalPointer::update(const Eigen::Vector3f& direction_ned, const E
         out.yaw_rad = yaw_;
         return out;
     }
-    const float goal = nearest_yaw(wanted.yaw_rad, yaw_, config_.yaw_limit_rad);
+    const float goal = nearest_yaw(wanted.yaw_rad, yaw_, config_.yaw_limit_rad, config_.wrap_tolerance_rad);
     float step = goal - yaw_;
     if (config_.yaw_rate_rad_s > 0.f) {
         const float most = config_.yaw_rate_rad_s * std::fmax(0.f, dt_s);

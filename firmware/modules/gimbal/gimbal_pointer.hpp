@@ -27,13 +27,23 @@ public:
         YawHold::Config hold{0.1f, 0.15f};
         float yaw_rate_rad_s = 2.f;         // the servo's slew rate (SIM_GMB_RATE); 0: no limit
         float yaw_limit_rad = 3.14159265f;  // the yaw stays within +-this (no slip ring)
+        // A yaw wanted this little past the stop (across the tail, the other side of +-pi) is
+        // pointed at from the stop instead of by turning the long way round (up to 2 pi, 3 s at
+        // 2 rad/s, blind): from the stop the target is that angle aside of the camera's plane,
+        // inside the image's half width (0.5 rad at HFOV 1 rad) at any elevation. 0: none.
+        float wrap_tolerance_rad = 0.35f;
+        float lead_min_rad = 0.02f;  // lead_yaw's: a lead closer to the vertical is held
     };
 
     void configure(const Config& c);
     // Starts from the angles last commanded (a manual or sweep command before automatic).
     void reset(float pitch_rad, float yaw_rad);
-    // direction: vehicle to target, NED; dt_s: time since the previous update.
-    GimbalAngles update(const Eigen::Vector3f& direction_ned, const Eigen::Quaternionf& q_body_to_ned, float dt_s);
+    // direction: vehicle to target, NED; dt_s: time since the previous update. lead_ned: where
+    // the target will be, vehicle to target, a little later (the track and the vehicle carried on
+    // at their velocities); near nadir the yaw goes to its bearing from the vehicle's heading
+    // instead of being held (NaN: held, as YawHold does).
+    GimbalAngles update(const Eigen::Vector3f& direction_ned, const Eigen::Quaternionf& q_body_to_ned, float dt_s,
+                        const Eigen::Vector3f& lead_ned = Eigen::Vector3f::Constant(NAN));
 
     float yaw_rad() const { return yaw_; }
     bool holding() const { return hold_.holding(); }
@@ -45,12 +55,19 @@ private:
     float yaw_ = 0.f;
 };
 
+// Near nadir, the yaw for a target at lead_ned: its horizontal bearing less the vehicle's heading
+// (the body's tilt left out: close to the vertical it swings the body-frame bearing by as much
+// as the offset does, and the servo cannot follow it; the pitch takes the tilt). NaN when the
+// lead is within min_off_vertical_rad of the vertical (its bearing is noise) or not finite.
+float lead_yaw(const Eigen::Vector3f& lead_ned, const Eigen::Quaternionf& q_body_to_ned, float min_off_vertical_rad);
+
 // The pitch that looks at the target (body frame) from the yaw plane at yaw_rad: -pi/2 is straight
 // down; below -pi/2 when the target is behind that plane (the gimbal clamps it to straight down).
 float pitch_in_yaw_plane(const Eigen::Vector3f& direction_body, float yaw_rad);
 
 // Of yaw_rad and its turns by +-2 pi, the one within +-limit nearest to current_rad (the servo
-// does not wrap); clamped to +-limit when none is within it.
-float nearest_yaw(float yaw_rad, float current_rad, float limit_rad);
+// does not wrap); clamped to +-limit when none is within it. A turn at most tolerance_rad past the
+// limit counts too, as the limit itself (the stop nearest to where the yaw is wanted).
+float nearest_yaw(float yaw_rad, float current_rad, float limit_rad, float tolerance_rad = 0.f);
 
 }  // namespace gimbal

@@ -439,3 +439,39 @@ TEST(Follower, CommittedDescentBesideTheTruckAbortsBeforeTheGround) {
     const Scene t = surge_after_commit(no_rule, g);
     EXPECT_TRUE(t.touched_ground);
 }
+
+// The heading that faces the bed, on hand-made geometry: 6 m above a bed 5 m north and 5 m east
+// (off the vertical by atan(7.07 / 6) = 0.867 rad) the vehicle faces north-east, pi/4; 6 m above
+// a bed 0.3 m west (0.05 rad off the vertical, under the hold's 0.1) the heading is held; at
+// 0.12 rad (between hold and release) the last decision stands either way.
+TEST(Follower, FacingYawFacesTheBedAndHoldsItNearTheVertical) {
+    bool facing = false;
+    EXPECT_NEAR(following::facing_yaw({5.f, 5.f}, 6.f, 1.f, 0.1f, 0.15f, facing), 0.785398f, 1e-5f);
+    EXPECT_TRUE(facing);
+    EXPECT_FLOAT_EQ(following::facing_yaw({0.f, -0.3f}, 6.f, 1.f, 0.1f, 0.15f, facing), 1.f);
+    EXPECT_FALSE(facing);
+    const Eigen::Vector2f between(-6.f * std::tan(0.12f), 0.f);  // due south, 0.12 rad
+    EXPECT_FLOAT_EQ(following::facing_yaw(between, 6.f, 1.f, 0.1f, 0.15f, facing), 1.f);
+    facing = true;
+    EXPECT_NEAR(following::facing_yaw(between, 6.f, 1.f, 0.1f, 0.15f, facing), 3.14159265f, 1e-5f);
+}
+
+// Approaching the scene's truck, 10 m south and 10 m west of the vehicle, the follower's yaw
+// setpoint is the bed's bearing, atan2(-10, -10) = -3 pi / 4, not 0; with face_target off it is 0
+// (north), as the follower always asked before.
+TEST(Follower, ApproachFacesTheTruckAndFaceOffKeepsNorth) {
+    for (bool face : {true, false}) {
+        FollowerLogic::Config c;
+        c.face_target = face;
+        c.face_rate_rad_s = 0.f;  // the heading at once, not turned to at a rate
+        FollowerLogic f;
+        f.configure(c);
+        Scene s;
+        s.last_fix = s.now;
+        f.start(s.now);
+        const FollowerLogic::Outputs out = f.update(s.inputs());
+        // Vehicle at (10, -40), bed at (0, -50): the bearing of (-10, -10) is -3 pi / 4.
+        EXPECT_NEAR(out.yaw_rad, face ? -2.35619f : 0.f, 1e-5f);
+        EXPECT_FALSE(out.yaw_free);
+    }
+}
