@@ -245,7 +245,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             out.accel_ff = tracking::turn_acceleration(bed.velocity, bed.turn_rate);
         }
         out.speed_limit_m_s = g.speed_limit_m_s;
-        if (in.target.initialised) face(-offset, height, dt);
+        if (in.target.initialised && state_ != State::Approach) face(-offset, height, dt);
     }
     out.yaw_rad = yaw_sp_;
     return out;

@@ -75,11 +75,17 @@ public:
         // and, when the bed's bearing crossed the tail, had to turn the long way round with the
         // camera straight down (standard set, 100 seeds: 47 runs lost a capture of the final
         // descent; in 24 of their 53 blind stretches the short way to the bed crossed the stop).
-        // Facing it, the bed is ahead and the gimbal's yaw near the middle of its range.
-        // Off: the yaw setpoint is 0 (north), as before.
+        // Facing it, the bed is ahead and the gimbal's yaw near the middle of its range. Not on
+        // the approach: there the heading is held (turned as the bed passed under at the
+        // overshoot, the vehicle lost it: following at 2 m/s, 12 of 100 runs searched again and
+        // landed 40 s later). Off: the yaw setpoint is 0 (north), as before.
         bool face_target = true;
-        float face_hold_rad = 0.1f;
-        float face_release_rad = 0.15f;
+        // 0.1 / 0.15 (the gimbal's hold) held the heading through most of the descent (the bed
+        // 0.05-0.2 m off at 1.5-3 m) and the bed came out in the final metre beside or behind the
+        // vehicle; 0.05 / 0.08, 100 seeds: runs losing a capture, following at 4.2 m/s 10 -> 9,
+        // full mission at 4.2 m/s 8 -> 5, following at 6 m/s 5 -> 3.
+        float face_hold_rad = 0.05f;
+        float face_release_rad = 0.08f;
         float face_rate_rad_s = 0.5f;  // the heading turns no faster (0: no limit)
         InterceptGuidance::Config guidance;
         DescentGate::Config gate;

@@ -456,10 +456,11 @@ TEST(Follower, FacingYawFacesTheBedAndHoldsItNearTheVertical) {
     EXPECT_NEAR(following::facing_yaw(between, 6.f, 1.f, 0.1f, 0.15f, facing), 3.14159265f, 1e-5f);
 }
 
-// Approaching the scene's truck, 10 m south and 10 m west of the vehicle, the follower's yaw
-// setpoint is the bed's bearing, atan2(-10, -10) = -3 pi / 4, not 0; with face_target off it is 0
-// (north), as the follower always asked before.
-TEST(Follower, ApproachFacesTheTruckAndFaceOffKeepsNorth) {
+// On the approach the heading is held (turning it when the bed passed under at the overshoot lost
+// the bed: following at 2 m/s, 12 of 100 runs searched again, 40 s longer); over the truck
+// (Follow) with the bed 2 m east, 6 m below (0.32 rad off the vertical), the yaw setpoint is its
+// bearing, pi/2. With face_target off it is 0 (north) throughout, as the follower always asked.
+TEST(Follower, FacesTheBedOverTheTruckNotOnTheApproach) {
     for (bool face : {true, false}) {
         FollowerLogic::Config c;
         c.face_target = face;
@@ -469,9 +470,16 @@ TEST(Follower, ApproachFacesTheTruckAndFaceOffKeepsNorth) {
         Scene s;
         s.last_fix = s.now;
         f.start(s.now);
-        const FollowerLogic::Outputs out = f.update(s.inputs());
-        // Vehicle at (10, -40), bed at (0, -50): the bearing of (-10, -10) is -3 pi / 4.
-        EXPECT_NEAR(out.yaw_rad, face ? -2.35619f : 0.f, 1e-5f);
+        FollowerLogic::Outputs out = f.update(s.inputs());
+        EXPECT_EQ(f.state(), State::Approach);
+        EXPECT_FLOAT_EQ(out.yaw_rad, 0.f);
+        fly_until(f, s, State::Follow, 60.f);
+        ASSERT_EQ(f.state(), State::Follow);
+        s.truck.x() = s.p.x();
+        s.truck.y() = s.p.y() + 2.f;
+        s.truck.z() = s.p.z() + 6.f;
+        out = f.update(s.inputs());
+        EXPECT_NEAR(out.yaw_rad, face ? 1.5707963f : 0.f, 1e-5f);
         EXPECT_FALSE(out.yaw_free);
     }
 }
