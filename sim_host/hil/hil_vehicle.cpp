@@ -81,7 +81,10 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     sim_ = std::make_unique<sim::Simulation>(setup.sim_config, setup.seed);
     sim::Rng& rng = sim_->rng();
     bus_ = std::make_unique<simcan::VirtualBus>([&rng] { return rng.uniform01(); });
-    can_faults_ = std::make_unique<simcan::FaultPlanRunner>(simcan::fault_plan(setup.sim_config.can));
+    // Only with a fault planned: a run without one leaves the bus alone every tick.
+    if (setup.sim_config.can.any()) {
+        can_faults_ = std::make_unique<simcan::FaultPlanRunner>(simcan::fault_plan(setup.sim_config.can));
+    }
     bridge_ = &bus_->add_endpoint("board");
     if (setup.pcap) {
         pcap_ = std::make_unique<simcan::PcapWriter>(setup.pcap);
@@ -145,7 +148,7 @@ void HilVehicle::tick() {
     uint8_t stamp[7];
     for (int i = 0; i < 7; ++i) stamp[i] = static_cast<uint8_t>(now >> (8 * i));
     nav_->node().publish(time_pub_, stamp, sizeof stamp, now);
-    can_faults_->apply(*bus_, now);
+    if (can_faults_) can_faults_->apply(*bus_, now);
     bool time_sent = false;
     for (uint64_t t = now + 250; !time_sent && t <= now + tick_us_; t += 250) {
         bus_->advance_to(t);

@@ -65,7 +65,7 @@ private:
     std::unique_ptr<slcan::SlcanBus> slcan_;
     std::unique_ptr<sim::Simulation> sim_;
     std::unique_ptr<simcan::VirtualBus> bus_;
-    std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*
+    std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*, when any is set
     simcan::VirtualBus::Endpoint* bridge_ = nullptr;
     std::unique_ptr<simcan::PcapWriter> pcap_;
     std::unique_ptr<simcan::CandumpWriter> candump_;

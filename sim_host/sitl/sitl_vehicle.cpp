@@ -31,7 +31,10 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     sim_ = std::make_unique<sim::Simulation>(setup.sim_config, setup.seed);
     sim::Rng& rng = sim_->rng();
     bus_ = std::make_unique<simcan::VirtualBus>([&rng] { return rng.uniform01(); });
-    can_faults_ = std::make_unique<simcan::FaultPlanRunner>(simcan::fault_plan(setup.sim_config.can));
+    // Only with a fault planned: a run without one leaves the bus alone every tick.
+    if (setup.sim_config.can.any()) {
+        can_faults_ = std::make_unique<simcan::FaultPlanRunner>(simcan::fault_plan(setup.sim_config.can));
+    }
     fc_port_ = &bus_->add_endpoint("flight_controller");
     if (setup.pcap) {
         pcap_ = std::make_unique<simcan::PcapWriter>(setup.pcap);
@@ -154,7 +157,7 @@ void SitlVehicle::tick() {
     } else {
         bus_->advance_to(now);
     }
-    can_faults_->apply(*bus_, now);
+    if (can_faults_) can_faults_->apply(*bus_, now);
     if (bridge_) bridge_->pump();
 
     // 3. Exactly one firmware tick.

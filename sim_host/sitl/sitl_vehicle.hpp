@@ -77,7 +77,7 @@ public:
 private:
     std::unique_ptr<sim::Simulation> sim_;
     std::unique_ptr<simcan::VirtualBus> bus_;
-    std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*
+    std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*, when any is set
     simcan::VirtualBus::Endpoint* fc_port_ = nullptr;
     std::unique_ptr<simcan::SimSonarNode> sonar_node_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_node_;

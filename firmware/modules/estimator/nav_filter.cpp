@@ -2,7 +2,11 @@
 
 #include <cmath>
 
+#include "firmware/core/angles.hpp"
+
 namespace estimator {
+
+using core::wrap_pi;
 
 namespace {
 
@@ -10,13 +14,6 @@ Eigen::Matrix3f skew(const Eigen::Vector3f& v) {
     Eigen::Matrix3f m;
     m << 0.f, -v.z(), v.y(), v.z(), 0.f, -v.x(), -v.y(), v.x(), 0.f;
     return m;
-}
-
-float wrap_pi(float a) {
-    constexpr float kPi = 3.14159265358979f;
-    while (a > kPi) a -= 2.f * kPi;
-    while (a < -kPi) a += 2.f * kPi;
-    return a;
 }
 
 // Variances are kept inside bounds so float rounding can neither make one negative nor let an

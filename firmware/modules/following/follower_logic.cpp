@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "firmware/core/angles.hpp"
+
 namespace following {
 
 const char* FollowerLogic::state_name(State s) {
@@ -36,18 +38,13 @@ void FollowerLogic::face(const Eigen::Vector2f& to_bed, float height_m, float dt
         yaw_sp_ = yaw_goal_ = 0.f;
         return;
     }
-    constexpr float kPi = 3.14159265f;
     yaw_goal_ = facing_yaw(to_bed, height_m, yaw_goal_, config_.face_hold_rad, config_.face_release_rad, facing_);
-    float step = yaw_goal_ - yaw_sp_;
-    if (step > kPi) step -= 2.f * kPi;
-    if (step < -kPi) step += 2.f * kPi;
+    float step = core::wrap_pi(yaw_goal_ - yaw_sp_);
     if (config_.face_rate_rad_s > 0.f) {
         const float most = config_.face_rate_rad_s * dt_s;
         step = std::fmax(-most, std::fmin(most, step));
     }
-    yaw_sp_ += step;
-    if (yaw_sp_ > kPi) yaw_sp_ -= 2.f * kPi;
-    if (yaw_sp_ < -kPi) yaw_sp_ += 2.f * kPi;
+    yaw_sp_ = core::wrap_pi(yaw_sp_ + step);
 }
 
 void FollowerLogic::start(uint64_t now_us) {
@@ -131,9 +128,9 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 out.gimbal_pitch_rad = config_.sweep_pitch_rad;
                 const float t = static_cast<float>(in.now_us - search_start_us_) * 1e-6f;
                 // Triangle sweep over +-pi: the whole horizon once every 4 pi / rate seconds.
-                const float period = 4.f * 3.14159265f / config_.sweep_rate_rad_s;
+                const float period = 4.f * core::kPi / config_.sweep_rate_rad_s;
                 const float phase = std::fmod(t, period) / period;
-                out.gimbal_yaw_rad = 3.14159265f * (phase < 0.5f ? 4.f * phase - 1.f : 3.f - 4.f * phase);
+                out.gimbal_yaw_rad = core::kPi * (phase < 0.5f ? 4.f * phase - 1.f : 3.f - 4.f * phase);
             }
             if (good && velocity_known(in)) enter(State::Approach, in.now_us);
             break;

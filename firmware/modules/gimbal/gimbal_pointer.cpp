@@ -2,10 +2,12 @@
 
 #include <cmath>
 
+#include "firmware/core/angles.hpp"
+
 namespace gimbal {
 
 namespace {
-constexpr float kTwoPi = 6.28318530718f;
+constexpr float kTwoPi = 2.f * core::kPi;
 }  // namespace
 
 void GimbalPointer::configure(const Config& c) {
@@ -30,10 +32,7 @@ float lead_yaw(const Eigen::Vector3f& lead_ned, const Eigen::Quaternionf& q_body
     if (!(std::atan2(horizontal, std::fabs(lead_ned.z())) > min_off_vertical_rad)) return NAN;
     const Eigen::Vector3f x = q_body_to_ned.normalized() * Eigen::Vector3f::UnitX();
     const float heading = std::atan2(x.y(), x.x());
-    float yaw = std::atan2(lead_ned.y(), lead_ned.x()) - heading;
-    if (yaw > kTwoPi / 2) yaw -= kTwoPi;
-    if (yaw < -kTwoPi / 2) yaw += kTwoPi;
-    return yaw;
+    return core::wrap_pi(std::atan2(lead_ned.y(), lead_ned.x()) - heading);
 }
 
 float nearest_yaw(float yaw_rad, float current_rad, float limit_rad, float tolerance_rad) {
