@@ -11,6 +11,6 @@ MEMORY
     CCM    (rw)  : ORIGIN = 0x10000000, LENGTH = 64K
 }
 REGION_ALIAS("STACK_REGION", CCM);
-__stack_size = 12K;
+__stack_size = 10K;  /* high water 5740 B after the whole HIL mission: 56 %, 4.5 KiB to spare */
 
 INCLUDE sections.ld

@@ -49,7 +49,8 @@ bool FlightApp::start(const hal::Devices& devices) {
                      static_cast<unsigned long>(scheduler_.base_rate_hz()));
         return false;
     }
-    if (!core::add_builtin_commands(console_, builtin_) || !console_.add(stack_.dronecourse().console_command())) {
+    if (!core::add_builtin_commands(console_, builtin_) || !console_.add(stack_.dronecourse().console_command()) ||
+        !console_.add(stack_.failsafe.console_command())) {
         DC_LOG_ERROR("app", "console command table full");
         return false;
     }

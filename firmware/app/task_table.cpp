@@ -27,6 +27,7 @@ size_t build_task_table(FlightApp& a, core::TaskDef* table, size_t capacity) {
         DC_TASK("trajectory", s.trajectory, &position_control::TrajectoryModule::update, position_control::TrajectoryModule::kRateHz, 100),
         DC_TASK("sonar_landing", s.sonar_landing, &sonar_landing::SonarLandingModule::update, sonar_landing::SonarLandingModule::kRateHz, 200),
         DC_TASK("following", s.following, &following::FollowingModule::update, following::FollowingModule::kRateHz, 200),
+        DC_TASK("failsafe", s.failsafe, &failsafe::FailsafeModule::update, failsafe::FailsafeModule::kRateHz, 100),
         DC_TASK("mission", s.mission, &mission::MissionModule::update, mission::MissionModule::kRateHz, 200),
         DC_TASK("telemetry", s, &FlightStack::send_telemetry, 10, 100),
         DC_TASK("console", a, &FlightApp::run_console, 50, 500),

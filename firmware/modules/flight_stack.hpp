@@ -8,6 +8,7 @@
 #include "firmware/modules/control/control_module.hpp"
 #include "firmware/modules/detection/detection_module.hpp"
 #include "firmware/modules/estimator/estimator_module.hpp"
+#include "firmware/modules/failsafe/failsafe_module.hpp"
 #include "firmware/modules/flight_topics.hpp"
 #include "firmware/modules/following/following_module.hpp"
 #include "firmware/modules/gimbal/gimbal_module.hpp"
@@ -37,7 +38,10 @@ public:
     FlightStack& operator=(const FlightStack&) = delete;
 
     bool init();
-    void attach(const hal::Devices& devices) { devices_ = &devices; }
+    void attach(const hal::Devices& devices) {
+        devices_ = &devices;
+        failsafe.attach(devices.can_status);
+    }
 
     FlightTopics& topics() { return topics_; }
     mission::DronecourseCommand& dronecourse() { return dronecourse_; }
@@ -69,6 +73,7 @@ public:
     gimbal::GimbalModule gimbal;
     following::FollowingModule following;
     mission::MissionModule mission;
+    failsafe::FailsafeModule failsafe;
 
 private:
     mission::DronecourseCommand dronecourse_;

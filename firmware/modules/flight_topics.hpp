@@ -5,6 +5,7 @@
 #include "firmware/msg/attitude_setpoint.hpp"
 #include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/estimator_status.hpp"
+#include "firmware/msg/failsafe_status.hpp"
 #include "firmware/msg/gimbal_command.hpp"
 #include "firmware/msg/gimbal_request.hpp"
 #include "firmware/msg/gimbal_status.hpp"
@@ -70,6 +71,7 @@ struct FlightTopics {
     core::Topic<msg::PhaseReport> trajectory_status{list, "trajectory_status"};
     core::Topic<msg::PhaseReport> sonar_landing_status{list, "sonar_landing_status"};
     core::Topic<msg::PhaseReport> follower_status{list, "follower_status"};
+    core::Topic<msg::FailsafeStatus> failsafe_status{list, "failsafe_status"};
 };
 
 }  // namespace modules

@@ -15,6 +15,7 @@ enum class MissionPhase : uint8_t {
     TargetFollowing,
     Done,
     Failed,
+    Failsafe,  // paused by a failsafe Hold; the interrupted phase resumes when it clears
 };
 
 inline const char* phase_name(MissionPhase p) {
@@ -28,6 +29,7 @@ inline const char* phase_name(MissionPhase p) {
         case MissionPhase::TargetFollowing: return "target_following";
         case MissionPhase::Done: return "done";
         case MissionPhase::Failed: return "failed";
+        case MissionPhase::Failsafe: return "failsafe";
     }
     return "?";
 }

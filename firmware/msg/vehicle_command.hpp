@@ -13,10 +13,12 @@ struct VehicleCommand {
                                    Takeoff,
                                    Hold,
                                    Land,
-                                   Offboard };
+                                   Offboard,
+                                   Descend };
     uint64_t timestamp_us = 0;
     Command command = Command::None;
-    float param = 0.f;  // Takeoff: height above the take-off point in metres (positive up)
+    // Takeoff: height above the take-off point in metres (positive up); Descend: speed in m/s.
+    float param = 0.f;
 };
 
 inline const char* command_name(VehicleCommand::Command c) {
@@ -28,6 +30,7 @@ inline const char* command_name(VehicleCommand::Command c) {
         case VehicleCommand::Command::Hold: return "hold";
         case VehicleCommand::Command::Land: return "land";
         case VehicleCommand::Command::Offboard: return "offboard";
+        case VehicleCommand::Command::Descend: return "descend";
     }
     return "?";
 }

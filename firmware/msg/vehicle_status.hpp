@@ -12,7 +12,8 @@ struct VehicleStatus {
                                 Takeoff,
                                 Hold,
                                 Offboard,
-                                Land };
+                                Land,
+                                Descend };  // level, at a set vertical speed, no position used
     uint64_t timestamp_us = 0;
     Mode mode = Mode::Disarmed;
     bool armed = false;
@@ -28,6 +29,7 @@ inline const char* mode_name(VehicleStatus::Mode m) {
         case VehicleStatus::Mode::Hold: return "hold";
         case VehicleStatus::Mode::Offboard: return "offboard";
         case VehicleStatus::Mode::Land: return "land";
+        case VehicleStatus::Mode::Descend: return "descend";
     }
     return "?";
 }

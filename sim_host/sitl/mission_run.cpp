@@ -1,10 +1,12 @@
 #include "sim_host/sitl/mission_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
 
 #include "firmware/core/topic.hpp"
+#include "firmware/modules/failsafe/failsafe_module.hpp"
 #include "firmware/modules/following/following_module.hpp"
 #include "firmware/modules/sonar_landing/sonar_landing_module.hpp"
 #include "firmware/msg/mission_status.hpp"
@@ -233,6 +235,13 @@ RunResult fly(const RunSettings& s) {
         r.nis_velocity_mean = es.nis_velocity_mean;
         r.nis_heading_mean = es.nis_heading_mean;
         r.accel_clipped = es.accel_clipped;
+    }
+    const failsafe::FailsafeModule& fs = v.firmware().stack().failsafe;
+    const size_t recorded = std::min(fs.event_count(), failsafe::FailsafeModule::kMaxEvents);
+    for (size_t k = 0; k < recorded; ++k) {
+        const failsafe::FailsafeModule::Event& e = fs.events()[k];
+        r.failsafes.push_back(FailsafeEvent{static_cast<double>(e.time_ms) * 1e-3, msg::failsafe_condition_name(e.condition),
+                                            e.cleared ? "cleared" : msg::failsafe_action_name(e.action)});
     }
     if (s.sim_config.can.any()) {
         const simcan::VirtualBusStats& bus = v.bus().stats();

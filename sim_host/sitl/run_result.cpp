@@ -123,6 +123,16 @@ std::string format_summary(const RunResult& r) {
     }
     if (r.mission == MissionKind::Full || r.mission == MissionKind::TargetFollowing) out += format_truck_landing(r);
     out += format_estimation(r);
+    if (!r.failsafes.empty()) {
+        out += "  failsafe:";
+        for (size_t k = 0; k < r.failsafes.size(); ++k) {
+            const FailsafeEvent& e = r.failsafes[k];
+            std::snprintf(line, sizeof(line), "%s %s %s at %.1f s", k ? ";" : "", e.condition.c_str(),
+                          e.action == "cleared" ? "cleared" : ("-> " + e.action).c_str(), e.time_s);
+            out += line;
+        }
+        out += "\n";
+    }
     if (r.can.planned) {
         std::snprintf(line, sizeof(line),
                       "  CAN faults: %llu frames delivered, %llu dropped, %llu corrupted and resent, %llu with a bit "
@@ -195,6 +205,13 @@ std::string format_json(const RunResult& r) {
            ",\"nis_velocity_mean\":" + number(r.nis_velocity_mean, 4) +
            ",\"nis_heading_mean\":" + number(r.nis_heading_mean, 4) +
            ",\"accel_clipped\":" + std::to_string(r.accel_clipped);
+    out += ",\"failsafes\":[";
+    for (size_t k = 0; k < r.failsafes.size(); ++k) {
+        const FailsafeEvent& e = r.failsafes[k];
+        out += std::string(k ? "," : "") + "{\"t_s\":" + number(e.time_s) + ",\"condition\":" +
+               json_string(e.condition) + ",\"action\":" + json_string(e.action) + "}";
+    }
+    out += "]";
     if (r.can.planned) {
         out += ",\"can_frames_delivered\":" + std::to_string(r.can.delivered) +
                ",\"can_frames_dropped\":" + std::to_string(r.can.dropped) +

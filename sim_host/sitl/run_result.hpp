@@ -8,6 +8,13 @@
 
 namespace sitl {
 
+// One failsafe condition triggered or cleared, as the firmware's failsafe module recorded it.
+struct FailsafeEvent {
+    double time_s = 0;
+    std::string condition;  // "navigation", "geofence", ...
+    std::string action;     // the rule's action when triggered; "cleared" when it cleared
+};
+
 struct PhaseResult {
     std::string name;      // "takeoff", "waypoints", "sonar_landing", ...
     bool reached = false;  // the phase started
@@ -71,7 +78,8 @@ struct RunResult {
     double nis_position_mean = NAN;
     double nis_velocity_mean = NAN;
     double nis_heading_mean = NAN;
-    uint32_t accel_clipped = 0;  // IMU samples with an accelerometer axis at its range
+    uint32_t accel_clipped = 0;            // IMU samples with an accelerometer axis at its range
+    std::vector<FailsafeEvent> failsafes;  // in order; what the vehicle did about each
     // With CAN faults planned (SIM_CAN_*): what the bus did to the frames, and the transfers the
     // flight controller's node saw in part and abandoned (bad CRC, lost frames, timeouts).
     struct CanFaultFigures {

@@ -76,7 +76,8 @@ void ControlModule::refresh_params() {
 }
 
 bool ControlModule::airborne() const {
-    return mode_ == Mode::Takeoff || mode_ == Mode::Hold || mode_ == Mode::Offboard || mode_ == Mode::Land;
+    return mode_ == Mode::Takeoff || mode_ == Mode::Hold || mode_ == Mode::Offboard || mode_ == Mode::Land ||
+           mode_ == Mode::Descend;
 }
 
 void ControlModule::enter(Mode m) {
@@ -135,6 +136,14 @@ void ControlModule::handle(const msg::VehicleCommand& cmd) {
             if (airborne()) {
                 if (mode_ != Mode::Offboard) enter(Mode::Offboard);
             } else ok = false;
+            break;
+        case C::Descend:
+            if (!(cmd.param > 0.f) || !std::isfinite(cmd.param)) {
+                ok = false;
+            } else if (airborne()) {
+                descend_speed_ = cmd.param;
+                if (mode_ != Mode::Descend) enter(Mode::Descend);
+            } else ok = mode_ == Mode::Disarmed || mode_ == Mode::Idle;  // already down
             break;
     }
     if (!ok) {
@@ -215,6 +224,13 @@ void ControlModule::update() {
         case Mode::Land:
             v_sp = hold_velocity(Eigen::Vector3f(hold_.x(), hold_.y(), position_.z()));
             v_sp.z() = land_speed_;
+            if (land_.published() && land_.peek().landed) enter(Mode::Disarmed);
+            break;
+        case Mode::Descend:
+            // No position to trust: the horizontal setpoint is the velocity estimate itself, so
+            // the velocity loop asks for no tilt (level, drifting with whatever it moves with),
+            // and only the vertical speed is controlled.
+            v_sp = Eigen::Vector3f(velocity_est_.x(), velocity_est_.y(), descend_speed_);
             if (land_.published() && land_.peek().landed) enter(Mode::Disarmed);
             break;
     }

@@ -25,7 +25,7 @@
 namespace control {
 
 // The inner loops and the flight modes, one task at the base rate:
-//   vehicle_command -> mode (Disarmed, Idle, Takeoff, Hold, Offboard, Land), vehicle_status
+//   vehicle_command -> mode (Disarmed, Idle, Takeoff, Hold, Offboard, Land, Descend), vehicle_status
 //   mode + velocity_setpoint (Offboard) -> velocity PID -> thrust vector -> attitude setpoint ->
 //   attitude P -> body-rate PID -> quad-X mixer -> actuator_outputs (the app writes the motors).
 // Commands that do not fit the mode (disarm in flight, arm in the air) are refused and counted.
@@ -114,6 +114,7 @@ private:
     // Cached parameters.
     float hover_ = 0.5f, hold_gain_ = 1.f, takeoff_speed_ = 1.5f, land_speed_ = 0.7f, sp_timeout_ = 0.5f;
     float idle_ = 0.05f;
+    float descend_speed_ = 0.7f;  // the Descend command's
 };
 
 }  // namespace control

@@ -17,6 +17,7 @@ MissionModule::MissionModule(const modules::ModuleContext& c)
     : command_in_(c.topics.mission_command), status_(c.topics.vehicle_status), land_(c.topics.vehicle_land_detected),
       position_control_(c.topics.position_control_status), trajectory_(c.topics.trajectory_status),
       sonar_landing_(c.topics.sonar_landing_status), follower_(c.topics.follower_status),
+      failsafe_(c.topics.failsafe_status),
       mission_status_(c.topics.mission_status), vehicle_command_(c.topics.vehicle_command),
       setpoint_(c.topics.position_setpoint), registry_(c.params), clock_(c.clock) {}
 
@@ -45,6 +46,20 @@ void MissionModule::update() {
             }
             hold_goto_ = mc.phase == msg::MissionPhase::GotoPosition;
             sequencer_.start_phase(mc.phase, now, airborne);
+        }
+    }
+
+    // The failsafe module's verdict comes before the phase logic: a paused or ended mission
+    // commands nothing.
+    if (failsafe_.published()) {
+        const msg::FailsafeStatus& fs = failsafe_.peek();
+        if (fs.mission_ended) {
+            hold_goto_ = false;
+            sequencer_.fail(now);
+        } else if (fs.mission_paused) {
+            sequencer_.suspend(now);
+        } else {
+            sequencer_.resume(now);
         }
     }
 

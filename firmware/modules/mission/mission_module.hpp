@@ -5,6 +5,7 @@
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/mission/mission_sequencer.hpp"
 #include "firmware/core/param_set.hpp"
+#include "firmware/msg/failsafe_status.hpp"
 #include "firmware/msg/mission_command.hpp"
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/phase_report.hpp"
@@ -44,6 +45,7 @@ private:
     core::Subscription<msg::PhaseReport> trajectory_;
     core::Subscription<msg::PhaseReport> sonar_landing_;
     core::Subscription<msg::PhaseReport> follower_;
+    core::Subscription<msg::FailsafeStatus> failsafe_;
     core::Topic<msg::MissionStatus>& mission_status_;
     core::Topic<msg::VehicleCommand, 8>& vehicle_command_;
     core::Topic<msg::PositionSetpoint>& setpoint_;

@@ -29,6 +29,27 @@ void MissionSequencer::abort(uint64_t now_us) {
     enter(MissionPhase::Idle, now_us);
 }
 
+namespace {
+bool running(MissionPhase p) {
+    return p != MissionPhase::Idle && p != MissionPhase::Done && p != MissionPhase::Failed &&
+           p != MissionPhase::Failsafe;
+}
+}  // namespace
+
+void MissionSequencer::suspend(uint64_t now_us) {
+    if (!running(phase_)) return;
+    suspended_ = phase_;
+    enter(MissionPhase::Failsafe, now_us);
+}
+
+void MissionSequencer::resume(uint64_t now_us) {
+    if (phase_ == MissionPhase::Failsafe) enter(suspended_, now_us);
+}
+
+void MissionSequencer::fail(uint64_t now_us) {
+    if (running(phase_) || phase_ == MissionPhase::Failsafe) enter(MissionPhase::Failed, now_us);
+}
+
 void MissionSequencer::next(uint64_t now_us) {
     if (!full_) {
         // Alone: the take-off leads into the asked phase; after it, done.
@@ -56,6 +77,7 @@ MissionSequencer::Outputs MissionSequencer::update(const Inputs& in) {
         case MissionPhase::Idle:
         case MissionPhase::Done:
         case MissionPhase::Failed:
+        case MissionPhase::Failsafe:  // the failsafe module commands the vehicle
             break;
         case MissionPhase::Retakeoff:
             // Rest on the platform first: a landing counts once the vehicle has stayed down,

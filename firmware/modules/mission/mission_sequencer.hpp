@@ -36,6 +36,12 @@ public:
     void start_full(uint64_t now_us);
     void start_phase(msg::MissionPhase phase, uint64_t now_us, bool airborne);
     void abort(uint64_t now_us);
+    // A failsafe's Hold: the active phase stops (its module goes quiet, the sequencer commands
+    // nothing) and comes back, from its start, on resume(). A failsafe that ends the mission
+    // (Return, Land, ...) fails it.
+    void suspend(uint64_t now_us);
+    void resume(uint64_t now_us);
+    void fail(uint64_t now_us);
     Outputs update(const Inputs& in);
 
     msg::MissionPhase phase() const { return phase_; }
@@ -48,7 +54,8 @@ private:
     void next(uint64_t now_us);
 
     msg::MissionPhase phase_ = msg::MissionPhase::Idle;
-    msg::MissionPhase single_ = msg::MissionPhase::Idle;  // the phase a console start asked for
+    msg::MissionPhase single_ = msg::MissionPhase::Idle;     // the phase a console start asked for
+    msg::MissionPhase suspended_ = msg::MissionPhase::Idle;  // the phase a failsafe interrupted
     bool full_ = false;
     uint32_t seq_ = 0;
     uint64_t phase_start_us_ = 0;

@@ -160,3 +160,37 @@ TEST_F(ControlLoop, NanYawLeavesTheYawWhereItIs) {
     EXPECT_EQ(control.mode(), Mode::Offboard);
     EXPECT_NEAR(body_yaw(), 1.f, 0.05f);
 }
+
+// Descend (the failsafe's "no position"): whatever the vehicle was doing horizontally, the
+// control asks for no tilt and only for the commanded sink rate, and disarms on touchdown.
+TEST_F(ControlLoop, DescendSinksLevelAtTheCommandedSpeedAndDisarmsOnTouchdown) {
+    command(Command::Takeoff, 6.f);
+    run_s(8.f);
+    command(Command::Offboard);
+    for (int k = 0; k < 250 * 3; ++k) {
+        velocity(Eigen::Vector3f(3.f, 0.f, 0.f));
+        tick();
+    }
+    ASSERT_GT(body.v.x(), 2.5f);
+    command(Command::Descend, 0.0f);  // no speed: refused
+    run_s(0.1f);
+    EXPECT_EQ(control.mode(), Mode::Offboard);
+    command(Command::Descend, 1.0f);
+    run_s(0.1f);
+    ASSERT_EQ(control.mode(), Mode::Descend);
+    run_s(2.f);  // the sink rate settles
+    float worst_tilt = 0.f;
+    for (int k = 0; k < 250; ++k) {
+        tick();
+        const msg::AttitudeSetpoint& asp = topics.attitude_setpoint.latest();
+        const Eigen::Quaternionf q(asp.q_d[0], asp.q_d[1], asp.q_d[2], asp.q_d[3]);
+        const float tilt = std::acos(std::fmin(1.f, (q * Eigen::Vector3f::UnitZ()).z()));
+        worst_tilt = std::fmax(worst_tilt, tilt);
+    }
+    EXPECT_LT(worst_tilt, 0.05f);  // level: it does not brake (it has no position to brake to)
+    EXPECT_NEAR(body.v.z(), 1.0f, 0.1f);
+    EXPECT_GT(body.v.x(), 1.0f);  // still drifting on (only drag slows it)
+    run_s(10.f);
+    EXPECT_TRUE(body.on_ground);
+    EXPECT_EQ(control.mode(), Mode::Disarmed);
+}

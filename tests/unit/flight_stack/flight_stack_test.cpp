@@ -161,10 +161,11 @@ struct FlightStackTest : ::testing::Test {
 }  // namespace
 
 TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
-    EXPECT_EQ(list.size(), 28u);
+    EXPECT_EQ(list.size(), 29u);
     EXPECT_NE(list.find("vehicle_local_position"), nullptr);
     EXPECT_NE(list.find("estimator_status"), nullptr);
     EXPECT_NE(list.find("sensor_mag"), nullptr);
+    EXPECT_NE(list.find("failsafe_status"), nullptr);
     EXPECT_NE(params.find("EST_FIX_DELAY").index, core::ParamHandle::kInvalid);
     EXPECT_NE(list.find("target_position_ned_filtered"), nullptr);
     EXPECT_NE(params.find("POS_GAIN").index, core::ParamHandle::kInvalid);

@@ -104,3 +104,36 @@ TEST(MissionSequencer, FailureStopsTheMissionAndAbortIdles) {
     m.abort(5);
     EXPECT_EQ(m.phase(), MissionPhase::Idle);
 }
+
+TEST(MissionSequencer, AFailsafeHoldSuspendsThePhaseAndResumeStartsItAgain) {
+    MissionSequencer m;
+    m.start_phase(MissionPhase::SonarLanding, 1000, true);
+    const uint32_t seq = m.phase_seq();
+    m.suspend(2000);
+    EXPECT_EQ(m.phase(), MissionPhase::Failsafe);
+    MissionSequencer::Inputs in;
+    in.now_us = 3000;
+    in.armed = true;
+    in.landed = false;
+    EXPECT_EQ(m.update(in).command, Command::None);  // the failsafe module commands the vehicle
+    m.suspend(3500);                                 // again: still the sonar landing that resumes
+    m.resume(4000);
+    EXPECT_EQ(m.phase(), MissionPhase::SonarLanding);
+    EXPECT_GT(m.phase_seq(), seq);  // a new run: the module's late reports of the old one are ignored
+    m.resume(5000);                 // nothing suspended: nothing happens
+    EXPECT_EQ(m.phase(), MissionPhase::SonarLanding);
+}
+
+TEST(MissionSequencer, AFailsafeThatEndsTheMissionFailsItAndLeavesIdleAndDoneAlone) {
+    MissionSequencer m;
+    m.start_full(1000);
+    m.suspend(2000);
+    m.fail(3000);
+    EXPECT_EQ(m.phase(), MissionPhase::Failed);
+    m.resume(4000);
+    EXPECT_EQ(m.phase(), MissionPhase::Failed);
+    MissionSequencer idle;
+    idle.suspend(1000);
+    idle.fail(2000);
+    EXPECT_EQ(idle.phase(), MissionPhase::Idle);
+}

@@ -1,0 +1,7 @@
+add_library(dc_failsafe_algo STATIC failsafe_policy.cpp condition_monitor.cpp return_planner.cpp)
+target_link_libraries(dc_failsafe_algo PUBLIC dc_msg Eigen3::Eigen)
+dc_firmware_target(dc_failsafe_algo)
+
+add_library(dc_mod_failsafe STATIC failsafe_module.cpp)
+target_link_libraries(dc_mod_failsafe PUBLIC dc_failsafe_algo dc_flight_topics)
+dc_firmware_target(dc_mod_failsafe)
