@@ -12,12 +12,12 @@ namespace failsafe {
 class ConditionMonitor {
 public:
     struct Config {
-        float fix_timeout_s = 1.f;      // FS_POS_TMO
-        float sonar_timeout_s = 1.f;    // FS_SON_TMO
-        float target_timeout_s = 30.f;  // FS_TGT_TMO
-        float fence_radius_m = 400.f;   // FS_FENCE_R
-        float fence_height_m = 100.f;   // FS_FENCE_ALT
-        float tilt_error_rad = 0.8f;    // FS_ATT_ERR
+        float fix_timeout_s = 1.f;       // FS_POS_TMO
+        float sonar_timeout_s = 1.f;     // FS_SON_TMO
+        float target_timeout_s = 120.f;  // FS_TGT_TMO
+        float fence_radius_m = 400.f;    // FS_FENCE_R
+        float fence_height_m = 100.f;    // FS_FENCE_ALT
+        float tilt_error_rad = 0.8f;     // FS_ATT_ERR
     };
     struct Inputs {
         msg::MissionPhase phase = msg::MissionPhase::Idle;

@@ -32,7 +32,7 @@ constexpr core::ParamField<P> kParams[] = {
     core::param(&P::att_hold, "FS_ATT_HOLD", 1.f, 0.f, 60.f, "s", "tilt far from its setpoint (loss of control): hold-off"),
     core::param(&P::fix_tmo, "FS_POS_TMO", 1.f, 0.1f, 10.f, "s", "position fix older than this is lost"),
     core::param(&P::sonar_tmo, "FS_SON_TMO", 1.f, 0.1f, 10.f, "s", "sonar silent this long is lost"),
-    core::param(&P::target_tmo, "FS_TGT_TMO", 30.f, 1.f, 600.f, "s", "truck unseen this long while following is lost"),
+    core::param(&P::target_tmo, "FS_TGT_TMO", 120.f, 1.f, 600.f, "s", "truck unseen this long while following is lost"),
     core::param(&P::fence_r, "FS_FENCE_R", 400.f, 10.f, 10000.f, "m", "geofence radius around home (horizontal)"),
     core::param(&P::fence_alt, "FS_FENCE_ALT", 100.f, 5.f, 1000.f, "m", "geofence height above home"),
     core::param(&P::att_err, "FS_ATT_ERR", 0.8f, 0.1f, 3.f, "rad", "tilt error beyond which control is lost"),

@@ -1,0 +1,58 @@
+"""A failsafe flown in the SITL, judged from the JSON: the condition the case provokes is the
+one that triggered, with the action its rule names, and the vehicle ends where that action
+puts it (for a return: on the ground, disarmed, within 2 m of home, the take-off point at the
+origin), read from the true state in the CSV log's last row.
+
+    failsafe.py CASE SITL [ARGS...]
+CASE: geofence (a fence smaller than the waypoints), sonar (the sonar node silent, bus-off for
+a minute, during the sonar landing)."""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+
+CASES = {
+    # The first waypoint is outside a 30 m fence: return, then land at home.
+    "geofence": (["--mission", "waypoints", "--set", "FS_FENCE_R=30"], "geofence", "return"),
+    # The sonar node goes bus-off at 20 s, for 60 s: the landing cannot go on; back home.
+    "sonar": (["--mission", "sonar_landing", "--set", "SIM_CAN_BOFF_EP=1", "--set", "SIM_CAN_BOFF_S=20",
+               "--set", "SIM_CAN_BOFF_MS=60000"], "sonar", "return"),
+}
+
+
+def main():
+    case, sitl, extra = sys.argv[1], sys.argv[2], sys.argv[3:]
+    args, condition, action = CASES[case]
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "run.csv")
+        p = subprocess.run([sitl, "--json", "--seed", "1", "--log", log] + args + extra, capture_output=True, text=True)
+        with open(log) as f:
+            last = list(csv.DictReader(f))[-1]
+    sys.path.insert(0, __file__.rsplit("/", 1)[0])
+    import run_json
+    r = run_json.runs(iter_text(p.stdout))[0]
+    events = r["failsafes"]
+    assert events, "no failsafe triggered: %s" % r["failure_reason"]
+    first = events[0]
+    assert (first["condition"], first["action"]) == (condition, action), \
+        "first failsafe %s -> %s, expected %s -> %s" % (first["condition"], first["action"], condition, action)
+    assert not r["success"], "the mission succeeded with its failsafe triggered"
+    x, y, z = float(last["x"]), float(last["y"]), float(last["z"])
+    assert last["armed"] == "0", "still armed at the end"
+    assert z > -0.2, "not on the ground at the end: z = %.2f m" % z
+    assert (x * x + y * y) ** 0.5 < 2.0, "landed at (%.1f, %.1f), not at home" % (x, y)
+    print("%s: %s -> %s at %.1f s, landed at (%.1f, %.1f)" % (case, condition, action, first["t_s"], x, y))
+
+
+class iter_text:
+    """run_json.runs reads a stream; this is the text as one."""
+    def __init__(self, text):
+        self.text = text
+
+    def read(self):
+        return self.text
+
+
+if __name__ == "__main__":
+    main()
