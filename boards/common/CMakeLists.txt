@@ -6,7 +6,7 @@ add_library(dc_board_common STATIC
   lockstep_clock.cpp
   reboot_command.cpp
   runtime.cpp
-  sector_param_store.cpp
+  dual_sector_param_store.cpp
   startup.cpp
   systick_clock.cpp
 )

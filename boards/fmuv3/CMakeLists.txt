@@ -15,4 +15,4 @@ target_link_libraries(dronecourse-fmuv3 PRIVATE dc_board_common)
 dc_firmware_target(dronecourse-fmuv3)
 # Flash for the image: 2 MiB less the 128 KiB parameter sector. RAM: 192 KiB SRAM (+ 64 KiB CCM
 # holding the stack, reported apart).
-dc_board_image(dronecourse-fmuv3 ${CMAKE_CURRENT_SOURCE_DIR}/linker.ld 1920 192)
+dc_board_image(dronecourse-fmuv3 ${CMAKE_CURRENT_SOURCE_DIR}/linker.ld 1792 192)

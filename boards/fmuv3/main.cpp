@@ -4,7 +4,7 @@
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
 #include "boards/common/reboot_command.hpp"
-#include "boards/common/sector_param_store.hpp"
+#include "boards/common/dual_sector_param_store.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/fmuv3/bxcan.hpp"
@@ -26,8 +26,9 @@ constexpr uint32_t kCanBitrate = 1000000;  // Cyphal/CAN on classic CAN at 1 Mbi
 
 fmuv3::Usart console_uart(stm32::usart::kUart7, stm32::irq::kUart7, true);
 boards::SysTickClock board_clock(fmuv3::kSysclkHz);
-fmuv3::Stm32FlashSector param_sector;
-boards::SectorParamStore param_store(param_sector);
+fmuv3::Stm32FlashSector param_sector_a(fmuv3::Stm32FlashSector::kFirstParamSector);
+fmuv3::Stm32FlashSector param_sector_b(fmuv3::Stm32FlashSector::kFirstParamSector + 1);
+boards::DualSectorParamStore param_store(param_sector_a, param_sector_b);
 fmuv3::Bxcan can1(board_clock);
 // Sonar, gimbal, navigation node (IMU, position fix, magnetometer), camera and ESCs are Cyphal nodes on CAN1;
 // the stack is built once the parameters are loaded.

@@ -45,7 +45,7 @@ void reset_data_cache() {
 bool Stm32FlashSector::erase() {
     FlashUnlock unlock;
     reg(flash::kSr) = flash::kSrErrors | flash::kSrEop;  // write 1 to clear old flags
-    reg(flash::kCr) = flash::kCrPsizeX32 | flash::kCrSer | (snb(kSectorNumber) << flash::kCrSnbShift);
+    reg(flash::kCr) = flash::kCrPsizeX32 | flash::kCrSer | (snb(number_) << flash::kCrSnbShift);
     reg(flash::kCr) |= flash::kCrStrt;
     const bool ok = wait_idle();
     reg(flash::kCr) &= ~(flash::kCrSer | flash::kCrSnbMask);
@@ -55,7 +55,7 @@ bool Stm32FlashSector::erase() {
 
 bool Stm32FlashSector::program_word(uint32_t offset, uint32_t value) {
     if (offset % 4 != 0 || offset >= kBytes) return false;
-    volatile uint32_t* target = reinterpret_cast<volatile uint32_t*>(kAddress + offset);
+    volatile uint32_t* target = reinterpret_cast<volatile uint32_t*>(address_ + offset);
     FlashUnlock unlock;
     reg(flash::kCr) = flash::kCrPsizeX32 | flash::kCrPg;
     *target = value;

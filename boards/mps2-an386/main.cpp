@@ -8,7 +8,8 @@
 #include "boards/common/cortex_m.hpp"
 #include "boards/common/lockstep_clock.hpp"
 #include "boards/common/reboot_command.hpp"
-#include "boards/common/retained_param_store.hpp"
+#include "boards/common/dual_sector_param_store.hpp"
+#include "boards/common/ram_sector.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/mps2-an386/cmsdk_uart.hpp"
@@ -22,15 +23,19 @@ constexpr uint32_t kSysclkHz = 25000000;  // AN386 SYSCLK (QEMU: the same)
 constexpr uint32_t kUart0Base = 0x40004000;
 constexpr uint32_t kUart1Base = 0x40005000;
 constexpr uint32_t kBaud = 115200;
-constexpr size_t kParamStoreBytes = 4096;
+// Two copies of 2 KiB (about 100 changed parameters each) in RAM kept over a warm reset.
+constexpr uint32_t kParamCopyBytes = 2048;
 
 mps2::CmsdkUart console_uart(kUart0Base, 0, 1, true);
 mps2::CmsdkUart can_uart(kUart1Base, 2, 3, false);
 boards::SysTickClock systick_clock(kSysclkHz);
 boards::LockstepClock lockstep_clock(systick_clock);
 boards::BoardClock board_clock(systick_clock);  // SysTick, or the simulator's time in HIL lockstep
-__attribute__((section(".noinit"))) boards::RetainedBytes<kParamStoreBytes> retained_params;
-boards::RetainedParamStore<kParamStoreBytes> param_store(retained_params);
+__attribute__((section(".noinit"))) alignas(4) uint8_t retained_params_a[kParamCopyBytes];
+__attribute__((section(".noinit"))) alignas(4) uint8_t retained_params_b[kParamCopyBytes];
+boards::RamSector<kParamCopyBytes> param_sector_a(retained_params_a);
+boards::RamSector<kParamCopyBytes> param_sector_b(retained_params_b);
+boards::DualSectorParamStore param_store(param_sector_a, param_sector_b);
 slcan::SlcanBus can_bus(can_uart, &board_clock);
 boards::CanStack can_stack;
 
