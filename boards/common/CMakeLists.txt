@@ -9,6 +9,8 @@ add_library(dc_board_common STATIC
   dual_sector_param_store.cpp
   startup.cpp
   systick_clock.cpp
+  watchdog.cpp
+  hang_command.cpp
 )
 # reset.c is C (C++ may not call main()); dc_firmware_target's option list includes C++-only
 # warnings, so it gets the same discipline spelled out for C.

@@ -6,6 +6,7 @@ add_executable(dronecourse-fmuv3
   bxcan.cpp
   bxcan_timing.cpp
   clock_tree.cpp
+  iwdg.cpp
   stm32_flash_sector.cpp
   main.cpp
   usart.cpp
@@ -13,6 +14,6 @@ add_executable(dronecourse-fmuv3
 )
 target_link_libraries(dronecourse-fmuv3 PRIVATE dc_board_common)
 dc_firmware_target(dronecourse-fmuv3)
-# Flash for the image: 2 MiB less the 128 KiB parameter sector. RAM: 192 KiB SRAM (+ 64 KiB CCM
+# Flash for the image: 2 MiB less the two 128 KiB parameter sectors. RAM: 192 KiB SRAM (+ 64 KiB CCM
 # holding the stack, reported apart).
 dc_board_image(dronecourse-fmuv3 ${CMAKE_CURRENT_SOURCE_DIR}/linker.ld 1792 192)

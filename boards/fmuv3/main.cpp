@@ -9,6 +9,7 @@
 #include "boards/common/systick_clock.hpp"
 #include "boards/fmuv3/bxcan.hpp"
 #include "boards/fmuv3/clock_tree.hpp"
+#include "boards/fmuv3/iwdg.hpp"
 #include "boards/fmuv3/stm32_flash_sector.hpp"
 #include "boards/fmuv3/stm32f4_regs.hpp"
 #include "boards/fmuv3/usart.hpp"
@@ -61,8 +62,10 @@ extern "C" void board_can1_sce_handler() { can1.on_status_interrupt(); }
 void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
 
 int main() {
+    const bool watchdog_reset = fmuv3::Iwdg::take_reset_flag();
     const fmuv3::ClockTreeStatus clocks = fmuv3::configure_clock_tree();
     start_console_uart();
+    if (watchdog_reset) boards::panic_write("reset by the watchdog\r\n");
     if (!clocks.crystal) boards::panic_write("warning: 24 MHz crystal did not start, PLL from HSI\r\n");
     if (!clocks.pll_running) boards::panic_write("warning: PLL not running: core at 16 MHz, all rates wrong\r\n");
     boards::CanNetworkSettings network;
@@ -78,10 +81,14 @@ int main() {
     flight_app.console().add(boards::board_command(board_status));
     flight_app.console().add(boards::reboot_command());
     if (!flight_app.start(devices)) boards::panic("flight application start failed");
+    // 2 s, as ArduPilot's: a tick that never returns resets the board, which boots disarmed.
+    fmuv3::Iwdg watchdog;
+    watchdog.start(2000);
     uint32_t last_tick = board_clock.ticks();
     for (;;) {
         while (board_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();
         last_tick = board_clock.ticks();
         flight_app.tick();
+        watchdog.feed();
     }
 }

@@ -9,10 +9,12 @@
 #include "boards/common/lockstep_clock.hpp"
 #include "boards/common/reboot_command.hpp"
 #include "boards/common/dual_sector_param_store.hpp"
+#include "boards/common/hang_command.hpp"
 #include "boards/common/ram_sector.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/mps2-an386/cmsdk_uart.hpp"
+#include "boards/mps2-an386/cmsdk_watchdog.hpp"
 #include "boards/common/network/can_network_params.hpp"
 #include "drivers/slcan/slcan_bus.hpp"
 #include "firmware/app/flight_app.hpp"
@@ -23,6 +25,9 @@ constexpr uint32_t kSysclkHz = 25000000;  // AN386 SYSCLK (QEMU: the same)
 constexpr uint32_t kUart0Base = 0x40004000;
 constexpr uint32_t kUart1Base = 0x40005000;
 constexpr uint32_t kBaud = 115200;
+// As ArduPilot's: long enough for any tick and for a loaded host stalling QEMU, short enough
+// that a hung vehicle is not left hanging.
+constexpr uint32_t kWatchdogTimeoutMs = 2000;
 // Two copies of 2 KiB (about 100 changed parameters each) in RAM kept over a warm reset.
 constexpr uint32_t kParamCopyBytes = 2048;
 
@@ -38,6 +43,7 @@ boards::RamSector<kParamCopyBytes> param_sector_b(retained_params_b);
 boards::DualSectorParamStore param_store(param_sector_a, param_sector_b);
 slcan::SlcanBus can_bus(can_uart, &board_clock);
 boards::CanStack can_stack;
+mps2::CmsdkWatchdog watchdog(kSysclkHz);
 
 const hal::Platform platform{board_clock, console_uart, param_store, "mps2-an386"};
 app::FlightApp flight_app(platform);
@@ -63,6 +69,7 @@ boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
         while (systick_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();
         last_tick = systick_clock.ticks();
         flight_app.tick();
+        watchdog.feed();
     }
 }
 
@@ -74,6 +81,7 @@ boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
 [[noreturn]] void run_in_lockstep() {
     for (;;) {
         cortex_m::wait_for_interrupt();  // a UART byte or SysTick
+        watchdog.feed();                 // waiting for the simulator is not hanging
         can_stack.io().service(board_clock.now_us());
         while (lockstep_clock.take_step()) {
             flight_app.tick();
@@ -94,8 +102,10 @@ extern "C" void board_uart1_tx_handler() { can_uart.on_tx_interrupt(); }
 void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
 
 int main() {
+    const boards::ResetCause cause = boards::take_reset_cause();
     console_uart.start(kSysclkHz, kBaud);
     can_uart.start(kSysclkHz, kBaud);
+    if (cause == boards::ResetCause::Watchdog) console_uart.write_blocking("reset by the watchdog\r\n");
     boards::CanNetworkSettings network;
     boards::HilSettings hil;
     if (!network.add(flight_app.params()) || !hil.add(flight_app.params())) boards::panic("board parameters rejected");
@@ -111,11 +121,15 @@ int main() {
     systick_clock.start(flight_app.base_rate_hz());  // SysTick at the scheduler's base rate
     flight_app.console().add(boards::board_command(board_status));
     flight_app.console().add(boards::reboot_command());
+#ifdef DC_DEBUG_COMMANDS
+    flight_app.console().add(boards::hang_command());
+#endif
     if (lockstep) {
         flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
                                     static_cast<long>(hil.time_subject()));
     }
     if (!flight_app.start(devices)) boards::panic("flight application start failed");
+    watchdog.start(kWatchdogTimeoutMs);
     if (lockstep) run_in_lockstep();
     run_on_systick();
 }

@@ -7,6 +7,7 @@
 extern "C" {
 extern uint32_t _estack;
 void board_systick_handler();
+void board_nmi_handler();
 void board_uart0_rx_handler();
 void board_uart0_tx_handler();
 void board_uart1_rx_handler();
@@ -24,11 +25,11 @@ constexpr int kSystemVectors = 16;
 extern "C" __attribute__((section(".isr_vector"), used)) const Handler dc_vector_table[kSystemVectors + kExternalIrqs] = {
     reinterpret_cast<Handler>(&_estack),
     reinterpret_cast<Handler>(&dc_reset_handler),
-    FAULT,  // NMI
-    FAULT,  // HardFault
-    FAULT,  // MemManage
-    FAULT,  // BusFault
-    FAULT,  // UsageFault
+    &board_nmi_handler,  // NMI: the watchdog's first expiry
+    FAULT,               // HardFault
+    FAULT,               // MemManage
+    FAULT,               // BusFault
+    FAULT,               // UsageFault
     nullptr, nullptr, nullptr, nullptr,
     FAULT,  // SVCall (unused)
     FAULT,  // DebugMonitor

@@ -51,6 +51,11 @@ if(DC_QEMU_ARM)
                    ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
   # TIMEOUT is CTest's own hang guard above the script's per-step bounds.
   set_tests_properties(hil.qemu_boot.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # `hang` in the console: the CMSDK watchdog resets the board, which comes back disarmed.
+  add_test(NAME hil.qemu_watchdog.mps2-an386
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/qemu_watchdog_test.py --qemu ${DC_QEMU_ARM}
+                   ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
+  set_tests_properties(hil.qemu_watchdog.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
 
   # The CAN test reads the board's SLCAN link with python-can: use an interpreter that has it
   # (Debian's python3-can lives in the system Python, which a pyenv or venv on PATH may hide).
