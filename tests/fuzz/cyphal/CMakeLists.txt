@@ -28,7 +28,7 @@ function(dc_fuzz_target name)
   add_custom_command(
     OUTPUT ${out}
     COMMAND ${DC_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -DEIGEN_NO_MALLOC -I${_root} -MD -MF ${out}.d ${F_SOURCES} -o ${out}
+            -DEIGEN_NO_MALLOC -I${_root} -isystem ${EIGEN3_INCLUDE_DIR} -MD -MF ${out}.d ${F_SOURCES} -o ${out}
     DEPENDS ${F_SOURCES}
     DEPFILE ${out}.d
     COMMENT "clang++ libFuzzer target ${name}"
@@ -60,3 +60,27 @@ dc_fuzz_target(can_log
           ${_root}/sim_host/can_tool/transfer_format.cpp ${_root}/sim_host/can_tool/capture_stats.cpp
   SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds_log
   REGRESSIONS ${CMAKE_CURRENT_SOURCE_DIR}/regressions_log)
+
+# Targets beyond the CAN receive path (tests/fuzz/firmware/): SLCAN lines, parameter store
+# images at boot, the Cyphal message decoders, the console on the whole flight application.
+set(_fw ${_root}/tests/fuzz/firmware)
+file(GLOB _core_sources ${_root}/firmware/core/*.cpp)
+dc_fuzz_target(slcan
+  SOURCES ${_fw}/fuzz_slcan.cpp ${_root}/drivers/slcan/slcan_codec.cpp
+  SEEDS ${_fw}/seeds_slcan
+  REGRESSIONS ${_fw}/regressions_slcan)
+dc_fuzz_target(param_image
+  SOURCES ${_fw}/fuzz_param_image.cpp ${_root}/boards/common/dual_sector_param_store.cpp ${_core_sources}
+  SEEDS ${_fw}/seeds_param_image
+  REGRESSIONS ${_fw}/regressions_param_image)
+file(GLOB _type_sources ${_root}/drivers/cyphal_types/*.cpp)
+dc_fuzz_target(cyphal_types
+  SOURCES ${_fw}/fuzz_cyphal_types.cpp ${_type_sources} ${_root}/drivers/gimbal/gimbal_types.cpp
+          ${_root}/drivers/cyphal/heartbeat.cpp ${_root}/drivers/cyphal/length_scalar.cpp
+  SEEDS ${_fw}/seeds_cyphal_types
+  REGRESSIONS ${_fw}/regressions_cyphal_types)
+file(GLOB_RECURSE _firmware_sources ${_root}/firmware/*.cpp)
+dc_fuzz_target(console
+  SOURCES ${_fw}/fuzz_console.cpp ${_firmware_sources}
+  SEEDS ${_fw}/seeds_console
+  REGRESSIONS ${_fw}/regressions_console)
