@@ -137,6 +137,7 @@ void HilVehicle::tick() {
     }
     hal::GimbalStatus g = sim_->gimbal_status();
     gimbal_->set_status(g.pitch_rad, g.yaw_rad);
+    gimbal_->set_silent(!g.online);  // SIM_GMB_OFF_*: an offline gimbal says nothing on the bus
     nav_->service(now);
     esc_->service(now);
     sonar_->service(now);
@@ -201,7 +202,7 @@ void HilVehicle::wait_step_done(uint64_t t_us) {
         // a byte at a time, and asking on every byte cost a system call per byte.
         const bool quiet = !link_->wait_readable(5);
         if (std::chrono::steady_clock::now() >= deadline || (quiet && !board_.running())) {
-            throw std::runtime_error("the board stopped answering at t = " + std::to_string(t_us * 1e-6) +
+            throw std::runtime_error("the board stopped answering at t = " + std::to_string(static_cast<double>(t_us) * 1e-6) +
                                      " s: " + last_lines(board_.console_log()));
         }
     }

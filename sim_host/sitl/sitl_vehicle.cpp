@@ -146,6 +146,7 @@ void SitlVehicle::tick() {
     // 2. The peripherals speak, the wire carries frames up to now.
     hal::GimbalStatus g = sim_->gimbal_status();
     gimbal_node_->set_status(g.pitch_rad, g.yaw_rad);
+    gimbal_node_->set_silent(!g.online);  // SIM_GMB_OFF_*: an offline gimbal says nothing on the bus
     sonar_node_->service(now);
     gimbal_node_->service(now);
     if (vehicle_bus_) {

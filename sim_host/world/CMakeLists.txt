@@ -15,6 +15,7 @@ add_library(dc_sim_world STATIC
   sonar_model.cpp
   camera_model.cpp
   gimbal_model.cpp
+  turbulence.cpp
   sim_params.cpp
   simulation.cpp
 )

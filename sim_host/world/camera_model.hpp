@@ -10,6 +10,16 @@
 
 namespace sim {
 
+// Faults of the vision pipeline (all off by default). A rate above zero draws one uniform number
+// per capture (and a false detection three more); at zero nothing is drawn.
+struct CameraFaults {
+    double miss_rate = 0.0;  // the target is in view but no detection comes out
+    // A false detection in a capture: uniform in the image, at the distance where that pixel's
+    // ray meets the ground (uniform in the camera's range when it does not within it); it takes
+    // the place of a true detection of the same capture, as a pipeline reporting one blob would.
+    double false_rate = 0.0;
+};
+
 struct CameraConfig {
     double rate_hz = 2.0;
     double hfov_rad = 1.0;
@@ -20,6 +30,7 @@ struct CameraConfig {
     double min_range_m = 0.3;
     double max_range_m = 80.0;
     double delay_s = 0.1;  // exposure to delivery: image processing and transport
+    CameraFaults faults;
 };
 
 // The course's "vision pipeline": at each capture, if the target point projects inside the image
@@ -44,17 +55,24 @@ public:
 
     const PinholeCamera& pinhole() const { return pinhole_; }
     uint32_t captures() const { return captures_; }
+    uint32_t missed() const { return missed_; }
+    uint32_t false_detections() const { return false_detections_; }
 
 private:
     // One exposure: the noisy detection, false when the target is not in view.
     bool capture(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
                  double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned, hal::CameraDetection& out);
+    // A false detection of one capture (the camera's pose from the vehicle and gimbal).
+    hal::CameraDetection false_detection(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& ned_from_camera,
+                                         double gimbal_pitch, double gimbal_yaw);
 
     CameraConfig config_;
     PinholeCamera pinhole_;
     Rng& rng_;
     Schedule schedule_;
     uint32_t captures_ = 0;
+    uint32_t missed_ = 0;
+    uint32_t false_detections_ = 0;
     uint64_t delay_us_ = 0;
     // Enough for the largest delay (SIM_CAM_DELAY 0.5 s) at the highest rate (SIM_CAM_RATE 30 Hz).
     DelayLine<hal::CameraDetection, 16> pending_;

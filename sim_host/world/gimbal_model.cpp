@@ -25,7 +25,8 @@ void GimbalModel::command(double pitch_rad, double yaw_rad) {
     cmd_yaw_ = std::clamp(yaw_rad, -config_.yaw_limit_rad, config_.yaw_limit_rad);
 }
 
-void GimbalModel::step(double dt) {
+void GimbalModel::step(double dt, double t_s) {
+    if (config_.stuck.active(t_s) || config_.offline.active(t_s)) return;
     const double max_step = config_.rate_rad_s * dt;
     pitch_ = approach(pitch_, cmd_pitch_, max_step);
     yaw_ = approach(yaw_, cmd_yaw_, max_step);
@@ -36,7 +37,7 @@ hal::GimbalStatus GimbalModel::status(uint64_t now_us) const {
     s.timestamp_us = now_us;
     s.pitch_rad = static_cast<float>(pitch_);
     s.yaw_rad = static_cast<float>(yaw_);
-    s.online = true;
+    s.online = !config_.offline.active_us(now_us);
     return s;
 }
 

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "hal/gimbal.hpp"
+#include "sim_host/world/fault_window.hpp"
 
 namespace sim {
 
@@ -13,21 +14,28 @@ struct GimbalConfig {
     double yaw_limit_rad = M_PI;  // yaw within +-limit (no slip ring)
     double initial_pitch_rad = 0.0;
     double initial_yaw_rad = 0.0;
+    // Faults (off by default): offline, the gimbal stops answering on the bus (status says so;
+    // the SITL and HIL silence its CAN node: no status, no heartbeat, commands unheard); stuck,
+    // its servos hold their angles whatever they are told.
+    FaultWindow offline;
+    FaultWindow stuck;
 };
 
 // A two-axis servo gimbal: each axis moves towards its (clamped) command at most rate * dt per
-// step. NaN commands are refused and counted.
+// step. NaN commands are refused and counted. Offline it neither hears commands nor moves.
 class GimbalModel {
 public:
     explicit GimbalModel(const GimbalConfig& config);
 
     void command(double pitch_rad, double yaw_rad);
-    void step(double dt);
+    // One step of the servos, at simulation time t_s (the faults' windows are on that clock).
+    void step(double dt, double t_s);
 
     double pitch() const { return pitch_; }
     double yaw() const { return yaw_; }
     double commanded_pitch() const { return cmd_pitch_; }
     double commanded_yaw() const { return cmd_yaw_; }
+    // online is false while the gimbal is offline.
     hal::GimbalStatus status(uint64_t now_us) const;
     uint32_t rejected_commands() const { return rejected_; }
 

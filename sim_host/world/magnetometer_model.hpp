@@ -2,6 +2,7 @@
 #include <cstdint>
 
 #include "hal/magnetometer.hpp"
+#include "sim_host/world/fault_window.hpp"
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
@@ -22,12 +23,20 @@ struct MagnetometerConfig {
     double disturbance_gauss = 0.0;  // 0 = off
     double disturbance_height_m = 1.0;
     double disturbance_azimuth_deg = 90.0;
+    // A disturbance in time (a motor's current, a passing vehicle, a power line overhead): a
+    // horizontal field of event_gauss towards event_azimuth_deg while the window lasts, wherever
+    // the vehicle is. Off by default; it draws nothing.
+    FaultWindow event;
+    double event_gauss = 0.3;
+    double event_azimuth_deg = 90.0;
 };
 
 // The Earth's field in NED, as the declination and inclination place it.
 Vec3 earth_field_ned(const MagnetometerConfig& config);
 // The near-ground disturbance in NED at a height above the ground (zero at and above its height).
 Vec3 ground_disturbance_ned(const MagnetometerConfig& config, double height_m);
+// The timed disturbance in NED at a time (zero outside its window).
+Vec3 event_disturbance_ned(const MagnetometerConfig& config, double t_s);
 
 // A three-axis magnetometer in body FRD: (Earth field + disturbance) seen through the true
 // attitude, plus the hard-iron offset and white noise. Sampled, not averaged: a magnetometer's
@@ -40,8 +49,10 @@ public:
     // vehicle above the ground under it. True when a sample was produced.
     bool step(uint64_t now_us, const Mat3& r_ned_frd, double height_m, hal::MagSample& out);
 
-    // The noise-free reading for an attitude and height (what step() adds noise to).
+    // The noise-free reading for an attitude and height, outside any timed disturbance.
     Vec3 ideal(const Mat3& r_ned_frd, double height_m) const;
+    // ... and at a time (what step() adds noise to).
+    Vec3 ideal(const Mat3& r_ned_frd, double height_m, double t_s) const;
 
 private:
     MagnetometerConfig config_;

@@ -69,7 +69,8 @@ Vec3 Quadrotor::rotor_position_frd(int i) const {
 }
 
 double Quadrotor::rotor_thrust(int i) const {
-    return config_.thrust_max_n * speed_[i] * speed_[i];
+    // Multiplied first: times 1 is exact, so the nominal thrust is the same number it was.
+    return config_.thrust_max_n * thrust_fraction_[i] * speed_[i] * speed_[i];
 }
 
 void Quadrotor::apply_forces(double dt) {

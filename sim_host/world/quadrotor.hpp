@@ -5,10 +5,20 @@
 #include <ode/ode.h>
 
 #include "hal/motors.hpp"
+#include "sim_host/world/fault_window.hpp"
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/world.hpp"
 
 namespace sim {
+
+// One rotor losing part of its thrust (a chipped propeller, a weak motor): while the window
+// lasts, rotor `rotor` (1-4, as hal/motors.hpp numbers them) gives `fraction` of the thrust (and
+// of the drag torque) it would at its speed. Off by default; it draws nothing.
+struct RotorFault {
+    FaultWindow window{-1.0, 100000.0};
+    int rotor = 1;
+    double fraction = 0.7;
+};
 
 // An Iris-class quad-X. Numbering and spin as in hal/motors.hpp (PX4): 1 front-right CCW,
 // 2 rear-left CCW, 3 front-left CW, 4 rear-right CW.
@@ -29,6 +39,7 @@ struct QuadrotorConfig {
     double drag_z_n_s_m = 0.35;                        // linear body drag, body z
     double angular_drag_n_m_s = 0.005;                 // rotor and airframe damping of rotation
     Vec3 box_size_m{0.47, 0.47, 0.11};                 // collision box centred on the body origin
+    RotorFault rotor_fault;
 };
 
 struct VehicleState {
@@ -60,6 +71,9 @@ public:
 
     // Before World::step: advances the motor lag by one step and adds rotor, drag forces.
     void apply_forces(double dt);
+    // The share of its nominal thrust rotor i (0-based) gives: 1 but for a rotor fault.
+    void set_thrust_fraction(int i, double fraction) { thrust_fraction_[i] = fraction; }
+    double thrust_fraction(int i) const { return thrust_fraction_[i]; }
     // After World::step: updates the acceleration measured over the step.
     void after_step(double dt);
 
@@ -86,6 +100,7 @@ private:
     dGeomID geom_ = nullptr;
     std::array<double, kRotors> throttle_{};
     std::array<double, kRotors> speed_{};
+    std::array<double, kRotors> thrust_fraction_{1.0, 1.0, 1.0, 1.0};
     Vec3 velocity_before_ = Vec3::Zero();
     Vec3 acceleration_ned_ = Vec3::Zero();
     Vec3 wind_ned_ = Vec3::Zero();

@@ -12,8 +12,8 @@ const SimConfig& Simulation::checked(const SimConfig& config) {
 
 // Members are built in declaration order, and with them the random draws: platform (height,
 // north, east), truck (speed and lateral variations), IMU biases (the magnetometer draws
-// nothing at start: its hard iron is a parameter). Changing that order changes
-// every seed's world.
+// nothing at start: its hard iron is a parameter; the turbulence draws its first state at its first
+// step, and only when it is on). Changing that order changes every seed's world.
 Simulation::Simulation(const SimConfig& config, uint64_t seed)
     : config_(checked(config)),
       rng_(seed),
@@ -26,7 +26,8 @@ Simulation::Simulation(const SimConfig& config, uint64_t seed)
       sonar_(config_.sonar, rng_),
       camera_(config_.camera, rng_),
       gimbal_(config_.gimbal),
-      mag_(config_.magnetometer, rng_) {
+      mag_(config_.magnetometer, rng_),
+      turbulence_(config_.wind.turbulence_w20_m_s, rng_) {
     sonar_.add_target(world_.ground());
     sonar_.add_target(platform_.geom());
     sonar_.add_target(truck_.bed_geom());
@@ -53,11 +54,27 @@ VehicleContact Simulation::vehicle_contact() const {
     return c;
 }
 
+// Faults that act on the vehicle: nothing happens (and nothing is drawn) unless one is set.
+void Simulation::apply_faults(double dt) {
+    if (config_.wind.turbulence_w20_m_s > 0.0) {
+        const VehicleState v = quad_.state();
+        const Vec3 mean = config_.wind.velocity_ned();
+        const double height_m = -v.position_ned.z() - 0.5 * config_.vehicle.box_size_m.z();
+        const double airspeed = (v.velocity_ned - mean).norm();
+        gust_ned_ = DrydenTurbulence::to_ned(turbulence_.step(dt, height_m, airspeed), mean);
+        quad_.set_wind(mean + gust_ned_);
+    }
+    const RotorFault& rotor = config_.vehicle.rotor_fault;
+    if (rotor.window.planned())
+        quad_.set_thrust_fraction(rotor.rotor - 1, rotor.window.active(time_s()) ? rotor.fraction : 1.0);
+}
+
 void Simulation::step() {
     const double dt = world_.dt();
     imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = false;
 
-    gimbal_.step(dt);
+    gimbal_.step(dt, time_s());
+    apply_faults(dt);
     quad_.apply_forces(dt);
     world_.step();
     quad_.after_step(dt);

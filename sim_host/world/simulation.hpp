@@ -20,6 +20,7 @@
 #include "sim_host/world/sim_config.hpp"
 #include "sim_host/world/sonar_model.hpp"
 #include "sim_host/world/truck.hpp"
+#include "sim_host/world/turbulence.hpp"
 #include "sim_host/world/world.hpp"
 
 namespace sim {
@@ -78,6 +79,8 @@ public:
     const SensorOutput<hal::CameraDetection>& camera() const { return camera_out_; }
     const SensorOutput<hal::MagSample>& magnetometer() const { return mag_out_; }
     hal::GimbalStatus gimbal_status() const { return gimbal_.status(time_us()); }
+    // The turbulence's gust of the last step (NED, on top of the mean wind; zero without it).
+    const Vec3& gust_ned() const { return gust_ned_; }
     uint32_t camera_captures() const { return camera_.captures(); }
 
     // True once the vehicle's state stopped being finite or flew off beyond 100 km (a controller
@@ -96,10 +99,13 @@ public:
     const CameraModel& camera_model() const { return camera_; }
     const ImuModel& imu_model() const { return imu_; }
     const MagnetometerModel& magnetometer_model() const { return mag_; }
+    const PositionFixModel& position_fix_model() const { return fix_; }
+    const GimbalModel& gimbal_model() const { return gimbal_; }
     Rng& rng() { return rng_; }
 
 private:
     static const SimConfig& checked(const SimConfig& config);
+    void apply_faults(double dt);
 
     SimConfig config_;
     Rng rng_;
@@ -113,6 +119,8 @@ private:
     CameraModel camera_;
     GimbalModel gimbal_;
     MagnetometerModel mag_;
+    DrydenTurbulence turbulence_;
+    Vec3 gust_ned_ = Vec3::Zero();
     SensorOutput<hal::ImuSample> imu_out_;
     SensorOutput<hal::PositionFixSample> fix_out_;
     SensorOutput<hal::RangeSample> sonar_out_;

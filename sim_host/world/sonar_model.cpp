@@ -1,5 +1,6 @@
 #include "sim_host/world/sonar_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sim {
@@ -55,12 +56,36 @@ bool SonarModel::step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSa
     const double truth = cast(vehicle);
     // One draw per reading whatever the outcome, so the random sequence never depends on
     // where the vehicle flies.
-    const double measured = truth + rng_.gaussian(0.0, config_.noise_m);
+    double measured = truth + rng_.gaussian(0.0, config_.noise_m);
+    const SonarFaults& faults = config_.faults;
+    bool echo = truth >= 0;
+    // Fault draws come after the noise, one each and only when their rate is set, in this order.
+    if (faults.dropout_rate > 0.0 && rng_.uniform01() < faults.dropout_rate) {
+        echo = false;
+        ++dropouts_;
+    }
+    if (faults.spike_rate > 0.0 && rng_.uniform01() < faults.spike_rate) {
+        const double upper = echo ? std::min(truth, config_.max_range_m) : config_.max_range_m;
+        measured = rng_.uniform(config_.min_range_m, std::max(upper, config_.min_range_m));
+        echo = true;
+        ++spikes_;
+    }
     out.timestamp_us = now_us;
     out.min_range_m = static_cast<float>(config_.min_range_m);
     out.max_range_m = static_cast<float>(config_.max_range_m);
-    out.valid = truth >= 0 && measured >= config_.min_range_m && measured <= config_.max_range_m;
+    out.valid = echo && measured >= config_.min_range_m && measured <= config_.max_range_m;
     out.distance_m = out.valid ? static_cast<float>(measured) : 0.0f;
+    if (faults.stuck.active_us(now_us)) {
+        if (!stuck_held_) {
+            stuck_held_ = true;
+            stuck_reading_ = last_;
+        }
+        out = stuck_reading_;
+        out.timestamp_us = now_us;
+    } else {
+        stuck_held_ = false;
+    }
+    last_ = out;
     return true;
 }
 

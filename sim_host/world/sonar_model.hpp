@@ -5,12 +5,23 @@
 #include <ode/ode.h>
 
 #include "hal/range_finder.hpp"
+#include "sim_host/world/fault_window.hpp"
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/quadrotor.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
 
 namespace sim {
+
+// Faults of the sonar (all off by default). A rate above zero draws one uniform number per
+// reading; at zero it draws nothing, so a run without faults keeps its random sequence.
+struct SonarFaults {
+    double dropout_rate = 0.0;  // a reading comes back with no echo (invalid)
+    // A false short echo: uniform between the minimum range and the true one (the maximum range
+    // when there is no true echo in reach).
+    double spike_rate = 0.0;
+    FaultWindow stuck;  // the reading of the window's start is repeated until it ends
+};
 
 struct SonarConfig {
     double rate_hz = 20.0;
@@ -21,6 +32,7 @@ struct SonarConfig {
     Vec3 mount_frd_m{0.0, 0.0, 0.055};  // cone apex in body FRD: the underside of the airframe
     int rings = 2;                      // rings of rays around the axis, evenly spread in angle
     int rays_per_ring = 8;
+    SonarFaults faults;
 };
 
 // A downward sonar: the cone is sampled by a ray along its axis and rings of rays up to its
@@ -43,6 +55,8 @@ public:
 
     double half_angle_rad() const;
     int ray_count() const { return 1 + config_.rings * config_.rays_per_ring; }
+    uint32_t dropouts() const { return dropouts_; }
+    uint32_t spikes() const { return spikes_; }
 
 private:
     SonarConfig config_;
@@ -50,6 +64,11 @@ private:
     Schedule schedule_;
     std::vector<dGeomID> targets_;
     dGeomID ray_ = nullptr;
+    uint32_t dropouts_ = 0;
+    uint32_t spikes_ = 0;
+    bool stuck_held_ = false;  // the stuck reading is latched
+    hal::RangeSample stuck_reading_;
+    hal::RangeSample last_;  // the reading before this one, what a stuck sonar keeps repeating
 };
 
 }  // namespace sim

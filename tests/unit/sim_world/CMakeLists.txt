@@ -12,4 +12,11 @@ dc_add_test(sim_world_tests
     position_fix_delay_test.cpp
     closed_loop_test.cpp
     wind_test.cpp
+    turbulence_test.cpp
+    position_fix_faults_test.cpp
+    sonar_faults_test.cpp
+    camera_faults_test.cpp
+    gimbal_faults_test.cpp
+    magnetometer_event_test.cpp
+    rotor_fault_test.cpp
   LIBS dc_sim_world)
