@@ -96,12 +96,13 @@ int main(int argc, char** argv) {
 
     std::map<std::string, double> params = board_params(v, "TRJ_*");
     for (const auto& kv : board_params(v, "POS_ACCEPT_RAD")) params.insert(kv);
-    const sitl::RefereeConfig rc = sitl::referee_config([&params](const char* name, double& value) {
+    sitl::RefereeConfig rc = sitl::referee_config([&params](const char* name, double& value) {
         auto it = params.find(name);
         if (it == params.end()) return false;
         value = it->second;
         return true;
     });
+    rc.outcome = setup.sim_config.outcome;
     const bool needs_waypoints =
         options.mission == sitl::MissionKind::Full || options.mission == sitl::MissionKind::Waypoints;
     if (rc.waypoints.empty() && needs_waypoints) {

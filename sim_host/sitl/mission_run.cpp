@@ -109,7 +109,7 @@ double default_time_limit_s(MissionKind mission) {
     switch (mission) {
         case MissionKind::Full: return 900;
         case MissionKind::Waypoints: return 180;
-        case MissionKind::SonarLanding: return 420;
+        case MissionKind::SonarLanding:
         case MissionKind::TargetFollowing: return 420;
         case MissionKind::Hover: return 30;
     }
@@ -138,12 +138,13 @@ RunResult fly(const RunSettings& s) {
     SitlVehicle& v = *vehicle;
     core::ParamRegistry& params = v.firmware().params();
 
-    const RefereeConfig rc = referee_config([&params](const char* name, double& value) {
+    RefereeConfig rc = referee_config([&params](const char* name, double& value) {
         core::ParamHandle h = params.find(name);
         if (!h.valid()) return false;
         value = params.get_float(h);
         return true;
     });
+    rc.outcome = s.sim_config.outcome;
     Referee referee(s.options.mission, rc);
 
     std::unique_ptr<CsvLog> log;

@@ -18,11 +18,12 @@ std::string fmt(const char* f, double a, double b = 0) {
 }  // namespace
 
 Referee::Referee(MissionKind mission, const RefereeConfig& config)
-    : mission_(mission), config_(config), waypoint_times_(config.waypoints.size(), NAN) {}
+    : mission_(mission), config_(config), waypoint_times_(config.waypoints.size(), NAN), outcome_(config.outcome) {}
 
 void Referee::observe(const RefereeInput& in) {
     if (std::isnan(first_time_)) first_time_ = in.t_s;
     last_time_ = in.t_s;
+    outcome_.observe(in);
     bool touching = in.touching_ground || in.touching_platform || in.touching_truck_bed || in.touching_truck_cab;
     // Airborne: off every surface and half a metre up (a vehicle resting on the ground may be
     // out of contact for a step or two).
@@ -235,6 +236,8 @@ void Referee::fill(RunResult& r, bool timed_out) const {
             }
         }
     }
+    r.outcome = outcome_name(outcome_.outcome(r.success));
+    r.outcome_reason = outcome_.reason(r.success, timed_out);
 }
 
 }  // namespace sitl

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include "sim_host/sitl/estimation_score.hpp"
+#include "sim_host/sitl/outcome.hpp"
 #include "sim_host/sitl/run_result.hpp"
 
 namespace sitl {
@@ -60,6 +61,7 @@ struct RefereeConfig {
     // The sonar landing's search region (SL_AREA_*): arrival is the first instant over it.
     Eigen::Vector2d search_region_centre = Eigen::Vector2d(0.0, 100.0);
     double search_region_size_m = 3.0;
+    OutcomeLimits outcome;  // crash, flyaway (SIM_FENCE_RAD, SIM_CRASH_*)
 };
 
 // Judges a flight from the truth: waypoints passed in order (within the acceptance radius),
@@ -75,7 +77,7 @@ public:
     // A failure that cannot be recovered (crash, landed in the wrong place).
     bool failed() const { return failed_; }
 
-    // Fills phases, touchdown and tracking numbers, success and reason.
+    // Fills phases, touchdown and tracking numbers, success and reason, and the outcome.
     void fill(RunResult& result, bool timed_out) const;
 
     size_t waypoints_passed() const { return next_waypoint_; }
@@ -131,6 +133,7 @@ private:
     bool hover_point_set_ = false;
     double hover_max_error_ = NAN;
     EstimationScore estimation_;
+    OutcomeJudge outcome_;
     bool finished_ = false;
     bool failed_ = false;
     std::string failure_;

@@ -96,6 +96,7 @@ std::string format_summary(const RunResult& r) {
                   static_cast<unsigned long long>(r.seed), r.success ? "SUCCESS" : "FAILED",
                   r.success ? "" : " - ", r.success ? "" : r.failure_reason.c_str());
     out += line;
+    out += "  outcome: " + r.outcome + (r.outcome_reason.empty() ? "" : " - " + r.outcome_reason) + "\n";
     for (const PhaseResult& p : r.phases) {
         auto at = [](double t) { return std::isfinite(t) ? number(t, 1) + " s" : std::string("-"); };
         std::string when = p.reached ? at(p.start_s) + " .. " + at(p.end_s) : "not reached";
@@ -152,6 +153,7 @@ std::string format_json(const RunResult& r) {
     out += ",\"seed\":" + std::to_string(r.seed);
     out += std::string(",\"success\":") + (r.success ? "true" : "false");
     out += ",\"failure_reason\":" + json_string(r.failure_reason);
+    out += ",\"outcome\":" + json_string(r.outcome) + ",\"outcome_reason\":" + json_string(r.outcome_reason);
     out += ",\"phases\":[";
     for (size_t k = 0; k < r.phases.size(); ++k) {
         const PhaseResult& p = r.phases[k];
@@ -250,6 +252,13 @@ std::string format_batch_table(const std::vector<RunResult>& runs) {
     std::snprintf(line, sizeof(line), "  %-18s %3d/%-3zu %5.1f %%\n", "mission", successes, runs.size(),
                   runs.empty() ? 0.0 : 100.0 * successes / static_cast<double>(runs.size()));
     out += line;
+    out += "outcomes:";
+    for (const char* name : {"success", "safe", "crash", "flyaway", "airborne", "landed_armed"}) {
+        long n = 0;
+        for (const RunResult& r : runs) n += r.outcome == name ? 1 : 0;
+        out += std::string(" ") + name + " " + std::to_string(n);
+    }
+    out += "\n";
     return out;
 }
 

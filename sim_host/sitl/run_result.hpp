@@ -23,6 +23,10 @@ struct RunResult {
     MissionKind mission = MissionKind::Full;
     bool success = false;
     std::string failure_reason;
+    // How the run ended, from the truth: success, safe, crash, flyaway, airborne or landed_armed
+    // (sitl::Outcome), and why when it is not success.
+    std::string outcome = "success";
+    std::string outcome_reason;
     std::vector<PhaseResult> phases;
     std::vector<double> waypoint_times_s;     // when each waypoint was passed, in order (those passed)
     double platform_touchdown_error_m = NAN;  // touchdown point to platform centre, horizontal

@@ -6,6 +6,7 @@
 #include "sim_host/world/gimbal_model.hpp"
 #include "sim_host/world/imu_model.hpp"
 #include "sim_host/world/magnetometer_model.hpp"
+#include "sim_host/world/outcome_limits.hpp"
 #include "sim_host/world/platform.hpp"
 #include "sim_host/world/position_fix_model.hpp"
 #include "sim_host/world/quadrotor.hpp"
@@ -58,6 +59,7 @@ struct SimConfig {
     MagnetometerConfig magnetometer;
     WindConfig wind;
     CanFaultConfig can;
+    OutcomeLimits outcome;
 };
 
 // Checks what single ranges cannot: pairs that must be ordered. Empty when the config is usable,

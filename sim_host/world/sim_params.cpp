@@ -132,6 +132,9 @@ const SimParamDef kTable[] = {
     SIM_PARAM("SIM_GMB_OFF_D", gimbal.offline.duration_s, 10.0f, 0.0f, 100000.0f, "s", "gimbal offline duration"),
     SIM_PARAM("SIM_GMB_STK_S", gimbal.stuck.start_s, -1.0f, -1.0f, 100000.0f, "s", "gimbal stuck at its angles from then (< 0 never)"),
     SIM_PARAM("SIM_GMB_STK_D", gimbal.stuck.duration_s, 10.0f, 0.0f, 100000.0f, "s", "gimbal stuck duration"),
+    SIM_PARAM("SIM_FENCE_RAD", outcome.geofence_radius_m, 300.0f, 1.0f, 100000.0f, "m", "referee: a flyaway beyond this horizontal distance from the start"),
+    SIM_PARAM("SIM_CRASH_VZ", outcome.crash_vertical_speed_m_s, 3.0f, 0.1f, 100.0f, "m/s", "referee: a touchdown faster than this (vertical) is a crash"),
+    SIM_PARAM("SIM_CRASH_TILT", outcome.crash_tilt_deg, 60.0f, 1.0f, 180.0f, "deg", "referee: tilted past this on contact is a crash"),
 };
 
 #undef SIM_PARAM
