@@ -248,6 +248,18 @@ RunResult fly(const RunSettings& s) {
         r.can.fc_abandoned_transfers = e.abandoned_transfers();
         r.can.fc_bad_crc = e[cyphal::Error::BadCrc];
     }
+    if (sim::sensor_faults_planned(s.sim_config)) {
+        const sim::Simulation& sim = v.sim();
+        RunResult::SensorFaultFigures& f = r.sensor_faults;
+        f.planned = true;
+        f.fixes_lost = sim.position_fix_model().lost_to_fault();
+        f.sonar_dropouts = sim.sonar_model().dropouts();
+        f.sonar_spikes = sim.sonar_model().spikes();
+        f.camera_captures = sim.camera_captures();
+        f.camera_detections = sim.camera().count;
+        f.camera_missed = sim.camera_model().missed();
+        f.camera_false = sim.camera_model().false_detections();
+    }
     r.sim_time_s = v.sim().time_s();
     r.wall_time_s = wall;
     r.ticks = v.firmware().scheduler().ticks();

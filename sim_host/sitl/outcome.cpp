@@ -69,7 +69,7 @@ void OutcomeJudge::observe(const RefereeInput& in) {
     const double from_home = (in.position_ned.head<2>() - home_).norm();
     if (!crashed_ && !flew_away_ && from_home > limits_.geofence_radius_m) {
         flew_away_ = true;
-        why_ = fmt("%.0f m from the start, outside the %.0f m geofence", from_home, limits_.geofence_radius_m);
+        why_ = fmt("%.1f m from the start, outside the %.1f m geofence", from_home, limits_.geofence_radius_m);
     }
     was_touching_ = touching;
     previous_down_speed_ = down_speed;

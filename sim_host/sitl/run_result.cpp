@@ -136,6 +136,17 @@ std::string format_summary(const RunResult& r) {
                       static_cast<unsigned>(r.can.fc_abandoned_transfers), static_cast<unsigned>(r.can.fc_bad_crc));
         out += line;
     }
+    if (r.sensor_faults.planned) {
+        const RunResult::SensorFaultFigures& f = r.sensor_faults;
+        std::snprintf(line, sizeof(line),
+                      "  sensor faults: %llu fixes lost, sonar %llu dropouts and %llu spikes, camera %llu captures "
+                      "gave %llu detections (%llu missed, %llu false)\n",
+                      static_cast<unsigned long long>(f.fixes_lost), static_cast<unsigned long long>(f.sonar_dropouts),
+                      static_cast<unsigned long long>(f.sonar_spikes), static_cast<unsigned long long>(f.camera_captures),
+                      static_cast<unsigned long long>(f.camera_detections), static_cast<unsigned long long>(f.camera_missed),
+                      static_cast<unsigned long long>(f.camera_false));
+        out += line;
+    }
     if (r.stack_size_bytes > 0) {
         std::snprintf(line, sizeof(line), "  board main stack: high water %u of %u bytes after the flight\n",
                       static_cast<unsigned>(r.stack_high_water_bytes), static_cast<unsigned>(r.stack_size_bytes));
@@ -206,6 +217,16 @@ std::string format_json(const RunResult& r) {
                ",\"can_babble_frames\":" + std::to_string(r.can.babble) +
                ",\"fc_can_abandoned_transfers\":" + std::to_string(r.can.fc_abandoned_transfers) +
                ",\"fc_can_bad_crc\":" + std::to_string(r.can.fc_bad_crc);
+    }
+    if (r.sensor_faults.planned) {
+        const RunResult::SensorFaultFigures& f = r.sensor_faults;
+        out += ",\"fault_fixes_lost\":" + std::to_string(f.fixes_lost) +
+               ",\"fault_sonar_dropouts\":" + std::to_string(f.sonar_dropouts) +
+               ",\"fault_sonar_spikes\":" + std::to_string(f.sonar_spikes) +
+               ",\"camera_captures\":" + std::to_string(f.camera_captures) +
+               ",\"camera_detections\":" + std::to_string(f.camera_detections) +
+               ",\"fault_camera_missed\":" + std::to_string(f.camera_missed) +
+               ",\"fault_camera_false\":" + std::to_string(f.camera_false);
     }
     if (r.stack_size_bytes > 0) {
         out += ",\"stack_high_water_bytes\":" + std::to_string(r.stack_high_water_bytes) +

@@ -89,6 +89,18 @@ struct RunResult {
         uint32_t fc_abandoned_transfers = 0;
         uint32_t fc_bad_crc = 0;
     } can;
+    // With a sensor fault set (SIM_POS_*_S, SIM_SON_DROP/SPIKE/STUCK_S, SIM_CAM_MISS/FALSE): what
+    // the faults did, beside the camera's captures and the detections it delivered.
+    struct SensorFaultFigures {
+        bool planned = false;
+        uint64_t fixes_lost = 0;
+        uint64_t sonar_dropouts = 0;
+        uint64_t sonar_spikes = 0;
+        uint64_t camera_captures = 0;
+        uint64_t camera_detections = 0;
+        uint64_t camera_missed = 0;
+        uint64_t camera_false = 0;
+    } sensor_faults;
     // HIL: the board's main-stack high-water mark after the flight, and the stack's size (0: not known).
     uint32_t stack_high_water_bytes = 0;
     uint32_t stack_size_bytes = 0;

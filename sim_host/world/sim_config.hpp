@@ -62,6 +62,15 @@ struct SimConfig {
     OutcomeLimits outcome;
 };
 
+// Whether any sensor fault (position fix, sonar, camera) is set: the SITL then reports what the
+// faults did; a run without leaves its results as they were.
+inline bool sensor_faults_planned(const SimConfig& c) {
+    const PositionFixFaults& fix = c.position_fix.faults;
+    return fix.lost.planned() || fix.degraded.planned() || fix.jump.planned() || c.sonar.faults.dropout_rate > 0.0 ||
+           c.sonar.faults.spike_rate > 0.0 || c.sonar.faults.stuck.planned() || c.camera.faults.miss_rate > 0.0 ||
+           c.camera.faults.false_rate > 0.0;
+}
+
 // Checks what single ranges cannot: pairs that must be ordered. Empty when the config is usable,
 // else a one-line reason naming the parameters.
 std::string validate(const SimConfig& config);

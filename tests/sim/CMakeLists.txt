@@ -107,6 +107,14 @@ endforeach()
 add_test(NAME sitl.can_faults.off
          COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/can_faults.py off ${SITL} --mission hover --seed 1)
 set_tests_properties(sitl.can_faults.off PROPERTIES LABELS sim TIMEOUT 300)
+# Simulator faults of #13 (SIM_POS_*, SIM_CAM_*, SIM_ROT_FAIL_*, SIM_WIND_TURB) from --set: each
+# takes effect as its JSON figures say, and the referee's outcome follows (a lost rotor is a
+# crash, a fix that jumps out of a small geofence a flyaway); with none set, success and no figures.
+foreach(kind fix_lost camera_miss rotor_crash jump_flyaway turbulence off)
+  add_test(NAME sitl.sim_faults.${kind}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/sim_faults.py ${kind} ${SITL})
+  set_tests_properties(sitl.sim_faults.${kind} PROPERTIES LABELS sim TIMEOUT 300)
+endforeach()
 # --params: one namespace, the firmware's parameters and the simulator's, each with its range.
 add_test(NAME sitl.params_lists_firmware COMMAND ${EXPECT} 0 "POS_ACCEPT_RAD   = 2          [0.05 .. 50] m" -- ${SITL} --params)
 add_test(NAME sitl.params_lists_simulator COMMAND ${EXPECT} 0 "SIM_TRK_SPEED" -- ${SITL} --params)
