@@ -86,8 +86,23 @@ def fmt(v):
     return "%.3f" % v
 
 
+# The referee's outcome classes (sim_host/sitl/outcome.hpp), in the order the table lists them.
+OUTCOMES = ["success", "safe", "crash", "flyaway", "airborne", "landed_armed"]
+
+
+def outcome_counts(runs):
+    """"success 18, crash 2": how many runs ended each way, the classes that occurred only; a run
+    without an outcome (it printed no result, or came from an older binary) counts as "none"."""
+    counts = {}
+    for r in runs:
+        o = r.get("outcome") or "none"
+        counts[o] = counts.get(o, 0) + 1
+    order = [o for o in OUTCOMES if o in counts] + sorted(o for o in counts if o not in OUTCOMES)
+    return ", ".join("%s %d" % (o, counts[o]) for o in order)
+
+
 def summary_table(groups):
-    rows = ["| condition | success | 95 % Wilson | per phase (successes/runs) |", "|---|---|---|---|"]
+    rows = ["| condition | success | 95 % Wilson | per phase (successes/runs) | outcomes |", "|---|---|---|---|---|"]
     for name, runs in groups.items():
         n = len(runs)
         k = sum(1 for r in runs if r.get("success") is True)
@@ -100,8 +115,9 @@ def summary_table(groups):
                     counts[p["name"]] = 0
                 counts[p["name"]] += 1 if p.get("success") else 0
         phases = ", ".join("%s %d/%d" % (p, counts[p], n) for p in order)
-        rows.append("| %s | %d/%d (%.1f %%) | %.1f-%.1f %% | %s |" % (name, k, n, 100.0 * k / n if n else 0.0,
-                                                                    100 * lo, 100 * hi, phases))
+        rows.append("| %s | %d/%d (%.1f %%) | %.1f-%.1f %% | %s | %s |" % (name, k, n, 100.0 * k / n if n else 0.0,
+                                                                         100 * lo, 100 * hi, phases,
+                                                                         outcome_counts(runs)))
     return "\n".join(rows)
 
 

@@ -75,6 +75,21 @@ class Report(unittest.TestCase):
         self.assertNotIn("nees_attitude_mean", text)
 
 
+class Outcomes(unittest.TestCase):
+    def test_counts_per_outcome_in_the_referees_order(self):
+        # Three successes, one crash, one run from before outcomes existed; the crash is listed
+        # after success (the referee's order), the run without one as "none".
+        outcomes = ["crash", "success", None, "success", "success"]
+        runs = [{"condition": "c", "seed": k + 1, "success": o == "success", "failure_reason": "", "phases": []}
+                for k, o in enumerate(outcomes)]
+        for r, o in zip(runs, outcomes):
+            if o:
+                r["outcome"] = o
+        text = cr.report(cr.load(json.dumps(r) for r in runs))
+        self.assertIn("| 3/5 (60.0 %) |", text)
+        self.assertIn("|  | success 3, crash 1, none 1 |", text)
+
+
 class TruckFigures(unittest.TestCase):
     def test_landing_figures_get_median_and_p90(self):
         # Three runs: 20, 30, 40 s from first detection to touchdown; median 30, p90 at position
