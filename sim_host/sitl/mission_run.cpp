@@ -111,7 +111,7 @@ double default_time_limit_s(MissionKind mission) {
     switch (mission) {
         case MissionKind::Full: return 900;
         case MissionKind::Waypoints: return 180;
-        case MissionKind::SonarLanding: return 420;
+        case MissionKind::SonarLanding:
         case MissionKind::TargetFollowing: return 420;
         case MissionKind::Hover: return 30;
     }
@@ -140,12 +140,13 @@ RunResult fly(const RunSettings& s) {
     SitlVehicle& v = *vehicle;
     core::ParamRegistry& params = v.firmware().params();
 
-    const RefereeConfig rc = referee_config([&params](const char* name, double& value) {
+    RefereeConfig rc = referee_config([&params](const char* name, double& value) {
         core::ParamHandle h = params.find(name);
         if (!h.valid()) return false;
         value = params.get_float(h);
         return true;
     });
+    rc.outcome = s.sim_config.outcome;
     Referee referee(s.options.mission, rc);
 
     std::unique_ptr<CsvLog> log;
@@ -255,6 +256,18 @@ RunResult fly(const RunSettings& s) {
         const cyphal::ErrorCounters& e = v.flight_controller_node().errors();
         r.can.fc_abandoned_transfers = e.abandoned_transfers();
         r.can.fc_bad_crc = e[cyphal::Error::BadCrc];
+    }
+    if (sim::sensor_faults_planned(s.sim_config)) {
+        const sim::Simulation& sim = v.sim();
+        RunResult::SensorFaultFigures& f = r.sensor_faults;
+        f.planned = true;
+        f.fixes_lost = sim.position_fix_model().lost_to_fault();
+        f.sonar_dropouts = sim.sonar_model().dropouts();
+        f.sonar_spikes = sim.sonar_model().spikes();
+        f.camera_captures = sim.camera_captures();
+        f.camera_detections = sim.camera().count;
+        f.camera_missed = sim.camera_model().missed();
+        f.camera_false = sim.camera_model().false_detections();
     }
     r.sim_time_s = v.sim().time_s();
     r.wall_time_s = wall;

@@ -96,6 +96,7 @@ std::string format_summary(const RunResult& r) {
                   static_cast<unsigned long long>(r.seed), r.success ? "SUCCESS" : "FAILED",
                   r.success ? "" : " - ", r.success ? "" : r.failure_reason.c_str());
     out += line;
+    out += "  outcome: " + r.outcome + (r.outcome_reason.empty() ? "" : " - " + r.outcome_reason) + "\n";
     for (const PhaseResult& p : r.phases) {
         auto at = [](double t) { return std::isfinite(t) ? number(t, 1) + " s" : std::string("-"); };
         std::string when = p.reached ? at(p.start_s) + " .. " + at(p.end_s) : "not reached";
@@ -145,6 +146,17 @@ std::string format_summary(const RunResult& r) {
                       static_cast<unsigned>(r.can.fc_abandoned_transfers), static_cast<unsigned>(r.can.fc_bad_crc));
         out += line;
     }
+    if (r.sensor_faults.planned) {
+        const RunResult::SensorFaultFigures& f = r.sensor_faults;
+        std::snprintf(line, sizeof(line),
+                      "  sensor faults: %llu fixes lost, sonar %llu dropouts and %llu spikes, camera %llu captures "
+                      "gave %llu detections (%llu missed, %llu false)\n",
+                      static_cast<unsigned long long>(f.fixes_lost), static_cast<unsigned long long>(f.sonar_dropouts),
+                      static_cast<unsigned long long>(f.sonar_spikes), static_cast<unsigned long long>(f.camera_captures),
+                      static_cast<unsigned long long>(f.camera_detections), static_cast<unsigned long long>(f.camera_missed),
+                      static_cast<unsigned long long>(f.camera_false));
+        out += line;
+    }
     if (r.stack_size_bytes > 0) {
         std::snprintf(line, sizeof(line), "  board main stack: high water %u of %u bytes after the flight\n",
                       static_cast<unsigned>(r.stack_high_water_bytes), static_cast<unsigned>(r.stack_size_bytes));
@@ -162,6 +174,7 @@ std::string format_json(const RunResult& r) {
     out += ",\"seed\":" + std::to_string(r.seed);
     out += std::string(",\"success\":") + (r.success ? "true" : "false");
     out += ",\"failure_reason\":" + json_string(r.failure_reason);
+    out += ",\"outcome\":" + json_string(r.outcome) + ",\"outcome_reason\":" + json_string(r.outcome_reason);
     out += ",\"phases\":[";
     for (size_t k = 0; k < r.phases.size(); ++k) {
         const PhaseResult& p = r.phases[k];
@@ -222,6 +235,16 @@ std::string format_json(const RunResult& r) {
                ",\"fc_can_abandoned_transfers\":" + std::to_string(r.can.fc_abandoned_transfers) +
                ",\"fc_can_bad_crc\":" + std::to_string(r.can.fc_bad_crc);
     }
+    if (r.sensor_faults.planned) {
+        const RunResult::SensorFaultFigures& f = r.sensor_faults;
+        out += ",\"fault_fixes_lost\":" + std::to_string(f.fixes_lost) +
+               ",\"fault_sonar_dropouts\":" + std::to_string(f.sonar_dropouts) +
+               ",\"fault_sonar_spikes\":" + std::to_string(f.sonar_spikes) +
+               ",\"camera_captures\":" + std::to_string(f.camera_captures) +
+               ",\"camera_detections\":" + std::to_string(f.camera_detections) +
+               ",\"fault_camera_missed\":" + std::to_string(f.camera_missed) +
+               ",\"fault_camera_false\":" + std::to_string(f.camera_false);
+    }
     if (r.stack_size_bytes > 0) {
         out += ",\"stack_high_water_bytes\":" + std::to_string(r.stack_high_water_bytes) +
                ",\"stack_size_bytes\":" + std::to_string(r.stack_size_bytes);
@@ -267,6 +290,13 @@ std::string format_batch_table(const std::vector<RunResult>& runs) {
     std::snprintf(line, sizeof(line), "  %-18s %3d/%-3zu %5.1f %%\n", "mission", successes, runs.size(),
                   runs.empty() ? 0.0 : 100.0 * successes / static_cast<double>(runs.size()));
     out += line;
+    out += "outcomes:";
+    for (const char* name : {"success", "safe", "crash", "flyaway", "airborne", "landed_armed"}) {
+        long n = 0;
+        for (const RunResult& r : runs) n += r.outcome == name ? 1 : 0;
+        out += std::string(" ") + name + " " + std::to_string(n);
+    }
+    out += "\n";
     return out;
 }
 
