@@ -64,7 +64,9 @@ void FlightStack::read_sensors() {
     msg::TargetPositionImage image;
     if (devices_->camera.read(image)) topics_.target_position_image.publish(image);
     const msg::GimbalStatus angles = devices_->gimbal.status();
-    if (angles.timestamp_us != topics_.gimbal_status.latest().timestamp_us) topics_.gimbal_status.publish(angles);
+    // A new reading, or the gimbal gone silent (the driver says so with the old reading's time).
+    const msg::GimbalStatus& last = topics_.gimbal_status.latest();
+    if (angles.timestamp_us != last.timestamp_us || angles.online != last.online) topics_.gimbal_status.publish(angles);
 }
 
 void FlightStack::write_outputs() {

@@ -1,11 +1,13 @@
 """A failsafe flown in the SITL, judged from the JSON: the condition the case provokes is the
-one that triggered, with the action its rule names, and the vehicle ends where that action
-puts it (for a return: on the ground, disarmed, within 2 m of home, the take-off point at the
-origin), read from the true state in the CSV log's last row.
+one that triggered, with the action its rule names, the referee's outcome is "safe" (on the
+ground, disarmed, at rest, inside the geofence), and the vehicle ends where that action puts it
+(for a return: within 2 m of home, the take-off point at the origin), read from the true state
+in the CSV log's last row.
 
     failsafe.py CASE SITL [ARGS...]
 CASE: geofence (a fence smaller than the waypoints), sonar (the sonar node silent, bus-off for
-a minute, during the sonar landing)."""
+a minute, during the sonar landing), fix_lost (no position fix from 15 s, in the waypoints),
+gimbal (the gimbal offline from 100 s, while following the truck in the full mission)."""
 import csv
 import os
 import subprocess
@@ -18,6 +20,11 @@ CASES = {
     # The sonar node goes bus-off at 20 s, for 60 s: the landing cannot go on; back home.
     "sonar": (["--mission", "sonar_landing", "--set", "SIM_CAN_BOFF_EP=1", "--set", "SIM_CAN_BOFF_S=20",
                "--set", "SIM_CAN_BOFF_MS=60000"], "sonar", "return"),
+    # The fix is gone for good: no position to fly home on; down, level, where it is.
+    "fix_lost": (["--mission", "waypoints", "--set", "SIM_POS_LOST_S=15", "--set", "SIM_POS_LOST_D=10000"],
+                 "navigation", "descend"),
+    # The gimbal stops answering: the truck cannot be kept in view; back home.
+    "gimbal": (["--mission", "full", "--set", "SIM_GMB_OFF_S=100", "--set", "SIM_GMB_OFF_D=10000"], "gimbal", "return"),
 }
 
 
@@ -34,14 +41,17 @@ def main():
     r = run_json.runs(iter_text(p.stdout))[0]
     events = r["failsafes"]
     assert events, "no failsafe triggered: %s" % r["failure_reason"]
-    first = events[0]
+    # A lost CAN node only warns (the gimbal's own node goes silent with it): the first action taken.
+    first = next(e for e in events if e["action"] not in ("warn", "cleared"))
     assert (first["condition"], first["action"]) == (condition, action), \
         "first failsafe %s -> %s, expected %s -> %s" % (first["condition"], first["action"], condition, action)
+    assert r["outcome"] == "safe", "outcome %s: %s" % (r["outcome"], r["outcome_reason"])
     assert not r["success"], "the mission succeeded with its failsafe triggered"
     x, y, z = float(last["x"]), float(last["y"]), float(last["z"])
     assert last["armed"] == "0", "still armed at the end"
     assert z > -0.2, "not on the ground at the end: z = %.2f m" % z
-    assert (x * x + y * y) ** 0.5 < 2.0, "landed at (%.1f, %.1f), not at home" % (x, y)
+    if action == "return":
+        assert (x * x + y * y) ** 0.5 < 2.0, "landed at (%.1f, %.1f), not at home" % (x, y)
     print("%s: %s -> %s at %.1f s, landed at (%.1f, %.1f)" % (case, condition, action, first["t_s"], x, y))
 
 

@@ -94,7 +94,8 @@ struct BodyBoard {
             b->gimbal_pitch = p;
             b->gimbal_yaw = y;
         }
-        hal::GimbalStatus status() const override { return {}; }
+        hal::GimbalStatus reported;  // what the driver says: nothing until a test sets it
+        hal::GimbalStatus status() const override { return reported; }
     } gimbal;
     struct Io : hal::IoService {
         void service(uint64_t) override {}
@@ -240,4 +241,21 @@ TEST_F(FlightStackTest, TrackedTargetGoesOutOnTheDownlinkAtTenHertz) {
     EXPECT_LE(b.clock.now - last.timestamp_us, 100000u);
     EXPECT_GT(last.var_position_m2[0], 1.f);
     EXPECT_LE(last.var_position_m2[0], track.var_position_m2[0]);
+}
+
+// The driver says a silent gimbal is offline with its last reading's time: that is news, and the
+// topic carries it (the failsafe watches it), not only a newer reading.
+TEST_F(FlightStackTest, AGimbalGoneSilentIsPublishedOfflineWithItsLastReading) {
+    run_s(0.1f);
+    EXPECT_EQ(stack.topics().gimbal_status.generation(), 0u);  // nothing said yet: nothing published
+    b.gimbal.reported = hal::GimbalStatus{500000, -1.f, 0.5f, true};
+    run_s(0.1f);
+    const uint32_t online_publications = stack.topics().gimbal_status.generation();
+    EXPECT_EQ(online_publications, 1u);
+    EXPECT_TRUE(stack.topics().gimbal_status.latest().online);
+    b.gimbal.reported.online = false;  // the same reading, now stale
+    run_s(0.1f);
+    EXPECT_EQ(stack.topics().gimbal_status.generation(), online_publications + 1);
+    EXPECT_FALSE(stack.topics().gimbal_status.latest().online);
+    EXPECT_FLOAT_EQ(stack.topics().gimbal_status.latest().pitch_rad, -1.f);
 }
