@@ -3,13 +3,16 @@
 line and checks, from its --json line, that the fault took effect and the referee judged the
 outcome it leads to.
 
-  fix_lost     hover, no fix delivered from 15.05 s for 10 s: exactly 100 fixes lost (10 Hz x 10 s).
+  fix_lost     hover, no fix delivered from 15.05 s for 10 s: exactly 100 fixes lost (10 Hz x 10 s);
+               the firmware's navigation failsafe descends (outcome safe), and with it not
+               watched (FS_NAV_ACT=0) the vehicle is still flying when the fix comes back.
   camera_miss  target following, 30 % of the detections missed at 30 Hz: the missed share of
                the detections the camera would have made is 30 % within 4 binomial sigmas, and
                the mission still succeeds.
   rotor_crash  hover, one rotor's thrust to nothing at 15 s: the referee calls it a crash.
-  jump_flyaway hover, the fix jumps 10 m north at 15 s with a 3 m geofence: the vehicle, led by
-               the false fix, leaves the fence to the south: a flyaway.
+  jump_flyaway hover, the fix jumps 10 m north at 15 s with a 3 m geofence and the navigation
+               failsafe not watched (FS_NAV_ACT=0; with it, the rejected fix makes it descend):
+               the vehicle, led by the false fix, leaves the fence to the south: a flyaway.
   turbulence   hover in a 5 m/s wind, with and without light turbulence (W20 7.7 m/s): the
                gusts push the hold point further.
   off          hover, no fault: outcome success, and no fault figures in the JSON.
@@ -44,8 +47,13 @@ def main():
     if kind == "fix_lost":
         r = fly(sitl, *hover, *sets("SIM_POS_LOST_S=15.05", "SIM_POS_LOST_D=10"))
         assert run_json.num(r, "fault_fixes_lost") == 100, r["fault_fixes_lost"]
-        assert r["outcome"] in ("success", "airborne"), r["outcome"]
-        print("fix lost: %d fixes lost; outcome %s" % (r["fault_fixes_lost"], r["outcome"]))
+        assert r["outcome"] == "safe", (r["outcome"], r["outcome_reason"])
+        assert (r["failsafes"][0]["condition"], r["failsafes"][0]["action"]) == ("navigation", "descend"), r["failsafes"]
+        unwatched = fly(sitl, *hover, *sets("SIM_POS_LOST_S=15.05", "SIM_POS_LOST_D=10", "FS_NAV_ACT=0"))
+        assert unwatched["outcome"] in ("success", "airborne"), unwatched["outcome"]
+        assert unwatched["failsafes"] == [], unwatched["failsafes"]
+        print("fix lost: %d fixes lost; outcome %s (failsafe descended), %s with it off" %
+              (r["fault_fixes_lost"], r["outcome"], unwatched["outcome"]))
     elif kind == "camera_miss":
         r = fly(sitl, "--mission", "target_following", *sets("SIM_CAM_MISS=0.3", "SIM_CAM_RATE=30"))
         missed = run_json.num(r, "fault_camera_missed")
@@ -59,7 +67,7 @@ def main():
         assert r["outcome"] == "crash", (r["outcome"], r["outcome_reason"])
         print("rotor lost: %s - %s" % (r["outcome"], r["outcome_reason"]))
     elif kind == "jump_flyaway":
-        r = fly(sitl, *hover, *sets("SIM_POS_JUMP_S=15", "SIM_POS_JUMP_N=10", "SIM_FENCE_RAD=3"))
+        r = fly(sitl, *hover, *sets("SIM_POS_JUMP_S=15", "SIM_POS_JUMP_N=10", "SIM_FENCE_RAD=3", "FS_NAV_ACT=0"))
         assert r["outcome"] == "flyaway", (r["outcome"], r["outcome_reason"])
         print("fix jump: %s - %s" % (r["outcome"], r["outcome_reason"]))
     elif kind == "turbulence":
