@@ -12,8 +12,9 @@ dc_sitl_usage_test(unknown_mission "unknown mission 'moon'" --mission moon)
 dc_sitl_usage_test(unknown_param "unknown parameter 'NOPE'" --set NOPE=1)
 dc_sitl_usage_test(sim_param_range "SIM_MASS: 100 is outside" --set SIM_MASS=100)
 dc_sitl_usage_test(fw_param_range "CAN_NODE_ID = 300 refused: outside [0 .. 127]" --set CAN_NODE_ID=300)
-# Platforms below 0.3 m are not supported by the sonar landing (its step thresholds): refused.
-dc_sitl_usage_test(sl_plat_hmin_range "SL_PLAT_HMIN = 0.05 refused" --set SL_PLAT_HMIN=0.05)
+# Platforms below 0.05 m (a step of five times the sonar's noise) are not supported by the
+# sonar landing: refused with the range.
+dc_sitl_usage_test(sl_plat_hmin_range "SL_PLAT_HMIN = 0.04 refused: outside [0.05 .. 3]" --set SL_PLAT_HMIN=0.04)
 dc_sitl_usage_test(bad_seed "--seed takes a non-negative integer" --seed abc)
 dc_sitl_usage_test(unwritable_log "cannot write log" --log /nonexistent/dir/x.csv --time-limit 1)
 # --can socketcan:IFACE on an interface that is missing (or a kernel without CAN) says which.

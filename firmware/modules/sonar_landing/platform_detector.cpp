@@ -4,6 +4,29 @@
 
 namespace sonar_landing {
 
+float SonarGeometry::sensitive_reach(float radius_m, const Eigen::Vector2f& lean, const Eigen::Vector2f& d,
+                                     float step_m, float threshold_m, float* per_step) {
+    if (per_step != nullptr) *per_step = 0.f;
+    const float tan_tilt = lean.norm();
+    const float sin_tilt = tan_tilt / std::sqrt(1.f + tan_tilt * tan_tilt);
+    const float margin = step_m - threshold_m;
+    if (!(radius_m > 0.f) || !(margin > 0.f) || !(sin_tilt * 2.f * radius_m > margin)) return radius_m;
+    const float g = margin / sin_tilt;          // < 2 r: the segment [rim away from the lean, + g]
+    const Eigen::Vector2f b = lean / tan_tilt;  // towards the lean
+    // The footprint centred on 0, the segment is {q : q.b < g - r}. Along d the disk's own
+    // extreme r d is in it when r (d.b) <= g - r; otherwise the segment's chord's end is:
+    // (g - r) c + w s, c = d.b, s = |d x b|, w = sqrt(r^2 - (r - g)^2) the half chord.
+    const float c = d.dot(b);
+    if (radius_m * c <= g - radius_m) return radius_m;
+    const float s = std::sqrt(std::fmax(1.f - c * c, 0.f));
+    const float w = std::sqrt(std::fmax(radius_m * radius_m - (radius_m - g) * (radius_m - g), 0.f));
+    if (per_step != nullptr) {
+        const float per_g = c + (w > 1e-4f ? s * (radius_m - g) / w : 0.f);
+        *per_step = per_g / sin_tilt;
+    }
+    return (g - radius_m) * c + w * s;
+}
+
 void PlatformDetector::reset() {
     on_ = false;
     run_ = 0;
@@ -11,7 +34,7 @@ void PlatformDetector::reset() {
 }
 
 PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, float height_above_ground_m,
-                                                const Eigen::Vector2f& position) {
+                                                const Eigen::Vector2f& position, const Eigen::Vector2f& lean) {
     const bool ground_visible = sonar_.usable(height_above_ground_m);
     if (!valid || !std::isfinite(distance_m) || !sonar_.usable(distance_m) || !ground_visible) {
         ++ignored_;
@@ -41,6 +64,7 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
         run_start_ = position;
         run_start_distance_ = distance_m;
         run_start_step_ = last_step_;
+        run_start_lean_ = lean;
     }
     if (++run_ < config_.confirm_samples) return Edge::None;
     run_ = 0;
@@ -48,6 +72,7 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
     edge_position_ = run_start_;
     edge_distance_ = run_start_distance_;
     edge_step_ = run_start_step_;
+    edge_lean_ = run_start_lean_;
     return on_ ? Edge::Rising : Edge::Falling;
 }
 

@@ -12,6 +12,7 @@ struct SonarGeometry {
     float max_range_m = 5.0f;
     float cone_radius_at_max_m = 1.34f;
     float dead_zone_margin_m = 0.1f;
+    float noise_m = 0.01f;  // one reading's standard deviation (the sensor's)
 
     // Radius of the cone's footprint at a distance: it grows linearly from the sonar.
     float footprint_radius(float distance_m) const { return cone_radius_at_max_m * distance_m / max_range_m; }
@@ -25,6 +26,18 @@ struct SonarGeometry {
         const float half_angle = std::atan(cone_radius_at_max_m / max_range_m);
         return std::cos(half_angle) / std::cos(half_angle - tilt_rad);
     }
+    // How far from the point where the cone's axis meets the ground, along the unit horizontal
+    // direction d, the part of the footprint (radius radius_m) that can show a step reaches. A
+    // top point q metres further towards the lean (lean: the axis's horizontal tan per axis) than
+    // the nearest ground echo (the rim away from the lean) projects q sin(tilt) further along the
+    // axis: seen against threshold_m only within g = (step_m - threshold_m) / sin(tilt) of that
+    // rim. Where g spans the footprint (a tall step, or level) that is the rim, radius_m; for a
+    // low step seen tilted it is the end of the circular segment of depth g on the rim away from
+    // the lean (forward flight leans back: the front rim sees a low top, and its far edge is seen
+    // when the front segment leaves it). *per_step, if given, is the reach's change per metre of
+    // step (0 at the rim): a reading's noise times it is that edge's spread along d.
+    static float sensitive_reach(float radius_m, const Eigen::Vector2f& lean, const Eigen::Vector2f& d,
+                                 float step_m, float threshold_m, float* per_step = nullptr);
     bool usable(float distance_m) const {
         return distance_m >= min_range_m + dead_zone_margin_m && distance_m <= max_range_m - dead_zone_margin_m;
     }
@@ -65,7 +78,9 @@ public:
     // position: where the vehicle was for this sample (horizontal, NED). On an edge, edge_position()
     // is where the first sample of the confirming run was taken, so the confirmation delay does
     // not shift the edge along the path.
-    Edge update(float distance_m, bool valid, float height_above_ground_m, const Eigen::Vector2f& position);
+    // lean: the cone axis's horizontal tan per axis for this sample, kept with an edge (edge_lean()).
+    Edge update(float distance_m, bool valid, float height_above_ground_m, const Eigen::Vector2f& position,
+                const Eigen::Vector2f& lean = Eigen::Vector2f::Zero());
 
     bool on_platform() const { return on_; }
     const Eigen::Vector2f& edge_position() const { return edge_position_; }
@@ -74,6 +89,7 @@ public:
     // footprint_radius(distance) from the axis).
     float edge_distance_m() const { return edge_distance_; }
     float edge_step_m() const { return edge_step_; }
+    const Eigen::Vector2f& edge_lean() const { return edge_lean_; }
     float last_step_m() const { return last_step_; }
     uint32_t ignored_samples() const { return ignored_; }
 
@@ -84,6 +100,8 @@ private:
     uint8_t run_ = 0;
     Eigen::Vector2f run_start_ = Eigen::Vector2f::Zero();
     Eigen::Vector2f edge_position_ = Eigen::Vector2f::Zero();
+    Eigen::Vector2f run_start_lean_ = Eigen::Vector2f::Zero();
+    Eigen::Vector2f edge_lean_ = Eigen::Vector2f::Zero();
     float run_start_distance_ = 0.f;
     float run_start_step_ = 0.f;
     float edge_distance_ = 0.f;

@@ -57,6 +57,8 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     last_dir_[0] = last_dir_[1] = -1.f;
     top_distance_ = distance_to_top;
     top_step_ = config_.platform_max_height_m;
+    top_mean_ = top_step_;
+    top_known_ = false;
     last_sonar_us_ = 0;
     hold_ = Eigen::Vector3f(position.x(), position.y(), search_z());
     state_ = pattern_count_ > 0 ? State::Climb : State::Failed;
@@ -126,23 +128,47 @@ void SonarLandingController::plan_or_descend() {
                config_.fine_speed_m_s);
 }
 
-float SonarLandingController::edge_coordinate(bool rising, float speed) const {
+float SonarLandingController::edge_coordinate(bool rising, float speed, float* sigma) const {
     // Moving along +dir, the cone's leading rim meets the near edge first and its trailing rim
-    // leaves the far edge last, each footprint_radius(reading) from the axis.
+    // leaves the far edge last, each footprint_radius(reading) from the axis. A low top seen
+    // tilted shows only on the rim away from the lean (SonarGeometry::sensitive_reach): the part
+    // of the footprint that leads (near edge) or trails (far edge) is then a segment's end, which
+    // the reading's noise spreads along the pass.
     const float sign = rising ? pass_dir_ : -pass_dir_;
-    float e = detector_.edge_position()(pass_axis_) + sign * config_.sonar.footprint_radius(detector_.edge_distance_m());
+    const float r = config_.sonar.footprint_radius(detector_.edge_distance_m());
+    const float threshold = rising ? config_.detector.on_step_m : config_.detector.off_step_m;
+    float per_step = 0.f;
+    // (A tall top, against thresholds of decimetres, shows over the whole footprint.)
+    const float reach = low_steps() ? SonarGeometry::sensitive_reach(r, detector_.edge_lean(), unit(pass_axis_) * sign,
+                                                                     top_mean_, threshold, &per_step)
+                                    : r;
+    float e = detector_.edge_position()(pass_axis_) + sign * reach;
     // A reading of the side wall places the edge exactly; one of the top or of the ground only
     // says the step fell since the previous reading: half a reading's travel back, on average.
     const float step = detector_.edge_step_m();
     const bool wall = step > 0.1f && step < top_step_ - 0.1f;
     if (!wall) e -= pass_dir_ * speed * 0.5f * sonar_period_s_;
+    if (sigma != nullptr) {
+        const float spread = config_.sonar.noise_m * per_step;
+        const float base = edge_sigma(speed);
+        *sigma = std::sqrt(base * base + spread * spread);
+    }
     return e;
 }
 
-void SonarLandingController::on_chord(float near_edge, float far_edge, float raw_rise, float raw_fall, float cross) {
-    const float low = std::fmin(near_edge, far_edge);
-    const float high = std::fmax(near_edge, far_edge);
-    const float sigma = edge_sigma(pass_speed_);
+void SonarLandingController::on_chord(float near_edge, float far_edge, float near_sigma, float far_sigma,
+                                      float raw_rise, float raw_fall, float cross) {
+    const bool near_low = near_edge <= far_edge;
+    const float low = near_low ? near_edge : far_edge;
+    const float high = near_low ? far_edge : near_edge;
+    // A tall top's edges are as sharp as the sampling: both edge_sigma() (a low top's each its own).
+    const float both = edge_sigma(pass_speed_);
+    const float low_sigma = !low_steps() ? both : near_low ? near_sigma
+                                                           : far_sigma;
+    const float high_sigma = !low_steps() ? both : near_low ? far_sigma
+                                                            : near_sigma;
+    const float sigma =
+        !low_steps() ? both : std::sqrt(0.5f * (low_sigma * low_sigma + high_sigma * high_sigma));
     const int other = 1 - pass_axis_;
     const float offset = std::fabs(cross - estimator_.centre()(other));
     const float half = 0.5f * (high - low);
@@ -153,15 +179,19 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float raw
     const bool across_span = offset + 2.f * estimator_.centre_sigma(other) <= a;
     const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f;
     if (!pass_first_ && across_span && full_length) {
-        estimator_.add_edge(pass_axis_, -1.f, low, sigma);
-        estimator_.add_edge(pass_axis_, 1.f, high, sigma);
+        estimator_.add_edge(pass_axis_, -1.f, low, low_sigma);
+        estimator_.add_edge(pass_axis_, 1.f, high, high_sigma);
     } else {
         // The midpoint is on the centre line only for a round, continuous footprint; near the
         // tangent of the region it can touch, a few rim rays see a short, lopsided chord. How
         // much shorter than a full one it is bounds how far off its midpoint may be.
+        // A low top's chord (its ends each where the part of the cone that sees it reaches)
+        // may also come out long, a fall seen late by the height estimate's wander over the
+        // top: that bounds it as well.
         const float full_half = a + config_.sonar.footprint_radius(top_distance_);
         const float raw_half = 0.5f * std::fabs(raw_fall - raw_rise);
-        const float shortfall = std::fmax(full_half - raw_half - 2.f * sigma, 0.f);
+        const float shortfall =
+            std::fmax((low_steps() ? std::fabs(a - half) : full_half - raw_half) - 2.f * sigma, 0.f);
         estimator_.add_midpoint(pass_axis_, 0.5f * (low + high), std::sqrt(0.5f * sigma * sigma + shortfall * shortfall));
     }
     ++passes_;
@@ -190,22 +220,29 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         const Eigen::Vector2f taken = here - in.velocity.head<2>() * age + lean * depth;
         // Over flat ground a tilted cone reads its nearest echo projected on its axis: the ray
         // at its rim on the side away from the lean (flat_ground_factor), not the vertical ray.
-        // That, not the height, is what a step is measured from; tilted more than in steady
-        // flight at search speed (braking, turning) or climbing, the reading is no evidence.
+        // That, not the height, is what a step is measured from; tilted more than in turns and
+        // hard braking, or climbing, the reading is no evidence.
         const float tilt = std::acos(std::fmin(std::fmax(in.body_down.z(), -1.f), 1.f));
         const float seen = config_.sonar.flat_ground_factor(tilt);
         const float ground = -(in.position.z() - in.velocity.z() * age) * seen;  // the height then
         // Only a low platform needs that care: a tall one's step dwarfs those centimetres, and
-        // skipping the readings of a turn would move its edges to the turn's end.
-        const float max_tilt = config_.detector.on_step_m < 0.25f ? 0.1f : 0.5f;
+        // skipping the readings of a turn would move its edges to the turn's end. A low one's
+        // edges seen tilted are placed by sensitive_reach, so braking at a pass's end (0.12 rad)
+        // and hovering in a 5 m/s wind (0.09 rad) still count: 0.1 rad made its falls late by
+        // metres there, and the wind's search blind.
+        const float max_tilt = low_steps() ? 0.3f : 0.5f;
         const bool steady = tilt <= max_tilt && std::fabs(in.velocity.z()) < 0.5f;
-        edge = detector_.update(in.sonar_distance_m, in.sonar_valid && steady, ground, taken);
+        edge = detector_.update(in.sonar_distance_m, in.sonar_valid && steady, ground, taken, lean);
         // The top's distance sets the footprint; a reading that already sees the ground again
         // (the first of a falling edge's confirming run) is not one.
         if (detector_.on_platform() && in.sonar_valid && config_.sonar.usable(in.sonar_distance_m) &&
             detector_.last_step_m() > config_.detector.on_step_m) {
             top_distance_ = in.sonar_distance_m;
             top_step_ = detector_.last_step_m();
+            // The top's height averaged over readings: a low one's reach depends on it
+            // (sensitive_reach), and one reading is a centimetre off.
+            top_mean_ = top_known_ ? top_mean_ + 0.1f * (top_step_ - top_mean_) : top_step_;
+            top_known_ = true;
         }
     }
 
@@ -266,7 +303,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                                                                            config_.search_speed_m_s / config_.position_gain));
                     pass_end_ = Eigen::Vector3f(end.x(), end.y(), search_z());
                     pass_rise_seen_ = true;
-                    pass_rise_ = edge_coordinate(true, config_.search_speed_m_s);
+                    pass_rise_ = edge_coordinate(true, config_.search_speed_m_s, &pass_rise_sigma_);
                     pass_rise_raw_ = hit(axis);
                     pass_cross_ = hit(1 - axis);
                     state_ = State::Pass;
@@ -304,11 +341,13 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             const Eigen::Vector2f at = detector_.edge_position();
             if (edge == PlatformDetector::Edge::Rising) {
                 pass_rise_seen_ = true;
-                pass_rise_ = edge_coordinate(true, pass_speed_);
+                pass_rise_ = edge_coordinate(true, pass_speed_, &pass_rise_sigma_);
                 pass_rise_raw_ = at(pass_axis_);
                 pass_cross_ = at(1 - pass_axis_);
             } else if (edge == PlatformDetector::Edge::Falling && pass_rise_seen_) {
-                on_chord(pass_rise_, edge_coordinate(false, pass_speed_), pass_rise_raw_, at(pass_axis_),
+                float fall_sigma = 0.f;
+                const float fall = edge_coordinate(false, pass_speed_, &fall_sigma);
+                on_chord(pass_rise_, fall, pass_rise_sigma_, fall_sigma, pass_rise_raw_, at(pass_axis_),
                          0.5f * (pass_cross_ + at(1 - pass_axis_)));
                 break;
             }

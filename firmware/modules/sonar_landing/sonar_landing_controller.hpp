@@ -89,6 +89,8 @@ public:
     float spacing() const { return spacing_; }
     uint32_t passes_flown() const { return passes_; }
     const PlatformDetector& detector() const { return detector_; }
+    // The detector's thresholds as configure() derived them from the expected heights.
+    const PlatformDetector::Config& detector_config() const { return config_.detector; }
     // The pass the planner chose last (axis 0 north, 1 east; direction +-1 along it).
     int planned_axis() const { return pass_axis_; }
     float planned_direction() const { return pass_dir_; }
@@ -100,11 +102,17 @@ private:
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
     void plan_or_descend();
     // The edge line the detector's latest edge crossed, along the pass's axis.
-    float edge_coordinate(bool rising, float speed) const;
-    // A chord: its two edge lines, the raw positions of its edges and its mean cross position.
-    void on_chord(float near_edge, float far_edge, float raw_rise, float raw_fall, float cross);
+    // *sigma: its standard deviation (edge_sigma, and the spread of a low top's segment end).
+    float edge_coordinate(bool rising, float speed, float* sigma) const;
+    // A chord: its two edge lines with their sigmas, the raw positions of its edges and its mean
+    // cross position.
+    void on_chord(float near_edge, float far_edge, float near_sigma, float far_sigma, float raw_rise, float raw_fall,
+                  float cross);
     bool reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const;
     float search_z() const { return -config_.search_height_m; }
+    // Thresholds of centimetres (SL_PLAT_HMIN under 0.4 m): a low top, seen only where the cone
+    // reaches nearest (sensitive_reach), and tilted readings kept.
+    bool low_steps() const { return config_.detector.on_step_m < 0.25f; }
     float edge_sigma(float speed) const;
     float pass_half_length(int axis, float speed) const;
 
@@ -126,10 +134,13 @@ private:
     Eigen::Vector3f pass_end_ = Eigen::Vector3f::Zero();
     bool pass_rise_seen_ = false;
     float pass_rise_ = 0.f;
+    float pass_rise_sigma_ = 0.f;
     float pass_rise_raw_ = 0.f;
     float pass_cross_ = 0.f;
     float top_distance_ = 0.f;  // the sonar's latest reading of the top
     float top_step_ = 0.f;      // ... and the step it made (the platform's height)
+    float top_mean_ = 0.f;      // ... averaged over the top's readings
+    bool top_known_ = false;
     uint32_t passes_ = 0;
 
     Eigen::Vector3f hold_ = Eigen::Vector3f::Zero();

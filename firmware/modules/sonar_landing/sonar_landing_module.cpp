@@ -21,7 +21,7 @@ constexpr core::ParamField<SonarLandingModule::Params> kParams[] = {
     core::param(&SonarLandingModule::Params::cruise_spd, "SL_CRUISE_SPD", 8.f, 0.5f, 12.f, "m/s", "transit speed to the search region"),
     core::param(&SonarLandingModule::Params::ctr_sigma, "SL_CTR_SIGMA", 0.03f, 0.005f, 1.f, "m", "descend once the centre's sigma is below"),
     core::param(&SonarLandingModule::Params::edge_sigma, "SL_EDGE_SIGMA", 0.03f, 0.001f, 1.f, "m", "sigma of one edge crossing"),
-    core::param(&SonarLandingModule::Params::plat_hmin, "SL_PLAT_HMIN", 0.8f, 0.3f, 3.f, "m", "lowest platform expected (step thresholds)"),
+    core::param(&SonarLandingModule::Params::plat_hmin, "SL_PLAT_HMIN", 0.8f, 0.05f, 3.f, "m", "lowest platform expected (step thresholds)"),
 };
 // Used from other tables (the position controller's gain: the passes are planned with it).
 constexpr core::ParamUse<SonarLandingModule::Params> kUses[] = {core::uses(&SonarLandingModule::Params::pos_gain, "POS_GAIN")};

@@ -200,6 +200,95 @@ TEST(SonarGeometry, FlatGroundReadingIsTheNearestEchoOnTheAxis) {
     EXPECT_FLOAT_EQ(sonar.flat_ground_factor(0.f), 1.f);
 }
 
+// Where a low top shows in a tilted cone (footprint radius 0.9 m, tan(tilt) 0.1, sin 0.0995):
+// a 5 cm step against a 2 cm threshold is seen only within g = 0.03 / 0.0995 = 0.3015 m of the
+// rim away from the lean. Values worked by hand from the segment's geometry.
+TEST(SonarGeometry, SensitiveReachOfALowTopSeenTilted) {
+    const float r = 0.9f;
+    const Eigen::Vector2f north(1.f, 0.f), east(0.f, 1.f);
+    const Eigen::Vector2f back(-0.1f, 0.f);  // flying north, the axis leans back (south)
+    float per = -1.f;
+    // Level, or a tall step: the rim.
+    EXPECT_FLOAT_EQ(SonarGeometry::sensitive_reach(r, Eigen::Vector2f::Zero(), north, 0.05f, 0.02f, &per), r);
+    EXPECT_FLOAT_EQ(per, 0.f);
+    EXPECT_FLOAT_EQ(SonarGeometry::sensitive_reach(r, back, north, 1.0f, 0.02f), r);
+    // Ahead, away from the lean: the rim that sees the top, sharp.
+    EXPECT_FLOAT_EQ(SonarGeometry::sensitive_reach(r, back, north, 0.05f, 0.02f, &per), r);
+    EXPECT_FLOAT_EQ(per, 0.f);
+    // Behind, towards the lean: the segment ends g - r = -0.5985 m from the axis (ahead of it),
+    // and moves 1 / sin = 10.05 m per metre of step.
+    EXPECT_NEAR(SonarGeometry::sensitive_reach(r, back, -north, 0.05f, 0.02f, &per), -0.5985f, 1e-3f);
+    EXPECT_NEAR(per, 10.05f, 0.01f);
+    // Across the lean: the segment's half chord, sqrt(r^2 - (r - g)^2) = 0.6722 m, both ways.
+    EXPECT_NEAR(SonarGeometry::sensitive_reach(r, back, east, 0.05f, 0.02f), 0.6722f, 1e-3f);
+    EXPECT_NEAR(SonarGeometry::sensitive_reach(r, back, -east, 0.05f, 0.02f), 0.6722f, 1e-3f);
+    // A step below the threshold shows nowhere: no segment to speak of, the rim is returned.
+    EXPECT_FLOAT_EQ(SonarGeometry::sensitive_reach(r, back, -north, 0.01f, 0.02f), r);
+}
+
+// The detector as the controller configures it for the lowest platform, SL_PLAT_HMIN 0.05 m
+// (on 5/8 of it, off 3/8), fed the simulated sonar's 1 cm of noise 3.5 m above flat ground.
+namespace {
+PlatformDetector low_detector() {
+    SonarLandingController::Config c = config_for(3.f, PatternType::LawnMower);
+    c.platform_min_height_m = 0.05f;
+    SonarLandingController slc;
+    slc.configure(c);
+    PlatformDetector d;
+    d.configure(slc.detector_config(), SonarGeometry{});
+    return d;
+}
+}  // namespace
+
+// A 5 cm step: over 2000 noisy scenes (60 ground readings, 40 on the top, 60 ground again) the
+// rising edge is found in every one, within four readings of the first top reading (one reading
+// falls under the 3.1 cm threshold with P(z < -1.9) = 3 %, and a run needs two in a row: 94 % at
+// the first), and the falling edge within four of the first ground reading again.
+TEST(PlatformDetector, LowStepFoundThroughNoise) {
+    std::mt19937 rng(17);
+    std::normal_distribution<float> noise(0.f, 0.01f);
+    int rises = 0, rises_on_time = 0, falls_on_time = 0;
+    for (int scene = 0; scene < 2000; ++scene) {
+        PlatformDetector d = low_detector();
+        int rise_at = -1, fall_at = -1;
+        for (int k = 0; k < 160; ++k) {
+            const bool top = k >= 60 && k < 100;
+            const PlatformDetector::Edge e =
+                d.update(3.5f - (top ? 0.05f : 0.f) + noise(rng), true, 3.5f, Eigen::Vector2f(0.1f * static_cast<float>(k), 0.f));
+            if (e == PlatformDetector::Edge::Rising && rise_at < 0) {
+                rise_at = static_cast<int>(std::lround(d.edge_position().x() / 0.1f));
+            }
+            if (e == PlatformDetector::Edge::Falling && rise_at >= 0 && fall_at < 0) {
+                fall_at = static_cast<int>(std::lround(d.edge_position().x() / 0.1f));
+            }
+        }
+        if (rise_at >= 0) ++rises;
+        if (rise_at >= 60 && rise_at <= 63) ++rises_on_time;
+        if (fall_at >= 100 && fall_at <= 103) ++falls_on_time;
+    }
+    EXPECT_EQ(rises, 2000);
+    EXPECT_GE(rises_on_time, 1960);  // 98 %; 1974 with this seed
+    EXPECT_GE(falls_on_time, 1960);
+}
+
+// The same noise alone, 200 flights of 5000 readings over flat ground: almost never a step. Two
+// readings in a row past 3.1 cm (3.1 sigma, 1e-3 each, a little more with the reference's own
+// noise) make about 1e-6 a reading: one or two in the million (a 60 s search has 1200); a
+// threshold at half of it (1.6 cm, 5.5 % a reading) would make thousands, one confirming reading
+// hundreds.
+TEST(PlatformDetector, LowThresholdNoiseAloneIsNoStep) {
+    std::mt19937 rng(23);
+    std::normal_distribution<float> noise(0.f, 0.01f);
+    int edges = 0;
+    for (int flight = 0; flight < 200; ++flight) {
+        PlatformDetector d = low_detector();
+        for (int k = 0; k < 5000; ++k) {
+            if (d.update(3.5f + noise(rng), true, 3.5f, Eigen::Vector2f::Zero()) != PlatformDetector::Edge::None) ++edges;
+        }
+    }
+    EXPECT_LE(edges, 5);
+}
+
 TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
     const float spacing = track_spacing(0.5f, 2.f, 0.8f);
     EXPECT_NEAR(spacing, 2.f * 1.5f * 0.8f, 1e-6f);
