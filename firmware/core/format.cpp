@@ -76,7 +76,7 @@ void emit_unsigned(Sink& out, const Spec& spec, uint64_t value, unsigned base, b
 }
 
 // Fixed-point rendering of a double with `precision` decimals. Exact enough for telemetry: the
-// integer part goes through uint64 (values beyond 1e18 print in exponent form instead).
+// integer part goes through uint64 (values whose decimals reach 1e18 print in exponent form).
 void emit_fixed(Sink& out, const Spec& spec, double value, int precision) {
     const char minus = '-', plus = '+', space = ' ';
     bool negative = value < 0 || (value == 0 && 1.0 / value < 0);
@@ -167,7 +167,11 @@ void emit_float(Sink& out, const Spec& spec, double value, char conversion) {
     double magnitude = value < 0 ? -value : value;
     bool upper = conversion == 'E' || conversion == 'G';
     if (conversion == 'f' || conversion == 'F') {
-        if (magnitude >= 1e18) {
+        // The scaled value (all its decimals) must fit the uint64 emit_fixed works in: 2e17 at
+        // three decimals did not (found by the console fuzzer, `dronecourse gimbal 2e17 5`).
+        double scaled = magnitude;
+        for (int k = 0; k < precision && k < 9; ++k) scaled *= 10;
+        if (scaled >= 1e18) {
             emit_exponent(out, spec, value, precision, false);
         } else {
             emit_fixed(out, spec, value, precision);

@@ -12,7 +12,9 @@ void ConditionMonitor::evaluate(const Inputs& in, bool (&raised)[FailsafePolicy:
     using C = msg::FailsafeCondition;
     using P = msg::MissionPhase;
     const auto set = [&raised](C c, bool v) { raised[static_cast<int>(c)] = v; };
-    set(C::Navigation, stale(in.fix_age_s, config_.fix_timeout_s) || !in.estimator_healthy);
+    // Touching down, the contact's jolt may make the estimator reject a fix for a few seconds
+    // (seen on the truck's bed with CAN frames lost): the vehicle is landing already.
+    set(C::Navigation, !in.touching_down && (stale(in.fix_age_s, config_.fix_timeout_s) || !in.estimator_healthy));
     // The sonar and the target matter only to the phases that use them; out of range (no echo)
     // still arrives as a reading: only silence is a lost sonar.
     set(C::Sonar, in.phase == P::SonarLanding && stale(in.sonar_age_s, config_.sonar_timeout_s));

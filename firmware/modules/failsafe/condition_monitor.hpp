@@ -22,6 +22,7 @@ public:
     struct Inputs {
         msg::MissionPhase phase = msg::MissionPhase::Idle;
         bool airborne = false;
+        bool touching_down = false;  // the land detector's maybe-landed: contact, not yet landed
         float fix_age_s = -1.f;
         bool estimator_healthy = false;
         float sonar_age_s = -1.f;

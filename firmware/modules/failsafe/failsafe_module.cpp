@@ -97,6 +97,7 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
     ConditionMonitor::Inputs in;
     const msg::VehicleStatus& vs = vehicle_status_.peek();
     in.airborne = vs.armed && flying(vs.mode);
+    in.touching_down = land_.published() && land_.peek().maybe_landed;
     msg::SensorPositionFix fix;
     if (fix_.update(fix)) fix_seen_us_ = now;
     msg::DistanceSensor range;
@@ -106,9 +107,12 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
     in.fix_age_s = age_s(now, fix_seen_us_);
     in.sonar_age_s = age_s(now, sonar_seen_us_);
     // A heading not aligned yet (no compass: it aligns from the fix's velocity once the vehicle
-    // moves) is not a navigation failure; a tilt not aligned, or measurements rejected, is.
+    // moves) is not a navigation failure, nor is the fix's velocity alone refused (a jolt: seen
+    // on the truck's bed with CAN frames lost); a tilt not aligned, or the fix's position
+    // refused (its latest test ratio past the gate), is.
     const msg::EstimatorStatus& es = estimator_.peek();
-    in.estimator_healthy = estimator_.published() && es.tilt_aligned && (es.healthy || !es.yaw_aligned);
+    const bool position_refused = !es.healthy && es.yaw_aligned && es.test_ratio_position > 1.f;
+    in.estimator_healthy = estimator_.published() && es.tilt_aligned && !position_refused;
 
     const msg::MissionStatus& ms = mission_.peek();
     in.phase = ms.phase;

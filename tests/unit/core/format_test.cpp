@@ -82,3 +82,14 @@ TEST(Format, TruncatesLikeSnprintf) {
     EXPECT_STREQ(small, "abcde");
     EXPECT_EQ(core::format(nullptr, 0, "%d", 12345), 5);
 }
+
+// Found by the console fuzzer (`dronecourse gimbal 2e17 5`, echoed with %.3f): a value below
+// 1e18 whose decimals do not fit a uint64 once scaled. It prints in exponent form, the same
+// number as the C library's %e of it, with no undefined conversion on the way (UBSan checks
+// that under the sanitizer build).
+TEST(Format, FixedWhoseDecimalsOverflowPrintsInExponentForm) {
+    for (double v : {2e17, -2.00000000078315670e17, 9.99e17, 1.9e16}) {
+        EXPECT_EQ(ours("%.3f", v), libc("%.3e", v)) << v;
+    }
+    EXPECT_EQ(ours("%.3f", 1.8e14), libc("%.3f", 1.8e14));  // still fits: fixed, as libc
+}

@@ -66,6 +66,8 @@ TEST(ConditionMonitor, NavigationIsAStaleOrMissingFixOrAnUnhealthyEstimator) {
     in = healthy(MissionPhase::Waypoints);
     in.estimator_healthy = false;
     EXPECT_TRUE(raised(m, in, FailsafeCondition::Navigation));
+    in.touching_down = true;  // the contact's jolt: landing already
+    EXPECT_FALSE(raised(m, in, FailsafeCondition::Navigation));
 }
 
 TEST(ConditionMonitor, ASilentSonarMattersOnlyDuringTheSonarLanding) {

@@ -190,12 +190,18 @@ TEST(FailsafeModule, TheConsoleShowsTheTableAndWhatHappened) {
     EXPECT_FALSE(c.run(c.context, args, out));  // usage error, counted by the console
 }
 
-TEST(FailsafeModule, AHeadingNotYetAlignedIsNotANavigationFailureButATiltIs) {
+TEST(FailsafeModule, NavigationIsLostWithTheTiltOrTheFixesPositionNotTheHeadingOrTheVelocity) {
     Flight f;
     f.estimator(true, false, false);  // no compass: the heading aligns once the vehicle moves
     f.run(3.0);
     EXPECT_EQ(f.status().raised_mask, 0u);
-    f.estimator(true, true, false);  // aligned, and rejecting the fix: unhealthy
+    f.estimator(true, true, false);  // unhealthy for the fix's velocity alone: still navigating
+    f.step();
+    EXPECT_EQ(f.status().raised_mask, 0u);
+    msg::EstimatorStatus es;  // the fix's position refused: lost
+    es.tilt_aligned = es.yaw_aligned = true;
+    es.test_ratio_position = 1.5f;
+    f.topics.estimator_status.publish(es);
     f.step();
     EXPECT_EQ(f.status().raised_mask, 1u << static_cast<int>(msg::FailsafeCondition::Navigation));
     f.estimator(false, false, false);
