@@ -16,6 +16,11 @@ if(DC_QEMU_ARM_FLIGHT)
   set_tests_properties(hil.flight.hover_matches_sitl PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 if(DC_QEMU_ARM_FLIGHT)
+  # A fault on the bus, flown by the ARM binary: the fix lost for good at 8 s of a hover; the
+  # board's own failsafe descends and disarms it (outcome safe, judged from the truth).
+  add_test(NAME hil.flight.fix_lost_failsafe
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/hil_fault.sh $<TARGET_FILE:dronecourse-hil> ${DC_MPS2_ELF})
+  set_tests_properties(hil.flight.fix_lost_failsafe PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 600)
   # Parameters typed into the board's console take effect in flight: two waypoints instead of
   # three, the second moved; the referee reads them back from the board's `param show`.
   add_test(NAME hil.flight.waypoints_set_over_console
