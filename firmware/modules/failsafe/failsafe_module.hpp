@@ -54,7 +54,6 @@ public:
     core::ConsoleCommand console_command();
     const Event* events() const { return events_; }
     size_t event_count() const { return event_count_; }  // past kMaxEvents only counted
-    const msg::FailsafeStatus& status() const { return status_.latest(); }
 
 private:
     static bool run(void* context, const core::Args& args, core::Printer& out);

@@ -52,8 +52,6 @@ public:
 
     uint32_t triggers() const { return triggers_; }
     Action latched() const { return latched_; }
-    // When the condition was first raised (0: not raised now).
-    uint64_t raised_since_us(Condition c) const { return since_us_[static_cast<int>(c)]; }
 
 private:
     Config config_;

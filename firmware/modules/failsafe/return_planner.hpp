@@ -24,7 +24,6 @@ public:
 
     void start(const Eigen::Vector3f& position, const Eigen::Vector3f& home, const Config& config);
     Output update(const Eigen::Vector3f& position);
-    Stage stage() const { return stage_; }
 
 private:
     Config config_;
