@@ -39,7 +39,7 @@ constexpr core::ParamField<ControlModule::Params> kParams[] = {
 ControlModule::ControlModule(const modules::ModuleContext& c)
     : command_(c.topics.vehicle_command), velocity_sp_(c.topics.velocity_setpoint),
       local_position_(c.topics.vehicle_local_position), attitude_(c.topics.vehicle_attitude),
-      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status),
+      land_(c.topics.vehicle_land_detected), range_(c.topics.distance_sensor), status_(c.topics.vehicle_status),
       attitude_sp_out_(c.topics.attitude_setpoint), rates_sp_out_(c.topics.rates_setpoint),
       controls_out_(c.topics.actuator_controls), outputs_out_(c.topics.actuator_outputs), registry_(c.params),
       clock_(c.clock) {}
@@ -179,6 +179,11 @@ void ControlModule::update() {
 
     msg::VelocitySetpoint vsp;
     if (velocity_sp_.update(vsp)) velocity_sp_time_us_ = now;
+    msg::DistanceSensor range;
+    if (range_.update(range)) range_rate_.update(range.timestamp_us, range.distance_m, range.valid);
+    // The velocity the loop closes on: the estimate's, but in Descend the sonar's sink rate
+    // where it sees the ground (the estimate may be led astray by the fix that caused it).
+    Eigen::Vector3f velocity_measured = velocity_est_;
 
     // Flying without an estimate is not possible: land in place as well as we can (hold the
     // last setpoint, descend slowly) until it returns.
@@ -231,6 +236,7 @@ void ControlModule::update() {
             // the velocity loop asks for no tilt (level, drifting with whatever it moves with),
             // and only the vertical speed is controlled.
             v_sp = Eigen::Vector3f(velocity_est_.x(), velocity_est_.y(), descend_speed_);
+            if (range_rate_.fresh(now)) velocity_measured.z() = -range_rate_.rate_m_s();
             if (land_.published() && land_.peek().landed) enter(Mode::Disarmed);
             break;
     }
@@ -246,7 +252,7 @@ void ControlModule::update() {
     rsp.timestamp_us = now;
 
     if (airborne()) {
-        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_est_, acceleration, dt, accel_ff);
+        const Eigen::Vector3f thrust = velocity_.update(v_sp, velocity_measured, acceleration, dt, accel_ff);
         const Eigen::Quaternionf q_sp = attitude_from_thrust(thrust, yaw_sp);
         Eigen::Vector3f rates_sp = attitude_ctrl_.update(q, q_sp);
         // Standing on something (the land detector's maybe-landed): what the vehicle stands on

@@ -5,12 +5,14 @@
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/control/attitude_controller.hpp"
 #include "firmware/modules/control/mixer.hpp"
+#include "firmware/modules/control/range_rate.hpp"
 #include "firmware/modules/control/rate_controller.hpp"
 #include "firmware/modules/control/velocity_controller.hpp"
 #include "firmware/core/param_set.hpp"
 #include "firmware/msg/actuator_controls.hpp"
 #include "firmware/msg/actuator_outputs.hpp"
 #include "firmware/msg/attitude_setpoint.hpp"
+#include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/rates_setpoint.hpp"
 #include "firmware/msg/vehicle_attitude.hpp"
 #include "firmware/msg/vehicle_command.hpp"
@@ -84,6 +86,7 @@ private:
     core::Subscription<msg::VehicleLocalPosition> local_position_;
     core::Subscription<msg::VehicleAttitude> attitude_;
     core::Subscription<msg::VehicleLandDetected> land_;
+    core::Subscription<msg::DistanceSensor> range_;  // Descend's sink rate near the ground
     core::Topic<msg::VehicleStatus>& status_;
     core::Topic<msg::AttitudeSetpoint>& attitude_sp_out_;
     core::Topic<msg::RatesSetpoint>& rates_sp_out_;
@@ -115,6 +118,7 @@ private:
     float hover_ = 0.5f, hold_gain_ = 1.f, takeoff_speed_ = 1.5f, land_speed_ = 0.7f, sp_timeout_ = 0.5f;
     float idle_ = 0.05f;
     float descend_speed_ = 0.7f;  // the Descend command's
+    RangeRate range_rate_;
 };
 
 }  // namespace control

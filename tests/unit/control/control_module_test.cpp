@@ -39,6 +39,8 @@ struct ControlLoop : ::testing::Test, test_support::ModuleFixture {
         topics.vehicle_command.publish(m);
     }
 
+    float vz_bias = 0.f;  // added to the published vertical velocity: an estimate led astray
+    bool sonar = false;   // publish distance_sensor (height above the ground) at 20 Hz
     void publish_state() {
         msg::VehicleAttitude att;
         att.timestamp_us = clock.now;
@@ -52,11 +54,18 @@ struct ControlLoop : ::testing::Test, test_support::ModuleFixture {
         lp.timestamp_us = clock.now;
         for (int i = 0; i < 3; ++i) {
             lp.position_m[i] = body.p(i);
-            lp.velocity_m_s[i] = body.v(i);
+            lp.velocity_m_s[i] = body.v(i) + (i == 2 ? vz_bias : 0.f);
             lp.acceleration_m_s2[i] = body.a(i);
         }
         lp.valid = true;
         topics.vehicle_local_position.publish(lp);
+        if (sonar && ticks % 12 == 0) {
+            msg::DistanceSensor r;
+            r.timestamp_us = clock.now;
+            r.distance_m = -body.p.z();
+            r.valid = r.distance_m > 0.02f && r.distance_m < 5.f;
+            topics.distance_sensor.publish(r);
+        }
     }
 
     // One base tick (4 ms): estimate, control, land detector at 50 Hz, physics.
@@ -193,4 +202,23 @@ TEST_F(ControlLoop, DescendSinksLevelAtTheCommandedSpeedAndDisarmsOnTouchdown) {
     run_s(10.f);
     EXPECT_TRUE(body.on_ground);
     EXPECT_EQ(control.mode(), Mode::Disarmed);
+}
+
+// Descend with an estimate that says the vehicle sinks 2 m/s slower than it does (a fix gone
+// bad feeds it): on the estimate alone it comes down at 2.7 m/s; with the sonar's sink rate in
+// its last 5 m it touches down near the commanded 0.7 m/s.
+TEST_F(ControlLoop, DescendNearTheGroundSinksAtTheSonarsRateNotABadEstimates) {
+    command(Command::Takeoff, 4.f);
+    run_s(8.f);
+    ASSERT_EQ(control.mode(), Mode::Hold);
+    vz_bias = -2.f;
+    sonar = true;
+    command(Command::Descend, 0.7f);
+    float touchdown_speed = 0.f;
+    for (int k = 0; k < 250 * 20 && !body.on_ground; ++k) {
+        touchdown_speed = body.v.z();
+        tick();
+    }
+    ASSERT_TRUE(body.on_ground);
+    EXPECT_NEAR(touchdown_speed, 0.7f, 0.25f);
 }
