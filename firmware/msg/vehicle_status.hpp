@@ -21,6 +21,13 @@ struct VehicleStatus {
     uint32_t commands_rejected = 0;
 };
 
+// The modes in which the vehicle flies (the control loops run, the motors lift): one definition
+// for the control module and for whatever asks "is it in the air".
+inline bool is_flight_mode(VehicleStatus::Mode m) {
+    using M = VehicleStatus::Mode;
+    return m == M::Takeoff || m == M::Hold || m == M::Offboard || m == M::Land || m == M::Descend;
+}
+
 inline const char* mode_name(VehicleStatus::Mode m) {
     switch (m) {
         case VehicleStatus::Mode::Disarmed: return "disarmed";

@@ -16,6 +16,16 @@ def free_tcp_port():
     return port
 
 
+def board_test_main(doc, run_test):
+    """The command line every QEMU board test takes (--qemu, --timeout, the image), then its run."""
+    import argparse
+    p = argparse.ArgumentParser(description=doc.splitlines()[0])
+    p.add_argument("--qemu", default="qemu-system-arm")
+    p.add_argument("--timeout", type=float, default=20.0, help="bound on each wait, seconds")
+    p.add_argument("elf")
+    return run_test(p.parse_args())
+
+
 class Qemu:
     def __init__(self, qemu, elf, log, can_port=None):
         """can_port: when given, UART1 listens on 127.0.0.1:can_port (TCP, SLCAN lines)."""

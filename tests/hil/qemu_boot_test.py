@@ -13,12 +13,11 @@ process's stdin/stdout, waits for the banner and the prompt, then talks to the c
 Every wait has a bound (a hang guard, not a performance assertion); QEMU is killed at the end
 whatever happens. Exit 0 pass, 1 fail, 77 skipped (image not built; a failure under CI=true and scripts/test.sh).
 """
-import argparse
 import os
 import re
 import sys
 
-from qemu_board import Qemu
+from qemu_board import Qemu, board_test_main
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from skip_policy import missing  # noqa: E402
 
@@ -115,13 +114,5 @@ def run_test(args):
         q.close()
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--qemu", default="qemu-system-arm")
-    p.add_argument("--timeout", type=float, default=20.0, help="bound on each wait, seconds")
-    p.add_argument("elf")
-    return run_test(p.parse_args())
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(board_test_main(__doc__, run_test))

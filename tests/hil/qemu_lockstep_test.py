@@ -14,13 +14,12 @@ link (python-can plays the simulator here), one scheduler tick per message:
 
 Waits are bounded (hang guards). Exit 0 pass, 1 fail, 77 skipped (no image or no python-can; a failure under CI=true and scripts/test.sh).
 """
-import argparse
 import os
 import re
 import sys
 import time
 
-from qemu_board import Qemu, free_tcp_port
+from qemu_board import Qemu, free_tcp_port, board_test_main
 from qemu_can_test import HEARTBEAT_SUBJECT, parse_cyphal_message_id, show_int
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from skip_policy import missing  # noqa: E402
@@ -131,13 +130,5 @@ def run_test(args):
         q.close()
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--qemu", default="qemu-system-arm")
-    p.add_argument("--timeout", type=float, default=20.0, help="bound on each wait, seconds")
-    p.add_argument("elf")
-    return run_test(p.parse_args())
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(board_test_main(__doc__, run_test))

@@ -75,10 +75,7 @@ void ControlModule::refresh_params() {
     idle_ = params_.get(p_.idle_thr);
 }
 
-bool ControlModule::airborne() const {
-    return mode_ == Mode::Takeoff || mode_ == Mode::Hold || mode_ == Mode::Offboard || mode_ == Mode::Land ||
-           mode_ == Mode::Descend;
-}
+bool ControlModule::airborne() const { return msg::is_flight_mode(mode_); }
 
 void ControlModule::enter(Mode m) {
     if (m == Mode::Hold || m == Mode::Land) {

@@ -51,10 +51,6 @@ constexpr core::FloatParam P::*kHolds[FailsafePolicy::kCount] = {&P::nav_hold, &
 
 float age_s(uint64_t now, uint64_t seen) { return seen == 0 ? -1.f : static_cast<float>(now - seen) * 1e-6f; }
 
-bool flying(Mode m) {
-    return m == Mode::Takeoff || m == Mode::Hold || m == Mode::Offboard || m == Mode::Land || m == Mode::Descend;
-}
-
 Eigen::Vector3f thrust_axis(const float q[4]) {
     const Eigen::Quaternionf r = Eigen::Quaternionf(q[0], q[1], q[2], q[3]).normalized();
     return r * Eigen::Vector3f::UnitZ();
@@ -96,7 +92,7 @@ void FailsafeModule::configure() {
 ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
     ConditionMonitor::Inputs in;
     const msg::VehicleStatus& vs = vehicle_status_.peek();
-    in.airborne = vs.armed && flying(vs.mode);
+    in.airborne = vs.armed && msg::is_flight_mode(vs.mode);
     in.touching_down = land_.published() && land_.peek().maybe_landed;
     msg::SensorPositionFix fix;
     if (fix_.update(fix)) fix_seen_us_ = now;
@@ -179,10 +175,9 @@ void FailsafeModule::command(uint64_t now, msg::VehicleCommand::Command c, float
     vehicle_command_.publish(cmd);
 }
 
-void FailsafeModule::act(uint64_t now, Action action) {
+void FailsafeModule::act(uint64_t now, Action action, bool airborne) {
     using C = msg::VehicleCommand::Command;
     const msg::VehicleStatus& vs = vehicle_status_.peek();
-    const bool airborne = vs.armed && flying(vs.mode);
     const msg::VehicleLocalPosition& lp = position_.peek();
     const Eigen::Vector3f here(lp.position_m[0], lp.position_m[1], lp.position_m[2]);
     // Without a home or a position there is no way back: land where it is instead.
@@ -233,7 +228,8 @@ void FailsafeModule::update() {
     if (params_.changed()) configure();
     const uint64_t now = clock_.now_us();
     bool raised[FailsafePolicy::kCount] = {};
-    monitor_.evaluate(sense(now), raised);
+    const ConditionMonitor::Inputs sensed = sense(now);
+    monitor_.evaluate(sensed, raised);
     FailsafePolicy::Inputs in;
     in.now_us = now;
     for (int i = 0; i < FailsafePolicy::kCount; ++i) in.raised[i] = raised[i];
@@ -241,7 +237,7 @@ void FailsafeModule::update() {
     in.landed = !land_.published() || land_.peek().landed;
     const FailsafePolicy::Outputs out = policy_.update(in);
     record(now, out);
-    act(now, out.action);
+    act(now, out.action, sensed.airborne);
     msg::FailsafeStatus st;
     st.timestamp_us = now;
     st.raised_mask = out.raised_mask;

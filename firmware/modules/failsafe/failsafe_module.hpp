@@ -60,7 +60,7 @@ private:
     void configure();
     ConditionMonitor::Inputs sense(uint64_t now);
     void record(uint64_t now, const FailsafePolicy::Outputs& out);
-    void act(uint64_t now, msg::FailsafeAction action);
+    void act(uint64_t now, msg::FailsafeAction action, bool airborne);
     void command(uint64_t now, msg::VehicleCommand::Command c, float param = 0.f);
 
     core::Subscription<msg::VehicleStatus> vehicle_status_;
