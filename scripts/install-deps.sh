@@ -12,6 +12,7 @@ packages=(
   can-utils tshark iproute2 kmod
   python3 python3-can python3-serial python3-matplotlib
   valgrind gcovr
+  nodejs chromium parallel slurm-wlm munge
 )
 
 missing=()
@@ -20,7 +21,19 @@ for p in "${packages[@]}"; do
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
 
+# The npm clients the tests use as independent judges (package.json, pinned by its lock file).
+install_node_clients() {
+  cd "$(dirname "$0")/.."
+  # The stamp is the lock file that was installed: a changed lock installs again.
+  if ! cmp -s package-lock.json node_modules/.installed-lock.json; then
+    echo "install-deps: npm ci (package-lock.json)"
+    npm ci --no-audit --no-fund --loglevel=error
+    cp package-lock.json node_modules/.installed-lock.json
+  fi
+}
+
 if ((${#missing[@]} == 0)); then
+  install_node_clients
   exit 0
 fi
 
@@ -32,3 +45,6 @@ export DEBIAN_FRONTEND=noninteractive
 echo "wireshark-common wireshark-common/install-setuid boolean false" | $SUDO debconf-set-selections
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+# Node.js may come from elsewhere with its own npm; Debian's npm only where none is.
+command -v npm >/dev/null || $SUDO apt-get install -y -q --no-install-recommends npm
+install_node_clients
