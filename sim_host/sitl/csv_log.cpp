@@ -32,7 +32,7 @@ bool CsvLog::open(const std::string& path, const std::vector<Eigen::Vector3d>& w
         "imu_t_us,gyro_x,gyro_y,gyro_z,acc_x,acc_y,acc_z,"
         "fix_t_us,fix_valid,fix_x,fix_y,fix_z,fix_vx,fix_vy,fix_vz,fix_pos_std,fix_vel_std,"
         "mag_t_us,mag_x,mag_y,mag_z,"
-        "bed_x,bed_y,bed_z,bed_rel_speed,bed_in_view,fol_aborts",
+        "bed_x,bed_y,bed_z,bed_rel_speed,bed_in_view,fol_aborts,trk_valid",
         file_);
     for (size_t k = 0; k < waypoints_.size(); ++k) std::fprintf(file_, ",wp%zu_x,wp%zu_y,wp%zu_z", k + 1, k + 1, k + 1);
     std::fputc('\n', file_);
@@ -140,6 +140,8 @@ void CsvLog::write(const SitlVehicle& v, const msg::VehicleLocalPosition* e, con
     std::fprintf(file_, ",%.4f,%.4f,%.4f,%.4f,%d,", bed.x(), bed.y(), bed.z(), (st.velocity_ned - truck.velocity_ned).norm(),
                  bed_in_view(s) ? 1 : 0);
     if (follower_aborts >= 0) std::fprintf(file_, "%d", follower_aborts);
+    // The instants the referee scores the tracker at (a track only coasted is not).
+    std::fprintf(file_, ",%d", trk && trk->valid ? 1 : 0);
     for (const Eigen::Vector3d& w : waypoints_) std::fprintf(file_, ",%.2f,%.2f,%.2f", w.x(), w.y(), w.z());
     std::fputc('\n', file_);
 }
