@@ -6,6 +6,7 @@
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
 #include "hal/magnetometer.hpp"
+#include "hal/battery.hpp"
 #include "hal/motors.hpp"
 #include "hal/param_store.hpp"
 #include "hal/position_fix.hpp"
@@ -47,6 +48,7 @@ struct Devices {
     CanNetworkStatus* can_status = nullptr;
     Telemetry* telemetry = nullptr;
     Magnetometer* magnetometer = nullptr;
+    Battery* battery = nullptr;  // null: no battery monitor (the battery failsafes then never fire)
 };
 
 }  // namespace hal

@@ -17,6 +17,6 @@ add_library(dc_board_common STATIC
 add_library(dc_board_reset OBJECT reset.c)
 target_compile_options(dc_board_reset PRIVATE -Wall -Wextra -Wpedantic -Werror -Wshadow -Wcast-align)
 target_sources(dc_board_common PRIVATE $<TARGET_OBJECTS:dc_board_reset>)
-target_link_libraries(dc_board_common PUBLIC dc_app dc_can_network dc_can_network_params dc_camera dc_telemetry dc_esc dc_nav dc_mag dc_core dc_hal)
+target_link_libraries(dc_board_common PUBLIC dc_app dc_can_network dc_can_network_params dc_camera dc_telemetry dc_esc dc_nav dc_mag dc_battery dc_core dc_hal)
 dc_firmware_target(dc_board_common)
 include(${CMAKE_CURRENT_SOURCE_DIR}/board_image.cmake)

@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 
+#include "drivers/battery/cyphal_battery.hpp"
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/can_network/can_network_config.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
@@ -17,7 +18,7 @@
 namespace boards {
 
 // The flight controller's CAN side on a board: the Cyphal node on the board's CanBus, and on the
-// node the sonar, gimbal, navigation (IMU + position fix), magnetometer, camera and ESC drivers
+// node the sonar, gimbal, navigation (IMU + position fix), magnetometer, battery, camera and ESC drivers
 // and the telemetry downlink: everything the board senses, drives or reports crosses the bus, as
 // on a vehicle built from CAN peripherals (and in HIL). The drivers need their node- and
 // subject-IDs, so they are built once the parameters are loaded, in place (std::optional: static
@@ -41,6 +42,7 @@ private:
     std::optional<gimbal::CyphalGimbal> gimbal_;
     std::optional<nav::CyphalNav> nav_;
     std::optional<mag::CyphalMag> mag_;
+    std::optional<battery::CyphalBattery> battery_;
     std::optional<esc::CyphalMotors> esc_;
     std::optional<camera::CyphalCamera> camera_;
     std::optional<telemetry::CyphalTelemetry> telemetry_;

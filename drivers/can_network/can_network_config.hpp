@@ -1,5 +1,6 @@
 #pragma once
 
+#include "drivers/battery/cyphal_battery.hpp"
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
@@ -18,8 +19,9 @@ struct CanNetworkConfig {
     cyphal::NodeConfig node;
     sonar::CyphalSonarConfig sonar;
     gimbal::CyphalGimbalConfig gimbal;
-    nav::CyphalNavConfig nav;  // IMU and position fix, when they sit on the bus (HIL)
-    mag::CyphalMagConfig mag;  // the magnetometer, on the navigation node
+    nav::CyphalNavConfig nav;              // IMU and position fix, when they sit on the bus (HIL)
+    mag::CyphalMagConfig mag;              // the magnetometer, on the navigation node
+    battery::CyphalBatteryConfig battery;  // the battery monitor (UDRAL energy source)
     esc::CyphalMotorsConfig esc;
     camera::CyphalCameraConfig camera;           // target detections from a camera node (HIL)
     telemetry::CyphalTelemetryConfig telemetry;  // what the flight controller reports

@@ -56,6 +56,8 @@ void FlightStack::read_sensors() {
     if (devices_->position_fix.read(fix)) topics_.sensor_position_fix.publish(fix);
     msg::SensorMag mag;
     if (devices_->magnetometer != nullptr && devices_->magnetometer->read(mag)) topics_.sensor_mag.publish(mag);
+    msg::BatteryStatus battery;
+    if (devices_->battery != nullptr && devices_->battery->read(battery)) topics_.battery_status.publish(battery);
     msg::DistanceSensor range;
     if (devices_->range_finder.read(range)) {
         range.valid = range.valid && std::isfinite(range.distance_m);  // whatever the driver

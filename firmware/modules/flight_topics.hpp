@@ -2,6 +2,7 @@
 #include "firmware/core/topic.hpp"
 #include "firmware/msg/actuator_controls.hpp"
 #include "firmware/msg/actuator_outputs.hpp"
+#include "firmware/msg/battery_status.hpp"
 #include "firmware/msg/attitude_setpoint.hpp"
 #include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/estimator_status.hpp"
@@ -43,6 +44,7 @@ struct FlightTopics {
     core::Topic<msg::SensorImu> sensor_imu{list, "sensor_imu"};
     core::Topic<msg::SensorPositionFix> sensor_position_fix{list, "sensor_position_fix"};
     core::Topic<msg::SensorMag> sensor_mag{list, "sensor_mag"};
+    core::Topic<msg::BatteryStatus> battery_status{list, "battery_status"};
     core::Topic<msg::DistanceSensor> distance_sensor{list, "distance_sensor"};
     core::Topic<msg::TargetPositionImage> target_position_image{list, "target_position_image"};
     core::Topic<msg::GimbalStatus> gimbal_status{list, "gimbal_status"};

@@ -7,15 +7,17 @@ namespace msg {
 
 // What can go wrong in flight, one bit each in FailsafeStatus's masks.
 enum class FailsafeCondition : uint8_t {
-    Navigation = 0,  // position fix lost, or the estimator unhealthy
-    Sonar,           // no range reading while the sonar landing runs
-    Target,          // the truck's track not corrected for too long while following it
-    Gimbal,          // the gimbal offline while following
-    CanNode,         // a CAN peripheral's heartbeat lost
-    Geofence,        // farther from home or higher than the fence
-    Attitude,        // attitude far from its setpoint for too long (loss of control)
+    Navigation = 0,   // position fix lost, or the estimator unhealthy
+    Sonar,            // no range reading while the sonar landing runs
+    Target,           // the truck's track not corrected for too long while following it
+    Gimbal,           // the gimbal offline while following
+    CanNode,          // a CAN peripheral's heartbeat lost
+    Geofence,         // farther from home or higher than the fence
+    Attitude,         // attitude far from its setpoint for too long (loss of control)
+    BatteryLow,       // the battery's energy left below the low threshold
+    BatteryCritical,  // ... below the critical one
 };
-constexpr int kFailsafeConditionCount = 7;
+constexpr int kFailsafeConditionCount = 9;
 
 // What the vehicle does about it, least severe first: the most severe pending one wins.
 //   Warn: log only. Hold: stop where it is. Return: climb to the return height, fly home, land.
@@ -39,6 +41,8 @@ inline const char* failsafe_condition_name(FailsafeCondition c) {
         case FailsafeCondition::CanNode: return "can_node";
         case FailsafeCondition::Geofence: return "geofence";
         case FailsafeCondition::Attitude: return "attitude";
+        case FailsafeCondition::BatteryLow: return "battery_low";
+        case FailsafeCondition::BatteryCritical: return "battery_critical";
     }
     return "?";
 }
@@ -59,8 +63,8 @@ inline const char* failsafe_action_name(FailsafeAction a) {
 // The failsafe module's state, published at its rate.
 struct FailsafeStatus {
     uint64_t timestamp_us = 0;
-    uint8_t raised_mask = 0;                       // conditions present now (hold-off running or elapsed)
-    uint8_t triggered_mask = 0;                    // conditions whose hold-off has elapsed and not yet cleared
+    uint16_t raised_mask = 0;                      // conditions present now (hold-off running or elapsed)
+    uint16_t triggered_mask = 0;                   // conditions whose hold-off has elapsed and not yet cleared
     FailsafeAction action = FailsafeAction::None;  // the most severe triggered condition's
     // The mission obeys these: paused while a Hold it may come back from is in force (it resumes
     // when the condition clears); ended once an action it does not come back from is taken.

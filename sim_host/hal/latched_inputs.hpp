@@ -1,4 +1,5 @@
 #pragma once
+#include "hal/battery.hpp"
 #include "hal/camera.hpp"
 #include "hal/imu.hpp"
 #include "hal/magnetometer.hpp"
@@ -56,6 +57,15 @@ public:
 
 private:
     Latch<hal::MagSample> latch_;
+};
+
+class SimBattery : public hal::Battery {
+public:
+    void push(const hal::BatterySample& s) { latch_.push(s); }
+    bool read(hal::BatterySample& out) override { return latch_.take(out); }
+
+private:
+    Latch<hal::BatterySample> latch_;
 };
 
 class SimCamera : public hal::Camera {

@@ -100,6 +100,7 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
                                                     simcan::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
     gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simcan::gimbal_node_config(can));
     camera_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
+    battery_ = std::make_unique<simcan::SimBatteryNode>(bus_->add_endpoint("battery"), can.battery);
     ground_ = std::make_unique<simcan::GroundStationNode>(bus_->add_endpoint("ground_station"), kGroundStationNodeId,
                                                           board_node_id_, can.telemetry);
     for (const auto& [name, value] : setup.firmware_sets) {
@@ -130,6 +131,7 @@ void HilVehicle::tick() {
         if (sim_->position_fix().fresh) nav_->publish_fix(sim_->position_fix().sample, now);
         if (sim_->magnetometer().fresh) nav_->publish_mag(sim_->magnetometer().sample, now);
         if (sim_->camera().fresh) camera_->publish(sim_->camera().sample, now);
+        if (sim_->battery().fresh) battery_->publish(sim_->battery().sample, now);
         if (sim_->sonar().fresh) {
             const hal::RangeSample& s = sim_->sonar().sample;
             sonar_->set_distance(s.valid ? s.distance_m : std::numeric_limits<float>::quiet_NaN());
@@ -143,6 +145,7 @@ void HilVehicle::tick() {
     sonar_->service(now);
     gimbal_->service(now);
     camera_->service(now);
+    battery_->service(now);
     ground_->service(now);
 
     // 2. The step's time goes out after its sensors; the wire carries them to the board.

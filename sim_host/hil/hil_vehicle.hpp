@@ -14,6 +14,7 @@
 #include "sim_host/hil/fd_serial.hpp"
 #include "sim_host/can/ground_station_node.hpp"
 #include "sim_host/hil/qemu_board.hpp"
+#include "sim_host/can/sim_battery_node.hpp"
 #include "sim_host/can/sim_camera_node.hpp"
 #include "sim_host/can/sim_esc_node.hpp"
 #include "sim_host/can/sim_nav_node.hpp"
@@ -74,6 +75,7 @@ private:
     std::unique_ptr<simcan::SimSonarNode> sonar_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_;
     std::unique_ptr<simcan::SimCameraNode> camera_;
+    std::unique_ptr<simcan::SimBatteryNode> battery_;
     std::unique_ptr<simcan::GroundStationNode> ground_;
     int time_pub_ = -1;
     uint16_t time_subject_ = 1500;

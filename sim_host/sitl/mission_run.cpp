@@ -237,6 +237,11 @@ RunResult fly(const RunSettings& s) {
         r.nis_heading_mean = es.nis_heading_mean;
         r.accel_clipped = es.accel_clipped;
     }
+    const sim::BatteryModel& battery = v.sim().battery_model();
+    r.battery_used_mah = battery.drawn_ah() * 1000.0;
+    r.battery_charge_left = battery.state_of_charge();
+    r.battery_lowest_v = battery.lowest_voltage_v();
+    r.battery_cut_off = battery.cut_off();
     const failsafe::FailsafeModule& fs = v.firmware().stack().failsafe;
     const size_t recorded = std::min(fs.event_count(), failsafe::FailsafeModule::kMaxEvents);
     for (size_t k = 0; k < recorded; ++k) {

@@ -124,6 +124,12 @@ std::string format_summary(const RunResult& r) {
     }
     if (r.mission == MissionKind::Full || r.mission == MissionKind::TargetFollowing) out += format_truck_landing(r);
     out += format_estimation(r);
+    if (std::isfinite(r.battery_used_mah)) {
+        std::snprintf(line, sizeof(line), "  battery: %.0f mAh used, %.0f %% charge left, lowest %.2f V under load%s\n",
+                      r.battery_used_mah, 100.0 * r.battery_charge_left, r.battery_lowest_v,
+                      r.battery_cut_off ? ", ESC low-voltage cut-off" : "");
+        out += line;
+    }
     if (!r.failsafes.empty()) {
         out += "  failsafe:";
         for (size_t k = 0; k < r.failsafes.size(); ++k) {
@@ -218,6 +224,10 @@ std::string format_json(const RunResult& r) {
            ",\"nis_velocity_mean\":" + number(r.nis_velocity_mean, 4) +
            ",\"nis_heading_mean\":" + number(r.nis_heading_mean, 4) +
            ",\"accel_clipped\":" + std::to_string(r.accel_clipped);
+    out += ",\"battery_used_mah\":" + number(r.battery_used_mah, 1) +
+           ",\"battery_charge_left\":" + number(r.battery_charge_left, 4) +
+           ",\"battery_lowest_v\":" + number(r.battery_lowest_v, 3) +
+           ",\"battery_cut_off\":" + std::string(r.battery_cut_off ? "true" : "false");
     out += ",\"failsafes\":[";
     for (size_t k = 0; k < r.failsafes.size(); ++k) {
         const FailsafeEvent& e = r.failsafes[k];

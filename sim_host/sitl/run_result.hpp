@@ -82,7 +82,12 @@ struct RunResult {
     double nis_position_mean = NAN;
     double nis_velocity_mean = NAN;
     double nis_heading_mean = NAN;
-    uint32_t accel_clipped = 0;            // IMU samples with an accelerometer axis at its range
+    uint32_t accel_clipped = 0;  // IMU samples with an accelerometer axis at its range
+    // The flight battery at the end, from the simulator's truth (SIM_BAT_*).
+    double battery_used_mah = NAN;
+    double battery_charge_left = NAN;      // state of charge, 0..1
+    double battery_lowest_v = NAN;         // terminal voltage under load
+    bool battery_cut_off = false;          // the ESCs' low-voltage cut-off stopped the motors
     std::vector<FailsafeEvent> failsafes;  // in order; what the vehicle did about each
     // With CAN faults planned (SIM_CAN_*): what the bus did to the frames, and the transfers the
     // flight controller's node saw in part and abandoned (bad CRC, lost frames, timeouts).

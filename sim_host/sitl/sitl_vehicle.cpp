@@ -85,8 +85,10 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
         nav_node_ = std::make_unique<simcan::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
         esc_node_ = std::make_unique<simcan::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
         camera_node_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
+        battery_node_ = std::make_unique<simcan::SimBatteryNode>(bus_->add_endpoint("battery"), can.battery);
         nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
         mag_driver_ = std::make_unique<mag::CyphalMag>(*node_, can.mag);
+        battery_driver_ = std::make_unique<battery::CyphalBattery>(*node_, can.battery);
         esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);
         camera_driver_ = std::make_unique<camera::CyphalCamera>(*node_, can.camera);
         telemetry_ = std::make_unique<telemetry::CyphalTelemetry>(*node_, can.telemetry);
@@ -97,8 +99,9 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
     hal::Camera& camera = vehicle_bus_ ? static_cast<hal::Camera&>(*camera_driver_) : camera_;
     hal::Magnetometer* mag = vehicle_bus_ ? static_cast<hal::Magnetometer*>(mag_driver_.get()) : &mag_;
+    hal::Battery* battery = vehicle_bus_ ? static_cast<hal::Battery*>(battery_driver_.get()) : &battery_;
     devices_ = std::make_unique<hal::Devices>(
-        hal::Devices{imu, fix, motors, camera, *sonar_, *gimbal_, io_, node_.get(), telemetry_.get(), mag});
+        hal::Devices{imu, fix, motors, camera, *sonar_, *gimbal_, io_, node_.get(), telemetry_.get(), mag, battery});
 
     uint64_t dt_us = sim_->config().world.step_us;
     tick_us_ = 1000000u / app_->base_rate_hz();
@@ -128,11 +131,13 @@ void SitlVehicle::tick() {
             if (sim_->position_fix().fresh) nav_node_->publish_fix(sim_->position_fix().sample, sim_->time_us());
             if (sim_->magnetometer().fresh) nav_node_->publish_mag(sim_->magnetometer().sample, sim_->time_us());
             if (sim_->camera().fresh) camera_node_->publish(sim_->camera().sample, sim_->time_us());
+            if (sim_->battery().fresh) battery_node_->publish(sim_->battery().sample, sim_->time_us());
         } else {
             if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
             if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
             if (sim_->magnetometer().fresh) mag_.push(sim_->magnetometer().sample);
             if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
+            if (sim_->battery().fresh) battery_.push(sim_->battery().sample);
         }
         if (sim_->sonar().fresh) {
             const hal::RangeSample& s = sim_->sonar().sample;
@@ -153,6 +158,7 @@ void SitlVehicle::tick() {
         nav_node_->service(now);
         esc_node_->service(now);
         camera_node_->service(now);
+        battery_node_->service(now);
         // As on the HIL board: the firmware's tick starts once this step's frames are across.
         bus_->advance_to(now + tick_us_ / 2);
     } else {

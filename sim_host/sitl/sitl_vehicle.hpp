@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "boards/common/network/can_network_params.hpp"
+#include "drivers/battery/cyphal_battery.hpp"
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
@@ -19,6 +20,7 @@
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
 #include "sim_host/can/fault_plan.hpp"
+#include "sim_host/can/sim_battery_node.hpp"
 #include "sim_host/can/sim_camera_node.hpp"
 #include "sim_host/can/sim_esc_node.hpp"
 #include "sim_host/can/sim_nav_node.hpp"
@@ -88,8 +90,10 @@ private:
     std::unique_ptr<simcan::SimNavNode> nav_node_;
     std::unique_ptr<simcan::SimEscNode> esc_node_;
     std::unique_ptr<simcan::SimCameraNode> camera_node_;
+    std::unique_ptr<simcan::SimBatteryNode> battery_node_;
     std::unique_ptr<nav::CyphalNav> nav_;
     std::unique_ptr<mag::CyphalMag> mag_driver_;
+    std::unique_ptr<battery::CyphalBattery> battery_driver_;
     std::unique_ptr<esc::CyphalMotors> esc_;
     std::unique_ptr<camera::CyphalCamera> camera_driver_;
     std::unique_ptr<telemetry::CyphalTelemetry> telemetry_;
@@ -102,6 +106,7 @@ private:
     simhal::SimImu imu_;
     simhal::SimPositionFix fix_;
     simhal::SimMagnetometer mag_;
+    simhal::SimBattery battery_;
     simhal::SimMotors motors_;
     simhal::SimCamera camera_;
     std::unique_ptr<cyphal::Node> node_;

@@ -11,6 +11,7 @@ add_library(dc_sim_world STATIC
   truck.cpp
   imu_model.cpp
   position_fix_model.cpp
+  battery_model.cpp
   magnetometer_model.cpp
   sonar_model.cpp
   camera_model.cpp

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sim_host/world/battery_model.hpp"
 #include "sim_host/world/camera_model.hpp"
 #include "sim_host/world/gimbal_model.hpp"
 #include "sim_host/world/imu_model.hpp"
@@ -57,6 +58,7 @@ struct SimConfig {
     CameraConfig camera;
     GimbalConfig gimbal;
     MagnetometerConfig magnetometer;
+    BatteryConfig battery;
     WindConfig wind;
     CanFaultConfig can;
     OutcomeLimits outcome;

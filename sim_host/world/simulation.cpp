@@ -27,7 +27,8 @@ Simulation::Simulation(const SimConfig& config, uint64_t seed)
       camera_(config_.camera, rng_),
       gimbal_(config_.gimbal),
       mag_(config_.magnetometer, rng_),
-      turbulence_(config_.wind.turbulence_w20_m_s, rng_) {
+      turbulence_(config_.wind.turbulence_w20_m_s, rng_),
+      battery_(config_.battery) {
     sonar_.add_target(world_.ground());
     sonar_.add_target(platform_.geom());
     sonar_.add_target(truck_.bed_geom());
@@ -67,11 +68,14 @@ void Simulation::apply_faults(double dt) {
     const RotorFault& rotor = config_.vehicle.rotor_fault;
     if (rotor.window.planned())
         quad_.set_thrust_fraction(rotor.rotor - 1, rotor.window.active(time_s()) ? rotor.fraction : 1.0);
+    // A flat battery: the ESCs' low-voltage cut-off has stopped every motor.
+    if (battery_.cut_off())
+        for (int i = 0; i < Quadrotor::kRotors; ++i) quad_.set_thrust_fraction(i, 0.0);
 }
 
 void Simulation::step() {
     const double dt = world_.dt();
-    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = false;
+    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = battery_out_.fresh = false;
 
     gimbal_.step(dt, time_s());
     apply_faults(dt);
@@ -108,6 +112,12 @@ void Simulation::step() {
     if (mag_.step(now, v.attitude, height_m, mag_out_.sample)) {
         mag_out_.fresh = true;
         ++mag_out_.count;
+    }
+    double thrust[Quadrotor::kRotors];
+    for (int i = 0; i < Quadrotor::kRotors; ++i) thrust[i] = quad_.rotor_thrust(i);
+    if (battery_.step(now, dt, thrust, battery_out_.sample)) {
+        battery_out_.fresh = true;
+        ++battery_out_.count;
     }
 }
 

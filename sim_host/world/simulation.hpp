@@ -5,6 +5,7 @@
 #include "hal/camera.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
+#include "hal/battery.hpp"
 #include "hal/magnetometer.hpp"
 #include "hal/motors.hpp"
 #include "hal/position_fix.hpp"
@@ -12,6 +13,7 @@
 #include "sim_host/world/camera_model.hpp"
 #include "sim_host/world/gimbal_model.hpp"
 #include "sim_host/world/imu_model.hpp"
+#include "sim_host/world/battery_model.hpp"
 #include "sim_host/world/magnetometer_model.hpp"
 #include "sim_host/world/platform.hpp"
 #include "sim_host/world/position_fix_model.hpp"
@@ -78,6 +80,7 @@ public:
     const SensorOutput<hal::RangeSample>& sonar() const { return sonar_out_; }
     const SensorOutput<hal::CameraDetection>& camera() const { return camera_out_; }
     const SensorOutput<hal::MagSample>& magnetometer() const { return mag_out_; }
+    const SensorOutput<hal::BatterySample>& battery() const { return battery_out_; }
     hal::GimbalStatus gimbal_status() const { return gimbal_.status(time_us()); }
     // The turbulence's gust of the last step (NED, on top of the mean wind; zero without it).
     const Vec3& gust_ned() const { return gust_ned_; }
@@ -99,6 +102,7 @@ public:
     const CameraModel& camera_model() const { return camera_; }
     const ImuModel& imu_model() const { return imu_; }
     const MagnetometerModel& magnetometer_model() const { return mag_; }
+    const BatteryModel& battery_model() const { return battery_; }
     const PositionFixModel& position_fix_model() const { return fix_; }
     const GimbalModel& gimbal_model() const { return gimbal_; }
     Rng& rng() { return rng_; }
@@ -120,12 +124,14 @@ private:
     GimbalModel gimbal_;
     MagnetometerModel mag_;
     DrydenTurbulence turbulence_;
+    BatteryModel battery_;
     Vec3 gust_ned_ = Vec3::Zero();
     SensorOutput<hal::ImuSample> imu_out_;
     SensorOutput<hal::PositionFixSample> fix_out_;
     SensorOutput<hal::RangeSample> sonar_out_;
     SensorOutput<hal::CameraDetection> camera_out_;
     SensorOutput<hal::MagSample> mag_out_;
+    SensorOutput<hal::BatterySample> battery_out_;
     bool diverged_ = false;
 };
 

@@ -7,7 +7,8 @@ in the CSV log's last row.
     failsafe.py CASE SITL [ARGS...]
 CASE: geofence (a fence smaller than the waypoints), sonar (the sonar node silent, bus-off for
 a minute, during the sonar landing), fix_lost (no position fix from 15 s, in the waypoints),
-gimbal (the gimbal offline from 100 s, while following the truck in the full mission)."""
+gimbal (the gimbal offline from 100 s, while following the truck in the full mission),
+battery_low and battery_critical (the full mission on a part-charged pack)."""
 import csv
 import os
 import subprocess
@@ -25,6 +26,10 @@ CASES = {
                  "navigation", "descend"),
     # The gimbal stops answering: the truck cannot be kept in view; back home.
     "gimbal": (["--mission", "full", "--set", "SIM_GMB_OFF_S=100", "--set", "SIM_GMB_OFF_D=10000"], "gimbal", "return"),
+    # A pack 32 % charged (30 % of its energy): below 25 % in the waypoints; back home.
+    "battery_low": (["--mission", "full", "--set", "SIM_BAT_SOC0=0.32"], "battery_low", "return"),
+    # Nearly flat (12 % charged, 10.5 % of its energy): critical within seconds; down where it is.
+    "battery_critical": (["--mission", "full", "--set", "SIM_BAT_SOC0=0.12"], "battery_critical", "land"),
 }
 
 
@@ -42,7 +47,10 @@ def main():
     events = r["failsafes"]
     assert events, "no failsafe triggered: %s" % r["failure_reason"]
     # A lost CAN node only warns (the gimbal's own node goes silent with it): the first action taken.
-    first = next(e for e in events if e["action"] not in ("warn", "cleared"))
+    # A critical battery is a low one too, whose return triggers first; the critical's land
+    # overrides it (the worst action wins), so that is the one to find.
+    taken = [e for e in events if e["action"] not in ("warn", "cleared")]
+    first = next((e for e in taken if e["condition"] == condition), taken[0]) if case == "battery_critical" else taken[0]
     assert (first["condition"], first["action"]) == (condition, action), \
         "first failsafe %s -> %s, expected %s -> %s" % (first["condition"], first["action"], condition, action)
     assert r["outcome"] == "safe", "outcome %s: %s" % (r["outcome"], r["outcome_reason"])

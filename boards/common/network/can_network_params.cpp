@@ -4,7 +4,7 @@ namespace boards {
 
 using P = CanNetworkParams;
 
-const core::ParamField<CanNetworkParams> kCanNetworkParams[21] = {
+const core::ParamField<CanNetworkParams> kCanNetworkParams[23] = {
     core::param(&P::node_id, "CAN_NODE_ID", 1, 0, 127, "", "Cyphal node-ID of this flight controller"),
     core::param(&P::sonar_node, "CAN_SONAR_NODE", 20, 0, 127, "", "node-ID of the CAN sonar"),
     core::param(&P::sonar_subj, "CAN_SONAR_SUBJ", 1100, 0, 6143, "", "subject-ID of the sonar range (length.Scalar)"),
@@ -21,6 +21,8 @@ const core::ParamField<CanNetworkParams> kCanNetworkParams[21] = {
     core::param(&P::accel_subj, "CAN_ACCEL_SUBJ", 1301, 0, 6143, "", "subject-ID of acceleration.Vector3"),
     core::param(&P::fix_subj, "CAN_FIX_SUBJ", 1302, 0, 6143, "", "subject-ID of dronecourse.nav.LocalFix"),
     core::param(&P::mag_subj, "CAN_MAG_SUBJ", 1303, 0, 6143, "", "subject-ID of magnetic_field_strength.Vector3"),
+    core::param(&P::bat_node, "CAN_BAT_NODE", 24, 0, 127, "", "node-ID of the battery monitor"),
+    core::param(&P::bat_subj, "CAN_BAT_SUBJ", 1500, 0, 6143, "", "subject-ID of the battery's electricity.SourceTs"),
     core::param(&P::esc_sp_subj, "CAN_ESC_SP_SUBJ", 1400, 0, 6143, "", "subject-ID of the ESC setpoints (sp.Vector4)"),
     core::param(&P::esc_rdy_subj, "CAN_ESC_RDY_SUBJ", 1401, 0, 6143, "", "subject-ID of the ESC readiness"),
     core::param(&P::cam_node, "CAN_CAM_NODE", 23, 0, 127, "", "node-ID of the camera (target detections)"),
@@ -51,6 +53,8 @@ can_network::CanNetworkConfig CanNetworkSettings::config() const {
     // The magnetometer is a sensor of the navigation node: it speaks with that node's ID.
     c.mag.source_node_id = c.nav.source_node_id;
     c.mag.subject_id = id16(p_.mag_subj);
+    c.battery.source_node_id = id8(p_.bat_node);
+    c.battery.subject_id = id16(p_.bat_subj);
     c.esc.setpoint_subject_id = id16(p_.esc_sp_subj);
     c.esc.readiness_subject_id = id16(p_.esc_rdy_subj);
     c.camera.source_node_id = id8(p_.cam_node);

@@ -25,6 +25,8 @@ struct CanNetworkParams {
     core::IntParam accel_subj;       // CAN_ACCEL_SUBJ
     core::IntParam fix_subj;         // CAN_FIX_SUBJ
     core::IntParam mag_subj;         // CAN_MAG_SUBJ
+    core::IntParam bat_node;         // CAN_BAT_NODE
+    core::IntParam bat_subj;         // CAN_BAT_SUBJ
     core::IntParam esc_sp_subj;      // CAN_ESC_SP_SUBJ
     core::IntParam esc_rdy_subj;     // CAN_ESC_RDY_SUBJ
     core::IntParam cam_node;         // CAN_CAM_NODE
@@ -32,7 +34,7 @@ struct CanNetworkParams {
     core::IntParam tgt_est_subj;     // CAN_TGT_EST_SUBJ
 };
 
-extern const core::ParamField<CanNetworkParams> kCanNetworkParams[21];
+extern const core::ParamField<CanNetworkParams> kCanNetworkParams[23];
 
 // The table bound to a registry, and the drivers' configuration it describes.
 class CanNetworkSettings {

@@ -25,6 +25,11 @@ void ConditionMonitor::evaluate(const Inputs& in, bool (&raised)[FailsafePolicy:
     set(C::Geofence, in.home_set && (in.distance_from_home_m > config_.fence_radius_m ||
                                      in.height_above_home_m > config_.fence_height_m));
     set(C::Attitude, in.airborne && in.attitude_setpoint_fresh && in.tilt_error_rad > config_.tilt_error_rad);
+    // A monitor that gives no full energy says nothing of the charge: neither condition. Its
+    // silence is the CAN node's condition.
+    const bool charge_known = in.battery_reported && in.battery_remaining >= 0.f;
+    set(C::BatteryLow, charge_known && in.battery_remaining < config_.battery_low);
+    set(C::BatteryCritical, charge_known && in.battery_remaining < config_.battery_critical);
 }
 
 }  // namespace failsafe

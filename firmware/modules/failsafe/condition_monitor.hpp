@@ -18,6 +18,8 @@ public:
         float fence_radius_m = 400.f;    // FS_FENCE_R
         float fence_height_m = 100.f;    // FS_FENCE_ALT
         float tilt_error_rad = 0.8f;     // FS_ATT_ERR
+        float battery_low = 0.25f;       // FS_BAT_LOW: share of the energy left
+        float battery_critical = 0.10f;  // FS_BAT_CRIT
     };
     struct Inputs {
         msg::MissionPhase phase = msg::MissionPhase::Idle;
@@ -36,6 +38,8 @@ public:
         bool home_set = false;
         float tilt_error_rad = 0.f;  // between the thrust axis and its setpoint's
         bool attitude_setpoint_fresh = false;
+        bool battery_reported = false;   // a battery monitor has reported
+        float battery_remaining = -1.f;  // its latest share of the energy left (negative: unknown)
     };
 
     void configure(const Config& config) { config_ = config; }

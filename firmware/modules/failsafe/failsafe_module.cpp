@@ -30,12 +30,20 @@ constexpr core::ParamField<P> kParams[] = {
     core::param(&P::fence_hold, "FS_FENCE_HOLD", 0.f, 0.f, 60.f, "s", "outside the geofence: hold-off"),
     core::param(&P::att_act, "FS_ATT_ACT", 4, 0, kActMax, "", "tilt far from its setpoint (loss of control): action"),
     core::param(&P::att_hold, "FS_ATT_HOLD", 1.f, 0.f, 60.f, "s", "tilt far from its setpoint (loss of control): hold-off"),
+    core::param(&P::bat_low_act, "FS_BLOW_ACT", 3, 0, kActMax, "", "battery low (FS_BAT_LOW): action"),
+    core::param(&P::bat_low_hold, "FS_BLOW_HOLD", 2.f, 0.f, 60.f, "s", "battery low: hold-off"),
+    core::param(&P::bat_crit_act, "FS_BCRIT_ACT", 4, 0, kActMax, "", "battery critical (FS_BAT_CRIT): action"),
+    core::param(&P::bat_crit_hold, "FS_BCRIT_HOLD", 2.f, 0.f, 60.f, "s", "battery critical: hold-off"),
     core::param(&P::fix_tmo, "FS_POS_TMO", 1.f, 0.1f, 10.f, "s", "position fix older than this is lost"),
     core::param(&P::sonar_tmo, "FS_SON_TMO", 1.f, 0.1f, 10.f, "s", "sonar silent this long is lost"),
     core::param(&P::target_tmo, "FS_TGT_TMO", 120.f, 1.f, 600.f, "s", "truck unseen this long while following is lost"),
     core::param(&P::fence_r, "FS_FENCE_R", 400.f, 10.f, 10000.f, "m", "geofence radius around home (horizontal)"),
     core::param(&P::fence_alt, "FS_FENCE_ALT", 100.f, 5.f, 1000.f, "m", "geofence height above home"),
     core::param(&P::att_err, "FS_ATT_ERR", 0.8f, 0.1f, 3.f, "rad", "tilt error beyond which control is lost"),
+    // PX4's defaults (BAT_LOW_THR 15 %, BAT_CRIT_THR 7 %) leave less for the way back than this
+    // mission's 400 m fence needs at 5 m/s against wind: 25 % and 10 % here.
+    core::param(&P::bat_low, "FS_BAT_LOW", 0.25f, 0.f, 1.f, "", "battery low below this share of its energy"),
+    core::param(&P::bat_crit, "FS_BAT_CRIT", 0.10f, 0.f, 1.f, "", "battery critical below this share of its energy"),
     core::param(&P::rtl_alt, "FS_RTL_ALT", 15.f, 2.f, 100.f, "m", "return: height above home to fly back at"),
     core::param(&P::rtl_speed, "FS_RTL_SPD", 5.f, 0.5f, 15.f, "m/s", "return: horizontal speed"),
     core::param(&P::descend_speed, "FS_DESC_SPD", 0.7f, 0.1f, 3.f, "m/s", "descend without position: vertical speed"),
@@ -44,10 +52,10 @@ constexpr core::ParamField<P> kParams[] = {
 // In msg::FailsafeCondition's order.
 constexpr core::IntParam P::*kActs[FailsafePolicy::kCount] = {&P::nav_act, &P::sonar_act, &P::target_act,
                                                               &P::gimbal_act, &P::can_act, &P::fence_act,
-                                                              &P::att_act};
+                                                              &P::att_act, &P::bat_low_act, &P::bat_crit_act};
 constexpr core::FloatParam P::*kHolds[FailsafePolicy::kCount] = {&P::nav_hold, &P::sonar_hold, &P::target_hold,
                                                                  &P::gimbal_hold, &P::can_hold, &P::fence_hold,
-                                                                 &P::att_hold};
+                                                                 &P::att_hold, &P::bat_low_hold, &P::bat_crit_hold};
 
 float age_s(uint64_t now, uint64_t seen) { return seen == 0 ? -1.f : static_cast<float>(now - seen) * 1e-6f; }
 
@@ -63,7 +71,7 @@ FailsafeModule::FailsafeModule(const modules::ModuleContext& c)
       estimator_(c.topics.estimator_status), fix_(c.topics.sensor_position_fix), sonar_(c.topics.distance_sensor),
       track_(c.topics.target_position_ned_filtered), gimbal_(c.topics.gimbal_status),
       position_(c.topics.vehicle_local_position), attitude_(c.topics.vehicle_attitude),
-      attitude_sp_(c.topics.attitude_setpoint), mission_(c.topics.mission_status), status_(c.topics.failsafe_status),
+      attitude_sp_(c.topics.attitude_setpoint), battery_(c.topics.battery_status), mission_(c.topics.mission_status), status_(c.topics.failsafe_status),
       vehicle_command_(c.topics.vehicle_command), setpoint_(c.topics.position_setpoint), registry_(c.params),
       clock_(c.clock) {}
 
@@ -83,6 +91,8 @@ void FailsafeModule::configure() {
     mc.fence_radius_m = params_.get(p_.fence_r);
     mc.fence_height_m = params_.get(p_.fence_alt);
     mc.tilt_error_rad = params_.get(p_.att_err);
+    mc.battery_low = params_.get(p_.bat_low);
+    mc.battery_critical = params_.get(p_.bat_crit);
     monitor_.configure(mc);
     return_config_.height_m = params_.get(p_.rtl_alt);
     return_config_.speed_m_s = params_.get(p_.rtl_speed);
@@ -140,6 +150,9 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
     in.distance_from_home_m = std::hypot(lp.position_m[0] - home_[0], lp.position_m[1] - home_[1]);
     in.height_above_home_m = home_[2] - lp.position_m[2];
 
+    in.battery_reported = battery_.published();
+    in.battery_remaining = hal::remaining_fraction(battery_.peek());
+
     in.attitude_setpoint_fresh = attitude_sp_seen_us_ != 0 && now - attitude_sp_seen_us_ < 500000u;
     if (in.attitude_setpoint_fresh && attitude_.published()) {
         const float c = thrust_axis(attitude_.peek().q).dot(thrust_axis(attitude_sp_.peek().q_d));
@@ -150,7 +163,7 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
 
 void FailsafeModule::record(uint64_t now, const FailsafePolicy::Outputs& out) {
     for (int i = 0; i < FailsafePolicy::kCount; ++i) {
-        const uint8_t bit = static_cast<uint8_t>(1u << i);
+        const uint16_t bit = static_cast<uint16_t>(1u << i);
         const bool triggered = (out.newly_triggered_mask & bit) != 0;
         if (!triggered && (out.cleared_mask & bit) == 0) continue;
         const auto c = static_cast<Condition>(i);
@@ -266,7 +279,7 @@ bool FailsafeModule::run(void* context, const core::Args& args, core::Printer& o
                static_cast<unsigned long>(st.triggers));
     out.print("condition    state      hold-off  action\n");
     for (int i = 0; i < FailsafePolicy::kCount; ++i) {
-        const uint8_t bit = static_cast<uint8_t>(1u << i);
+        const uint16_t bit = static_cast<uint16_t>(1u << i);
         const char* state = (st.triggered_mask & bit) != 0 ? "TRIGGERED" : ((st.raised_mask & bit) != 0 ? "pending" : "clear");
         out.printf("%-12s %-10s %6.1f s  %s\n", msg::failsafe_condition_name(static_cast<Condition>(i)), state,
                    static_cast<double>(self.params_.get(self.p_.*kHolds[i])),

@@ -23,14 +23,18 @@ class FailsafeModule {
 public:
     struct Params {
         // Per condition, in msg::FailsafeCondition's order: its action and hold-off time.
-        core::IntParam nav_act, sonar_act, target_act, gimbal_act, can_act, fence_act, att_act;
-        core::FloatParam nav_hold, sonar_hold, target_hold, gimbal_hold, can_hold, fence_hold, att_hold;
+        core::IntParam nav_act, sonar_act, target_act, gimbal_act, can_act, fence_act, att_act, bat_low_act,
+            bat_crit_act;
+        core::FloatParam nav_hold, sonar_hold, target_hold, gimbal_hold, can_hold, fence_hold, att_hold, bat_low_hold,
+            bat_crit_hold;
         core::FloatParam fix_tmo;        // FS_POS_TMO
         core::FloatParam sonar_tmo;      // FS_SON_TMO
         core::FloatParam target_tmo;     // FS_TGT_TMO
         core::FloatParam fence_r;        // FS_FENCE_R
         core::FloatParam fence_alt;      // FS_FENCE_ALT
         core::FloatParam att_err;        // FS_ATT_ERR
+        core::FloatParam bat_low;        // FS_BAT_LOW
+        core::FloatParam bat_crit;       // FS_BAT_CRIT
         core::FloatParam rtl_alt;        // FS_RTL_ALT
         core::FloatParam rtl_speed;      // FS_RTL_SPD
         core::FloatParam descend_speed;  // FS_DESC_SPD
@@ -73,6 +77,7 @@ private:
     core::Subscription<msg::VehicleLocalPosition> position_;
     core::Subscription<msg::VehicleAttitude> attitude_;
     core::Subscription<msg::AttitudeSetpoint> attitude_sp_;
+    core::Subscription<msg::BatteryStatus> battery_;
     core::Subscription<msg::MissionStatus> mission_;
     core::Topic<msg::FailsafeStatus>& status_;
     core::Topic<msg::VehicleCommand, 8>& vehicle_command_;

@@ -18,7 +18,7 @@ FailsafePolicy::Outputs FailsafePolicy::update(const Inputs& in) {
     if (!in.armed && in.landed) {
         // Down and disarmed: whatever happened is over; the next flight starts clean.
         for (int i = 0; i < kCount; ++i) {
-            if (triggered_[i]) out.cleared_mask |= static_cast<uint8_t>(1u << i);
+            if (triggered_[i]) out.cleared_mask |= static_cast<uint16_t>(1u << i);
             since_us_[i] = 0;
             triggered_[i] = false;
         }
@@ -28,7 +28,7 @@ FailsafePolicy::Outputs FailsafePolicy::update(const Inputs& in) {
     Action transient = Action::None;
     for (int i = 0; i < kCount; ++i) {
         const Rule& rule = config_.rules[i];
-        const uint8_t bit = static_cast<uint8_t>(1u << i);
+        const uint16_t bit = static_cast<uint16_t>(1u << i);
         const bool raised = in.raised[i] && rule.action != Action::None;
         if (!raised) {
             if (triggered_[i]) out.cleared_mask |= bit;

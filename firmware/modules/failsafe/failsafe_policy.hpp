@@ -34,12 +34,12 @@ public:
     };
     struct Outputs {
         Action action = Action::None;
-        uint8_t raised_mask = 0;
-        uint8_t triggered_mask = 0;
-        uint8_t newly_triggered_mask = 0;  // this update
-        uint8_t cleared_mask = 0;          // triggered before, cleared this update
-        bool mission_paused = false;       // a resumable Hold is in force
-        bool mission_ended = false;        // a latched action is in force
+        uint16_t raised_mask = 0;
+        uint16_t triggered_mask = 0;
+        uint16_t newly_triggered_mask = 0;  // this update
+        uint16_t cleared_mask = 0;          // triggered before, cleared this update
+        bool mission_paused = false;        // a resumable Hold is in force
+        bool mission_ended = false;         // a latched action is in force
     };
 
     // Whether control may go back to the mission when the condition clears after a Hold: only

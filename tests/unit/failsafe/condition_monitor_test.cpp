@@ -25,6 +25,8 @@ ConditionMonitor::Inputs healthy(MissionPhase phase) {
     in.height_above_home_m = 10.f;
     in.attitude_setpoint_fresh = true;
     in.tilt_error_rad = 0.05f;
+    in.battery_reported = true;
+    in.battery_remaining = 0.8f;
     return in;
 }
 
@@ -143,4 +145,32 @@ TEST(ConditionMonitor, ALostCanNodeIsRaisedInEveryPhase) {
     in.can_nodes_lost = 1;
     EXPECT_TRUE(raised(m, in, FailsafeCondition::CanNode));
     EXPECT_EQ(raised_count(m, in), 1);
+}
+
+// 25 % and 10 % by default: low at 0.24 (not critical), both at 0.09; a monitor that cannot say
+// (no full energy: a negative share) and one never heard raise neither.
+TEST(ConditionMonitor, BatteryLowAndCriticalByTheEnergyLeft) {
+    ConditionMonitor m;
+    ConditionMonitor::Inputs in = healthy(MissionPhase::Waypoints);
+    in.battery_remaining = 0.26f;
+    EXPECT_EQ(raised_count(m, in), 0);
+    in.battery_remaining = 0.24f;
+    EXPECT_TRUE(raised(m, in, FailsafeCondition::BatteryLow));
+    EXPECT_FALSE(raised(m, in, FailsafeCondition::BatteryCritical));
+    in.battery_remaining = 0.09f;
+    EXPECT_TRUE(raised(m, in, FailsafeCondition::BatteryLow));
+    EXPECT_TRUE(raised(m, in, FailsafeCondition::BatteryCritical));
+    in.battery_remaining = -1.f;
+    EXPECT_EQ(raised_count(m, in), 0);
+    in.battery_remaining = 0.05f;
+    in.battery_reported = false;
+    EXPECT_EQ(raised_count(m, in), 0);
+    ConditionMonitor::Config c;
+    c.battery_low = 0.5f;
+    c.battery_critical = 0.3f;
+    m.configure(c);
+    in.battery_reported = true;
+    in.battery_remaining = 0.4f;
+    EXPECT_TRUE(raised(m, in, FailsafeCondition::BatteryLow));
+    EXPECT_FALSE(raised(m, in, FailsafeCondition::BatteryCritical));
 }

@@ -162,7 +162,8 @@ struct FlightStackTest : ::testing::Test {
 }  // namespace
 
 TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
-    EXPECT_EQ(list.size(), 29u);
+    EXPECT_EQ(list.size(), 30u);
+    EXPECT_NE(list.find("battery_status"), nullptr);
     EXPECT_NE(list.find("vehicle_local_position"), nullptr);
     EXPECT_NE(list.find("estimator_status"), nullptr);
     EXPECT_NE(list.find("sensor_mag"), nullptr);

@@ -19,4 +19,5 @@ dc_add_test(sim_world_tests
     gimbal_faults_test.cpp
     magnetometer_event_test.cpp
     rotor_fault_test.cpp
+    battery_model_test.cpp
   LIBS dc_sim_world)
