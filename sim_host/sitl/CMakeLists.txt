@@ -12,6 +12,6 @@ add_library(dc_sitl STATIC csv_log.cpp estimate_input.cpp mission_run.cpp sitl_v
 target_link_libraries(dc_sitl PUBLIC dc_sitl_support dc_sim_world dc_sim_can dc_sim_hal dc_socketcan dc_app dc_can_network dc_can_network_params dc_msg)
 dc_host_target(dc_sitl)
 add_executable(dronecourse-sitl sitl_main.cpp)
-target_link_libraries(dronecourse-sitl PRIVATE dc_sitl)
+target_link_libraries(dronecourse-sitl PRIVATE dc_sitl dc_report)
 dc_host_target(dronecourse-sitl)
 set_target_properties(dronecourse-sitl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/sim_host)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim_host/can/capture.hpp"
+#include "sim_host/report/sitl_report.hpp"
 #include "sim_host/sitl/mission_run.hpp"
 #include "sim_host/sitl/options.hpp"
 #include "sim_host/sitl/run_result.hpp"
@@ -65,6 +66,11 @@ int main(int argc, char** argv) {
     // With a capture on stdout, the human-readable output moves to stderr.
     std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
 
+    // --report: made from the CSV log at the end (reading the log changes nothing in the flight).
+    report::SitlReport flight_report;
+    if (!flight_report.start(options.report_path, options.log_path, error)) return usage_error(error);
+    options.log_path = flight_report.log_path();
+
     std::vector<sitl::RunResult> results;
     for (uint32_t k = 0; k < options.batch; ++k) {
         sitl::RunSettings settings;
@@ -90,6 +96,7 @@ int main(int argc, char** argv) {
                          result.success ? "ok" : "FAILED - ", "", result.success ? "" : result.failure_reason.c_str());
         }
         std::fflush(report);
+        if (!flight_report.finish(sitl::format_json(result), error)) return usage_error(error);
         results.push_back(result);
     }
     if (options.batch > 1 && !options.json) std::fputs(sitl::format_batch_table(results).c_str(), report);

@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace report {
+
+// A CSV file as text fields (the SITL's --log: a header line, then plain comma-separated
+// numbers, no quoting). Fields stay text: the page gets the very digits the log holds.
+struct CsvTable {
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+
+    // The column's index, or -1 when the header has no such name.
+    int column(const std::string& name) const;
+};
+
+// Reads the whole file; false with the reason when it cannot be read, has no header, or a
+// row has a different number of fields than the header (a log cut short keeps its whole rows:
+// only a last line without its newline is dropped).
+bool read_csv(const std::string& path, CsvTable& out, std::string& error);
+
+// A field as a JSON number: the text itself when it is one, else null (empty, nan, inf).
+std::string json_number(const std::string& s);
+
+}  // namespace report
