@@ -10,13 +10,15 @@ namespace report {
 
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-    std::vector<std::string> out;
+// The fields of a line, those whose index `wanted` marks; the count of all of them.
+size_t split(const std::string& line, const std::vector<bool>& wanted, std::vector<std::string>& out) {
     size_t start = 0;
-    for (;;) {
+    for (size_t k = 0;; ++k) {
         const size_t comma = line.find(',', start);
-        out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) return out;
+        if (k >= wanted.size() || wanted[k]) {
+            out.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        }
+        if (comma == std::string::npos) return k + 1;
         start = comma + 1;
     }
 }
@@ -36,7 +38,7 @@ int CsvTable::column(const std::string& name) const {
     return -1;
 }
 
-bool read_csv(const std::string& path, CsvTable& out, std::string& error) {
+bool read_csv(const std::string& path, CsvTable& out, std::string& error, const ColumnFilter& keep) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         error = "cannot read '" + path + "': " + std::strerror(errno);
@@ -45,6 +47,8 @@ bool read_csv(const std::string& path, CsvTable& out, std::string& error) {
     std::stringstream text;
     text << in.rdbuf();
     const std::string all = text.str();
+    std::vector<bool> wanted;
+    size_t columns = 0;
     size_t start = 0;
     size_t line_no = 0;
     while (start < all.size()) {
@@ -55,18 +59,25 @@ bool read_csv(const std::string& path, CsvTable& out, std::string& error) {
         ++line_no;
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line_no == 1) {
-            out.header = split(line);
+            std::vector<std::string> names;
+            columns = split(line, wanted, names);
+            for (const std::string& name : names) {
+                wanted.push_back(!keep || keep(name));
+                if (wanted.back()) out.header.push_back(name);
+            }
             continue;
         }
-        std::vector<std::string> fields = split(line);
-        if (fields.size() != out.header.size()) {
-            error = path + ":" + std::to_string(line_no) + ": " + std::to_string(fields.size()) + " fields, the header has " +
-                    std::to_string(out.header.size());
+        std::vector<std::string> fields;
+        fields.reserve(out.header.size());
+        const size_t count = split(line, wanted, fields);
+        if (count != columns) {
+            error = path + ":" + std::to_string(line_no) + ": " + std::to_string(count) + " fields, the header has " +
+                    std::to_string(columns);
             return false;
         }
         out.rows.push_back(std::move(fields));
     }
-    if (out.header.empty()) {
+    if (line_no == 0) {
         error = "'" + path + "' has no header line";
         return false;
     }

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -14,10 +15,12 @@ struct CsvTable {
     int column(const std::string& name) const;
 };
 
-// Reads the whole file; false with the reason when it cannot be read, has no header, or a
-// row has a different number of fields than the header (a log cut short keeps its whole rows:
-// only a last line without its newline is dropped).
-bool read_csv(const std::string& path, CsvTable& out, std::string& error);
+// Reads the whole file, keeping the columns `keep` accepts by name (all without it: a full
+// mission's log is 24 MB, of which a page needs a third); false with the reason when it cannot
+// be read, has no header, or a row has a different number of fields than the header (a log cut
+// short keeps its whole rows: only a last line without its newline is dropped).
+using ColumnFilter = std::function<bool(const std::string& name)>;
+bool read_csv(const std::string& path, CsvTable& out, std::string& error, const ColumnFilter& keep = nullptr);
 
 // A field as a JSON number: the text itself when it is one, else null (empty, nan, inf).
 std::string json_number(const std::string& s);

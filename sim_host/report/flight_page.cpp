@@ -95,7 +95,14 @@ bool write_flight_page(const std::string& csv_path, const std::string& summary_j
         return false;
     }
     CsvTable log;
-    if (!read_csv(csv_path, log, error)) return false;
+    const auto needed = [](const std::string& name) {
+        if (name == "phase" || name.rfind("platform_", 0) == 0 || name.rfind("wp", 0) == 0) return true;
+        for (const char* c : kColumns) {
+            if (name == c) return true;
+        }
+        return false;
+    };
+    if (!read_csv(csv_path, log, error, needed)) return false;
     if (log.column("t_s") < 0) {
         error = "'" + csv_path + "' is not a dronecourse-sitl --log file (no t_s column)";
         return false;

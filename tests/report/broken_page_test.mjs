@@ -13,6 +13,7 @@ fs.mkdirSync(work, { recursive: true });
 const csvPath = path.join(work, "flight.csv"), html = path.join(work, "flight.html");
 const out = execFileSync(sitl, ["--mission", "sonar_landing", "--seed", "2", "--log", csvPath, "--report", html, "--json"], { encoding: "utf8" });
 const summary = JSON.parse(out.trim().split("\n").pop());
+const csv = readCsv(csvPath);
 const campaign = path.join(work, "campaign.html");
 execFileSync(tool, ["campaign", campaign, ...fixtures]);
 
@@ -27,19 +28,25 @@ const faults = [
   ["a run lost from a histogram", campaign, "c[count] = c[count - 1];", "c[0] -= 1; c[count] = c[count - 1];"],
 ];
 
+// Two pages at a time: each load is mostly the browser parsing three.js and starting WebGL.
+async function tryFault([name, good, from, to], k) {
+  const text = fs.readFileSync(good, "utf8");
+  if (!text.includes(from)) return `${name}: the page no longer holds ${JSON.stringify(from)}`;
+  const broken = path.join(work, `broken-${k}.html`);
+  fs.writeFileSync(broken, text.replace(from, to));
+  const { page, problems } = await openReport(context, broken);
+  const found = [...problems, ...(good === html ? await checkFlightPage(page, csv, summary) : await checkCampaignPage(page, fixtures))];
+  await page.close();
+  console.log(`${found.length ? "caught" : "MISSED"}: ${name}${found.length ? " (" + found[0] + ")" : ""}`);
+  return found.length ? null : name;
+}
+
 const context = await launch();
 const missed = [];
 try {
-  for (const [name, good, from, to] of faults) {
-    const text = fs.readFileSync(good, "utf8");
-    if (!text.includes(from)) { missed.push(`${name}: the page no longer holds ${JSON.stringify(from)}`); continue; }
-    const broken = path.join(work, "broken.html");
-    fs.writeFileSync(broken, text.replace(from, to));
-    const { page, problems } = await openReport(context, broken);
-    const found = [...problems, ...(good === html ? await checkFlightPage(page, readCsv(csvPath), summary) : await checkCampaignPage(page, fixtures))];
-    await page.close();
-    console.log(`${found.length ? "caught" : "MISSED"}: ${name}${found.length ? " (" + found[0] + ")" : ""}`);
-    if (!found.length) missed.push(name);
+  for (let k = 0; k < faults.length; k += 2) {
+    const results = await Promise.all(faults.slice(k, k + 2).map((f, j) => tryFault(f, k + j)));
+    missed.push(...results.filter((r) => r));
   }
 } finally {
   await context.close();

@@ -72,7 +72,7 @@ DC.campaignPage = function (d) {
   document.getElementById("title").textContent = `Campaign report: ${runs} runs, ${conditions.size} conditions`;
   document.getElementById("subtitle").textContent = `from ${d.sources.map((s) => s.file).join(", ")}`;
   if (unreadable.length) {
-    const warn = DC.section(`${unreadable.length} lines were not JSON and are left out`);
+    const warn = DC.section(`${unreadable.length} ${unreadable.length === 1 ? "line was" : "lines were"} not JSON and left out`);
     warn.classList.add("warn");
     warn.append(DC.el("p", {}, unreadable.slice(0, 20).join(", ")));
   }

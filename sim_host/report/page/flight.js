@@ -11,7 +11,7 @@ DC.flightPage = function (d) {
   document.getElementById("subtitle").textContent =
     `outcome ${summary.outcome || "?"}${summary.outcome_reason ? " (" + summary.outcome_reason + ")" : ""}` +
     `${summary.failure_reason ? "; " + summary.failure_reason : ""}; ${DC.fmt(summary.sim_time_s, 1)} s simulated; ` +
-    `${d.rows} log rows, every ${d.stride}${d.stride === 1 ? "" : "th"} shown`;
+    `${d.rows} log rows${d.stride > 1 ? `, 1 in ${d.stride} plotted` : ""}`;
   const row = DC.el("div", { class: "row" });
   document.getElementById("main").append(row);
   const view = DC.section("3D view", row);

@@ -25,7 +25,7 @@ DC.drawHistogram = function (parent, title, unit, groups) {
     scales: { x: { time: false } },
     axes: [{ label: unit }, { label: "runs", size: 50 }],
     series: [{ label: unit }, ...groups.map((g, k) => ({
-      label: g.name, stroke: DC.palette[k % DC.palette.length], fill: DC.palette[k % DC.palette.length] + "33", width: 1.5, paths: stepped,
+      label: g.name, stroke: DC.palette[k % DC.palette.length], fill: DC.palette[k % DC.palette.length] + "33", width: 1.5, paths: stepped, points: { show: false },
     }))],
   }, [edges, ...counts], box);
   const summary = DC.el("table", {}, DC.el("tr", {}, ...["condition", "runs", "median", "p90", "max"].map((h) => DC.el("th", {}, h))));

@@ -75,7 +75,10 @@ DC.drawPlots = function (parent, d) {
       plugins: [DC.phaseBands(d.phases)],
       hooks: { setScale: [syncZoom] },
     }, data, box);
-    plots.push({ title: spec.title, uplot: u });
+    plots.push({ title: spec.title, uplot: u, box });
   }
+  window.addEventListener("resize", () => {
+    for (const p of plots) p.uplot.setSize({ width: Math.max(300, p.box.clientWidth), height: 230 });
+  });
   window.dcReport.plots = plots;
 };

@@ -37,20 +37,20 @@ DC.buildScene = function (d, summary) {
       "vehicle (truth, phase colour)", "linear-gradient(90deg,#4e79a7,#59a14f,#edc948,#e15759)");
   add(new THREE.Line(DC.pathGeometry(c, "est_x", "est_y", "est_z"), new THREE.LineBasicMaterial({ color: 0x555555, transparent: true, opacity: 0.45 })),
       "vehicle (estimate)", "#888");
-  add(new THREE.Line(DC.pathGeometry(c, "bed_x", "bed_y", "bed_z"), new THREE.LineBasicMaterial({ color: 0xc0392b })),
-      "truck (cargo bed's centre)", "#c0392b");
+  add(new THREE.Line(DC.pathGeometry(c, "bed_x", "bed_y", "bed_z"), new THREE.LineBasicMaterial({ color: 0x2c3e50 })),
+      "truck (cargo bed's centre)", "#2c3e50");
 
   const solid = (colour) => new THREE.MeshLambertMaterial({ color: colour });
   const last = c.t_s.length - 1;
   if (last >= 0 && DC.finite(c.bed_x[last])) {
     // The truck where the log ends, its long axis along its velocity (the bed is 2.1 m wide).
-    const truck = new THREE.Mesh(new THREE.BoxGeometry(2.1, 1.2, 5.5), solid(0xc0392b));
+    const truck = new THREE.Mesh(new THREE.BoxGeometry(2.1, 1.2, 5.5), solid(0x2c3e50));
     const bed = DC.ned(c.bed_x[last], c.bed_y[last], c.bed_z[last]);
     truck.position.set(bed.x, bed.y / 2, bed.z);
     truck.scale.y = Math.max(0.2, bed.y) / 1.2;
     // Local z (the box's length) turned onto (east, -north) of the velocity.
     truck.rotation.y = Math.atan2(c.truck_vy[last] || 0, -(c.truck_vx[last] || 1));
-    add(truck, "truck at the end", "#c0392b");
+    add(truck, "truck at the end", "#2c3e50");
   }
   if (d.platform && d.platform.every(DC.finite)) {
     const [pn, pe, pd] = d.platform, height = Math.max(0.05, -pd);
@@ -59,7 +59,9 @@ DC.buildScene = function (d, summary) {
     box.position.set(top.x, height / 2, top.z);
     add(box, "platform (2 m x 2 m)", "#9c6b3c");
   }
-  d.waypoints.forEach((w, k) => {
+  // The log lists the waypoints on every mission; they are drawn where the mission flies them.
+  const fliesWaypoints = !summary.phases || summary.phases.some((p) => p.name === "waypoints");
+  (fliesWaypoints ? d.waypoints : []).forEach((w, k) => {
     const ball = new THREE.Mesh(new THREE.SphereGeometry(d.acceptance_radius_m, 16, 10),
                                 new THREE.MeshBasicMaterial({ color: 0x2e9e44, wireframe: true, transparent: true, opacity: 0.5 }));
     ball.position.copy(DC.ned(w[0], w[1], w[2]));
@@ -70,7 +72,7 @@ DC.buildScene = function (d, summary) {
   for (const p of summary.phases || []) {
     if (!p.success || !DC.finite(p.end_s) || !["sonar_landing", "target_following"].includes(p.name)) continue;
     const i = atTime(p.end_s);
-    const dot = new THREE.Mesh(new THREE.SphereGeometry(0.6, 16, 12), solid(p.name === "sonar_landing" ? 0xf1c40f : 0x8e44ad));
+    const dot = new THREE.Mesh(new THREE.SphereGeometry(1.2, 16, 12), solid(p.name === "sonar_landing" ? 0xf1c40f : 0x8e44ad));
     dot.position.copy(DC.ned(c.x[i], c.y[i], c.z[i]));
     add(dot, "touchdown, " + p.name.replace("_", " "), p.name === "sonar_landing" ? "#f1c40f" : "#8e44ad");
   }
@@ -78,7 +80,7 @@ DC.buildScene = function (d, summary) {
 };
 
 DC.drawScene = function (section, d, summary) {
-  const width = Math.max(320, section.clientWidth - 28), height = Math.round(Math.min(760, width * 0.72));
+  const width = Math.max(320, section.clientWidth - 28), height = Math.round(Math.min(820, width * 0.85));
   const { scene, legend } = DC.buildScene(d, summary);
   // preserveDrawingBuffer: the picture stays readable after it is shown (a test reads it).
   const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
@@ -90,8 +92,9 @@ DC.drawScene = function (section, d, summary) {
   grid.position.set(centre.x, 0, centre.z);
   scene.add(grid);
   const camera = new THREE.PerspectiveCamera(45, width / height, 0.2, 20000);
-  // From the south-east, above: the whole flight in view, heights still readable.
-  camera.position.set(centre.x + size * 0.3, centre.y + size * 0.38, centre.z + size * 0.5);
+  // From the south, above: north into the picture and east to the right, as on a map, heights
+  // still readable; far enough that the bounding box's sphere nearly fits the picture.
+  camera.position.set(centre.x, centre.y + size * 0.75, centre.z + size * 0.85);
   let frames = 0;
   const render = () => { renderer.render(scene, camera); ++frames; };
   section.append(renderer.domElement);

@@ -33,6 +33,15 @@ TEST(ReadCsv, ColumnsByNameAndACutLastLineDropped) {
     EXPECT_EQ(t.rows[1][1], "2");
 }
 
+TEST(ReadCsv, KeepsOnlyTheColumnsAskedFor) {
+    report::CsvTable t;
+    std::string error;
+    const auto keep = [](const std::string& name) { return name != "x"; };
+    ASSERT_TRUE(report::read_csv(write_temp("t_s,x,y\n0.004,1,2\n"), t, error, keep)) << error;
+    EXPECT_EQ(t.header, (std::vector<std::string>{"t_s", "y"}));
+    EXPECT_EQ(t.rows[0], (std::vector<std::string>{"0.004", "2"}));
+}
+
 TEST(ReadCsv, ARowOfTheWrongWidthIsAnErrorNamingItsLine) {
     report::CsvTable t;
     std::string error;
