@@ -1,6 +1,8 @@
 #include "sim_host/report/flight_page.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <cstdlib>
 
 #include "firmware/msg/mission_phase.hpp"
@@ -97,10 +99,7 @@ bool write_flight_page(const std::string& csv_path, const std::string& summary_j
     CsvTable log;
     const auto needed = [](const std::string& name) {
         if (name == "phase" || name.rfind("platform_", 0) == 0 || name.rfind("wp", 0) == 0) return true;
-        for (const char* c : kColumns) {
-            if (name == c) return true;
-        }
-        return false;
+        return std::any_of(std::begin(kColumns), std::end(kColumns), [&name](const char* c) { return name == c; });
     };
     if (!read_csv(csv_path, log, error, needed)) return false;
     if (log.column("t_s") < 0) {
