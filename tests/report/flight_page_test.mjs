@@ -1,6 +1,7 @@
 // report.flight_page: a SITL flight with --report; its page, in headless Chromium, loads with
 // no console error and no request outside the file, draws the 3D view (pixels: not blank, many
-// colours), has the expected plots with the CSV's series and point counts, and marks the phases.
+// colours), has the expected plots with the CSV's series and point counts, marks the phases,
+// and shows the plots' cursor in the 3D view.
 //   node flight_page_test.mjs WORKDIR SITL [SITL ARGS...]
 import { execFileSync } from "node:child_process";
 import fs from "node:fs";
@@ -21,6 +22,13 @@ let failures;
 try {
   const { page, problems } = await openReport(context, html);
   failures = [...problems, ...(await checkFlightPage(page, readCsv(csvPath), summary))];
+  // The plots' cursor moves the 3D view's marker: the view draws again.
+  const before = await page.evaluate(() => window.dcReport.scene && window.dcReport.scene.frames());
+  const over = await page.evaluate(() => { const o = window.dcReport.plots[0].uplot.over; o.scrollIntoView(); const r = o.getBoundingClientRect(); return [r.x + r.width * 0.7, r.y + r.height / 2]; });
+  await page.mouse.move(over[0], over[1]);
+  await page.waitForTimeout(300);
+  const after = await page.evaluate(() => window.dcReport.scene && window.dcReport.scene.frames());
+  if (!(after > before)) failures.push(`the plots' cursor did not redraw the 3D view (${before} -> ${after} frames)`);
 } finally {
   await context.close();
 }

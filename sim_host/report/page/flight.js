@@ -16,7 +16,7 @@ DC.flightPage = function (d) {
   document.getElementById("main").append(row);
   const view = DC.section("3D view", row);
   view.classList.add("scene");
-  view.append(DC.el("p", { class: "hint" }, "Drag to turn, shift-drag or right-drag to pan, wheel to zoom."));
+  view.append(DC.el("p", { class: "hint" }, "Drag to turn, shift-drag or right-drag to pan, wheel to zoom; the plots' cursor is the black dot."));
   DC.drawSummary(DC.section("Summary", row), summary);
   const plots = DC.section("Time plots (drag to zoom all, double-click to reset)");
   DC.drawPlots(plots, d);

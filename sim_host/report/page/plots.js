@@ -73,7 +73,8 @@ DC.drawPlots = function (parent, d) {
       axes: [{ label: "time (s)" }, { label: spec.unit, size: 56 }],
       series: [{ label: "t (s)" }, ...spec.series.map(([label], k) => ({ label, stroke: DC.palette[k % DC.palette.length], width: 1.2, dash: label.includes("estimate") ? [5, 3] : undefined }))],
       plugins: [DC.phaseBands(d.phases)],
-      hooks: { setScale: [syncZoom] },
+      // The cursor's instant is shown in the 3D view too (DC.showInstant, once it is drawn).
+      hooks: { setScale: [syncZoom], setCursor: [(u) => { if (DC.showInstant && u.cursor.idx != null) DC.showInstant(u.cursor.idx); }] },
     }, data, box);
     plots.push({ title: spec.title, uplot: u, box });
   }

@@ -99,6 +99,20 @@ DC.drawScene = function (section, d, summary) {
   const render = () => { renderer.render(scene, camera); ++frames; };
   section.append(renderer.domElement);
   DC.orbit(camera, renderer.domElement, centre.clone(), render);
+  // Where the vehicle was at the instant under the plots' cursor.
+  const c = d.columns;
+  const marker = new THREE.Mesh(new THREE.SphereGeometry(1.0, 12, 8), new THREE.MeshBasicMaterial({ color: 0x111111 }));
+  marker.visible = false;
+  scene.add(marker);
+  let pending = 0;
+  DC.showInstant = (i) => {
+    if (!DC.finite(c.x[i]) || !DC.finite(c.y[i]) || !DC.finite(c.z[i])) return;
+    marker.position.copy(DC.ned(c.x[i], c.y[i], c.z[i]));
+    marker.visible = true;
+    // Every synced plot reports the same move: one frame for all of them.
+    if (!pending) pending = requestAnimationFrame(() => { pending = 0; render(); });
+  };
+  legend.push(["the plots' cursor", "#111"]);
   section.append(DC.el("div", { class: "legend" }, ...legend.map(([n, col]) => DC.el("span", { "--c": col }, n))));
   window.dcReport.scene = { canvas: renderer.domElement, frames: () => frames, objects: scene.children.length };
 };
