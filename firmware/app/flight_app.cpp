@@ -17,6 +17,7 @@ FlightApp::FlightApp(const hal::Platform& platform)
       printer_(platform.console),
       storage_(params_, platform.param_store),
       stack_(platform.clock, params_),
+      logger_(stack_.topics().list, params_, platform.clock),
       scheduler_(platform.clock, modules::kBaseRateHz),
       console_(platform.console, printer_),
       builtin_{params_, storage_, stack_.topics().list, scheduler_, nullptr} {}
@@ -69,5 +70,7 @@ void FlightApp::tick() {
 void FlightApp::run_io() { devices_->io.service(platform_.clock.now_us()); }
 
 void FlightApp::run_console() { console_.poll(); }
+
+void FlightApp::run_logger() { logger_.update(); }
 
 }  // namespace app

@@ -9,6 +9,7 @@
 #include "firmware/core/params.hpp"
 #include "firmware/core/scheduler.hpp"
 #include "firmware/core/topic.hpp"
+#include "firmware/core/ulog_logger.hpp"
 #include "firmware/modules/flight_stack.hpp"
 #include "hal/board.hpp"
 
@@ -39,12 +40,16 @@ public:
     core::Scheduler& scheduler() { return scheduler_; }
     core::TopicList& topics() { return stack_.topics().list; }
     modules::FlightStack& stack() { return stack_; }
+    // Idle until a host (or a board with somewhere to drain a ring) starts it on a sink.
+    core::UlogLogger& logger() { return logger_; }
+    const char* board_name() const { return platform_.name; }
     uint32_t base_rate_hz() const { return scheduler_.base_rate_hz(); }
     const core::ParamLoadReport& load_report() const { return load_report_; }
 
     // Task bodies (public so the static task table can bind them).
     void run_io();
     void run_console();
+    void run_logger();
 
 private:
     const hal::Platform platform_;
@@ -55,6 +60,7 @@ private:
     core::ParamBinding params_binding_;
     SystemParams system_;
     modules::FlightStack stack_;  // every flight topic and module
+    core::UlogLogger logger_;
     core::Scheduler scheduler_;
     core::Console console_;
     core::BuiltinContext builtin_;

@@ -6,7 +6,7 @@ namespace app {
 
 // The whole schedule of the vehicle, one row a task. Order is execution order within a tick:
 // inputs first, then estimation, control and outputs, then the target chain, the mission logic,
-// telemetry and the console. kBase rows run every tick; the others at their module's rate (the
+// telemetry, the console and the logger. kBase rows run every tick; the others at their module's rate (the
 // rate each module's own discretisation assumes).
 size_t build_task_table(FlightApp& a, core::TaskDef* table, size_t capacity) {
     using namespace modules;
@@ -31,6 +31,8 @@ size_t build_task_table(FlightApp& a, core::TaskDef* table, size_t capacity) {
         DC_TASK("mission", s.mission, &mission::MissionModule::update, mission::MissionModule::kRateHz, 200),
         DC_TASK("telemetry", s, &FlightStack::send_telemetry, 10, 100),
         DC_TASK("console", a, &FlightApp::run_console, 50, 500),
+        // Last, so that it sees every publication of the tick.
+        DC_TASK("logger", a, &FlightApp::run_logger, kBase, 300),
     };
     static_assert(estimator::EstimatorModule::kRateHz == kBase && control::ControlModule::kRateHz == kBase,
                   "the estimator and the control loop run every tick");

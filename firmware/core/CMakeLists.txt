@@ -14,6 +14,8 @@ add_library(dc_core STATIC
   listener_command.cpp
   param_command.cpp
   top_command.cpp
+  ulog_logger.cpp
+  ulog_writer.cpp
 )
 target_link_libraries(dc_core PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_core)

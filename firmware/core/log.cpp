@@ -1,10 +1,13 @@
 #include "firmware/core/log.hpp"
 
+#include "firmware/core/format.hpp"
+
 namespace core {
 namespace {
 
 struct LogState {
     Printer* sink = nullptr;
+    LogTap* tap = nullptr;
     const hal::Clock* clock = nullptr;
     LogLevel level = LogLevel::Info;
     uint32_t counts[4] = {};
@@ -32,6 +35,9 @@ void Log::attach(Printer* sink, const hal::Clock* clock) {
     state().clock = clock;
 }
 
+void Log::set_tap(LogTap* tap) { state().tap = tap; }
+LogTap* Log::tap() { return state().tap; }
+
 void Log::set_level(LogLevel level) { state().level = level; }
 LogLevel Log::level() { return state().level; }
 
@@ -43,7 +49,20 @@ void Log::write(LogLevel level, const char* module, const char* fmt, ...) {
     LogState& s = state();
     if (level >= LogLevel::Off) return;
     ++s.counts[static_cast<int>(level)];
-    if (s.sink == nullptr || level < s.level) return;
+    if (level < s.level) return;
+    if (s.tap != nullptr) {
+        // A line longer than this is cut: the console still gets it whole.
+        char line[160];
+        int n = format(line, sizeof(line), "%s: ", module);
+        if (n >= 0 && static_cast<size_t>(n) < sizeof(line)) {
+            va_list args;
+            va_start(args, fmt);
+            vformat(line + n, sizeof(line) - static_cast<size_t>(n), fmt, args);
+            va_end(args);
+        }
+        s.tap->log_line(level, line);
+    }
+    if (s.sink == nullptr) return;
     double t = s.clock ? static_cast<double>(s.clock->now_us()) * 1e-6 : 0.0;
     s.sink->printf("[%9.3f] %-5s %s: ", t, tag(level), module);
     va_list args;

@@ -12,11 +12,23 @@ enum class LogLevel : uint8_t { Debug = 0,
                                 Error = 3,
                                 Off = 4 };
 
+// A second reader of every line that passes the level, besides the console: the ULog logger,
+// which records them as logged strings. line is "module: text", without the time.
+class LogTap {
+public:
+    virtual void log_line(LogLevel level, const char* line) = 0;
+
+protected:
+    ~LogTap() = default;
+};
+
 // One process-wide log sink, like PX4_INFO: lines go to the console printer with the mission time
 // and level. Before attach() messages are dropped; nothing allocates.
 class Log {
 public:
     static void attach(Printer* sink, const hal::Clock* clock);
+    static void set_tap(LogTap* tap);  // null: none
+    static LogTap* tap();
     static void set_level(LogLevel level);
     static LogLevel level();
     static void write(LogLevel level, const char* module, const char* fmt, ...) DC_PRINTF_LIKE(3, 4);

@@ -57,6 +57,7 @@ bool ParamRegistry::add(const ParamDef* defs, size_t count, size_t stride) {
         ++size_;
     }
     ++generation_;
+    last_changed_ = ParamHandle{};  // a table added: more than one parameter is new
     return true;
 }
 
@@ -93,6 +94,7 @@ ParamSetResult ParamRegistry::set(ParamHandle h, float value) {
         values_[h.index].i = v;
     }
     ++generation_;
+    last_changed_ = h;
     return ParamSetResult::Ok;
 }
 
@@ -132,6 +134,7 @@ void ParamRegistry::reset(ParamHandle h) {
     if (!same) {
         values_[h.index] = v;
         ++generation_;
+        last_changed_ = h;
     }
 }
 

@@ -67,6 +67,9 @@ public:
     bool is_default(ParamHandle h) const;
 
     uint32_t generation() const { return generation_; }
+    // The parameter of the latest change (invalid after a table was added): with generation()
+    // one ahead of a reader's, the one value that reader needs to look at again (the logger).
+    ParamHandle last_changed() const { return last_changed_; }
 
     // "NAME = VALUE [min .. max] unit: description", one parameter a line.
     void print(ParamHandle h, Printer& out) const;
@@ -82,6 +85,7 @@ private:
     Value values_[kCapacity] = {};
     size_t size_ = 0;
     uint32_t generation_ = 1;
+    ParamHandle last_changed_;
 };
 
 // Matches NAME against a pattern where a trailing or inner '*' matches any run of characters.

@@ -3,6 +3,7 @@
 #include <cstdint>
 
 #include "firmware/core/printer.hpp"
+#include "firmware/core/ulog_fields.hpp"
 
 namespace core {
 
@@ -20,6 +21,13 @@ public:
 
     // Prints the newest min(count, stored) messages, oldest first, field by field.
     virtual void print_latest(Printer& out, size_t count) const = 0;
+
+    // For the ULog logger, from the message's visit_fields (core/ulog_fields.hpp): the wire size
+    // of one message (0: the type describes no fields and is not logged), its fields as format
+    // text, and the bytes of the message of one generation while the topic still keeps it.
+    virtual size_t log_size() const = 0;
+    virtual void log_format(ulog::FormatVisitor& out) const = 0;
+    virtual bool log_message(uint32_t number, ByteSink& sink) const = 0;
 
     TopicBase* next() const { return next_; }
 
@@ -84,6 +92,15 @@ public:
                        static_cast<double>(m.timestamp_us) * 1e-6);
             print_fields(m, out);
         }
+    }
+
+    size_t log_size() const override { return ulog::message_size<T>(); }
+    void log_format(ulog::FormatVisitor& out) const override { ulog::write_format<T>(out); }
+    bool log_message(uint32_t number, ByteSink& sink) const override {
+        const uint32_t back = generation() - number;  // 0: the newest; huge when number is ahead
+        if (number == 0 || back >= Depth) return false;
+        ulog::write_data(ring_[(head_ + Depth - back) % Depth], sink);
+        return true;
     }
 
 private:

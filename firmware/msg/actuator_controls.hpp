@@ -17,4 +17,12 @@ inline void print_fields(const ActuatorControls& m, core::Printer& out) {
     print_float(out, "thrust", m.thrust);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const ActuatorControls& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("torque", m.torque);
+    v("thrust", m.thrust);
+}
+
 }  // namespace msg

@@ -23,4 +23,13 @@ inline void print_fields(const ActuatorOutputs& m, core::Printer& out) {
     print_bool(out, "saturated", m.saturated);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const ActuatorOutputs& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("throttle", m.throttle);
+    v("armed", m.armed);
+    v("saturated", m.saturated);
+}
+
 }  // namespace msg

@@ -18,4 +18,12 @@ inline void print_fields(const AttitudeSetpoint& m, core::Printer& out) {
     print_float(out, "thrust", m.thrust);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const AttitudeSetpoint& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("q_d", m.q_d);
+    v("thrust", m.thrust);
+}
+
 }  // namespace msg

@@ -22,4 +22,14 @@ inline void print_fields(const RangeSample& m, core::Printer& out) {
     msg::print_bool(out, "valid", m.valid);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const RangeSample& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("distance_m", m.distance_m);
+    v("min_range_m", m.min_range_m);
+    v("max_range_m", m.max_range_m);
+    v("valid", m.valid);
+}
+
 }  // namespace hal

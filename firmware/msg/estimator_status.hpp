@@ -97,4 +97,50 @@ inline void print_fields(const EstimatorStatus& m, core::Printer& out) {
     print_uint(out, "bad_samples", static_cast<unsigned long>(m.rejected_samples));
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const EstimatorStatus& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("horizon_time_us", m.horizon_time_us);
+    v("horizon_q", m.horizon_q);
+    v("horizon_velocity_m_s", m.horizon_velocity_m_s);
+    v("horizon_position_m", m.horizon_position_m);
+    v("cov_attitude", m.cov_attitude);
+    v("cov_velocity", m.cov_velocity);
+    v("cov_position", m.cov_position);
+    v("var_gyro_bias", m.var_gyro_bias);
+    v("var_accel_bias", m.var_accel_bias);
+    v("gyro_bias_rad_s", m.gyro_bias_rad_s);
+    v("accel_bias_m_s2", m.accel_bias_m_s2);
+    v("innov_position_m", m.innov_position_m);
+    v("innov_velocity_m_s", m.innov_velocity_m_s);
+    v("innov_heading_rad", m.innov_heading_rad);
+    v("test_ratio_position", m.test_ratio_position);
+    v("test_ratio_velocity", m.test_ratio_velocity);
+    v("test_ratio_heading", m.test_ratio_heading);
+    v("nis_position", m.nis_position);
+    v("nis_velocity", m.nis_velocity);
+    v("nis_heading", m.nis_heading);
+    v("nis_position_mean", m.nis_position_mean);
+    v("nis_velocity_mean", m.nis_velocity_mean);
+    v("nis_heading_mean", m.nis_heading_mean);
+    v("fused_position", m.fused_position);
+    v("fused_velocity", m.fused_velocity);
+    v("fused_heading", m.fused_heading);
+    v("rejected_position", m.rejected_position);
+    v("rejected_velocity", m.rejected_velocity);
+    v("rejected_heading", m.rejected_heading);
+    v("resets_position", m.resets_position);
+    v("resets_velocity", m.resets_velocity);
+    v("resets_heading", m.resets_heading);
+    v("accel_clipped", m.accel_clipped);
+    v("mag_disturbed", m.mag_disturbed);
+    v("rejected_samples", m.rejected_samples);
+    v("tilt_aligned", m.tilt_aligned);
+    v("yaw_aligned", m.yaw_aligned);
+    v("mag_used", m.mag_used);
+    v("mag_disturbed_now", m.mag_disturbed_now);
+    v("healthy", m.healthy);
+}
+
 }  // namespace msg

@@ -78,4 +78,16 @@ inline void print_fields(const FailsafeStatus& m, core::Printer& out) {
     print_uint(out, "triggers", m.triggers);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const FailsafeStatus& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("raised_mask", m.raised_mask);
+    v("triggered_mask", m.triggered_mask);
+    v("action", m.action);
+    v("mission_paused", m.mission_paused);
+    v("mission_ended", m.mission_ended);
+    v("triggers", m.triggers);
+}
+
 }  // namespace msg

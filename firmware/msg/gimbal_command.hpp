@@ -20,4 +20,13 @@ inline void print_fields(const GimbalCommand& m, core::Printer& out) {
     print_bool(out, "automatic", m.automatic);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const GimbalCommand& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("pitch_rad", m.pitch_rad);
+    v("yaw_rad", m.yaw_rad);
+    v("automatic", m.automatic);
+}
+
 }  // namespace msg

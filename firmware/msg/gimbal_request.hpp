@@ -20,4 +20,13 @@ inline void print_fields(const GimbalRequest& m, core::Printer& out) {
     print_float(out, "yaw_rad", m.yaw_rad);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const GimbalRequest& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("automatic", m.automatic);
+    v("pitch_rad", m.pitch_rad);
+    v("yaw_rad", m.yaw_rad);
+}
+
 }  // namespace msg

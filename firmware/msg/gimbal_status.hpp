@@ -21,4 +21,13 @@ inline void print_fields(const GimbalStatus& m, core::Printer& out) {
     msg::print_bool(out, "online", m.online);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const GimbalStatus& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("pitch_rad", m.pitch_rad);
+    v("yaw_rad", m.yaw_rad);
+    v("online", m.online);
+}
+
 }  // namespace hal

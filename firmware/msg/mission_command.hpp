@@ -25,4 +25,13 @@ inline void print_fields(const MissionCommand& m, core::Printer& out) {
     print_vec3(out, "position_m", m.position_m);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const MissionCommand& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("request", m.request);
+    v("phase", m.phase);
+    v("position_m", m.position_m);
+}
+
 }  // namespace msg

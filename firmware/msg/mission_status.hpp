@@ -21,4 +21,14 @@ inline void print_fields(const MissionStatus& m, core::Printer& out) {
     print_uint(out, "phase_seq", m.phase_seq);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const MissionStatus& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("phase", m.phase);
+    v("full_mission", m.full_mission);
+    v("phase_start_us", m.phase_start_us);
+    v("phase_seq", m.phase_seq);
+}
+
 }  // namespace msg

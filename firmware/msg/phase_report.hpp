@@ -28,4 +28,17 @@ inline void print_fields(const PhaseReport& m, core::Printer& out) {
     print_bool(out, "failed", m.failed);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const PhaseReport& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("phase", m.phase);
+    v("phase_seq", m.phase_seq);
+    v("state", m.state);
+    v("state_name", m.state_name);
+    v("progress", m.progress);
+    v("done", m.done);
+    v("failed", m.failed);
+}
+
 }  // namespace msg

@@ -20,4 +20,13 @@ inline void print_fields(const PositionControlStatus& m, core::Printer& out) {
     print_bool(out, "limited", m.limited);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const PositionControlStatus& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("distance_m", m.distance_m);
+    v("goal_reached", m.goal_reached);
+    v("limited", m.limited);
+}
+
 }  // namespace msg

@@ -24,4 +24,15 @@ inline void print_fields(const PositionSetpoint& m, core::Printer& out) {
     print_float(out, "yaw_rad", m.yaw_rad);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const PositionSetpoint& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("position_m", m.position_m);
+    v("velocity_ff_m_s", m.velocity_ff_m_s);
+    v("accel_ff_m_s2", m.accel_ff_m_s2);
+    v("max_speed_m_s", m.max_speed_m_s);
+    v("yaw_rad", m.yaw_rad);
+}
+
 }  // namespace msg

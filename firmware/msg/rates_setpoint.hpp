@@ -17,4 +17,12 @@ inline void print_fields(const RatesSetpoint& m, core::Printer& out) {
     print_float(out, "thrust", m.thrust);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const RatesSetpoint& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("rates_rad_s", m.rates_rad_s);
+    v("thrust", m.thrust);
+}
+
 }  // namespace msg

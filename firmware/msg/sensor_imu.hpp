@@ -20,4 +20,12 @@ inline void print_fields(const ImuSample& m, core::Printer& out) {
     msg::print_vec3(out, "accel_m_s2", m.accel_m_s2);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const ImuSample& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("gyro_rad_s", m.gyro_rad_s);
+    v("accel_m_s2", m.accel_m_s2);
+}
+
 }  // namespace hal

@@ -17,4 +17,11 @@ namespace hal {
 
 inline void print_fields(const MagSample& m, core::Printer& out) { msg::print_vec3(out, "field_gauss", m.field_gauss); }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const MagSample& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("field_gauss", m.field_gauss);
+}
+
 }  // namespace hal

@@ -23,4 +23,15 @@ inline void print_fields(const PositionFixSample& m, core::Printer& out) {
     msg::print_bool(out, "valid", m.valid);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const PositionFixSample& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("position_m", m.position_m);
+    v("velocity_m_s", m.velocity_m_s);
+    v("position_std_m", m.position_std_m);
+    v("velocity_std_m_s", m.velocity_std_m_s);
+    v("valid", m.valid);
+}
+
 }  // namespace hal

@@ -27,4 +27,18 @@ inline void print_fields(const CameraDetection& m, core::Printer& out) {
     msg::print_float(out, "gimbal_yaw", m.gimbal_yaw_rad);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const CameraDetection& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("u_px", m.u_px);
+    v("v_px", m.v_px);
+    v("distance_m", m.distance_m);
+    v("var_u_px2", m.var_u_px2);
+    v("var_v_px2", m.var_v_px2);
+    v("var_distance_m2", m.var_distance_m2);
+    v("gimbal_pitch_rad", m.gimbal_pitch_rad);
+    v("gimbal_yaw_rad", m.gimbal_yaw_rad);
+}
+
 }  // namespace hal

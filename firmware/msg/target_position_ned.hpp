@@ -20,4 +20,12 @@ inline void print_fields(const TargetPositionNed& m, core::Printer& out) {
     print_vec3(out, "cov row 2", &m.covariance_m2[6]);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const TargetPositionNed& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("position_m", m.position_m);
+    v("covariance_m2", m.covariance_m2);
+}
+
 }  // namespace msg

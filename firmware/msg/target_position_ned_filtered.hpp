@@ -53,4 +53,28 @@ inline void print_fields(const TargetPositionNedFiltered& m, core::Printer& out)
     print_bool(out, "valid", m.valid);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const TargetPositionNedFiltered& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("position_m", m.position_m);
+    v("velocity_m_s", m.velocity_m_s);
+    v("var_position_m2", m.var_position_m2);
+    v("var_velocity_m2_s2", m.var_velocity_m2_s2);
+    v("cov_pos_vel_m2_s", m.cov_pos_vel_m2_s);
+    v("sigma_pos", m.sigma_pos);
+    v("sigma_vel", m.sigma_vel);
+    v("last_correction_us", m.last_correction_us);
+    v("corrections", m.corrections);
+    v("rejected", m.rejected);
+    v("gated", m.gated);
+    v("nis", m.nis);
+    v("accel_m_s2", m.accel_m_s2);
+    v("turn_rate_rad_s", m.turn_rate_rad_s);
+    v("var_turn_rate", m.var_turn_rate);
+    v("model", m.model);
+    v("initialised", m.initialised);
+    v("valid", m.valid);
+}
+
 }  // namespace msg

@@ -21,4 +21,13 @@ inline void print_fields(const VehicleAttitude& m, core::Printer& out) {
     print_vec3(out, "gyro_bias", m.gyro_bias_rad_s);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const VehicleAttitude& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("q", m.q);
+    v("rates_rad_s", m.rates_rad_s);
+    v("gyro_bias_rad_s", m.gyro_bias_rad_s);
+}
+
 }  // namespace msg

@@ -40,4 +40,12 @@ inline void print_fields(const VehicleCommand& m, core::Printer& out) {
     print_float(out, "param", m.param);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const VehicleCommand& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("command", m.command);
+    v("param", m.param);
+}
+
 }  // namespace msg

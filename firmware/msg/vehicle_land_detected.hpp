@@ -17,4 +17,12 @@ inline void print_fields(const VehicleLandDetected& m, core::Printer& out) {
     print_bool(out, "landed", m.landed);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const VehicleLandDetected& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("maybe_landed", m.maybe_landed);
+    v("landed", m.landed);
+}
+
 }  // namespace msg

@@ -21,4 +21,14 @@ inline void print_fields(const VehicleLocalPosition& m, core::Printer& out) {
     print_bool(out, "valid", m.valid);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const VehicleLocalPosition& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("position_m", m.position_m);
+    v("velocity_m_s", m.velocity_m_s);
+    v("acceleration_m_s2", m.acceleration_m_s2);
+    v("valid", m.valid);
+}
+
 }  // namespace msg

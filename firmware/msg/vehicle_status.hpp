@@ -48,4 +48,14 @@ inline void print_fields(const VehicleStatus& m, core::Printer& out) {
     print_uint(out, "cmd_rejected", m.commands_rejected);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const VehicleStatus& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("mode", m.mode);
+    v("armed", m.armed);
+    v("takeoff_done", m.takeoff_done);
+    v("commands_rejected", m.commands_rejected);
+}
+
 }  // namespace msg

@@ -19,4 +19,13 @@ inline void print_fields(const VelocitySetpoint& m, core::Printer& out) {
     print_float(out, "yaw_rad", m.yaw_rad);
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const VelocitySetpoint& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("velocity_m_s", m.velocity_m_s);
+    v("accel_ff_m_s2", m.accel_ff_m_s2);
+    v("yaw_rad", m.yaw_rad);
+}
+
 }  // namespace msg

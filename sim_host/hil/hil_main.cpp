@@ -74,6 +74,11 @@ int main(int argc, char** argv) {
     }
     if (setup.firmware.empty()) return usage_error("--firmware FILE.elf is required (the mps2-an386 flight binary)");
     if (options.batch > 1) return usage_error("--batch is not supported by the HIL (one board, one flight)");
+    // The board's logger would fill a ring the host cannot drain: its one link, the SLCAN UART,
+    // already runs at a byte per ~45 us under QEMU, and the board has no RAM left for a ring.
+    if (!options.ulog_path.empty()) {
+        return usage_error("--ulog is not supported by the HIL yet (the board has no channel to drain a ULog ring); use dronecourse-sitl");
+    }
 
     if (!sim::split_sets(options.sets, setup.sim_config, setup.firmware_sets, error)) return usage_error(error);
     simcan::CaptureOutput pcap, candump;

@@ -8,7 +8,7 @@ dc_host_target(dc_sitl_support)
 
 # The SITL executable: the simulator, the virtual CAN bus and its peripherals, the host HAL and
 # the flight firmware in one process.
-add_library(dc_sitl STATIC csv_log.cpp estimate_input.cpp mission_run.cpp sitl_vehicle.cpp)
+add_library(dc_sitl STATIC csv_log.cpp estimate_input.cpp mission_run.cpp sitl_vehicle.cpp ulog_file.cpp)
 target_link_libraries(dc_sitl PUBLIC dc_sitl_support dc_sim_world dc_sim_can dc_sim_hal dc_socketcan dc_app dc_can_network dc_can_network_params dc_msg)
 dc_host_target(dc_sitl)
 add_executable(dronecourse-sitl sitl_main.cpp)

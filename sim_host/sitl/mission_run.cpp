@@ -16,6 +16,7 @@
 #include "sim_host/sitl/estimate_input.hpp"
 #include "sim_host/sitl/referee.hpp"
 #include "sim_host/sitl/sitl_vehicle.hpp"
+#include "sim_host/sitl/ulog_file.hpp"
 
 namespace sitl {
 
@@ -118,6 +119,20 @@ double default_time_limit_s(MissionKind mission) {
     return 300;
 }
 
+namespace {
+
+// What the ULog should hold, from the topics' own counters (not from the logger), on stderr so
+// that --json output stays one line: a reader of the file can check it against these.
+void report_ulog(const char* path, app::FlightApp& app) {
+    const core::UlogLogger& logger = app.logger();
+    std::fprintf(stderr, "ulog: %s: %lu data messages\n", path, static_cast<unsigned long>(logger.written()));
+    for (const core::TopicBase* t = app.topics().first(); t != nullptr; t = t->next()) {
+        std::fprintf(stderr, "ulog: topic %s %lu\n", t->name(), static_cast<unsigned long>(t->generation()));
+    }
+}
+
+}  // namespace
+
 RunResult fly(const RunSettings& s) {
     VehicleSetup setup;
     setup.sim_config = s.sim_config;
@@ -156,6 +171,16 @@ RunResult fly(const RunSettings& s) {
         if (!log->open(s.options.log_path, rc.waypoints, error)) throw SetupError(error);
     }
 
+    std::unique_ptr<UlogFile> ulog;
+    if (!s.options.ulog_path.empty()) {
+        std::string error;
+        ulog = std::make_unique<UlogFile>();
+        if (!ulog->open(s.options.ulog_path, error) ||
+            !ulog->start(v.firmware(), s.seed, mission_name(s.options.mission), error)) {
+            throw SetupError(error);
+        }
+    }
+
     double limit = s.options.time_limit_s > 0 ? s.options.time_limit_s : default_time_limit_s(s.options.mission);
     // The firmware's own topics, typed: no lookup by name on every tick.
     const modules::FlightTopics& topics = v.firmware().stack().topics();
@@ -169,6 +194,7 @@ RunResult fly(const RunSettings& s) {
     bool timed_out = false;
     for (;;) {
         v.tick();
+        if (ulog) ulog->drain();
         const sim::Simulation& sim = v.sim();
         double t = sim.time_s();
 
@@ -225,6 +251,11 @@ RunResult fly(const RunSettings& s) {
         }
     }
     double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    if (ulog) {
+        std::string error;
+        if (!ulog->finish(error)) throw SetupError(error);
+        report_ulog(ulog->path(), v.firmware());
+    }
 
     RunResult r;
     r.seed = s.seed;

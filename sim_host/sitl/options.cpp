@@ -43,11 +43,12 @@ const char* mission_name(MissionKind kind) {
 const char* usage_text() {
     return "usage: dronecourse-sitl [--mission full|waypoints|sonar_landing|target_following|hover]\n"
            "                        [--seed N] [--batch N] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
-           "                        [--log FILE.csv] [--capture FILE.pcap|-] [--candump FILE.log|-]\n"
+           "                        [--log FILE.csv] [--ulog FILE.ulg] [--capture FILE.pcap|-] [--candump FILE.log|-]\n"
            "                        [--can virtual|socketcan:IFACE] [--vehicle-bus] [--realtime] [--console] [--json]\n"
            "Flies the mission in the simulator (headless, lockstep, as fast as the CPU allows) and prints\n"
            "a summary. Exit status: 0 mission succeeded, 1 mission failed, 2 bad usage.\n"
            "--params lists every parameter --set accepts (firmware and SIM_*), with range and unit.\n"
+           "--ulog writes the firmware's ULog (PX4's format: every topic, parameters, log lines).\n"
            "--vehicle-bus puts the IMU, position fix and motors on CAN too, as the HIL board has them.\n"
            "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n";
 }
@@ -117,6 +118,10 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
             const char* v = need_value(i, a);
             if (!v) return false;
             out.log_path = v;
+        } else if (std::strcmp(a, "--ulog") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            out.ulog_path = v;
         } else if (std::strcmp(a, "--capture") == 0) {
             const char* v = need_value(i, a);
             if (!v) return false;
@@ -149,9 +154,9 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
             return false;
         }
     }
-    if (out.batch > 1 && (out.console || !out.log_path.empty() || !out.capture_path.empty() ||
-                          !out.candump_path.empty())) {
-        error = "--batch cannot be combined with --console, --log, --capture or --candump";
+    if (out.batch > 1 && (out.console || !out.log_path.empty() || !out.ulog_path.empty() ||
+                          !out.capture_path.empty() || !out.candump_path.empty())) {
+        error = "--batch cannot be combined with --console, --log, --ulog, --capture or --candump";
         return false;
     }
     if (out.capture_path == "-" && out.candump_path == "-") {

@@ -21,6 +21,7 @@ struct Options {
     std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
     double time_limit_s = 0;                                // 0: the mission's own default
     std::string log_path;
+    std::string ulog_path;                // --ulog FILE.ulg: the firmware's ULog
     std::string capture_path;             // pcap, "-" for stdout
     std::string candump_path;             // candump -L, "-" for stdout
     std::string can_backend = "virtual";  // or "socketcan:IFACE"
