@@ -1,14 +1,21 @@
 #!/usr/bin/env bash
 # campaign.sh [--seeds N] [--start S] [--jobs J] [--only NAME] [--sitl PATH] [--raw FILE]
-#             [--set NAME=VALUE]...
+#             [--set NAME=VALUE]... [--condition 'NAME|ARGS']... [--sshlogin LOGIN]...
+#             [--list-jobs | --list-conditions]
 #
 # A Monte Carlo campaign anyone can rerun: the standard conditions, N seeds each from S, flown by
 # an already built dronecourse-sitl (nothing is rebuilt, so the numbers belong to that binary),
-# J runs at a time. Prints one Markdown report (scripts/campaign_report.py) on stdout; the runs'
-# JSON lines, one per run with its condition, go to --raw FILE (default: a temporary file whose
+# J runs at a time on each host, by GNU parallel: this machine alone by default, or the
+# --sshlogin hosts (parallel's syntax: [N/]user@host, ':' for this one), which need the tree at
+# the same path (a shared home, or the same checkout and build). Prints one Markdown report
+# (scripts/campaign_report.py) on stdout; the runs' JSON lines, one per run with its condition, go to --raw FILE (default: a temporary file whose
 # name is printed on stderr) so the report can be remade or read further without flying again.
 # --set adds a parameter to every run (after the condition's own), to judge a change of setting
 # on the standard set: --set TRK_MODEL=0 flies it all with the constant-velocity tracker.
+# --condition replaces the standard set with the conditions given ('hover|--mission hover').
+# --list-jobs prints the runs (condition, seed, arguments; one a line), --list-conditions the
+# conditions ('NAME|ARGS', the --set ones included), and fly none: the input of
+# scripts/campaign_slurm.sh and of any other engine.
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
@@ -20,6 +27,10 @@ only=""
 sitl="$root/build/host/sim_host/dronecourse-sitl"
 raw=""
 extra=()
+logins=()
+list_jobs=0
+list_conditions=0
+custom=()
 
 die() { echo "campaign.sh: $*" >&2; exit 2; }
 is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
@@ -34,11 +45,17 @@ while [ $# -gt 0 ]; do
         --raw) [ $# -ge 2 ] || die "--raw takes a file name"; raw=$2; shift 2 ;;
         --set) [ $# -ge 2 ] && [[ $2 =~ ^[A-Z][A-Z0-9_]*=[^[:space:]]+$ ]] || die "--set takes NAME=VALUE"
                extra+=(--set "$2"); shift 2 ;;
-        -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        --sshlogin) [ $# -ge 2 ] || die "--sshlogin takes a login (parallel's [N/]user@host or ':')"
+                    logins+=(--sshlogin "$2"); shift 2 ;;
+        --list-jobs) list_jobs=1; shift ;;
+        --list-conditions) list_conditions=1; shift ;;
+        --condition) [ $# -ge 2 ] && [[ $2 =~ ^[A-Za-z0-9_.-]+\|[^|]+$ ]] || die "--condition takes 'NAME|ARGS'"
+                     custom+=("$2"); shift 2 ;;
+        -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1'" ;;
     esac
 done
-[ -x "$sitl" ] || die "no SITL executable at $sitl (build it: cmake --preset host && cmake --build --preset host)"
+[ "$list_jobs$list_conditions" != 00 ] || [ -x "$sitl" ] || die "no SITL executable at $sitl (build it: cmake --preset host && cmake --build --preset host)"
 
 # The standard set: NAME, then the arguments that make it. The truck speeds bracket the nominal
 # 4.2 m/s; the sonar landing is flown in the course's 3 m region and in a 20 m one; the last is
@@ -54,6 +71,7 @@ conditions=(
     "sonar_landing_20m|--mission sonar_landing --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20"
     "full_truck_4.2_fix_0.5m|--mission full --set SIM_TRK_SPEED=4.2 --set SIM_POS_NOISE=0.5 --set SIM_VEL_NOISE=0.1"
 )
+[ ${#custom[@]} -eq 0 ] || conditions=("${custom[@]}")
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -66,37 +84,35 @@ if [ ${#selected[@]} -eq 0 ]; then
     die "no condition named '$only' (one of: $(printf '%s ' "${conditions[@]%%|*}"))"
 fi
 
-# One job a line: condition, seed, arguments. Each run writes its own file, so parallel runs
-# never share an output and the report reads them back in a fixed order.
+# One job a line: condition, seed, arguments (single blanks: they are parallel's columns).
 for c in "${selected[@]}"; do
     name=${c%%|*}
     args=${c#*|}
-    # (no trailing blank: xargs -L would run the next line on as part of this one)
     [ ${#extra[@]} -eq 0 ] || args="$args ${extra[*]}"
     for ((s = start; s < start + seeds; ++s)); do echo "$name $s $args"; done
 done > "$work/jobs"
 
-# The worker: the run's JSON line with the condition and exit status put in front; a run that
-# printed none (a crash, a setup error) still gets a line, failed, with the tail of its stderr.
-worker='
-name=$1; seed=$2; shift 2
-out=$("$SITL" "$@" --seed "$seed" --json 2>"$WORK/$name.$seed.err") && rc=0 || rc=$?
-line=$(printf "%s\n" "$out" | grep "^{" | head -n 1 || true)
-if [ -n "$line" ]; then
-    printf "{\"condition\":\"%s\",\"exit_code\":%d,%s\n" "$name" "$rc" "${line#\{}"
-else
-    why=$(tail -n 1 "$WORK/$name.$seed.err" | tr -d "\"\\\\" | tr -cd "[:print:]" | cut -c1-200)
-    printf "{\"condition\":\"%s\",\"exit_code\":%d,\"seed\":%d,\"success\":false,\"failure_reason\":\"no result (exit %d): %s\"}\n" \
-        "$name" "$rc" "$seed" "$rc" "$why"
-fi > "$WORK/$name.$seed.json"
-'
-total=$(wc -l < "$work/jobs")
-echo "campaign.sh: $total runs, $jobs at a time, with $sitl" >&2
-SITL=$sitl WORK=$work xargs -P "$jobs" -L 1 bash -c "$worker" worker < "$work/jobs"
+[ "$list_jobs" = 0 ] || { cat "$work/jobs"; exit 0; }
+if [ "$list_conditions" = 1 ]; then
+    for c in "${selected[@]}"; do
+        if [ ${#extra[@]} -eq 0 ]; then echo "$c"; else echo "$c ${extra[*]}"; fi
+    done
+    exit 0
+fi
+command -v parallel >/dev/null || die "GNU parallel is not installed (scripts/install-deps.sh, Debian package parallel)"
 
+total=$(wc -l < "$work/jobs")
+hosts="this machine"
+[ ${#logins[@]} -eq 0 ] || hosts="${logins[*]}"
+echo "campaign.sh: $total runs, $jobs at a time on $hosts, with $sitl" >&2
+# --keep-order: the lines come out in the jobs' order whichever run finished first; the columns
+# of a job line (condition, seed, arguments) are appended to the worker's command line. A bar
+# only on a terminal.
+bar=()
+[ -t 2 ] && bar=(--bar)
 [ -n "$raw" ] || raw=$(mktemp "${TMPDIR:-/tmp}/campaign.XXXXXX.jsonl")
-: > "$raw"
-while read -r name seed _; do cat "$work/$name.$seed.json" >> "$raw"; done < "$work/jobs"
+parallel --will-cite --keep-order --jobs "$jobs" "${logins[@]}" "${bar[@]}" --colsep ' ' \
+    "$here/campaign_worker.sh" "$sitl" :::: "$work/jobs" > "$raw"
 echo "campaign.sh: runs' JSON lines in $raw" >&2
 
 # Which binary flew: its checksum always; the source tree's commit only for the tree's own build,

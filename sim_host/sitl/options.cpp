@@ -27,6 +27,19 @@ bool parse_seconds(const char* text, double& out) {
     return true;
 }
 
+// "K/N" with 1 <= K <= N.
+bool parse_shard(const char* text, uint32_t& index, uint32_t& count) {
+    const char* slash = std::strchr(text, '/');
+    if (slash == nullptr) return false;
+    const std::string k(text, slash);
+    uint64_t kk = 0, nn = 0;
+    if (!parse_u64(k.c_str(), kk) || !parse_u64(slash + 1, nn)) return false;
+    if (nn == 0 || nn > 100000 || kk == 0 || kk > nn) return false;
+    index = static_cast<uint32_t>(kk - 1);
+    count = static_cast<uint32_t>(nn);
+    return true;
+}
+
 }  // namespace
 
 const char* mission_name(MissionKind kind) {
@@ -42,12 +55,14 @@ const char* mission_name(MissionKind kind) {
 
 const char* usage_text() {
     return "usage: dronecourse-sitl [--mission full|waypoints|sonar_landing|target_following|hover]\n"
-           "                        [--seed N] [--batch N] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
+           "                        [--seed N] [--batch N [--shard K/N]] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
            "                        [--log FILE.csv] [--ulog FILE.ulg] [--capture FILE.pcap|-] [--candump FILE.log|-]\n"
            "                        [--can virtual|socketcan:IFACE] [--vehicle-bus] [--realtime] [--console] [--json]\n"
            "Flies the mission in the simulator (headless, lockstep, as fast as the CPU allows) and prints\n"
            "a summary. Exit status: 0 mission succeeded, 1 mission failed, 2 bad usage.\n"
            "--params lists every parameter --set accepts (firmware and SIM_*), with range and unit.\n"
+           "--batch N flies seeds SEED..SEED+N-1 (progress on a terminal's stderr); --shard K/N only every\n"
+           "N-th of them from the K-th, so N machines share one batch; --json prints one line a run.\n"
            "--ulog writes the firmware's ULog (PX4's format: every topic, parameters, log lines).\n"
            "--vehicle-bus puts the IMU, position fix and motors on CAN too, as the HIL board has them.\n"
            "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n";
@@ -98,6 +113,13 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
                 return false;
             }
             out.batch = static_cast<uint32_t>(n);
+        } else if (std::strcmp(a, "--shard") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            if (!parse_shard(v, out.shard_index, out.shard_count)) {
+                error = std::string("--shard takes K/N with 1 <= K <= N, not '") + v + "'";
+                return false;
+            }
         } else if (std::strcmp(a, "--set") == 0) {
             const char* v = need_value(i, a);
             if (!v) return false;

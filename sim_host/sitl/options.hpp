@@ -18,6 +18,10 @@ struct Options {
     MissionKind mission = MissionKind::Full;
     uint64_t seed = 1;
     uint32_t batch = 1;
+    // --shard K/N: of the batch's runs k = 0..batch-1 (seed + k), only those with k % N == K-1,
+    // so N machines given the same command line and K = 1..N fly the batch between them.
+    uint32_t shard_index = 0;  // K - 1
+    uint32_t shard_count = 1;
     std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
     double time_limit_s = 0;                                // 0: the mission's own default
     std::string log_path;

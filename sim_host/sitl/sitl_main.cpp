@@ -7,8 +7,11 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include "sim_host/can/capture.hpp"
 #include "sim_host/sitl/mission_run.hpp"
+#include "sim_host/sitl/batch_progress.hpp"
 #include "sim_host/sitl/options.hpp"
 #include "sim_host/sitl/run_result.hpp"
 #include "sim_host/sitl/sitl_vehicle.hpp"
@@ -66,7 +69,14 @@ int main(int argc, char** argv) {
     std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
 
     std::vector<sitl::RunResult> results;
+    // A batch on a terminal shows how far it is; into a file or a pipe (a campaign's workers)
+    // it says nothing extra.
+    const uint32_t runs = options.batch > options.shard_index
+                            ? (options.batch - options.shard_index + options.shard_count - 1) / options.shard_count
+                            : 0;
+    sitl::BatchProgress progress(runs, options.batch > 1 && isatty(fileno(stderr)) ? stderr : nullptr);
     for (uint32_t k = 0; k < options.batch; ++k) {
+        if (k % options.shard_count != options.shard_index) continue;
         sitl::RunSettings settings;
         settings.options = options;
         settings.seed = options.seed + k;
@@ -81,6 +91,7 @@ int main(int argc, char** argv) {
         } catch (const sitl::SetupError& e) {
             return usage_error(e.what());
         }
+        progress.clear();
         if (options.json) {
             std::fprintf(report, "%s\n", sitl::format_json(result).c_str());
         } else if (options.batch == 1) {
@@ -91,7 +102,9 @@ int main(int argc, char** argv) {
         }
         std::fflush(report);
         results.push_back(result);
+        progress.done(result.success);
     }
+    progress.finish();
     if (options.batch > 1 && !options.json) std::fputs(sitl::format_batch_table(results).c_str(), report);
 
     for (const sitl::RunResult& r : results) {
