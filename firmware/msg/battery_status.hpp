@@ -23,4 +23,14 @@ inline void print_fields(const BatterySample& m, core::Printer& out) {
     msg::print_float(out, "remaining", remaining_fraction(m));
 }
 
+// The fields in order, for the ULog logger (core/ulog_fields.hpp).
+template <class V>
+void visit_fields(const BatterySample& m, V& v) {
+    v("timestamp", m.timestamp_us);
+    v("current_a", m.current_a);
+    v("voltage_v", m.voltage_v);
+    v("energy_j", m.energy_j);
+    v("full_energy_j", m.full_energy_j);
+}
+
 }  // namespace hal

@@ -7,9 +7,12 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 #include "sim_host/can/capture.hpp"
 #include "sim_host/report/sitl_report.hpp"
 #include "sim_host/sitl/mission_run.hpp"
+#include "sim_host/sitl/batch_progress.hpp"
 #include "sim_host/sitl/options.hpp"
 #include "sim_host/sitl/run_result.hpp"
 #include "sim_host/sitl/sitl_vehicle.hpp"
@@ -72,7 +75,14 @@ int main(int argc, char** argv) {
     options.log_path = flight_report.log_path();
 
     std::vector<sitl::RunResult> results;
+    // A batch on a terminal shows how far it is; into a file or a pipe (a campaign's workers)
+    // it says nothing extra.
+    const uint32_t runs = options.batch > options.shard_index
+                            ? (options.batch - options.shard_index + options.shard_count - 1) / options.shard_count
+                            : 0;
+    sitl::BatchProgress progress(runs, options.batch > 1 && isatty(fileno(stderr)) ? stderr : nullptr);
     for (uint32_t k = 0; k < options.batch; ++k) {
+        if (k % options.shard_count != options.shard_index) continue;
         sitl::RunSettings settings;
         settings.options = options;
         settings.seed = options.seed + k;
@@ -87,6 +97,7 @@ int main(int argc, char** argv) {
         } catch (const sitl::SetupError& e) {
             return usage_error(e.what());
         }
+        progress.clear();
         if (options.json) {
             std::fprintf(report, "%s\n", sitl::format_json(result).c_str());
         } else if (options.batch == 1) {
@@ -98,7 +109,9 @@ int main(int argc, char** argv) {
         std::fflush(report);
         if (!flight_report.finish(sitl::format_json(result), error)) return usage_error(error);
         results.push_back(result);
+        progress.done(result.success);
     }
+    progress.finish();
     if (options.batch > 1 && !options.json) std::fputs(sitl::format_batch_table(results).c_str(), report);
 
     for (const sitl::RunResult& r : results) {
