@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # Fuzzing as a campaign: builds every libFuzzer target (tests/fuzz/: the CAN receive path, the
 # candump/pcap reader, SLCAN lines, parameter store images, the Cyphal message decoders, the
-# console), runs each for N executions from its corpus, and prints executions, coverage (edges
-# and features) and corpus size per target. New inputs that add coverage are merged into the
+# console, the MAVLink parser), runs each for N executions from its corpus, and prints
+# executions, coverage (edges and features) and corpus size per target. New inputs that add coverage are merged into the
 # corpus in the tree (tests/fuzz/*/seeds_<target>/), so a run leaves the next one further; a
 # crash stops with the target's name and the input libFuzzer wrote: copy it into the target's
 # regressions_<target>/ folder (replayed by CTest's fuzz_*_regressions) and make it a unit test
 # of the code it broke. The CTest fuzz label (in the default suite) is the short pass.
 #   scripts/fuzz.sh [--runs N] [--only TARGET] [--no-merge]
 #     --runs N     executions per target (default 1000000)
-#     --only T     one target (cyphal_rx, can_log, slcan, param_image, cyphal_types, console)
+#     --only T     one target (cyphal_rx, can_log, slcan, param_image, cyphal_types, console,
+#                  mavlink)
 #     --no-merge   leave the corpora in the tree as they are
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -35,8 +36,9 @@ declare -A corpus=(
   [param_image]=tests/fuzz/firmware/seeds_param_image
   [cyphal_types]=tests/fuzz/firmware/seeds_cyphal_types
   [console]=tests/fuzz/firmware/seeds_console
+  [mavlink]=tests/fuzz/firmware/seeds_mavlink
 )
-targets=(cyphal_rx can_log slcan param_image cyphal_types console)
+targets=(cyphal_rx can_log slcan param_image cyphal_types console mavlink)
 if [[ -n $only ]]; then
   [[ -n ${corpus[$only]:-} ]] || { echo "fuzz.sh: unknown target $only (${targets[*]})" >&2; exit 2; }
   targets=("$only")

@@ -79,6 +79,11 @@ dc_fuzz_target(cyphal_types
           ${_root}/drivers/cyphal/heartbeat.cpp ${_root}/drivers/cyphal/length_scalar.cpp
   SEEDS ${_fw}/seeds_cyphal_types
   REGRESSIONS ${_fw}/regressions_cyphal_types)
+file(GLOB _mavlink_sources ${_root}/firmware/mavlink/*.cpp)
+dc_fuzz_target(mavlink
+  SOURCES ${_fw}/fuzz_mavlink.cpp ${_mavlink_sources}
+  SEEDS ${_fw}/seeds_mavlink
+  REGRESSIONS ${_fw}/regressions_mavlink)
 file(GLOB_RECURSE _firmware_sources ${_root}/firmware/*.cpp)
 dc_fuzz_target(console
   SOURCES ${_fw}/fuzz_console.cpp ${_firmware_sources}
