@@ -35,7 +35,8 @@ struct Platform {
 // The devices the firmware senses and drives, chosen once the parameters are loaded (a CAN
 // driver needs its node- and subject-IDs) and handed to the application when it starts.
 // can_status may be null on a board without a CAN network, telemetry on one without a downlink,
-// magnetometer on one without a compass (the estimator then has no heading reference).
+// magnetometer on one without a compass (the estimator then has no heading reference), mavlink
+// on one without a ground-station link.
 struct Devices {
     Imu& imu;
     PositionFix& position_fix;
@@ -47,6 +48,11 @@ struct Devices {
     CanNetworkStatus* can_status = nullptr;
     Telemetry* telemetry = nullptr;
     Magnetometer* magnetometer = nullptr;
+    // The ground-station link (MAVLink), null on a vehicle without one. mavlink_datagrams: it
+    // carries datagrams (UDP), handed out in pieces, the last piece of each being a read() that
+    // returns less than was asked (0 when it ended exactly): a frame open there was cut off.
+    Serial* mavlink = nullptr;
+    bool mavlink_datagrams = false;
 };
 
 }  // namespace hal

@@ -50,7 +50,7 @@ bool FlightApp::start(const hal::Devices& devices) {
         return false;
     }
     if (!core::add_builtin_commands(console_, builtin_) || !console_.add(stack_.dronecourse().console_command()) ||
-        !console_.add(stack_.failsafe.console_command())) {
+        !console_.add(stack_.failsafe.console_command()) || !console_.add(stack_.mavlink.console_command())) {
         DC_LOG_ERROR("app", "console command table full");
         return false;
     }

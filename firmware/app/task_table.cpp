@@ -30,6 +30,7 @@ size_t build_task_table(FlightApp& a, core::TaskDef* table, size_t capacity) {
         DC_TASK("failsafe", s.failsafe, &failsafe::FailsafeModule::update, failsafe::FailsafeModule::kRateHz, 100),
         DC_TASK("mission", s.mission, &mission::MissionModule::update, mission::MissionModule::kRateHz, 200),
         DC_TASK("telemetry", s, &FlightStack::send_telemetry, 10, 100),
+        DC_TASK("mavlink", s.mavlink, &mavlink_link::MavlinkModule::update, mavlink_link::MavlinkModule::kRateHz, 300),
         DC_TASK("console", a, &FlightApp::run_console, 50, 500),
     };
     static_assert(estimator::EstimatorModule::kRateHz == kBase && control::ControlModule::kRateHz == kBase,

@@ -1,11 +1,17 @@
 #include "firmware/core/log.hpp"
 
+#include "firmware/core/format.hpp"
+
 namespace core {
 namespace {
+
+// MAVLink's STATUSTEXT holds 50 characters, the tap's one reader: no longer line is formatted.
+constexpr size_t kTapTextSize = 51;
 
 struct LogState {
     Printer* sink = nullptr;
     const hal::Clock* clock = nullptr;
+    LogTap* tap = nullptr;
     LogLevel level = LogLevel::Info;
     uint32_t counts[4] = {};
 };
@@ -33,6 +39,8 @@ void Log::attach(Printer* sink, const hal::Clock* clock) {
 }
 
 void Log::set_level(LogLevel level) { state().level = level; }
+void Log::set_tap(LogTap* tap) { state().tap = tap; }
+LogTap* Log::tap() { return state().tap; }
 LogLevel Log::level() { return state().level; }
 
 uint32_t Log::count(LogLevel level) {
@@ -43,6 +51,17 @@ void Log::write(LogLevel level, const char* module, const char* fmt, ...) {
     LogState& s = state();
     if (level >= LogLevel::Off) return;
     ++s.counts[static_cast<int>(level)];
+    if (s.tap != nullptr) {
+        char text[kTapTextSize];
+        const int n = format(text, sizeof(text), "%s: ", module);
+        if (n >= 0 && static_cast<size_t>(n) < sizeof(text)) {
+            va_list args;
+            va_start(args, fmt);
+            vformat(text + n, sizeof(text) - static_cast<size_t>(n), fmt, args);
+            va_end(args);
+        }
+        s.tap->line(level, text);
+    }
     if (s.sink == nullptr || level < s.level) return;
     double t = s.clock ? static_cast<double>(s.clock->now_us()) * 1e-6 : 0.0;
     s.sink->printf("[%9.3f] %-5s %s: ", t, tag(level), module);

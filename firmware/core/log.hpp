@@ -12,12 +12,23 @@ enum class LogLevel : uint8_t { Debug = 0,
                                 Error = 3,
                                 Off = 4 };
 
+// Sees every log line as it is written, whatever the console's level, with its level and the
+// text "module: message" (cut to fit text's size): the MAVLink link's STATUSTEXT.
+class LogTap {
+public:
+    virtual ~LogTap() = default;
+    virtual void line(LogLevel level, const char* text) = 0;
+};
+
 // One process-wide log sink, like PX4_INFO: lines go to the console printer with the mission time
 // and level. Before attach() messages are dropped; nothing allocates.
 class Log {
 public:
     static void attach(Printer* sink, const hal::Clock* clock);
     static void set_level(LogLevel level);
+    // One tap at most; null removes it. Lines are formatted for it only while it is set.
+    static void set_tap(LogTap* tap);
+    static LogTap* tap();
     static LogLevel level();
     static void write(LogLevel level, const char* module, const char* fmt, ...) DC_PRINTF_LIKE(3, 4);
     static uint32_t count(LogLevel level);  // lines written per level, for tests and `top`

@@ -226,4 +226,98 @@ void unpack(const Frame& f, CommandAck& m) {
     m.target_component = get_u8(p, 9);
 }
 
+size_t pack(const MissionCount& m, uint8_t* out) {
+    uint8_t* p = clear(out, 9);
+    put_u16(p, 0, m.count);
+    put_u8(p, 2, m.target_system);
+    put_u8(p, 3, m.target_component);
+    put_u8(p, 4, m.mission_type);
+    put_u32(p, 5, m.opaque_id);
+    return 9;
+}
+
+void unpack(const Frame& f, MissionCount& m) {
+    const uint8_t* p = f.payload;
+    m.count = get_u16(p, 0);
+    m.target_system = get_u8(p, 2);
+    m.target_component = get_u8(p, 3);
+    m.mission_type = get_u8(p, 4);
+    m.opaque_id = get_u32(p, 5);
+}
+
+size_t pack(const MissionRequestInt& m, uint8_t* out) {
+    uint8_t* p = clear(out, 5);
+    put_u16(p, 0, m.seq);
+    put_u8(p, 2, m.target_system);
+    put_u8(p, 3, m.target_component);
+    put_u8(p, 4, m.mission_type);
+    return 5;
+}
+
+void unpack(const Frame& f, MissionRequestInt& m) {
+    const uint8_t* p = f.payload;
+    m.seq = get_u16(p, 0);
+    m.target_system = get_u8(p, 2);
+    m.target_component = get_u8(p, 3);
+    m.mission_type = get_u8(p, 4);
+}
+
+size_t pack(const MissionItemInt& m, uint8_t* out) {
+    uint8_t* p = clear(out, 38);
+    for (size_t k = 0; k < 4; ++k) put_f32(p, 4 * k, m.param[k]);
+    put_i32(p, 16, m.x);
+    put_i32(p, 20, m.y);
+    put_f32(p, 24, m.z);
+    put_u16(p, 28, m.seq);
+    put_u16(p, 30, m.command);
+    put_u8(p, 32, m.target_system);
+    put_u8(p, 33, m.target_component);
+    put_u8(p, 34, m.frame);
+    put_u8(p, 35, m.current);
+    put_u8(p, 36, m.autocontinue);
+    put_u8(p, 37, m.mission_type);
+    return 38;
+}
+
+void unpack(const Frame& f, MissionItemInt& m) {
+    const uint8_t* p = f.payload;
+    for (size_t k = 0; k < 4; ++k) m.param[k] = get_f32(p, 4 * k);
+    m.x = get_i32(p, 16);
+    m.y = get_i32(p, 20);
+    m.z = get_f32(p, 24);
+    m.seq = get_u16(p, 28);
+    m.command = get_u16(p, 30);
+    m.target_system = get_u8(p, 32);
+    m.target_component = get_u8(p, 33);
+    m.frame = get_u8(p, 34);
+    m.current = get_u8(p, 35);
+    m.autocontinue = get_u8(p, 36);
+    m.mission_type = get_u8(p, 37);
+}
+
+size_t pack(const MissionAck& m, uint8_t* out) {
+    uint8_t* p = clear(out, 8);
+    put_u8(p, 0, m.target_system);
+    put_u8(p, 1, m.target_component);
+    put_u8(p, 2, m.type);
+    put_u8(p, 3, m.mission_type);
+    put_u32(p, 4, m.opaque_id);
+    return 8;
+}
+
+void unpack(const Frame& f, MissionAck& m) {
+    const uint8_t* p = f.payload;
+    m.target_system = get_u8(p, 0);
+    m.target_component = get_u8(p, 1);
+    m.type = get_u8(p, 2);
+    m.mission_type = get_u8(p, 3);
+    m.opaque_id = get_u32(p, 4);
+}
+
+void unpack(const Frame& f, MissionTarget& m) {
+    m.target_system = get_u8(f.payload, 0);
+    m.target_component = get_u8(f.payload, 1);
+    m.mission_type = get_u8(f.payload, 2);
+}
+
 }  // namespace mavlink

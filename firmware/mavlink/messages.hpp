@@ -148,4 +148,53 @@ struct CommandAck {
 size_t pack(const CommandAck& m, uint8_t* out);
 void unpack(const Frame& f, CommandAck& m);
 
+// The mission protocol. mission_type 0 is MAV_MISSION_TYPE_MISSION (the waypoints).
+struct MissionCount {
+    uint16_t count = 0;
+    uint8_t target_system = 0, target_component = 0;
+    uint8_t mission_type = 0;
+    uint32_t opaque_id = 0;
+};
+size_t pack(const MissionCount& m, uint8_t* out);
+void unpack(const Frame& f, MissionCount& m);
+
+struct MissionRequestInt {
+    uint16_t seq = 0;
+    uint8_t target_system = 0, target_component = 0;
+    uint8_t mission_type = 0;
+};
+size_t pack(const MissionRequestInt& m, uint8_t* out);
+void unpack(const Frame& f, MissionRequestInt& m);
+
+struct MissionItemInt {
+    float param[4] = {};
+    int32_t x = 0, y = 0;  // local frames: metres x 1e4; global: degE7
+    float z = 0;
+    uint16_t seq = 0;
+    uint16_t command = 0;
+    uint8_t target_system = 0, target_component = 0;
+    uint8_t frame = 0;
+    uint8_t current = 0;
+    uint8_t autocontinue = 0;
+    uint8_t mission_type = 0;
+};
+size_t pack(const MissionItemInt& m, uint8_t* out);
+void unpack(const Frame& f, MissionItemInt& m);
+
+struct MissionAck {
+    uint8_t target_system = 0, target_component = 0;
+    uint8_t type = 0;  // MAV_MISSION_RESULT
+    uint8_t mission_type = 0;
+    uint32_t opaque_id = 0;
+};
+size_t pack(const MissionAck& m, uint8_t* out);
+void unpack(const Frame& f, MissionAck& m);
+
+// MISSION_REQUEST_LIST and MISSION_CLEAR_ALL: the target and the mission type.
+struct MissionTarget {
+    uint8_t target_system = 0, target_component = 0;
+    uint8_t mission_type = 0;
+};
+void unpack(const Frame& f, MissionTarget& m);
+
 }  // namespace mavlink

@@ -20,13 +20,15 @@ FlightStack::FlightStack(const hal::Clock& clock, core::ParamRegistry& params)
       following({topics_, params, clock}),
       mission({topics_, params, clock}),
       failsafe({topics_, params, clock}),
+      mavlink({topics_, params, clock}),
       dronecourse_{topics_.mission_command, topics_.gimbal_request, clock} {}
 
 bool FlightStack::init() {
     // The position controller before the modules that use its parameters (kUses).
     const bool ok = estimator.init() && control.init() && land_detector.init() && position_control.init() &&
                     trajectory.init() && sonar_landing.init() && detection.init() && tracking.init() &&
-                    gimbal.init() && following.init() && mission.init() && failsafe.init();
+                    gimbal.init() && following.init() && mission.init() && failsafe.init() &&
+                    mavlink.init();
     if (!ok) DC_LOG_ERROR("flight", "a module's parameter table was rejected");
     return ok;
 }

@@ -13,6 +13,7 @@
 #include "firmware/modules/following/following_module.hpp"
 #include "firmware/modules/gimbal/gimbal_module.hpp"
 #include "firmware/modules/land_detector/land_detector_module.hpp"
+#include "firmware/modules/mavlink/mavlink_module.hpp"
 #include "firmware/modules/mission/dronecourse_command.hpp"
 #include "firmware/modules/mission/mission_module.hpp"
 #include "firmware/modules/module_context.hpp"
@@ -41,6 +42,7 @@ public:
     void attach(const hal::Devices& devices) {
         devices_ = &devices;
         failsafe.attach(devices.can_status);
+        mavlink.attach(devices.mavlink, devices.mavlink_datagrams);
     }
 
     FlightTopics& topics() { return topics_; }
@@ -74,6 +76,7 @@ public:
     following::FollowingModule following;
     mission::MissionModule mission;
     failsafe::FailsafeModule failsafe;
+    mavlink_link::MavlinkModule mavlink;
 
 private:
     mission::DronecourseCommand dronecourse_;

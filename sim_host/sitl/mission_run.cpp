@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <thread>
 
 #include "firmware/core/topic.hpp"
@@ -129,6 +130,7 @@ RunResult fly(const RunSettings& s) {
     setup.candump = s.candump;
     setup.can_backend = s.options.can_backend;
     setup.vehicle_bus = s.options.vehicle_bus;
+    setup.mavlink = mavlink_links(s.options);
     std::unique_ptr<SitlVehicle> vehicle;
     try {
         vehicle = std::make_unique<SitlVehicle>(setup);
@@ -140,14 +142,21 @@ RunResult fly(const RunSettings& s) {
     SitlVehicle& v = *vehicle;
     core::ParamRegistry& params = v.firmware().params();
 
-    RefereeConfig rc = referee_config([&params](const char* name, double& value) {
-        core::ParamHandle h = params.find(name);
-        if (!h.valid()) return false;
-        value = params.get_float(h);
-        return true;
-    });
-    rc.outcome = s.sim_config.outcome;
-    Referee referee(s.options.mission, rc);
+    auto judge_config = [&params, &s]() {
+        RefereeConfig c = referee_config([&params](const char* name, double& value) {
+            core::ParamHandle h = params.find(name);
+            if (!h.valid()) return false;
+            value = params.get_float(h);
+            return true;
+        });
+        c.outcome = s.sim_config.outcome;
+        return c;
+    };
+    RefereeConfig rc = judge_config();
+    auto referee = std::make_unique<Referee>(s.options.mission, rc);
+    // Left to a ground station (--no-start), the mission may be uploaded before it starts: the
+    // referee judges the waypoints the vehicle has when it leaves the ground.
+    bool rejudge_at_start = s.options.no_start;
 
     std::unique_ptr<CsvLog> log;
     if (!s.options.log_path.empty()) {
@@ -159,7 +168,7 @@ RunResult fly(const RunSettings& s) {
     double limit = s.options.time_limit_s > 0 ? s.options.time_limit_s : default_time_limit_s(s.options.mission);
     // The firmware's own topics, typed: no lookup by name on every tick.
     const modules::FlightTopics& topics = v.firmware().stack().topics();
-    if (!s.options.console) v.command(start_command(s.options.mission));
+    if (!s.options.console && !s.options.no_start) v.command(start_command(s.options.mission));
 
     auto wall_start = std::chrono::steady_clock::now();
     msg::MissionPhase last_phase = msg::MissionPhase::Idle;
@@ -176,6 +185,10 @@ RunResult fly(const RunSettings& s) {
         if (status.phase != last_phase) {
             if (s.progress) std::fprintf(s.progress, "[%7.1f s] phase %s\n", t, msg::phase_name(status.phase));
             last_phase = status.phase;
+            if (rejudge_at_start && status.phase != msg::MissionPhase::Idle) {
+                referee = std::make_unique<Referee>(s.options.mission, judge_config());
+                rejudge_at_start = false;
+            }
         }
 
         RefereeInput in = truth_input(sim, v.motor_command().armed);
@@ -201,7 +214,7 @@ RunResult fly(const RunSettings& s) {
             in.horizon_fresh = true;
             in.horizon = horizon_estimate(topics.estimator_status.latest());
         }
-        referee.observe(in);
+        referee->observe(in);
 
         if (log) {
             SensorInputs sensors;
@@ -209,10 +222,10 @@ RunResult fly(const RunSettings& s) {
             if (topics.sensor_position_fix.generation() > 0) sensors.fix = &topics.sensor_position_fix.latest();
             if (topics.sensor_mag.generation() > 0) sensors.mag = &topics.sensor_mag.latest();
             log->write(v, &topics.vehicle_local_position.latest(), &topics.vehicle_attitude.latest(), &track, &status,
-                       referee.estimation_errors(), sensors, in.follower_aborts);
+                       referee->estimation_errors(), sensors, in.follower_aborts);
         }
 
-        if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = t + 1.0;
+        if (finish_at < 0 && (referee->finished() || referee->failed())) finish_at = t + 1.0;
         if (finish_at >= 0 && t >= finish_at) break;
         // At the console the person flying decides when it ends, unless --time-limit said so.
         if (t >= limit && (!s.options.console || s.options.time_limit_s > 0)) {
@@ -220,7 +233,7 @@ RunResult fly(const RunSettings& s) {
             break;
         }
         if (s.options.realtime) {
-            auto due = wall_start + std::chrono::microseconds(static_cast<int64_t>(t * 1e6));
+            auto due = wall_start + std::chrono::microseconds(static_cast<int64_t>(t / s.options.speed * 1e6));
             std::this_thread::sleep_until(due);
         }
     }
@@ -229,7 +242,7 @@ RunResult fly(const RunSettings& s) {
     RunResult r;
     r.seed = s.seed;
     r.mission = s.options.mission;
-    referee.fill(r, timed_out);
+    referee->fill(r, timed_out);
     if (topics.estimator_status.generation() > 0) {
         const msg::EstimatorStatus& es = topics.estimator_status.latest();
         r.nis_position_mean = es.nis_position_mean;

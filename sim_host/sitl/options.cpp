@@ -45,11 +45,16 @@ const char* usage_text() {
            "                        [--seed N] [--batch N] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
            "                        [--log FILE.csv] [--capture FILE.pcap|-] [--candump FILE.log|-]\n"
            "                        [--can virtual|socketcan:IFACE] [--vehicle-bus] [--realtime] [--console] [--json]\n"
+           "                        [--mavlink udp:HOST:PORT|off]... [--speed FACTOR] [--no-start]\n"
            "Flies the mission in the simulator (headless, lockstep, as fast as the CPU allows) and prints\n"
            "a summary. Exit status: 0 mission succeeded, 1 mission failed, 2 bad usage.\n"
            "--params lists every parameter --set accepts (firmware and SIM_*), with range and unit.\n"
            "--vehicle-bus puts the IMU, position fix and motors on CAN too, as the HIL board has them.\n"
-           "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n";
+           "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n"
+           "--mavlink opens a MAVLink 2 link to a ground station (repeat for several); --realtime and\n"
+           "--console open udp:127.0.0.1:14550 unless --mavlink off. Headless runs have none by default.\n"
+           "--speed paces a --realtime run at FACTOR times real time; --no-start leaves the start of the\n"
+           "mission to the ground station (MAV_CMD_MISSION_START) or the console.\n";
 }
 
 bool parse_options(int argc, const char* const* argv, Options& out, std::string& error) {
@@ -142,6 +147,29 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
         } else if (std::strcmp(a, "--console") == 0) {
             out.console = true;
             out.realtime = true;  // a person types at human speed
+        } else if (std::strcmp(a, "--mavlink") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            if (std::strcmp(v, "off") == 0) {
+                out.mavlink_off = true;
+            } else if (std::strncmp(v, "udp:", 4) == 0) {
+                out.mavlink.emplace_back(v);
+            } else {
+                error = std::string("--mavlink takes udp:HOST:PORT or off, not '") + v + "'";
+                return false;
+            }
+        } else if (std::strcmp(a, "--speed") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            char* end = nullptr;
+            out.speed = std::strtod(v, &end);
+            if (*v == '\0' || *end != '\0' || !(out.speed > 0.0 && out.speed <= 10000.0)) {
+                error = std::string("--speed takes a factor in (0, 10000], not '") + v + "'";
+                return false;
+            }
+            out.realtime = true;
+        } else if (std::strcmp(a, "--no-start") == 0) {
+            out.no_start = true;
         } else if (std::strcmp(a, "--json") == 0) {
             out.json = true;
         } else {
@@ -154,11 +182,26 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
         error = "--batch cannot be combined with --console, --log, --capture or --candump";
         return false;
     }
+    if (out.batch > 1 && !out.mavlink.empty()) {
+        error = "--batch cannot be combined with --mavlink (one ground station, one vehicle)";
+        return false;
+    }
+    if (out.mavlink_off && !out.mavlink.empty()) {
+        error = "--mavlink off cannot be combined with --mavlink udp:...";
+        return false;
+    }
     if (out.capture_path == "-" && out.candump_path == "-") {
         error = "--capture - and --candump - cannot both write to standard output";
         return false;
     }
     return true;
+}
+
+std::vector<std::string> mavlink_links(const Options& options) {
+    if (options.mavlink_off) return {};
+    if (!options.mavlink.empty()) return options.mavlink;
+    if (options.realtime || options.console) return {"udp:127.0.0.1:14550"};
+    return {};
 }
 
 }  // namespace sitl

@@ -26,6 +26,12 @@ struct Options {
     std::string can_backend = "virtual";  // or "socketcan:IFACE"
     bool vehicle_bus = false;             // IMU, fix and motors over CAN as on the HIL board
     bool realtime = false;
+    double speed = 1.0;  // with realtime: simulated seconds per wall second (--speed)
+    // --mavlink udp:HOST:PORT, in order; with --realtime or --console and none given, the ground
+    // station's usual udp:127.0.0.1:14550 (as PX4's SITL); --mavlink off: none at all.
+    std::vector<std::string> mavlink;
+    bool mavlink_off = false;
+    bool no_start = false;  // --no-start: no start command typed; a ground station (or person) starts it
     bool console = false;
     bool json = false;
     bool help = false;
@@ -34,6 +40,9 @@ struct Options {
 
 // Parses argv; on failure returns false with a one-line message naming the offending word.
 bool parse_options(int argc, const char* const* argv, Options& out, std::string& error);
+
+// The MAVLink links a run opens: what --mavlink gave, else the default of an interactive run.
+std::vector<std::string> mavlink_links(const Options& options);
 
 const char* usage_text();
 

@@ -99,6 +99,15 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     hal::Magnetometer* mag = vehicle_bus_ ? static_cast<hal::Magnetometer*>(mag_driver_.get()) : &mag_;
     devices_ = std::make_unique<hal::Devices>(
         hal::Devices{imu, fix, motors, camera, *sonar_, *gimbal_, io_, node_.get(), telemetry_.get(), mag});
+    if (!setup.mavlink.empty()) {
+        mavlink_ = std::make_unique<simhal::UdpLinks>();
+        std::string error;
+        for (const std::string& spec : setup.mavlink) {
+            if (!mavlink_->add(spec, error)) throw std::runtime_error(error);
+        }
+        devices_->mavlink = mavlink_.get();
+        devices_->mavlink_datagrams = true;
+    }
 
     uint64_t dt_us = sim_->config().world.step_us;
     tick_us_ = 1000000u / app_->base_rate_hz();

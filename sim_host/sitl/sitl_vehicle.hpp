@@ -29,6 +29,7 @@
 #include "sim_host/hal/ram_param_store.hpp"
 #include "sim_host/hal/sim_clock.hpp"
 #include "sim_host/hal/stdio_serial.hpp"
+#include "sim_host/hal/udp_links.hpp"
 #include "sim_host/world/simulation.hpp"
 
 namespace sitl {
@@ -48,6 +49,8 @@ struct VehicleSetup {
     // IMU, position fix, magnetometer, motors and camera over CAN too, as on the HIL board (else
     // direct).
     bool vehicle_bus = false;
+    // MAVLink links (udp:HOST:PORT), none for a run without a ground station.
+    std::vector<std::string> mavlink;
 };
 
 // One simulated vehicle in lockstep: the ODE world, the virtual CAN bus with the simulated sonar
@@ -93,6 +96,7 @@ private:
     std::unique_ptr<esc::CyphalMotors> esc_;
     std::unique_ptr<camera::CyphalCamera> camera_driver_;
     std::unique_ptr<telemetry::CyphalTelemetry> telemetry_;
+    std::unique_ptr<simhal::UdpLinks> mavlink_;
     bool vehicle_bus_ = false;
 
     simhal::SimClock clock_;

@@ -1,4 +1,4 @@
-dc_add_test(mavlink_codec_tests SOURCES codec_golden_test.cpp parser_errors_test.cpp LIBS dc_mavlink)
+dc_add_test(mavlink_codec_tests SOURCES codec_golden_test.cpp parser_errors_test.cpp signing_test.cpp LIBS dc_mavlink)
 
 # The golden frames in golden_frames.inc are node-mavlink's: this checks the committed file is
 # still exactly what node-mavlink computes.

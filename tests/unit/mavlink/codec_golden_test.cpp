@@ -3,6 +3,7 @@
 // decodes to the values it was built from.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "firmware/mavlink/crc_x25.hpp"
@@ -258,4 +259,41 @@ TEST(MavlinkRoundTrip, CommandLongAndAck) {
     EXPECT_EQ(ack_back.command, 176);
     EXPECT_EQ(ack_back.result, 4);
     EXPECT_EQ(ack_back.result_param2, -7);
+}
+
+TEST(MavlinkGolden, MissionProtocolMessages) {
+    mavlink::MissionRequestInt rq;
+    rq.seq = 1;
+    rq.target_system = 255;
+    rq.target_component = 190;
+    expect_golden("mission_request_int", rq, kMissionRequestInt);
+    mavlink::MissionAck ack;
+    ack.target_system = 255;
+    ack.target_component = 190;
+    ack.type = 4;
+    expect_golden("mission_ack", ack, kMissionAck);
+    mavlink::MissionCount count;
+    count.count = 3;
+    count.target_system = 255;
+    count.target_component = 190;
+    expect_golden("mission_count_download", count, kMissionCount);
+
+    Parser parser;
+    ASSERT_EQ(feed(parser, golden_bytes("mission_count")), 1);
+    unpack(parser.frame(), count);
+    EXPECT_EQ(count.count, 2);
+    EXPECT_EQ(count.target_system, 1);
+    ASSERT_EQ(feed(parser, golden_bytes("mission_item_int")), 1);
+    mavlink::MissionItemInt item;
+    unpack(parser.frame(), item);
+    EXPECT_EQ(item.seq, 1);
+    EXPECT_EQ(item.command, 16);
+    EXPECT_EQ(item.frame, 1);
+    EXPECT_EQ(item.x, 100000);
+    EXPECT_EQ(item.y, -52500);
+    EXPECT_EQ(item.z, -6.5f);
+    EXPECT_EQ(item.param[1], 2.f);
+    EXPECT_TRUE(std::isnan(item.param[3]));
+    EXPECT_EQ(item.autocontinue, 1);
+    EXPECT_EQ(item.mission_type, 0);  // truncated on the wire
 }

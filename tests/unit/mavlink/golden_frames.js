@@ -35,6 +35,12 @@ const cases = [
   ['command_long_v1', 1, 255, 190, 3, set(new common.CommandLong(), {
     _param1: 0, _param2: 0, _param3: 0, _param4: 0, _param5: 0, _param6: 0, _param7: 10, command: 22, targetSystem: 1, targetComponent: 1, confirmation: 0 })],
   ['command_ack', 2, 1, 1, 11, set(new common.CommandAck(), { command: 400, result: 0, progress: 0, resultParam2: 0, targetSystem: 255, targetComponent: 190 })],
+  ['mission_count', 2, 255, 190, 5, set(new common.MissionCount(), { count: 2, targetSystem: 1, targetComponent: 1, missionType: 0, opaqueId: 0 })],
+  ['mission_item_int', 2, 255, 190, 6, set(new common.MissionItemInt(), {
+    param1: 0, param2: 2, param3: 0, param4: NaN, x: 100000, y: -52500, z: -6.5, seq: 1, command: 16, targetSystem: 1, targetComponent: 1, frame: 1, current: 0, autocontinue: 1, missionType: 0 })],
+  ['mission_request_int', 2, 1, 1, 12, set(new common.MissionRequestInt(), { seq: 1, targetSystem: 255, targetComponent: 190, missionType: 0 })],
+  ['mission_ack', 2, 1, 1, 13, set(new common.MissionAck(), { targetSystem: 255, targetComponent: 190, type: 4, missionType: 0, opaqueId: 0 })],
+  ['mission_count_download', 2, 1, 1, 14, set(new common.MissionCount(), { count: 3, targetSystem: 255, targetComponent: 190, missionType: 0, opaqueId: 0 })],
   ['heartbeat_v1', 1, 255, 190, 4, set(new minimal.Heartbeat(), { type: 6, autopilot: 8, baseMode: 192, customMode: 0, systemStatus: 4, mavlinkVersion: 3 })],
 ];
 
@@ -45,6 +51,20 @@ for (const [name, version, sysid, compid, seq, msg] of cases) {
   const bytes = protocol.serialize(msg, seq);
   out += `GOLDEN(${name}, ${version}, ${sysid}, ${compid}, ${seq}, "${bytes.toString('hex')}")\n`;
 }
+
+// Signed frames (MAVLink 2 signing): key SHA-256("dronecourse"), as Mission Planner and
+// node-mavlink derive one from a passphrase, link 1, a fixed instant.
+const { MavLinkPacketSignature } = m;
+const key = MavLinkPacketSignature.key('dronecourse');
+const instants = [Date.UTC(2026, 11, 18, 12, 0, 0), Date.UTC(2026, 11, 18, 12, 0, 1)];
+instants.forEach((at, k) => {
+  const protocol = new MavLinkProtocolV2(255, 190, MavLinkProtocolV2.IFLAG_SIGNED);
+  const msg = set(new common.CommandLong(), {
+    _param1: 1, _param2: 0, _param3: 0, _param4: 0, _param5: 0, _param6: 0, _param7: 0, command: 400, targetSystem: 1, targetComponent: 1, confirmation: 0 });
+  const bytes = protocol.sign(protocol.serialize(msg, 20 + k), 1, key, at);
+  out += `GOLDEN(signed_command_long_${k}, 2, 255, 190, ${20 + k}, "${bytes.toString('hex')}")\n`;
+});
+out += `// signing key: ${key.toString('hex')}\n`;
 
 const check = process.argv.indexOf('--check');
 if (check >= 0) {

@@ -106,7 +106,11 @@ TEST(MavlinkParserErrors, EveryCutAndEveryFlipOfEveryGoldenIsSurvived) {
             parser.end_of_datagram();
             EXPECT_EQ(feed(parser, good), 1) << g.name << " cut " << cut;
         }
-        for (size_t at = 1; at < good.size(); ++at) {
+        // The signature (a signed frame's last 13 bytes) is outside the checksum: the signing
+        // check's business (signing_test.cpp), not the parser's.
+        const bool is_signed = good[0] == kStartV2 && (good[2] & kIncompatSigned) != 0;
+        const size_t covered = good.size() - (is_signed ? kSignatureLen : 0);
+        for (size_t at = 1; at < covered; ++at) {
             Parser parser;
             std::vector<uint8_t> bad = good;
             bad[at] ^= 0x01;

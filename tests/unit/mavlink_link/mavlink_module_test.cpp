@@ -1,0 +1,193 @@
+// The link module on a fake stream: streams at their parameter rates, a ground station's
+// command (bytes node-mavlink computed) published and acknowledged, log lines as STATUSTEXT,
+// nothing at all without a stream.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "firmware/core/log.hpp"
+#include "firmware/mavlink/messages.hpp"
+#include "firmware/mavlink/wire.hpp"
+#include "firmware/modules/mavlink/commands.hpp"
+#include "firmware/modules/mavlink/mavlink_module.hpp"
+#include "tests/unit/mavlink/golden.hpp"
+#include "tests/unit/module_support/module_fixture.hpp"
+
+using namespace mavlink_link;
+
+namespace {
+
+struct FakeStream : hal::Serial {
+    std::vector<uint8_t> input;
+    size_t read_pos = 0;
+    std::vector<uint8_t> output;
+    size_t read(uint8_t* dst, size_t max_len) override {
+        const size_t n = std::min(max_len, input.size() - read_pos);
+        std::memcpy(dst, input.data() + read_pos, n);
+        read_pos += n;
+        return n;
+    }
+    size_t write(const uint8_t* src, size_t len) override {
+        output.insert(output.end(), src, src + len);
+        return len;
+    }
+};
+
+struct Harness {
+    test_support::ModuleFixture f;
+    FakeStream stream;
+    MavlinkModule module{f.context()};
+    Harness() { EXPECT_TRUE(module.init()); }
+    // Runs the task for seconds at its rate.
+    void run(double seconds) {
+        const int ticks = static_cast<int>(seconds * MavlinkModule::kRateHz);
+        for (int k = 0; k < ticks; ++k) {
+            module.update();
+            f.clock.now += 1000000 / MavlinkModule::kRateHz;
+        }
+    }
+    // What was written, parsed back into frames.
+    std::vector<mavlink::Frame> sent() const {
+        mavlink::Parser parser;
+        std::vector<mavlink::Frame> frames;
+        for (uint8_t b : stream.output) {
+            if (parser.push(b)) frames.push_back(parser.frame());
+        }
+        EXPECT_EQ(parser.counters().bad_crc, 0u);
+        return frames;
+    }
+    size_t count(uint32_t msgid) const {
+        const std::vector<mavlink::Frame> frames = sent();
+        return static_cast<size_t>(
+            std::count_if(frames.begin(), frames.end(), [msgid](const mavlink::Frame& fr) { return fr.msgid == msgid; }));
+    }
+};
+
+}  // namespace
+
+TEST(MavlinkModule, WithoutAStreamNothingHappens) {
+    Harness h;
+    h.run(2.0);
+    EXPECT_TRUE(h.stream.output.empty());
+    EXPECT_EQ(core::Log::tap(), nullptr);
+}
+
+TEST(MavlinkModule, StreamsAtTheirParameterRates) {
+    Harness h;
+    h.f.topics.vehicle_attitude.publish(msg::VehicleAttitude{});
+    msg::VehicleLocalPosition p;
+    p.valid = true;
+    h.f.topics.vehicle_local_position.publish(p);
+    h.f.topics.distance_sensor.publish(msg::DistanceSensor{});
+    h.module.attach(&h.stream, false);
+    h.run(10.0);
+    EXPECT_EQ(h.count(mavlink::kHeartbeat), 10u);
+    EXPECT_EQ(h.count(mavlink::kSysStatus), 10u);
+    EXPECT_EQ(h.count(mavlink::kAttitude), 100u);
+    EXPECT_EQ(h.count(mavlink::kLocalPositionNed), 100u);
+    EXPECT_EQ(h.count(mavlink::kGlobalPositionInt), 100u);
+    EXPECT_EQ(h.count(mavlink::kDistanceSensor), 50u);
+    EXPECT_EQ(h.count(mavlink::kGimbalDeviceAttitudeStatus), 0u);  // never published: not sent
+    EXPECT_EQ(h.count(mavlink::kLandingTarget), 0u);               // no track
+    h.f.params.set("MAV_POS_RATE", 2.f);
+    h.stream.output.clear();
+    h.run(10.0);
+    EXPECT_EQ(h.count(mavlink::kAttitude), 20u);
+}
+
+TEST(MavlinkModule, GroundStationArmCommandPublishedAndAcked) {
+    Harness h;
+    h.module.attach(&h.stream, true);
+    h.stream.input = mavlink_test::golden_bytes("command_long");  // node-mavlink: arm, to 1/1
+    core::Subscription<msg::VehicleCommand> commands(h.f.topics.vehicle_command);
+    h.run(0.02);
+    msg::VehicleCommand vc;
+    ASSERT_TRUE(commands.update(vc));
+    EXPECT_EQ(vc.command, msg::VehicleCommand::Command::Arm);
+    bool acked = false;
+    for (const mavlink::Frame& fr : h.sent()) {
+        if (fr.msgid != mavlink::kCommandAck) continue;
+        mavlink::CommandAck ack;
+        mavlink::unpack(fr, ack);
+        EXPECT_EQ(ack.command, 400);
+        EXPECT_EQ(ack.result, kResultAccepted);
+        EXPECT_EQ(ack.target_system, 255);
+        EXPECT_EQ(ack.target_component, 190);
+        acked = true;
+    }
+    EXPECT_TRUE(acked);
+    EXPECT_EQ(h.module.commands_received(), 1u);
+}
+
+TEST(MavlinkModule, CommandForAnotherSystemIgnored) {
+    Harness h;
+    h.f.params.set("MAV_SYS_ID", 7.f);
+    h.module.attach(&h.stream, true);
+    h.stream.input = mavlink_test::golden_bytes("command_long");  // to system 1
+    h.run(0.02);
+    EXPECT_EQ(h.module.commands_received(), 0u);
+    EXPECT_EQ(h.count(mavlink::kCommandAck), 0u);
+}
+
+TEST(MavlinkModule, ParamSetRefusedAnswersUnchangedValueAndReason) {
+    Harness h;
+    h.module.attach(&h.stream, true);
+    mavlink::ParamSet s;
+    s.target_system = 1;
+    s.target_component = 1;
+    std::strcpy(s.id, "MAV_POS_RATE");
+    s.value = 500.f;
+    uint8_t payload[mavlink::kMaxPayload];
+    uint8_t frame[mavlink::kMaxFrame];
+    mavlink::Sender gcs{255, 190, 0};
+    const size_t n = mavlink::encode_frame(gcs, mavlink::kParamSet, payload, mavlink::pack(s, payload), frame, sizeof frame);
+    h.stream.input.assign(frame, frame + n);
+    h.run(0.02);
+    bool value_seen = false, reason_seen = false;
+    for (const mavlink::Frame& fr : h.sent()) {
+        if (fr.msgid == mavlink::kParamValue) {
+            EXPECT_EQ(mavlink::get_f32(fr.payload, 0), 10.f);
+            value_seen = true;
+        }
+        if (fr.msgid == mavlink::kStatustext) {
+            char text[51];
+            mavlink::get_chars(fr.payload, 1, 50, text);
+            EXPECT_STREQ(text, "MAV_POS_RATE=500 refused: range [0, 50]");
+            reason_seen = true;
+        }
+    }
+    EXPECT_TRUE(value_seen);
+    EXPECT_TRUE(reason_seen);
+}
+
+TEST(MavlinkModule, BadFramesCountedNotActedOn) {
+    Harness h;
+    h.module.attach(&h.stream, true);
+    std::vector<uint8_t> bad = mavlink_test::golden_bytes("command_long");
+    bad[12] ^= 1;
+    h.stream.input = bad;
+    h.run(0.02);
+    EXPECT_EQ(h.module.link().rx_counters().bad_crc, 1u);
+    EXPECT_EQ(h.module.commands_received(), 0u);
+}
+
+TEST(MavlinkModule, LogLinesBecomeStatustextWhileAttached) {
+    {
+        Harness h;
+        h.module.attach(&h.stream, false);
+        EXPECT_EQ(core::Log::tap(), &h.module);
+        DC_LOG_WARN("test", "a warning %d", 7);
+        DC_LOG_DEBUG("test", "below MAV_TXT_LVL");
+        const std::vector<mavlink::Frame> frames = h.sent();
+        ASSERT_EQ(frames.size(), 1u);
+        EXPECT_EQ(frames[0].msgid, mavlink::kStatustext);
+        EXPECT_EQ(frames[0].payload[0], 4);  // MAV_SEVERITY_WARNING
+        char text[51];
+        mavlink::get_chars(frames[0].payload, 1, 50, text);
+        EXPECT_STREQ(text, "test: a warning 7");
+    }
+    EXPECT_EQ(core::Log::tap(), nullptr);  // gone with the module
+}
