@@ -189,6 +189,8 @@ TEST(MavlinkGolden, GroundStationMessagesDecode) {
 
 TEST(MavlinkGolden, TruncatedExtensionsReadAsZero) {
     Parser parser;
+    // A long frame first: its bytes must not show through the shorter one's cut fields.
+    ASSERT_EQ(feed(parser, golden_bytes("landing_target")), 1);
     ASSERT_EQ(feed(parser, golden_bytes("sys_status")), 1);
     const Frame& f = parser.frame();
     EXPECT_EQ(f.wire_len, 31);  // the extensions were all zero, so cut
