@@ -13,3 +13,7 @@ dc_sitl_mavlink_test(streams sitl_streams_test.js)
 dc_sitl_mavlink_test(params_commands sitl_params_commands_test.js)
 dc_sitl_mavlink_test(mission sitl_mission_test.js)
 dc_sitl_mavlink_test(signing sitl_signing_test.js)
+# Bad --mavlink arguments exit 2 naming what is wrong.
+dc_sitl_usage_test(mavlink_not_udp "--mavlink takes udp:HOST:PORT or off, not 'tcp:1.2.3.4:5'" --mavlink tcp:1.2.3.4:5)
+dc_sitl_usage_test(mavlink_bad_port "IPv4 address, port 1-65535" --mavlink udp:127.0.0.1:99999 --time-limit 1)
+dc_sitl_usage_test(mavlink_batch "--batch cannot be combined with --mavlink" --batch 2 --mavlink udp:127.0.0.1:14550)

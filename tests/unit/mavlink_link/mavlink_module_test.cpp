@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "firmware/core/log.hpp"
+#include "firmware/core/printer.hpp"
 #include "firmware/mavlink/messages.hpp"
 #include "firmware/mavlink/wire.hpp"
 #include "firmware/modules/mavlink/commands.hpp"
@@ -190,4 +191,32 @@ TEST(MavlinkModule, LogLinesBecomeStatustextWhileAttached) {
         EXPECT_STREQ(text, "test: a warning 7");
     }
     EXPECT_EQ(core::Log::tap(), nullptr);  // gone with the module
+}
+
+TEST(MavlinkModule, ConsoleCommandPrintsTheCounters) {
+    Harness h;
+    char text[1024];
+    core::BufferPrinter out(text, sizeof text);
+    core::Args args;
+    args.word[0] = "mavlink";
+    args.count = 1;
+    const core::ConsoleCommand c = h.module.console_command();
+    EXPECT_STREQ(c.name, "mavlink");
+    EXPECT_TRUE(c.run(c.context, args, out));
+    EXPECT_NE(std::strstr(text, "no link"), nullptr);
+    out.clear();
+    h.module.attach(&h.stream, true);
+    std::vector<uint8_t> bad = mavlink_test::golden_bytes("command_long");
+    bad[12] ^= 1;
+    std::vector<uint8_t> unknown = {0xFD, 1, 0, 0, 0, 1, 1, 0x0F, 0x27, 0x00, 0x00, 0x12, 0x34};
+    h.stream.input = bad;
+    h.stream.input.insert(h.stream.input.end(), unknown.begin(), unknown.end());
+    h.run(0.02);
+    EXPECT_TRUE(c.run(c.context, args, out));
+    EXPECT_NE(std::strstr(text, "bad_crc 1 unknown_msg 1 truncated 0 overlong 0"), nullptr) << text;
+    EXPECT_NE(std::strstr(text, "system 1 component 1"), nullptr) << text;
+    args.word[1] = "extra";
+    args.count = 2;
+    out.clear();
+    EXPECT_FALSE(c.run(c.context, args, out));
 }
