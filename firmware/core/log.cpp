@@ -7,8 +7,8 @@ namespace {
 
 struct LogState {
     Printer* sink = nullptr;
-    LogTap* tap = nullptr;
     const hal::Clock* clock = nullptr;
+    LogTap* taps[Log::kMaxTaps] = {};
     LogLevel level = LogLevel::Info;
     uint32_t counts[4] = {};
 };
@@ -35,10 +35,29 @@ void Log::attach(Printer* sink, const hal::Clock* clock) {
     state().clock = clock;
 }
 
-void Log::set_tap(LogTap* tap) { state().tap = tap; }
-LogTap* Log::tap() { return state().tap; }
-
 void Log::set_level(LogLevel level) { state().level = level; }
+bool Log::has_tap(const LogTap* tap) {
+    for (LogTap* t : state().taps)
+        if (t != nullptr && t == tap) return true;
+    return false;
+}
+
+bool Log::add_tap(LogTap* tap) {
+    if (tap == nullptr) return false;
+    if (has_tap(tap)) return true;
+    for (LogTap*& t : state().taps) {
+        if (t == nullptr) {
+            t = tap;
+            return true;
+        }
+    }
+    return false;
+}
+
+void Log::remove_tap(const LogTap* tap) {
+    for (LogTap*& t : state().taps)
+        if (t == tap) t = nullptr;
+}
 LogLevel Log::level() { return state().level; }
 
 uint32_t Log::count(LogLevel level) {
@@ -49,20 +68,21 @@ void Log::write(LogLevel level, const char* module, const char* fmt, ...) {
     LogState& s = state();
     if (level >= LogLevel::Off) return;
     ++s.counts[static_cast<int>(level)];
-    if (level < s.level) return;
-    if (s.tap != nullptr) {
-        // A line longer than this is cut: the console still gets it whole.
-        char line[160];
-        int n = format(line, sizeof(line), "%s: ", module);
-        if (n >= 0 && static_cast<size_t>(n) < sizeof(line)) {
+    bool tapped = false;
+    for (LogTap* t : s.taps) tapped = tapped || t != nullptr;
+    if (tapped) {
+        char text[kTapTextSize];
+        const int n = format(text, sizeof(text), "%s: ", module);
+        if (n >= 0 && static_cast<size_t>(n) < sizeof(text)) {
             va_list args;
             va_start(args, fmt);
-            vformat(line + n, sizeof(line) - static_cast<size_t>(n), fmt, args);
+            vformat(text + n, sizeof(text) - static_cast<size_t>(n), fmt, args);
             va_end(args);
         }
-        s.tap->log_line(level, line);
+        for (LogTap* t : s.taps)
+            if (t != nullptr) t->line(level, text);
     }
-    if (s.sink == nullptr) return;
+    if (s.sink == nullptr || level < s.level) return;
     double t = s.clock ? static_cast<double>(s.clock->now_us()) * 1e-6 : 0.0;
     s.sink->printf("[%9.3f] %-5s %s: ", t, tag(level), module);
     va_list args;

@@ -29,7 +29,7 @@ bool UlogLogger::info(const char* key, uint32_t value) {
 }
 
 void UlogLogger::stop() {
-    if (Log::tap() == this) Log::set_tap(nullptr);
+    Log::remove_tap(this);
     sink_ = nullptr;
 }
 
@@ -68,7 +68,7 @@ void UlogLogger::write_definitions() {
         seen_[k] = t->generation() - kept;
     }
     defined_ = true;
-    Log::set_tap(this);
+    if (!Log::add_tap(this)) count(false);  // every tap taken: the log lines go unrecorded
 }
 
 void UlogLogger::update() {
@@ -93,8 +93,9 @@ void UlogLogger::update() {
     }
 }
 
-void UlogLogger::log_line(LogLevel level, const char* line) {
-    if (sink_ == nullptr || !defined_) return;
+void UlogLogger::line(LogLevel level, const char* line) {
+    // The lines the console shows (those that pass its level), as the console shows them.
+    if (sink_ == nullptr || !defined_ || level < Log::level()) return;
     ulog::LogLevel l = ulog::LogLevel::Info;
     switch (level) {
         case LogLevel::Debug: l = ulog::LogLevel::Debug; break;

@@ -43,7 +43,7 @@ public:
     uint32_t missed() const { return missed_; }    // publications overwritten before the logger ran
     uint32_t written() const { return written_; }  // data messages
 
-    void log_line(LogLevel level, const char* line) override;
+    void line(LogLevel level, const char* line) override;
 
 private:
     void write_definitions();

@@ -3,6 +3,7 @@
 // buffer) and the fixed-capacity ring buffer (drops the oldest when full).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "fakes.hpp"
@@ -142,4 +143,39 @@ TEST(RingBuffer, KeepsTheNewestDroppingTheOldestWhenFull) {
     EXPECT_TRUE(ring.push(7));
     EXPECT_EQ(ring.front(), 7);
     EXPECT_EQ(ring.back(), 7);
+}
+
+namespace {
+struct CountingTap : core::LogTap {
+    int lines = 0;
+    char last[core::Log::kTapTextSize] = {};
+    void line(core::LogLevel, const char* text) override {
+        ++lines;
+        std::snprintf(last, sizeof last, "%s", text);
+    }
+};
+}  // namespace
+
+// The ULog logger and the MAVLink link both read the log: each tap gets every line, whole,
+// until it is removed; a third is refused while two are set.
+TEST(Log, EveryTapGetsEveryLineUntilRemoved) {
+    CountingTap a, b, c;
+    ASSERT_TRUE(core::Log::add_tap(&a));
+    ASSERT_TRUE(core::Log::add_tap(&b));
+    EXPECT_TRUE(core::Log::add_tap(&a));  // already there: once
+    EXPECT_FALSE(core::Log::add_tap(&c));
+    DC_LOG_WARN("tap", "seen by %s", "both");
+    DC_LOG_DEBUG("tap", "below the console's level, still tapped");
+    EXPECT_EQ(a.lines, 2);
+    EXPECT_EQ(b.lines, 2);
+    EXPECT_STREQ(b.last, "tap: below the console's level, still tapped");
+    core::Log::remove_tap(&a);
+    EXPECT_FALSE(core::Log::has_tap(&a));
+    EXPECT_TRUE(core::Log::add_tap(&c));
+    DC_LOG_INFO("tap", "after");
+    EXPECT_EQ(a.lines, 2);
+    EXPECT_EQ(b.lines, 3);
+    EXPECT_EQ(c.lines, 1);
+    core::Log::remove_tap(&b);
+    core::Log::remove_tap(&c);
 }
