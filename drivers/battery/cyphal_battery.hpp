@@ -9,7 +9,7 @@ namespace battery {
 
 struct CyphalBatteryConfig {
     uint8_t source_node_id = 24;  // CAN_BAT_NODE
-    uint16_t subject_id = 1500;   // CAN_BAT_SUBJ: reg.udral.physics.electricity.SourceTs.0.1
+    uint16_t subject_id = 1320;   // CAN_BAT_SUBJ: reg.udral.physics.electricity.SourceTs.0.1
     static constexpr uint8_t kAnySource = 0xFF;
 };
 

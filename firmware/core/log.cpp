@@ -1,5 +1,8 @@
 #include "firmware/core/log.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include "firmware/core/format.hpp"
 
 namespace core {
@@ -37,9 +40,8 @@ void Log::attach(Printer* sink, const hal::Clock* clock) {
 
 void Log::set_level(LogLevel level) { state().level = level; }
 bool Log::has_tap(const LogTap* tap) {
-    for (LogTap* t : state().taps)
-        if (t != nullptr && t == tap) return true;
-    return false;
+    const LogState& s = state();
+    return tap != nullptr && std::any_of(std::begin(s.taps), std::end(s.taps), [tap](const LogTap* t) { return t == tap; });
 }
 
 bool Log::add_tap(LogTap* tap) {
@@ -68,9 +70,7 @@ void Log::write(LogLevel level, const char* module, const char* fmt, ...) {
     LogState& s = state();
     if (level >= LogLevel::Off) return;
     ++s.counts[static_cast<int>(level)];
-    bool tapped = false;
-    for (LogTap* t : s.taps) tapped = tapped || t != nullptr;
-    if (tapped) {
+    if (std::any_of(std::begin(s.taps), std::end(s.taps), [](const LogTap* t) { return t != nullptr; })) {
         char text[kTapTextSize];
         const int n = format(text, sizeof(text), "%s: ", module);
         if (n >= 0 && static_cast<size_t>(n) < sizeof(text)) {

@@ -22,7 +22,7 @@ const core::ParamField<CanNetworkParams> kCanNetworkParams[23] = {
     core::param(&P::fix_subj, "CAN_FIX_SUBJ", 1302, 0, 6143, "", "subject-ID of dronecourse.nav.LocalFix"),
     core::param(&P::mag_subj, "CAN_MAG_SUBJ", 1303, 0, 6143, "", "subject-ID of magnetic_field_strength.Vector3"),
     core::param(&P::bat_node, "CAN_BAT_NODE", 24, 0, 127, "", "node-ID of the battery monitor"),
-    core::param(&P::bat_subj, "CAN_BAT_SUBJ", 1500, 0, 6143, "", "subject-ID of the battery's electricity.SourceTs"),
+    core::param(&P::bat_subj, "CAN_BAT_SUBJ", 1320, 0, 6143, "", "subject-ID of the battery's electricity.SourceTs"),
     core::param(&P::esc_sp_subj, "CAN_ESC_SP_SUBJ", 1400, 0, 6143, "", "subject-ID of the ESC setpoints (sp.Vector4)"),
     core::param(&P::esc_rdy_subj, "CAN_ESC_RDY_SUBJ", 1401, 0, 6143, "", "subject-ID of the ESC readiness"),
     core::param(&P::cam_node, "CAN_CAM_NODE", 23, 0, 127, "", "node-ID of the camera (target detections)"),

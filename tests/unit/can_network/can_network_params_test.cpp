@@ -2,6 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "boards/common/lockstep_clock.hpp"
+
 namespace {
 
 struct Network : ::testing::Test {
@@ -68,4 +74,25 @@ TEST_F(Network, OutOfRangeIdsAreRefusedWithTheirRange) {
     EXPECT_EQ(r.set("CAN_NODE_ID", 128), core::ParamSetResult::OutOfRange);
     EXPECT_EQ(r.set("CAN_SONAR_SUBJ", 6144), core::ParamSetResult::OutOfRange);
     EXPECT_EQ(settings.config().node.node_id, 1);
+}
+
+// Every subject-ID the network's defaults use is used once: a subject shared by two messages
+// makes the node refuse the second subscription (the battery's first default, 1500, was the HIL
+// step time's, and the HIL board could not start).
+TEST(NetworkSubjects, DefaultSubjectIdsAreDistinct) {
+    std::vector<std::pair<std::string, int>> subjects;
+    for (const auto& f : boards::kCanNetworkParams) {
+        const std::string name = f.def.name;
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, "_SUBJ") == 0)
+            subjects.emplace_back(name, static_cast<int>(f.def.default_value));
+    }
+    for (const auto& f : boards::kHilParams) {
+        const std::string name = f.def.name;
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, "_SUBJ") == 0)
+            subjects.emplace_back(name, static_cast<int>(f.def.default_value));
+    }
+    ASSERT_GE(subjects.size(), 12u);
+    for (size_t i = 0; i < subjects.size(); ++i)
+        for (size_t j = i + 1; j < subjects.size(); ++j)
+            EXPECT_NE(subjects[i].second, subjects[j].second) << subjects[i].first << " and " << subjects[j].first;
 }

@@ -17,7 +17,7 @@ battery::CyphalBatteryConfig from_b() {
 
 struct BatteryRig : TwoNodes {
     battery::CyphalBattery battery{a, from_b()};
-    int pub = b.advertise(1500, "reg.udral.physics.electricity.SourceTs.0.1");
+    int pub = b.advertise(1320, "reg.udral.physics.electricity.SourceTs.0.1");
 
     void send(const hal::BatterySample& s) {
         uint8_t buf[cyphal::kSourceTsSize];
@@ -122,7 +122,7 @@ TEST(CyphalBattery, ImplausibleSamplesAreCountedAndDropped) {
 TEST(CyphalBattery, OtherSourcesAreIgnored) {
     TwoNodes r;
     battery::CyphalBattery strict{r.a, battery::CyphalBatteryConfig{}};  // hears node 24 only
-    int pub = r.b.advertise(1500, "battery");
+    int pub = r.b.advertise(1320, "battery");
     uint8_t buf[cyphal::kSourceTsSize];
     r.b.publish(pub, buf, cyphal::serialize(sample(5, 1.f, 12.f, 1.f, 2.f), buf, sizeof buf), r.now);
     r.run_ms(4);
