@@ -27,6 +27,7 @@ struct FakeStream : hal::Serial {
     std::vector<uint8_t> output;
     size_t read(uint8_t* dst, size_t max_len) override {
         const size_t n = std::min(max_len, input.size() - read_pos);
+        if (n == 0) return 0;  // memcpy from an empty vector's null data() is undefined
         std::memcpy(dst, input.data() + read_pos, n);
         read_pos += n;
         return n;
