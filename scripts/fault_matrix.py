@@ -54,6 +54,9 @@ CASES = [
     ("mag disturbed 1 G @100", s("SIM_MAG_EV_S=100", "SIM_MAG_EV_D=20", "SIM_MAG_EV_STR=1"), "any"),
     ("rotor at 70 % @20", s("SIM_ROT_FAIL_S=20", "SIM_ROT_FAIL_F=0.7"), "any"),
     ("rotor at 70 % @100", s("SIM_ROT_FAIL_S=100", "SIM_ROT_FAIL_F=0.7"), "any"),
+    ("battery 32 % at start", s("SIM_BAT_SOC0=0.32"), "battery_low"),
+    # Low before critical: the low's return fires first, the critical's land then overrides it.
+    ("battery 12 % at start", s("SIM_BAT_SOC0=0.12"), "battery_low"),
     ("CAN loss 1 %", BUS + s("SIM_CAN_DROP=0.01"), "none"),
     ("CAN loss 5 %", BUS + s("SIM_CAN_DROP=0.05"), "any"),
     ("mild together", BUS + s("SIM_CAN_DROP=0.01", "SIM_WIND_SPD=5", "SIM_WIND_TURB=5", "SIM_CAM_MISS=0.1",
