@@ -42,21 +42,25 @@ double cell_energy_j(double soc, double capacity_ah) {
 }
 
 BatteryModel::BatteryModel(const BatteryConfig& config)
-    : config_(config), soc_(std::clamp(config.initial_charge, 0.0, 1.0)) {
-    settle(config_.avionics_a * config_.cells * cell_open_circuit_v(soc_));
+    : config_(config), soc_(std::clamp(config.initial_charge, 0.0, 1.0)),
+      induced_w_per_n15_(1.0 / std::sqrt(2.0 * config.air_density_kg_m3 * kPi * config.rotor_radius_m *
+                                         config.rotor_radius_m)),
+      full_energy_j_(config.cells * cell_energy_j(1.0, config.capacity_ah)) {
+    const double e = config_.cells * cell_open_circuit_v(soc_);
+    settle(config_.avionics_a * e, e);
     lowest_v_ = voltage_v_;
 }
 
 double BatteryModel::electrical_power_w(const double (&thrust)[4]) const {
-    const double disc_area = kPi * config_.rotor_radius_m * config_.rotor_radius_m;
-    const double k = 1.0 / std::sqrt(2.0 * config_.air_density_kg_m3 * disc_area);
     double induced = 0.0;
-    for (double t : thrust) induced += std::pow(std::max(0.0, t), 1.5) * k;
-    return induced / std::max(1e-3, config_.efficiency);
+    for (double t : thrust) {
+        const double n = std::max(0.0, t);
+        induced += n * std::sqrt(n);  // T^1.5 without pow, at the physics step's rate
+    }
+    return induced * induced_w_per_n15_ / std::max(1e-3, config_.efficiency);
 }
 
-void BatteryModel::settle(double power_w) {
-    const double e = config_.cells * cell_open_circuit_v(soc_);
+void BatteryModel::settle(double power_w, double e) {
     const double r = std::max(1e-6, config_.resistance_ohm);
     const double disc = e * e - 4.0 * power_w * r;
     voltage_v_ = disc > 0.0 ? 0.5 * (e + std::sqrt(disc)) : 0.5 * e;
@@ -66,7 +70,7 @@ void BatteryModel::settle(double power_w) {
 bool BatteryModel::step(uint64_t now_us, double dt_s, const double (&thrust)[4], hal::BatterySample& out) {
     const double e = config_.cells * cell_open_circuit_v(soc_);
     const double avionics_w = config_.avionics_a * e;
-    settle((cut_off_ ? 0.0 : electrical_power_w(thrust)) + avionics_w);
+    settle((cut_off_ ? 0.0 : electrical_power_w(thrust)) + avionics_w, e);
     const double ah = current_a_ * dt_s / 3600.0;
     drawn_ah_ += ah;
     soc_ = std::max(0.0, soc_ - ah / std::max(1e-6, config_.capacity_ah));
@@ -80,7 +84,7 @@ bool BatteryModel::step(uint64_t now_us, double dt_s, const double (&thrust)[4],
     out.voltage_v = static_cast<float>(voltage_v_);
     out.current_a = static_cast<float>(current_a_);
     out.energy_j = static_cast<float>(config_.cells * cell_energy_j(soc_, config_.capacity_ah));
-    out.full_energy_j = static_cast<float>(config_.cells * cell_energy_j(1.0, config_.capacity_ah));
+    out.full_energy_j = static_cast<float>(full_energy_j_);
     return true;
 }
 

@@ -58,7 +58,8 @@ public:
     const BatteryConfig& config() const { return config_; }
 
 private:
-    void settle(double power_w);  // terminal voltage and current at this power and charge
+    // Terminal voltage and current at this power, the pack's open-circuit voltage being e.
+    void settle(double power_w, double e);
 
     BatteryConfig config_;
     double soc_ = 1.0;
@@ -68,6 +69,8 @@ private:
     double lowest_v_ = 0.0;
     bool cut_off_ = false;
     uint64_t next_sample_us_ = 0;
+    double induced_w_per_n15_ = 0.0;  // 1 / sqrt(2 rho A): induced power per N^1.5 of thrust
+    double full_energy_j_ = 0.0;      // of the whole pack, fixed by its cells and capacity
 };
 
 }  // namespace sim
