@@ -9,6 +9,7 @@ add_library(dc_board_common STATIC
   dual_sector_param_store.cpp
   startup.cpp
   systick_clock.cpp
+  uart_transmit.cpp
   watchdog.cpp
   hang_command.cpp
 )

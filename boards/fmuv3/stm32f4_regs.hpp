@@ -33,6 +33,7 @@ constexpr uint32_t kCfgrPpre2Div2 = 4u << 13;
 
 constexpr uint32_t kAhb1GpiodEn = 1u << 3;
 constexpr uint32_t kAhb1GpioeEn = 1u << 4;
+constexpr uint32_t kApb1Usart2En = 1u << 17;
 constexpr uint32_t kApb1Can1En = 1u << 25;
 constexpr uint32_t kApb1PwrEn = 1u << 28;
 constexpr uint32_t kApb1Uart7En = 1u << 30;
@@ -103,6 +104,7 @@ inline void set_alternate(uint32_t port, uint32_t pin, uint32_t af) {
 
 // USART / UART (RM0090 30.6).
 namespace usart {
+constexpr uint32_t kUsart2 = 0x40004400;
 constexpr uint32_t kUart7 = 0x40007800;
 constexpr uint32_t kSr = 0x00;
 constexpr uint32_t kDr = 0x04;
@@ -127,6 +129,7 @@ constexpr uint32_t kCan1Tx = 19;
 constexpr uint32_t kCan1Rx0 = 20;
 constexpr uint32_t kCan1Rx1 = 21;
 constexpr uint32_t kCan1Sce = 22;
+constexpr uint32_t kUsart2 = 38;
 constexpr uint32_t kUart7 = 82;
 constexpr uint32_t kCount = 91;
 }  // namespace irq

@@ -7,9 +7,6 @@ namespace fmuv3 {
 
 using namespace stm32::usart;
 
-Usart::Usart(uint32_t base, uint32_t irq, bool translate_newlines)
-    : base_(base), irq_(irq), translate_newlines_(translate_newlines) {}
-
 void Usart::start(uint32_t pclk_hz, uint32_t baud) {
     reg(kCr1) = 0;
     reg(kBrr) = brr(pclk_hz, baud);
@@ -27,18 +24,7 @@ size_t Usart::read(uint8_t* dst, size_t max_len) {
 }
 
 size_t Usart::write(const uint8_t* src, size_t len) {
-    size_t consumed = 0;
-    while (consumed < len) {
-        const uint8_t c = src[consumed];
-        if (c == '\n' && translate_newlines_) {
-            if (tx_ring_.capacity() - tx_ring_.size() < 2) break;  // both bytes or neither
-            tx_ring_.push('\r');
-            tx_ring_.push('\n');
-        } else if (!tx_ring_.push(c)) {
-            break;
-        }
-        ++consumed;
-    }
+    const size_t consumed = boards::queue_transmit(tx_ring_, mode_, src, len);
     if (consumed > 0) {
         cortex_m::InterruptLock lock;  // read-modify-write shared with the handler
         reg(kCr1) |= kCr1Txeie;

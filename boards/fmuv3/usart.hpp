@@ -2,20 +2,20 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "boards/common/spsc_ring.hpp"
+#include "boards/common/byte_ring.hpp"
+#include "boards/common/uart_transmit.hpp"
 #include "hal/serial.hpp"
 
 namespace fmuv3 {
 
 // An STM32F4 USART/UART as a hal::Serial: receive-register-not-empty and transmit-empty
-// interrupts feed rings, so read() and write() never wait for the line.
+// interrupts feed rings, so read() and write() never wait for the line. The rings' storage is
+// the board's (main.cpp), sized for each port's link; mode says how writes enter the transmit ring.
 class Usart : public hal::Serial {
 public:
-    static constexpr uint32_t kRxRingSize = 512;
-    static constexpr uint32_t kTxRingSize = 4096;
-
-    // translate_newlines: send "\n" as "\r\n" (console only).
-    Usart(uint32_t base, uint32_t irq, bool translate_newlines);
+    template <size_t RxN, size_t TxN>
+    Usart(uint32_t base, uint32_t irq, boards::UartMode mode, uint8_t (&rx_storage)[RxN], uint8_t (&tx_storage)[TxN])
+        : base_(base), irq_(irq), mode_(mode), rx_ring_(rx_storage), tx_ring_(tx_storage) {}
 
     // 8N1, oversampling by 16. The pins and the peripheral clock are the board's business.
     void start(uint32_t pclk_hz, uint32_t baud);
@@ -26,6 +26,7 @@ public:
     void on_interrupt();
 
     uint32_t rx_overruns() const { return rx_ring_.overruns() + hw_overruns_; }
+    const boards::ByteRing& tx_ring() const { return tx_ring_; }
 
     // BRR for oversampling by 16: USARTDIV = pclk / (16 baud), mantissa in bits 4-15 and the
     // fraction in sixteenths in bits 0-3, i.e. pclk / baud rounded to the nearest integer.
@@ -38,10 +39,10 @@ private:
 
     uint32_t base_;
     uint32_t irq_;
-    bool translate_newlines_;
+    boards::UartMode mode_;
     uint32_t hw_overruns_ = 0;
-    boards::SpscRing<uint8_t, kRxRingSize> rx_ring_;
-    boards::SpscRing<uint8_t, kTxRingSize> tx_ring_;
+    boards::ByteRing rx_ring_;
+    boards::ByteRing tx_ring_;
 };
 
 }  // namespace fmuv3

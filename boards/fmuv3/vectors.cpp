@@ -10,6 +10,7 @@ extern "C" {
 extern uint32_t _estack;
 void board_systick_handler();
 void board_uart7_handler();
+void board_usart2_handler();
 void board_can1_tx_handler();
 void board_can1_rx0_handler();
 void board_can1_sce_handler();
@@ -33,6 +34,7 @@ constexpr VectorTable make_vector_table() {
     t.handlers[1 - 1] = &dc_reset_handler;
     t.handlers[15 - 1] = &board_systick_handler;
     t.handlers[kSystemHandlers + stm32::irq::kUart7] = &board_uart7_handler;
+    t.handlers[kSystemHandlers + stm32::irq::kUsart2] = &board_usart2_handler;
     t.handlers[kSystemHandlers + stm32::irq::kCan1Tx] = &board_can1_tx_handler;
     t.handlers[kSystemHandlers + stm32::irq::kCan1Rx0] = &board_can1_rx0_handler;
     t.handlers[kSystemHandlers + stm32::irq::kCan1Sce] = &board_can1_sce_handler;

@@ -23,9 +23,6 @@ constexpr uint32_t kIntTx = 1u << 0;
 constexpr uint32_t kIntRx = 1u << 1;
 }  // namespace
 
-CmsdkUart::CmsdkUart(uint32_t base, uint32_t rx_irq, uint32_t tx_irq, bool translate_newlines)
-    : base_(base), rx_irq_(rx_irq), tx_irq_(tx_irq), translate_newlines_(translate_newlines) {}
-
 void CmsdkUart::start(uint32_t pclk_hz, uint32_t baud) {
     reg(kBaudDiv) = pclk_hz / baud;  // the divider must be at least 16
     reg(kIntStatus) = kIntTx | kIntRx;
@@ -43,19 +40,7 @@ size_t CmsdkUart::read(uint8_t* dst, size_t max_len) {
 }
 
 size_t CmsdkUart::write(const uint8_t* src, size_t len) {
-    size_t consumed = 0;
-    while (consumed < len) {
-        const uint8_t c = src[consumed];
-        if (c == '\n' && translate_newlines_) {
-            // Both bytes or neither, so a retry never sends a lone CR twice.
-            if (tx_ring_.capacity() - tx_ring_.size() < 2) break;
-            tx_ring_.push('\r');
-            tx_ring_.push('\n');
-        } else if (!tx_ring_.push(c)) {
-            break;
-        }
-        ++consumed;
-    }
+    const size_t consumed = boards::queue_transmit(tx_ring_, mode_, src, len);
     kick_transmit();
     return consumed;
 }

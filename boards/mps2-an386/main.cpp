@@ -2,7 +2,8 @@
 // a hal::Platform, then the CAN stack's hal::Devices, and hands them to the flight application. Nothing else belongs here.
 //
 // UART0: the console. UART1: the CAN link as SLCAN lines (QEMU has no CAN controller for this
-// board), carrying the Cyphal node and every CAN peripheral's driver.
+// board), carrying the Cyphal node and every CAN peripheral's driver. UART2: the ground station's
+// MAVLink link (dronecourse-hil --mavlink bridges it to UDP).
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
@@ -19,11 +20,14 @@
 #include "drivers/slcan/slcan_bus.hpp"
 #include "firmware/app/flight_app.hpp"
 
+#include <optional>
+
 namespace {
 
 constexpr uint32_t kSysclkHz = 25000000;  // AN386 SYSCLK (QEMU: the same)
 constexpr uint32_t kUart0Base = 0x40004000;
 constexpr uint32_t kUart1Base = 0x40005000;
+constexpr uint32_t kUart2Base = 0x40006000;  // QEMU's mps2.c and the AN386 note: RX IRQ 4, TX IRQ 5
 constexpr uint32_t kBaud = 115200;
 // As ArduPilot's: long enough for any tick and for a loaded host stalling QEMU, short enough
 // that a hung vehicle is not left hanging.
@@ -31,8 +35,22 @@ constexpr uint32_t kWatchdogTimeoutMs = 2000;
 // Two copies of 2 KiB (about 100 changed parameters each) in RAM kept over a warm reset.
 constexpr uint32_t kParamCopyBytes = 2048;
 
-mps2::CmsdkUart console_uart(kUart0Base, 0, 1, true);
-mps2::CmsdkUart can_uart(kUart1Base, 2, 3, false);
+// Each UART's rings sized for its link (a power of two each), within the image's 64 KiB of RAM.
+// Console: a whole typed line (160 characters) in, the longest reply out but `param show` (`top`,
+// 1.6 KB); a longer listing goes out as the line drains (under QEMU, as fast as it is written).
+alignas(4) uint8_t console_rx[256];
+alignas(4) uint8_t console_tx[2048];
+// SLCAN: a tick's sensor frames in (~27 bytes a frame); out, one tick's setpoints and telemetry
+// (SlcanBus queues 256 bytes more in front of the ring).
+alignas(4) uint8_t can_rx[512];
+alignas(4) uint8_t can_tx[1024];
+// MAVLink: a ground station's burst in (the link drains up to 1 KiB a 50 Hz run); out, a 50 Hz
+// run's frames (streams, or 8 PARAM_VALUEs of 37 bytes while a list is sent) with room to spare.
+alignas(4) uint8_t mavlink_rx[512];
+alignas(4) uint8_t mavlink_tx[1024];
+mps2::CmsdkUart console_uart(kUart0Base, 0, 1, boards::UartMode::Console, console_rx, console_tx);
+mps2::CmsdkUart can_uart(kUart1Base, 2, 3, boards::UartMode::Bytes, can_rx, can_tx);
+mps2::CmsdkUart mavlink_uart(kUart2Base, 4, 5, boards::UartMode::Frames, mavlink_rx, mavlink_tx);
 boards::SysTickClock systick_clock(kSysclkHz);
 boards::LockstepClock lockstep_clock(systick_clock);
 boards::BoardClock board_clock(systick_clock);  // SysTick, or the simulator's time in HIL lockstep
@@ -47,12 +65,24 @@ mps2::CmsdkWatchdog watchdog(kSysclkHz);
 
 const hal::Platform platform{board_clock, console_uart, param_store, "mps2-an386"};
 app::FlightApp flight_app(platform);
+std::optional<hal::Devices> devices;  // the CAN stack's, with the MAVLink UART
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
-void print_can_link(core::Printer& out) {
+// A UART's rings: what was lost, and the most each held (to size them from a real flight).
+void print_rings(core::Printer& out, const mps2::CmsdkUart& uart) {
+    out.printf("  rings: receive %lu of %lu bytes at most, %lu lost; transmit %lu of %lu at most\n",
+               static_cast<unsigned long>(uart.rx_ring().high_water()), static_cast<unsigned long>(uart.rx_ring().capacity()),
+               static_cast<unsigned long>(uart.rx_overruns()), static_cast<unsigned long>(uart.tx_ring().high_water()),
+               static_cast<unsigned long>(uart.tx_ring().capacity()));
+}
+void print_links(core::Printer& out) {
+    print_rings(out, console_uart);
     out.printf("CAN link: SLCAN on UART1 115200 8N1, %lu receive bytes lost, %lu bad lines, %lu overlong lines\n",
                static_cast<unsigned long>(can_uart.rx_overruns()), static_cast<unsigned long>(can_bus.bad_lines()),
                static_cast<unsigned long>(can_bus.overlong_lines()));
+    print_rings(out, can_uart);
+    out.print("MAVLink: UART2 115200 8N1 (the `mavlink` command has its counters)\n");
+    print_rings(out, mavlink_uart);
     if (board_clock.lockstep()) {
         out.printf("HIL lockstep: %lu steps, %lu time messages rejected, %lu lost to a full queue\n",
                    static_cast<unsigned long>(lockstep_clock.steps()), static_cast<unsigned long>(lockstep_clock.rejected()),
@@ -60,7 +90,7 @@ void print_can_link(core::Printer& out) {
     }
 }
 boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
-                                 "UART0 115200 8N1", &console_rx_overruns, &print_can_link};
+                                 "UART0 115200 8N1", &console_rx_overruns, &print_links};
 
 // Free-running: one scheduler tick per SysTick, sleeping in between.
 [[noreturn]] void run_on_systick() {
@@ -98,6 +128,8 @@ extern "C" void board_uart0_rx_handler() { console_uart.on_rx_interrupt(); }
 extern "C" void board_uart0_tx_handler() { console_uart.on_tx_interrupt(); }
 extern "C" void board_uart1_rx_handler() { can_uart.on_rx_interrupt(); }
 extern "C" void board_uart1_tx_handler() { can_uart.on_tx_interrupt(); }
+extern "C" void board_uart2_rx_handler() { mavlink_uart.on_rx_interrupt(); }
+extern "C" void board_uart2_tx_handler() { mavlink_uart.on_tx_interrupt(); }
 
 void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
 
@@ -105,12 +137,15 @@ int main() {
     const boards::ResetCause cause = boards::take_reset_cause();
     console_uart.start(kSysclkHz, kBaud);
     can_uart.start(kSysclkHz, kBaud);
+    mavlink_uart.start(kSysclkHz, kBaud);
     if (cause == boards::ResetCause::Watchdog) console_uart.write_blocking("reset by the watchdog\r\n");
     boards::CanNetworkSettings network;
     boards::HilSettings hil;
     if (!network.add(flight_app.params()) || !hil.add(flight_app.params())) boards::panic("board parameters rejected");
     if (!flight_app.init()) boards::panic("flight application init failed");
-    const hal::Devices& devices = can_stack.build(can_bus, network.config());
+    devices.emplace(can_stack.build(can_bus, network.config()));
+    devices->mavlink = &mavlink_uart;
+    devices->mavlink_datagrams = false;  // a byte stream: frames end where their length says
     const bool lockstep = hil.lockstep();
     if (lockstep) {
         if (!lockstep_clock.attach(*can_stack.node(), hil.time_subject(), hil.done_subject())) {
@@ -128,7 +163,7 @@ int main() {
         flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
                                     static_cast<long>(hil.time_subject()));
     }
-    if (!flight_app.start(devices)) boards::panic("flight application start failed");
+    if (!flight_app.start(*devices)) boards::panic("flight application start failed");
     watchdog.start(kWatchdogTimeoutMs);
     if (lockstep) run_in_lockstep();
     run_on_systick();

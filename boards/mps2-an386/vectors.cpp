@@ -12,6 +12,8 @@ void board_uart0_rx_handler();
 void board_uart0_tx_handler();
 void board_uart1_rx_handler();
 void board_uart1_tx_handler();
+void board_uart2_rx_handler();
+void board_uart2_tx_handler();
 }
 
 namespace {
@@ -41,7 +43,9 @@ extern "C" __attribute__((section(".isr_vector"), used)) const Handler dc_vector
     &board_uart0_tx_handler,                                               // 1  UART0 TX
     &board_uart1_rx_handler,                                               // 2  UART1 RX
     &board_uart1_tx_handler,                                               // 3  UART1 TX
-    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,                              // 4..9
+    &board_uart2_rx_handler,                                               // 4  UART2 RX
+    &board_uart2_tx_handler,                                               // 5  UART2 TX
+    FAULT, FAULT, FAULT, FAULT,                                            // 6..9
     FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 10..19
     FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 20..29
     FAULT, FAULT,                                                          // 30..31

@@ -129,7 +129,14 @@ void MavlinkModule::update() {
     send_streams(now);
     reply(mission_protocol_.poll(now), mission_peer_[0], mission_peer_[1]);
     mavlink::ParamValue v;
-    for (size_t k = 0; k < kParamsPerTick && param_protocol_.next(v); ++k) send(mavlink::kParamValue, v);
+    for (size_t k = 0; k < kParamsPerTick && param_protocol_.next(v); ++k) {
+        // A list outruns a slow UART (8 values a run at 50 Hz is 15 KB/s): what does not fit now
+        // goes next run, so the ground station gets the whole table without asking again.
+        if (!send(mavlink::kParamValue, v)) {
+            param_protocol_.unsend();
+            break;
+        }
+    }
 }
 
 bool MavlinkModule::due(Stream& s, uint64_t now) {

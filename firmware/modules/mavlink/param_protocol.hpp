@@ -21,6 +21,10 @@ public:
     // PARAM_REQUEST_LIST: the whole table follows, next() by next().
     void request_list() { next_ = 0; }
     bool next(mavlink::ParamValue& out);
+    // The value next() gave could not be sent (a UART's transmit ring full): it comes again.
+    void unsend() {
+        if (next_ > 0 && next_ <= registry_.size()) --next_;
+    }
     bool listing() const { return next_ < registry_.size(); }
 
     // PARAM_REQUEST_READ by name (index -1) or index; false when there is no such parameter.

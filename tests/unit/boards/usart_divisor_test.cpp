@@ -20,4 +20,14 @@ TEST(UsartDivisor, Console115200From42MHz) {
 // BRR = 91 << 4 | 2 = 0x5B2.
 TEST(UsartDivisor, Telemetry57600From84MHz) { EXPECT_EQ(fmuv3::Usart::brr(84000000, 57600), 0x5B2u); }
 
+// TELEM1 is USART2, on APB1 (42 MHz), at 57600: 42e6 / (16 x 57600) = 45.573: mantissa 45 (0x2D),
+// fraction round(0.573 x 16) = round(9.17) = 9, so BRR = 0x2D9, and the line runs at
+// 42e6 / (16 x 45.5625) = 57613 baud (0.02 % fast).
+TEST(UsartDivisor, Telem1Usart2At57600From42MHz) {
+    constexpr uint32_t brr = fmuv3::Usart::brr(42000000, 57600);
+    EXPECT_EQ(brr, 0x2D9u);
+    const double actual = 42e6 / (16.0 * ((brr >> 4) + (brr & 0xF) / 16.0));
+    EXPECT_NEAR(actual, 57600.0, 57600.0 * 0.001);
+}
+
 }  // namespace

@@ -25,6 +25,9 @@ struct FakeStream : hal::Serial {
     std::vector<uint8_t> input;
     size_t read_pos = 0;
     std::vector<uint8_t> output;
+    // Bytes the "line" takes before the next refill (a UART's free ring); whole writes or none,
+    // as a board's MAVLink UART takes them.
+    size_t room = static_cast<size_t>(-1);
     size_t read(uint8_t* dst, size_t max_len) override {
         const size_t n = std::min(max_len, input.size() - read_pos);
         if (n == 0) return 0;  // memcpy from an empty vector's null data() is undefined
@@ -33,6 +36,8 @@ struct FakeStream : hal::Serial {
         return n;
     }
     size_t write(const uint8_t* src, size_t len) override {
+        if (len > room) return 0;
+        room -= len;
         output.insert(output.end(), src, src + len);
         return len;
     }
@@ -163,6 +168,37 @@ TEST(MavlinkModule, ParamSetRefusedAnswersUnchangedValueAndReason) {
     }
     EXPECT_TRUE(value_seen);
     EXPECT_TRUE(reason_seen);
+}
+
+// A parameter list on a UART slower than the list (57600 baud: 115 bytes a 50 Hz run, three
+// PARAM_VALUEs of 37 bytes): the values the line had no room for come in later runs, so every
+// index arrives exactly once, in order, without the ground station asking again.
+TEST(MavlinkModule, ParamListOverASlowUartLosesNoValue) {
+    Harness h;
+    h.f.params.set("MAV_HB_RATE", 0.f);  // only the list on the line
+    h.f.params.set("MAV_POS_RATE", 0.f);
+    h.f.params.set("MAV_SENS_RATE", 0.f);
+    h.module.attach(&h.stream, false);
+    const uint8_t payload[2] = {1, 1};  // PARAM_REQUEST_LIST: target system, target component
+    uint8_t frame[mavlink::kMaxFrame];
+    mavlink::Sender gcs{255, 190, 0};
+    const size_t n = mavlink::encode_frame(gcs, mavlink::kParamRequestList, payload, sizeof payload, frame, sizeof frame);
+    h.stream.input.assign(frame, frame + n);
+    const size_t table = h.f.params.size();
+    ASSERT_GT(table, 20u);  // the module's own parameters: many runs of three
+    int runs = 0;
+    for (; runs < 1000 && h.count(mavlink::kParamValue) < table; ++runs) {
+        h.stream.room = 115;
+        h.run(1.0 / MavlinkModule::kRateHz);
+    }
+    std::vector<int> indexes;
+    for (const mavlink::Frame& fr : h.sent()) {
+        if (fr.msgid == mavlink::kParamValue) indexes.push_back(mavlink::get_u16(fr.payload, 6));
+    }
+    ASSERT_EQ(indexes.size(), table);
+    for (size_t k = 0; k < table; ++k) EXPECT_EQ(indexes[k], static_cast<int>(k));
+    // Three values a run, so the list took a third of the table's size in runs, not one eighth.
+    EXPECT_EQ(runs, static_cast<int>((table + 2) / 3));
 }
 
 TEST(MavlinkModule, BadFramesCountedNotActedOn) {
