@@ -2,6 +2,7 @@
 // flies the simulated mission; its CAN link (SLCAN on UART1) is bridged onto the virtual bus and
 // the board follows the simulator's time (lockstep), so a seed gives the same flight every time.
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <map>
@@ -18,6 +19,11 @@
 #include "sim_host/world/sim_params.hpp"
 
 namespace {
+
+// SIGINT or SIGTERM: the flight stops where it is, and the summary and the board's counters are
+// still printed (and QEMU killed) on the way out.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
 
 int usage_error(const std::string& message) {
     std::fprintf(stderr, "dronecourse-hil: %s\n", message.c_str());
@@ -68,7 +74,9 @@ int main(int argc, char** argv) {
     if (options.help) {
         std::printf(
             "usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
-            "--top prints the board's task timing (its `top`) after the flight, on stderr.\n%s",
+            "--top prints the board's task timing (its `top`) after the flight, on stderr.\n"
+            "--mavlink udp:HOST:PORT bridges the board's MAVLink UART (UART2) to a ground station there, one\n"
+            "frame a datagram, answering whoever last sent to it; --no-start leaves the start to it.\n%s",
             sitl::usage_text());
         return 0;
     }
@@ -87,6 +95,8 @@ int main(int argc, char** argv) {
     setup.pcap = pcap.file();
     setup.candump = candump.file();
     setup.seed = options.seed;
+    // Only links asked for: a HIL run is headless, whatever --realtime would open in the SITL.
+    setup.mavlink = options.mavlink;
 
     std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
     auto wall_start = std::chrono::steady_clock::now();
@@ -115,15 +125,24 @@ int main(int argc, char** argv) {
         return 2;
     }
     sitl::Referee referee(options.mission, rc);
-    v.command(sitl::start_command(options.mission));
+    // --no-start: the board waits on the ground for its ground station (arm, take-off,
+    // MAV_CMD_MISSION_START) or for a line typed on its console.
+    if (!options.no_start) v.command(sitl::start_command(options.mission));
     double limit = options.time_limit_s > 0 ? options.time_limit_s : sitl::default_time_limit_s(options.mission);
     double finish_at = -1;
     bool timed_out = false;
     std::string failure;
     std::FILE* log = options.log_path.empty() ? nullptr : std::fopen(options.log_path.c_str(), "w");
     if (log) std::fputs("t_s,armed,x,y,z,vx,vy,vz\n", log);
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    bool interrupted = false;
     try {
         for (;;) {
+            if (g_interrupted != 0) {
+                interrupted = true;
+                break;
+            }
             v.tick();
             const sim::Simulation& sim = v.sim();
             sitl::RefereeInput in = sitl::truth_input(sim, v.armed());
@@ -153,9 +172,9 @@ int main(int argc, char** argv) {
     r.seed = options.seed;
     r.mission = options.mission;
     referee.fill(r, timed_out);
-    if (!failure.empty()) {
+    if (!failure.empty() || interrupted) {
         r.success = false;
-        r.failure_reason = failure;
+        r.failure_reason = interrupted ? "interrupted" : failure;
     }
     r.sim_time_s = v.sim().time_s();
     r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -163,7 +182,12 @@ int main(int argc, char** argv) {
     if (failure.empty()) {
         // The board's own measure of its stack (painted at reset), now that every task has run
         // through the whole flight.
-        std::string answer = v.ask("board", " bytes\n");
+        // Each answer is read up to the prompt after it, so the next one starts clean.
+        auto answer_of = [&v](const char* command) {
+            std::string text = v.ask(command, "nsh> ", 10.0);
+            return text.substr(0, text.rfind("nsh> "));
+        };
+        std::string answer = answer_of("board");
         unsigned high = 0, size = 0;
         size_t at = answer.find("main stack: high water ");
         if (at != std::string::npos && std::sscanf(answer.c_str() + at, "main stack: high water %u of %u", &high, &size) == 2) {
@@ -171,7 +195,20 @@ int main(int argc, char** argv) {
             r.stack_size_bytes = size;
         }
         // Every task's mean and worst run time over the flight, as the board measured them.
-        if (print_top) std::fputs(v.ask("top", "of mission time\n", 10.0).c_str(), stderr);
+        if (print_top) std::fputs(answer_of("top").c_str(), stderr);
+        // The board's own side of the ground-station link (its `mavlink` counters).
+        if (v.mavlink()) std::fputs(answer_of("mavlink").c_str(), stderr);
+    }
+    if (const simhil::MavlinkBridge* bridge = v.mavlink()) {
+        const mavlink::ParserCounters& bad = bridge->from_board();
+        std::fprintf(stderr,
+                     "mavlink bridge: %llu frames to the ground station, %llu bytes to the board (%llu lost); from the "
+                     "board dropped: %lu bad checksum, %lu cut short, %lu noise bytes\n",
+                     static_cast<unsigned long long>(bridge->counters().frames_to_ground),
+                     static_cast<unsigned long long>(bridge->counters().bytes_to_board),
+                     static_cast<unsigned long long>(bridge->counters().bytes_lost_to_board),
+                     static_cast<unsigned long>(bad.bad_crc), static_cast<unsigned long>(bad.truncated),
+                     static_cast<unsigned long>(bad.noise_bytes));
     }
     std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
     return r.success ? 0 : 1;

@@ -39,7 +39,18 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     board_node_id_ = can.node.node_id;
 
     std::string error;
-    if (!board_.start(setup.qemu, setup.firmware, error)) throw std::runtime_error(error);
+    if (!setup.mavlink.empty()) {
+        // The UDP side first: a bad --mavlink is refused before QEMU starts.
+        mavlink_udp_ = std::make_unique<simhal::UdpLinks>();
+        for (const std::string& spec : setup.mavlink) {
+            if (!mavlink_udp_->add(spec, error)) throw std::runtime_error(error);
+        }
+    }
+    if (!board_.start(setup.qemu, setup.firmware, mavlink_udp_ != nullptr, error)) throw std::runtime_error(error);
+    if (mavlink_udp_) {
+        mavlink_uart_ = std::make_unique<FdSerial>(board_.mavlink_fd());
+        mavlink_bridge_ = std::make_unique<MavlinkBridge>(*mavlink_uart_, *mavlink_udp_);
+    }
     if (!board_.expect("dronecourse firmware on", 20.0)) {
         throw std::runtime_error("the board printed no banner: " + last_lines(board_.console_log()));
     }
@@ -174,11 +185,15 @@ void HilVehicle::tick() {
     // 3. The board's tick: wait for its step-done; its outputs go onto the bus as they come.
     wait_step_done(now);
     ++steps_;
+    // 4. The ground station's link, outside the lockstep: its bytes never touch the bus or the
+    // simulator, so the flight is the same whether anyone listens.
+    service_mavlink();
 }
 
 std::string HilVehicle::ask(const std::string& line, const std::string& until, double timeout_s) {
     board_.read_console(0.0);
     size_t from = board_.console_log().size();
+    board_.skip_printed();  // the tail of an earlier answer is not this one's
     board_.type(line);
     if (!board_.expect(until, timeout_s)) return std::string();
     const std::string& log = board_.console_log();
@@ -201,6 +216,7 @@ void HilVehicle::wait_step_done(uint64_t t_us) {
             }
         }
         board_.read_console(0.0);
+        service_mavlink();  // a long tick must not fill QEMU's socket
         // Whether QEMU still runs (a waitpid) is asked only when the link went quiet: it sends
         // a byte at a time, and asking on every byte cost a system call per byte.
         const bool quiet = !link_->wait_readable(5);

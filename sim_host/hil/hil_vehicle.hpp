@@ -11,7 +11,9 @@
 #include "sim_host/can/sim_gimbal_node.hpp"
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
+#include "sim_host/hal/udp_links.hpp"
 #include "sim_host/hil/fd_serial.hpp"
+#include "sim_host/hil/mavlink_bridge.hpp"
 #include "sim_host/can/ground_station_node.hpp"
 #include "sim_host/hil/qemu_board.hpp"
 #include "sim_host/can/sim_battery_node.hpp"
@@ -31,6 +33,8 @@ struct HilSetup {
     std::FILE* pcap = nullptr;
     std::FILE* candump = nullptr;
     double step_timeout_s = 10.0;  // wall time the board may take for one tick before it counts as hung
+    // --mavlink udp:HOST:PORT links: the board's UART2 bridged to them (none: UART2 unconnected).
+    std::vector<std::string> mavlink;
 };
 
 // The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or
@@ -56,9 +60,14 @@ public:
     const simcan::VirtualBus& bus() const { return *bus_; }
     // The board's latest target estimate, as its telemetry reported it (false: none yet).
     bool target_estimate(cyphal::TargetEstimate& out) const { return ground_->latest_target(out); }
+    // The MAVLink bridge, null without --mavlink.
+    const MavlinkBridge* mavlink() const { return mavlink_bridge_.get(); }
 
 private:
     void wait_step_done(uint64_t t_us);
+    void service_mavlink() {
+        if (mavlink_bridge_) mavlink_bridge_->service();
+    }
 
     HilSetup setup_;
     QemuBoard board_;
@@ -77,6 +86,9 @@ private:
     std::unique_ptr<simcan::SimCameraNode> camera_;
     std::unique_ptr<simcan::SimBatteryNode> battery_;
     std::unique_ptr<simcan::GroundStationNode> ground_;
+    std::unique_ptr<simhal::UdpLinks> mavlink_udp_;
+    std::unique_ptr<FdSerial> mavlink_uart_;
+    std::unique_ptr<MavlinkBridge> mavlink_bridge_;
     int time_pub_ = -1;
     uint16_t time_subject_ = 1500;
     uint16_t done_subject_ = 1501;

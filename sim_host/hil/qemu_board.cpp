@@ -6,6 +6,7 @@
 #include <netinet/tcp.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -25,19 +26,44 @@ int free_tcp_port() {
     a.sin_family = AF_INET;
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     a.sin_port = 0;
-    bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
     socklen_t len = sizeof a;
-    getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
-    int port = ntohs(a.sin_port);
+    // 0 when the kernel gave none: QEMU then refuses the port, and start() says so.
+    const bool ok = bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+                    getsockname(s, reinterpret_cast<sockaddr*>(&a), &len) == 0;
     close(s);
-    return port;
+    return ok ? ntohs(a.sin_port) : 0;
+}
+
+std::string tcp_serial(int port, bool nodelay) {
+    return "tcp:127.0.0.1:" + std::to_string(port) + ",server=on,wait=off" + (nodelay ? ",nodelay=on" : "");
+}
+
+// Connects to QEMU's server socket on port, retrying while QEMU starts; -1 when it never opened.
+int connect_when_open(int port, const QemuBoard& board) {
+    for (int attempt = 0; attempt < 100; ++attempt) {
+        if (!board.running()) break;
+        int s = socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in a{};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        a.sin_port = htons(static_cast<uint16_t>(port));
+        if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+            int one = 1;
+            setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+            fcntl(s, F_SETFL, fcntl(s, F_GETFL) | O_NONBLOCK);
+            return s;
+        }
+        close(s);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    return -1;
 }
 
 }  // namespace
 
 QemuBoard::~QemuBoard() { stop(); }
 
-bool QemuBoard::start(const std::string& qemu, const std::string& elf, std::string& error) {
+bool QemuBoard::start(const std::string& qemu, const std::string& elf, bool with_mavlink, std::string& error) {
     if (access(elf.c_str(), R_OK) != 0) {
         error = "cannot read firmware '" + elf + "': " + std::strerror(errno);
         return false;
@@ -47,18 +73,31 @@ bool QemuBoard::start(const std::string& qemu, const std::string& elf, std::stri
         error = std::string("pipe: ") + std::strerror(errno);
         return false;
     }
-    int port = free_tcp_port();
-    std::string serial1 = "tcp:127.0.0.1:" + std::to_string(port) + ",server=on,wait=off,nodelay=on";
+    const int can_port = free_tcp_port();
+    int mavlink_port = -1;
+    for (int attempt = 0; with_mavlink && attempt < 10 && (mavlink_port <= 0 || mavlink_port == can_port); ++attempt) {
+        mavlink_port = free_tcp_port();
+    }
+    const std::string serial1 = tcp_serial(can_port, true);
+    const std::string serial2 = with_mavlink ? tcp_serial(mavlink_port, true) : std::string();
     pid_ = fork();
     if (pid_ == 0) {
+        // QEMU goes with this process, however it ends (a test killing it, a crash).
+        prctl(PR_SET_PDEATHSIG, SIGKILL);
         dup2(to_board[0], STDIN_FILENO);
         dup2(from_board[1], STDOUT_FILENO);
         dup2(from_board[1], STDERR_FILENO);
         close(to_board[1]);
         close(from_board[0]);
+        // -serial in UART order: UART0, UART1, UART2.
         std::vector<const char*> argv = {qemu.c_str(), "-M", "mps2-an386", "-display", "none", "-monitor", "none",
-                                         "-serial", "stdio", "-serial", serial1.c_str(), "-kernel", elf.c_str(),
-                                         nullptr};
+                                         "-serial", "stdio", "-serial", serial1.c_str()};
+        if (with_mavlink) {
+            argv.push_back("-serial");
+            argv.push_back(serial2.c_str());
+        }
+        for (const char* a : {"-kernel", elf.c_str()}) argv.push_back(a);
+        argv.push_back(nullptr);
         execvp(argv[0], const_cast<char* const*>(argv.data()));
         std::fprintf(stderr, "exec %s: %s\n", qemu.c_str(), std::strerror(errno));
         _exit(127);
@@ -69,35 +108,26 @@ bool QemuBoard::start(const std::string& qemu, const std::string& elf, std::stri
     console_out_ = from_board[0];
     fcntl(console_out_, F_SETFL, fcntl(console_out_, F_GETFL) | O_NONBLOCK);
 
-    // QEMU opens its server socket at start; retry the connection for a few seconds.
-    for (int attempt = 0; attempt < 100; ++attempt) {
-        if (!running()) break;
-        int s = socket(AF_INET, SOCK_STREAM, 0);
-        sockaddr_in a{};
-        a.sin_family = AF_INET;
-        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        a.sin_port = htons(static_cast<uint16_t>(port));
-        if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
-            int one = 1;
-            setsockopt(s, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-            fcntl(s, F_SETFL, fcntl(s, F_GETFL) | O_NONBLOCK);
-            can_fd_ = s;
-            return true;
-        }
-        close(s);
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    // QEMU opens its server sockets at start; the connections are retried for a few seconds.
+    can_fd_ = connect_when_open(can_port, *this);
+    if (can_fd_ >= 0 && !with_mavlink) return true;
+    if (can_fd_ >= 0) {
+        mavlink_fd_ = connect_when_open(mavlink_port, *this);
+        if (mavlink_fd_ >= 0) return true;
     }
     read_console(0.2);
-    error = "QEMU did not open its CAN port (" + qemu + " -M mps2-an386): " + console_;
+    error = std::string("QEMU did not open its ") + (can_fd_ < 0 ? "CAN" : "MAVLink") + " port (" + qemu +
+            " -M mps2-an386): " + console_;
     stop();
     return false;
 }
 
 void QemuBoard::stop() {
     if (can_fd_ >= 0) close(can_fd_);
+    if (mavlink_fd_ >= 0) close(mavlink_fd_);
     if (console_in_ >= 0) close(console_in_);
     if (console_out_ >= 0) close(console_out_);
-    can_fd_ = console_in_ = console_out_ = -1;
+    can_fd_ = mavlink_fd_ = console_in_ = console_out_ = -1;
     if (pid_ > 0) {
         kill(pid_, SIGKILL);
         waitpid(pid_, nullptr, 0);

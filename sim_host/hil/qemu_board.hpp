@@ -5,7 +5,8 @@
 namespace simhil {
 
 // The flight binary on QEMU's mps2-an386: UART0 (the console) on pipes, UART1 (the SLCAN CAN
-// link) on a TCP port of the loopback interface that QEMU listens on. Killed on destruction.
+// link) and, when asked for, UART2 (the MAVLink link) on TCP ports of the loopback interface
+// that QEMU listens on. Killed on destruction.
 class QemuBoard {
 public:
     QemuBoard() = default;
@@ -13,18 +14,23 @@ public:
     QemuBoard(const QemuBoard&) = delete;
     QemuBoard& operator=(const QemuBoard&) = delete;
 
-    // False with a one-line reason when QEMU cannot be started or its CAN port not reached.
-    bool start(const std::string& qemu, const std::string& elf, std::string& error);
+    // False with a one-line reason when QEMU cannot be started or its ports not reached.
+    // with_mavlink: UART2 gets a port too (else QEMU leaves it unconnected: what the board
+    // sends there is lost, as on a board without a radio).
+    bool start(const std::string& qemu, const std::string& elf, bool with_mavlink, std::string& error);
     void stop();
 
     // Console: reads what the board printed until text appears (or timeout_s of wall time);
     // true when it appeared. Everything read is kept in console_log().
     bool expect(const std::string& text, double timeout_s);
     void type(const std::string& line);  // CR appended
+    // The next expect() looks only at what the board prints from now on.
+    void skip_printed() { expect_from_ = console_.size(); }
     const std::string& console_log() const { return console_; }
     bool running() const;
 
     int can_fd() const { return can_fd_; }
+    int mavlink_fd() const { return mavlink_fd_; }  // -1 without with_mavlink
     // Reads whatever the console printed, waiting at most timeout_s: called often, so QEMU never
     // blocks on a full pipe.
     void read_console(double timeout_s);
@@ -34,6 +40,7 @@ private:
     int console_in_ = -1;   // we write: the board's UART0 receive
     int console_out_ = -1;  // we read: the board's UART0 transmit
     int can_fd_ = -1;
+    int mavlink_fd_ = -1;
     std::string console_;
     size_t expect_from_ = 0;
 };

@@ -7,6 +7,20 @@ if(DC_QEMU_ARM_FLIGHT)
   set_tests_properties(hil.flight.same_seed_same_traffic PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 if(DC_QEMU_ARM_FLIGHT)
+  # node-mavlink as the ground station of the ARM binary (the board's UART2 bridged to UDP by
+  # --mavlink): heartbeat and streams, a parameter set, read back and refused, arm and take-off
+  # acknowledged and flown.
+  find_program(DC_NODE_HIL node)
+  if(DC_NODE_HIL AND EXISTS ${PROJECT_SOURCE_DIR}/node_modules/node-mavlink)
+    add_test(NAME hil.flight.mavlink
+             COMMAND ${DC_NODE_HIL} ${CMAKE_CURRENT_SOURCE_DIR}/hil_mavlink_test.js $<TARGET_FILE:dronecourse-hil>
+                     ${DC_MPS2_ELF})
+    set_tests_properties(hil.flight.mavlink PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 300)
+  else()
+    dc_missing_tool_test(hil_mavlink "node and node_modules/node-mavlink (scripts/install-deps.sh)" hil)
+  endif()
+endif()
+if(DC_QEMU_ARM_FLIGHT)
   find_package(Python3 REQUIRED COMPONENTS Interpreter)
   # The ARM binary hovers (within the SITL's 0.2 m) and its trajectory matches the SITL's with the
   # same vehicle bus within 0.5 m.
