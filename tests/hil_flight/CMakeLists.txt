@@ -63,3 +63,8 @@ if(DC_QEMU_ARM_FLIGHT)
     set_tests_properties(hil.flight.${mission} PROPERTIES LABELS "hil;long" SKIP_RETURN_CODE 77 TIMEOUT 2400)
   endforeach()
 endif()
+# A bad --mavlink is refused (exit 2, naming what is wrong) before QEMU is started: no QEMU needed.
+add_test(NAME hil.usage.mavlink_bad_port
+         COMMAND ${PROJECT_SOURCE_DIR}/tests/sim/expect_exit.sh 2 "IPv4 address, port 1-65535" --
+                 $<TARGET_FILE:dronecourse-hil> --firmware ${DC_MPS2_ELF} --mavlink udp:127.0.0.1:99999)
+set_tests_properties(hil.usage.mavlink_bad_port PROPERTIES LABELS hil)
