@@ -105,6 +105,8 @@ async function main() {
     // Sent by this ground station: 3 PARAM_SET/REQUEST_READ, 2 COMMAND_LONG.
     check(rx[1] === '5' && rx[2] === '0', `the board parsed the 5 frames node-mavlink sent (${rx[1]}, bad CRC ${rx[2]})`);
     check(rx[3] === '2' && rx[4] === '0', `and counted 2 commands, none refused (${rx[3]}, ${rx[4]})`);
+    // The simulator's truth, not the board's estimate: the referee saw the take-off.
+    check(/takeoff\s+ok/.test(out), 'the referee (the simulated truth) saw the vehicle take off');
   } finally {
     run.child.kill('SIGTERM');
     gcs.close();
