@@ -1,5 +1,5 @@
 # Code shared by the Cortex-M4F boards: start-up, runtime traps, SysTick clock, rings, the CAN
-# stack, the board console command (network/ is built on the host too). Added by each board's CMakeLists.txt (cross builds only).
+# stack, the board console command, the semihosting ULog (network/ is built on the host too). Added by each board's CMakeLists.txt (cross builds only).
 add_library(dc_board_common STATIC
   board_command.cpp
   can_stack.cpp
@@ -11,6 +11,8 @@ add_library(dc_board_common STATIC
   systick_clock.cpp
   watchdog.cpp
   hang_command.cpp
+  semihosting.cpp
+  ulog_command.cpp
 )
 # reset.c is C (C++ may not call main()); dc_firmware_target's option list includes C++-only
 # warnings, so it gets the same discipline spelled out for C.

@@ -2,7 +2,8 @@
 // a hal::Platform, then the CAN stack's hal::Devices, and hands them to the flight application. Nothing else belongs here.
 //
 // UART0: the console. UART1: the CAN link as SLCAN lines (QEMU has no CAN controller for this
-// board), carrying the Cyphal node and every CAN peripheral's driver.
+// board), carrying the Cyphal node and every CAN peripheral's driver. In HIL lockstep, the ULog
+// goes to a host file by semihosting (`ulog start`).
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
@@ -11,6 +12,8 @@
 #include "boards/common/dual_sector_param_store.hpp"
 #include "boards/common/hang_command.hpp"
 #include "boards/common/ram_sector.hpp"
+#include "boards/common/flushing_sink.hpp"
+#include "boards/common/ulog_command.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/mps2-an386/cmsdk_uart.hpp"
@@ -47,6 +50,12 @@ mps2::CmsdkWatchdog watchdog(kSysclkHz);
 
 const hal::Platform platform{board_clock, console_uart, param_store, "mps2-an386"};
 app::FlightApp flight_app(platform);
+// The ULog's way out in HIL (`ulog start`): one semihosting write per full buffer. 128 bytes:
+// about 5 writes a tick of ~14 us each, under 1 % of a HIL tick (measured: README, "Flight
+// logs in ULog"), in the RAM the 64 KiB budget has left.
+constexpr size_t kUlogBufferBytes = 128;
+boards::FlushingBuffer<kUlogBufferBytes> ulog_buffer;
+boards::UlogCommand ulog_command(flight_app, ulog_buffer, systick_clock);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
 void print_can_link(core::Printer& out) {
@@ -124,6 +133,9 @@ int main() {
 #ifdef DC_DEBUG_COMMANDS
     flight_app.console().add(boards::hang_command());
 #endif
+    // Only in lockstep, where dronecourse-hil runs QEMU with semihosting on: anywhere else a
+    // semihosting call would stop the core.
+    if (lockstep) flight_app.console().add(ulog_command.command());
     if (lockstep) {
         flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
                                     static_cast<long>(hil.time_subject()));

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "sim_host/can/capture.hpp"
+#include "sim_host/hil/hil_csv.hpp"
+#include "sim_host/hil/hil_ulog.hpp"
 #include "sim_host/hil/hil_vehicle.hpp"
 #include "sim_host/sitl/mission_run.hpp"
 #include "sim_host/sitl/options.hpp"
@@ -74,12 +76,6 @@ int main(int argc, char** argv) {
     }
     if (setup.firmware.empty()) return usage_error("--firmware FILE.elf is required (the mps2-an386 flight binary)");
     if (options.batch > 1) return usage_error("--batch is not supported by the HIL (one board, one flight)");
-    // The board's logger would fill a ring the host cannot drain: its one link, the SLCAN UART,
-    // already runs at a byte per ~45 us under QEMU, and the board has no RAM left for a ring.
-    if (!options.ulog_path.empty()) {
-        return usage_error("--ulog is not supported by the HIL yet (the board has no channel to drain a ULog ring); use dronecourse-sitl");
-    }
-
     if (!sim::split_sets(options.sets, setup.sim_config, setup.firmware_sets, error)) return usage_error(error);
     simcan::CaptureOutput pcap, candump;
     if (!options.capture_path.empty() && !pcap.open(options.capture_path, error)) return usage_error(error);
@@ -87,6 +83,14 @@ int main(int argc, char** argv) {
     setup.pcap = pcap.file();
     setup.candump = candump.file();
     setup.seed = options.seed;
+    // The board's own logger writes the ULog, by semihosting (QEMU's, enabled only for this).
+    std::unique_ptr<simhil::HilUlog> ulog;
+    if (!options.ulog_path.empty()) {
+        ulog = std::make_unique<simhil::HilUlog>();
+        if (!ulog->prepare(options.ulog_path, setup, error)) return usage_error(error);
+    }
+    simhil::HilCsv log;
+    if (!options.log_path.empty() && !log.open(options.log_path, error)) return usage_error(error);
 
     std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
     auto wall_start = std::chrono::steady_clock::now();
@@ -98,6 +102,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     simhil::HilVehicle& v = *vehicle;
+    if (ulog && !ulog->start(v, options.seed, sitl::mission_name(options.mission), error)) {
+        std::fprintf(stderr, "dronecourse-hil: %s\n", error.c_str());
+        return 2;
+    }
 
     std::map<std::string, double> params = board_params(v, "TRJ_*");
     for (const auto& kv : board_params(v, "POS_ACCEPT_RAD")) params.insert(kv);
@@ -120,8 +128,6 @@ int main(int argc, char** argv) {
     double finish_at = -1;
     bool timed_out = false;
     std::string failure;
-    std::FILE* log = options.log_path.empty() ? nullptr : std::fopen(options.log_path.c_str(), "w");
-    if (log) std::fputs("t_s,armed,x,y,z,vx,vy,vz\n", log);
     try {
         for (;;) {
             v.tick();
@@ -133,11 +139,7 @@ int main(int argc, char** argv) {
                 in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
             }
             referee.observe(in);
-            if (log) {
-                std::fprintf(log, "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", in.t_s, in.armed ? 1 : 0,
-                             in.position_ned.x(), in.position_ned.y(), in.position_ned.z(), in.velocity_ned.x(),
-                             in.velocity_ned.y(), in.velocity_ned.z());
-            }
+            log.write(in, sim);
             if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = in.t_s + 1.0;
             if (finish_at >= 0 && in.t_s >= finish_at) break;
             if (in.t_s >= limit) {
@@ -148,7 +150,15 @@ int main(int argc, char** argv) {
     } catch (const std::runtime_error& e) {
         failure = e.what();
     }
-    if (log) std::fclose(log);
+    // Closed before the summary, as the SITL does; a ULog that lost anything fails the run.
+    bool ulog_ok = true;
+    if (ulog && failure.empty() && !ulog->finish(v, error)) {
+        std::fprintf(stderr, "dronecourse-hil: %s\n", error.c_str());
+        ulog_ok = false;
+    } else if (ulog && !failure.empty()) {
+        std::fprintf(stderr, "dronecourse-hil: ULog '%s' left unfinished: the board stopped answering\n",
+                     options.ulog_path.c_str());
+    }
     sitl::RunResult r;
     r.seed = options.seed;
     r.mission = options.mission;
@@ -174,5 +184,6 @@ int main(int argc, char** argv) {
         if (print_top) std::fputs(v.ask("top", "of mission time\n", 10.0).c_str(), stderr);
     }
     std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
+    if (!ulog_ok) return 2;
     return r.success ? 0 : 1;
 }

@@ -39,7 +39,7 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     board_node_id_ = can.node.node_id;
 
     std::string error;
-    if (!board_.start(setup.qemu, setup.firmware, error)) throw std::runtime_error(error);
+    if (!board_.start(setup.qemu, setup.firmware, error, setup.semihosting_dir)) throw std::runtime_error(error);
     if (!board_.expect("dronecourse firmware on", 20.0)) {
         throw std::runtime_error("the board printed no banner: " + last_lines(board_.console_log()));
     }
@@ -180,7 +180,8 @@ std::string HilVehicle::ask(const std::string& line, const std::string& until, d
     board_.read_console(0.0);
     size_t from = board_.console_log().size();
     board_.type(line);
-    if (!board_.expect(until, timeout_s)) return std::string();
+    // Only what came after the line was typed: an earlier prompt or answer is not this one.
+    if (!board_.expect(until, timeout_s, from)) return std::string();
     const std::string& log = board_.console_log();
     size_t end = log.find(until, from);
     return end == std::string::npos ? std::string() : log.substr(from, end + until.size() - from);

@@ -31,6 +31,7 @@ struct HilSetup {
     std::FILE* pcap = nullptr;
     std::FILE* candump = nullptr;
     double step_timeout_s = 10.0;  // wall time the board may take for one tick before it counts as hung
+    std::string semihosting_dir;   // non-empty: QEMU runs there with semihosting on (--ulog)
 };
 
 // The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or

@@ -11,6 +11,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -25,10 +27,11 @@ int free_tcp_port() {
     a.sin_family = AF_INET;
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
     a.sin_port = 0;
-    bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    // Port 0 when the kernel gave none: QEMU then cannot listen, and start() says so.
+    const bool bound = bind(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0;
     socklen_t len = sizeof a;
     getsockname(s, reinterpret_cast<sockaddr*>(&a), &len);
-    int port = ntohs(a.sin_port);
+    int port = bound ? ntohs(a.sin_port) : 0;
     close(s);
     return port;
 }
@@ -37,11 +40,16 @@ int free_tcp_port() {
 
 QemuBoard::~QemuBoard() { stop(); }
 
-bool QemuBoard::start(const std::string& qemu, const std::string& elf, std::string& error) {
-    if (access(elf.c_str(), R_OK) != 0) {
-        error = "cannot read firmware '" + elf + "': " + std::strerror(errno);
+bool QemuBoard::start(const std::string& qemu, const std::string& elf_path, std::string& error,
+                      const std::string& semihosting_dir) {
+    if (access(elf_path.c_str(), R_OK) != 0) {
+        error = "cannot read firmware '" + elf_path + "': " + std::strerror(errno);
         return false;
     }
+    // Absolute, since QEMU may run in another directory.
+    char* resolved = realpath(elf_path.c_str(), nullptr);
+    const std::string elf = resolved != nullptr ? resolved : elf_path;
+    std::free(resolved);
     int to_board[2], from_board[2];
     if (pipe(to_board) != 0 || pipe(from_board) != 0) {
         error = std::string("pipe: ") + std::strerror(errno);
@@ -57,8 +65,16 @@ bool QemuBoard::start(const std::string& qemu, const std::string& elf, std::stri
         close(to_board[1]);
         close(from_board[0]);
         std::vector<const char*> argv = {qemu.c_str(), "-M", "mps2-an386", "-display", "none", "-monitor", "none",
-                                         "-serial", "stdio", "-serial", serial1.c_str(), "-kernel", elf.c_str(),
-                                         nullptr};
+                                         "-serial", "stdio", "-serial", serial1.c_str(), "-kernel", elf.c_str()};
+        if (!semihosting_dir.empty()) {
+            if (chdir(semihosting_dir.c_str()) != 0) {
+                std::fprintf(stderr, "chdir %s: %s\n", semihosting_dir.c_str(), std::strerror(errno));
+                _exit(127);
+            }
+            argv.push_back("-semihosting-config");
+            argv.push_back("enable=on,target=native");
+        }
+        argv.push_back(nullptr);
         execvp(argv[0], const_cast<char* const*>(argv.data()));
         std::fprintf(stderr, "exec %s: %s\n", qemu.c_str(), std::strerror(errno));
         _exit(127);
@@ -120,7 +136,8 @@ void QemuBoard::read_console(double timeout_s) {
     }
 }
 
-bool QemuBoard::expect(const std::string& text, double timeout_s) {
+bool QemuBoard::expect(const std::string& text, double timeout_s, size_t from) {
+    if (from > expect_from_) expect_from_ = from;
     auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     for (;;) {
         size_t at = console_.find(text, expect_from_);

@@ -6,6 +6,9 @@ namespace simhil {
 
 // The flight binary on QEMU's mps2-an386: UART0 (the console) on pipes, UART1 (the SLCAN CAN
 // link) on a TCP port of the loopback interface that QEMU listens on. Killed on destruction.
+// With a semihosting directory, QEMU runs there with semihosting on (the board's `ulog start`
+// writes its file through it, by a name relative to that directory); without, semihosting is
+// off, as on a board with no debugger.
 class QemuBoard {
 public:
     QemuBoard() = default;
@@ -14,12 +17,14 @@ public:
     QemuBoard& operator=(const QemuBoard&) = delete;
 
     // False with a one-line reason when QEMU cannot be started or its CAN port not reached.
-    bool start(const std::string& qemu, const std::string& elf, std::string& error);
+    bool start(const std::string& qemu, const std::string& elf, std::string& error,
+               const std::string& semihosting_dir = std::string());
     void stop();
 
     // Console: reads what the board printed until text appears (or timeout_s of wall time);
-    // true when it appeared. Everything read is kept in console_log().
-    bool expect(const std::string& text, double timeout_s);
+    // true when it appeared. Everything read is kept in console_log(). The search starts past
+    // the last text expected, and past `from` (a position in console_log()) when that is later.
+    bool expect(const std::string& text, double timeout_s, size_t from = 0);
     void type(const std::string& line);  // CR appended
     const std::string& console_log() const { return console_; }
     bool running() const;

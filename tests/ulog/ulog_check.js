@@ -5,7 +5,11 @@
 // COUNTS: the SITL's stderr ("ulog: topic NAME N", from each topic's own publication counter);
 // PARAMS: `dronecourse-sitl --params` (every firmware parameter and its default);
 // CSV: the --log of the same run: its IMU, fix and magnetometer columns must be found, equal to
-// the last bit, in the ULog's messages of the same timestamps.
+// the last bit, in the ULog's messages of the same timestamps. ULOG_CHECK_REL_TOL=X allows a
+// relative difference of X instead. ULOG_CHECK_IMU_BY_ORDER=1 matches the IMU samples by order
+// instead of by timestamp: the k-th sensor_imu message must hold the k-th IMU sample of the CSV,
+// stamped no later than the CSV says (the HIL: the board stamps an IMU sample with its arrival
+// over CAN, drivers/nav/cyphal_nav.cpp, which is the previous step's time in lockstep).
 "use strict";
 const fs = require("fs");
 const path = require("path");
@@ -98,11 +102,13 @@ async function main() {
   const changes = [];
   const byTimestamp = new Map();  // "topic timestamp" -> value
   const wanted = new Set(["sensor_imu", "sensor_position_fix", "sensor_mag"].map((t) => byName.get(t)));
+  const imuInOrder = [];
   for await (const msg of ulog.readMessages()) {
     if (msg.type === MessageType.Log) logs.push(msg);
     else if (msg.type === MessageType.Parameter) changes.push(msg);
     else if (msg.type === MessageType.Data && wanted.has(msg.msgId)) {
       byTimestamp.set(`${ulog.subscriptions.get(msg.msgId).name} ${msg.value.timestamp}`, msg.value);
+      if (msg.msgId === byName.get("sensor_imu")) imuInOrder.push(msg.value);
     }
   }
   for (const text of expectLogs) {
@@ -115,6 +121,9 @@ async function main() {
   }
 
   let checked = 0;
+  const relTol = Number(process.env.ULOG_CHECK_REL_TOL || 0);
+  const imuByOrder = process.env.ULOG_CHECK_IMU_BY_ORDER === "1";
+  let imuNext = 0, imuLast = null;
   if (csvPath) {
     const lines = fs.readFileSync(csvPath, "utf8").trim().split("\n");
     const cols = lines[0].split(",");
@@ -132,19 +141,36 @@ async function main() {
       const row = lines[r].split(",");
       for (const [topic, tcol, fields] of groups) {
         const t = row[col(tcol)];
-        if (t === "" || t === "0") continue;
-        const m = byTimestamp.get(`${topic} ${t}`);
+        let m;
+        if (imuByOrder && topic === "sensor_imu") {
+          if (t === "") continue;
+          if (t !== imuLast) {  // a row repeats the last sample until a new one comes
+            if (imuNext >= imuInOrder.length) fail(`CSV row ${r}: IMU sample ${imuNext + 1}, the ULog has ${imuInOrder.length}`);
+            m = imuInOrder[imuNext++];
+            if (m.timestamp > BigInt(t)) fail(`CSV row ${r}: sensor_imu stamped ${m.timestamp} us, after the sample's ${t} us`);
+            imuLast = t;
+          } else {
+            m = imuInOrder[imuNext - 1];
+          }
+        } else {
+          if (t === "" || t === "0") continue;
+          m = byTimestamp.get(`${topic} ${t}`);
+        }
         if (!m) fail(`CSV row ${r}: no ${topic} message at ${t} us in the ULog`);
         for (const [field, names] of fields) {
           names.forEach((name, k) => {
             const want = Math.fround(Number(row[col(name)]));
-            if (m[field][k] !== want) fail(`CSV row ${r}: ${topic}.${field}[${k}] = ${m[field][k]}, CSV ${want}`);
+            const off = Math.abs(m[field][k] - want);
+            if (relTol === 0 ? m[field][k] !== want : !(off <= relTol * Math.abs(want))) {
+              fail(`CSV row ${r}: ${topic}.${field}[${k}] = ${m[field][k]}, CSV ${want}`);
+            }
           });
         }
         checked++;
       }
     }
     if (checked < lines.length) fail(`only ${checked} CSV samples checked over ${lines.length - 1} rows`);
+    if (imuByOrder && imuNext !== imuInOrder.length) fail(`${imuInOrder.length} sensor_imu messages, ${imuNext} IMU samples in the CSV`);
   }
   console.log(`ok: ${counts.size} topics, ${[...dataCounts.values()].reduce((a, b) => a + b, 0)} data messages, ` +
               `${header.parameters.size} parameters, ${changes.length} parameter changes, ${logs.length} strings, ` +

@@ -1,6 +1,7 @@
 # Host tests of the board code that touches no register: bxCAN bit timing and register images,
 # the interrupt-to-main-loop ring, the UART divisor, the SysTick time arithmetic, the
-# HIL lockstep clock, the two-sector parameter store (on a fake NOR flash, cut at every byte).
+# HIL lockstep clock, the two-sector parameter store (on a fake NOR flash, cut at every byte),
+# the semihosting ULog's flushing buffer.
 find_package(Threads REQUIRED)
 dc_add_test(boards_unit_tests
   SOURCES
@@ -8,6 +9,7 @@ dc_add_test(boards_unit_tests
     bxcan_timing_test.cpp
     lockstep_clock_test.cpp
     dual_sector_param_store_test.cpp
+    flushing_sink_test.cpp
     spsc_ring_test.cpp
     tick_time_test.cpp
     usart_divisor_test.cpp
