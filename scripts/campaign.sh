@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # campaign.sh [--seeds N] [--start S] [--jobs J] [--only NAME] [--sitl PATH] [--raw FILE]
 #             [--set NAME=VALUE]... [--condition 'NAME|ARGS']... [--sshlogin LOGIN]...
-#             [--list-jobs | --list-conditions]
+#             [--html PAGE] [--list-jobs | --list-conditions]
 #
 # A Monte Carlo campaign anyone can rerun: the standard conditions, N seeds each from S, flown by
 # an already built dronecourse-sitl (nothing is rebuilt, so the numbers belong to that binary),
@@ -10,6 +10,8 @@
 # the same path (a shared home, or the same checkout and build). Prints one Markdown report
 # (scripts/campaign_report.py) on stdout; the runs' JSON lines, one per run with its condition, go to --raw FILE (default: a temporary file whose
 # name is printed on stderr) so the report can be remade or read further without flying again.
+# --html PAGE also writes the campaign's HTML page (histograms of touchdown errors and flight
+# times per condition) through campaign_merge.py, by the dronecourse-report beside the SITL.
 # --set adds a parameter to every run (after the condition's own), to judge a change of setting
 # on the standard set: --set TRK_MODEL=0 flies it all with the constant-velocity tracker.
 # --condition replaces the standard set with the conditions given ('hover|--mission hover').
@@ -31,6 +33,7 @@ logins=()
 list_jobs=0
 list_conditions=0
 custom=()
+html=""
 
 die() { echo "campaign.sh: $*" >&2; exit 2; }
 is_uint() { [[ $1 =~ ^[0-9]+$ ]]; }
@@ -43,6 +46,7 @@ while [ $# -gt 0 ]; do
         --only) [ $# -ge 2 ] || die "--only takes a condition name"; only=$2; shift 2 ;;
         --sitl) [ $# -ge 2 ] || die "--sitl takes a path"; sitl=$2; shift 2 ;;
         --raw) [ $# -ge 2 ] || die "--raw takes a file name"; raw=$2; shift 2 ;;
+        --html) [ $# -ge 2 ] || die "--html takes a file name"; html=$2; shift 2 ;;
         --set) [ $# -ge 2 ] && [[ $2 =~ ^[A-Z][A-Z0-9_]*=[^[:space:]]+$ ]] || die "--set takes NAME=VALUE"
                extra+=(--set "$2"); shift 2 ;;
         --sshlogin) [ $# -ge 2 ] || die "--sshlogin takes a login (parallel's [N/]user@host or ':')"
@@ -51,7 +55,7 @@ while [ $# -gt 0 ]; do
         --list-conditions) list_conditions=1; shift ;;
         --condition) [ $# -ge 2 ] && [[ $2 =~ ^[A-Za-z0-9_.-]+\|[^|]+$ ]] || die "--condition takes 'NAME|ARGS'"
                      custom+=("$2"); shift 2 ;;
-        -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) die "unknown option '$1'" ;;
     esac
 done
@@ -114,6 +118,14 @@ bar=()
 parallel --will-cite --keep-order --jobs "$jobs" "${logins[@]}" "${bar[@]}" --colsep ' ' \
     "$here/campaign_worker.sh" "$sitl" :::: "$work/jobs" > "$raw"
 echo "campaign.sh: runs' JSON lines in $raw" >&2
+if [ -n "$html" ]; then
+    # The report tool built with the SITL that flew, else the tree's.
+    tool="$(dirname "$sitl")/dronecourse-report"
+    [ -x "$tool" ] || tool="$root/build/host/sim_host/dronecourse-report"
+    python3 "$here/campaign_merge.py" --html "$html" --report-tool "$tool" "$raw" > /dev/null ||
+        die "the campaign page could not be written"
+    echo "campaign.sh: campaign page in $html" >&2
+fi
 
 # Which binary flew: its checksum always; the source tree's commit only for the tree's own build,
 # since a --sitl binary may have been built from anything.
