@@ -12,7 +12,7 @@ packages=(
   can-utils tshark iproute2 kmod
   python3 python3-can python3-serial python3-matplotlib
   valgrind gcovr
-  nodejs chromium parallel slurm-wlm munge
+  nodejs chromium parallel slurm-wlm munge openssh-server
 )
 
 missing=()
