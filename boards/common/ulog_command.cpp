@@ -1,6 +1,5 @@
 #include "boards/common/ulog_command.hpp"
 
-#include <cstdlib>
 #include <cstring>
 
 #include "boards/common/semihosting.hpp"
@@ -11,11 +10,15 @@ namespace {
 
 constexpr size_t kMaxKey = 24;
 
-bool all_digits(const char* s) {
-    if (*s == '\0' || std::strlen(s) > 9) return false;  // up to 9 digits fit a uint32_t
+// A decimal of up to 9 digits (which fits a uint32_t) into out; false for anything else.
+bool parse_digits(const char* s, uint32_t& out) {
+    if (*s == '\0' || std::strlen(s) > 9) return false;
+    uint32_t v = 0;
     for (; *s != '\0'; ++s) {
         if (*s < '0' || *s > '9') return false;
+        v = v * 10 + static_cast<uint32_t>(*s - '0');
     }
+    out = v;
     return true;
 }
 
@@ -74,8 +77,8 @@ bool UlogCommand::start(const core::Args& args, core::Printer& out) {
         char key[kMaxKey + 1] = {};
         std::memcpy(key, args.word[k], static_cast<size_t>(eq - args.word[k]));
         const char* value = eq + 1;
-        ok = all_digits(value) ? logger.info(key, static_cast<uint32_t>(std::strtoul(value, nullptr, 10)))
-                               : logger.info(key, value);
+        uint32_t number = 0;
+        ok = parse_digits(value, number) ? logger.info(key, number) : logger.info(key, value);
     }
     if (!ok) {
         logger.stop();

@@ -70,7 +70,9 @@ int main(int argc, char** argv) {
     if (options.help) {
         std::printf(
             "usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
-            "--top prints the board's task timing (its `top`) after the flight, on stderr.\n%s",
+            "--top prints the board's task timing (its `top`) after the flight, on stderr.\n"
+            "--ulog: the board's own logger writes it, through QEMU's semihosting into the file.\n"
+            "--log: the truth and the IMU, fix and magnetometer samples sent to the board.\n%s",
             sitl::usage_text());
         return 0;
     }
