@@ -27,14 +27,15 @@ def board_test_main(doc, run_test):
 
 
 class Qemu:
-    def __init__(self, qemu, elf, log, can_port=None):
-        """can_port: when given, UART1 listens on 127.0.0.1:can_port (TCP, SLCAN lines)."""
+    def __init__(self, qemu, elf, log, can_port=None, extra=(), cwd=None):
+        """can_port: when given, UART1 listens on 127.0.0.1:can_port (TCP, SLCAN lines); extra:
+        more QEMU options; cwd: QEMU's directory (where semihosting opens files)."""
         self.log = log
         cmd = [qemu, "-M", "mps2-an386", "-display", "none", "-monitor", "none", "-serial", "stdio"]
         if can_port is not None:
             cmd += ["-serial", "tcp:127.0.0.1:%d,server=on,wait=off,nodelay=on" % can_port]
-        self.proc = subprocess.Popen(cmd + ["-kernel", elf], stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=subprocess.STDOUT, bufsize=0)
+        self.proc = subprocess.Popen(cmd + list(extra) + ["-kernel", os.path.abspath(elf)], stdin=subprocess.PIPE,
+                                     stdout=subprocess.PIPE, stderr=subprocess.STDOUT, bufsize=0, cwd=cwd)
         self.buffer = ""
 
     def send(self, line):
