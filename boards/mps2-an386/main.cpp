@@ -3,7 +3,8 @@
 //
 // UART0: the console. UART1: the CAN link as SLCAN lines (QEMU has no CAN controller for this
 // board), carrying the Cyphal node and every CAN peripheral's driver. UART2: the ground station's
-// MAVLink link (dronecourse-hil --mavlink bridges it to UDP).
+// MAVLink link (dronecourse-hil --mavlink bridges it to UDP). In HIL lockstep, the ULog goes to a
+// host file by semihosting (`ulog start`).
 #include "boards/common/board_command.hpp"
 #include "boards/common/can_stack.hpp"
 #include "boards/common/cortex_m.hpp"
@@ -12,6 +13,8 @@
 #include "boards/common/dual_sector_param_store.hpp"
 #include "boards/common/hang_command.hpp"
 #include "boards/common/ram_sector.hpp"
+#include "boards/common/flushing_sink.hpp"
+#include "boards/common/ulog_command.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
 #include "boards/mps2-an386/cmsdk_uart.hpp"
@@ -66,6 +69,12 @@ mps2::CmsdkWatchdog watchdog(kSysclkHz);
 const hal::Platform platform{board_clock, console_uart, param_store, "mps2-an386"};
 app::FlightApp flight_app(platform);
 std::optional<hal::Devices> devices;  // the CAN stack's, with the MAVLink UART
+// The ULog's way out in HIL (`ulog start`): one semihosting write per full buffer. 128 bytes:
+// about 5 writes a tick of ~14 us each, under 1 % of a HIL tick (measured: README, "Flight
+// logs in ULog"), in the RAM the 64 KiB budget has left.
+constexpr size_t kUlogBufferBytes = 128;
+boards::FlushingBuffer<kUlogBufferBytes> ulog_buffer;
+boards::UlogCommand ulog_command(flight_app, ulog_buffer, systick_clock);
 
 uint32_t console_rx_overruns() { return console_uart.rx_overruns(); }
 // A UART's rings: what was lost, and the most each held (to size them from a real flight).
@@ -159,6 +168,9 @@ int main() {
 #ifdef DC_DEBUG_COMMANDS
     flight_app.console().add(boards::hang_command());
 #endif
+    // Only in lockstep, where dronecourse-hil runs QEMU with semihosting on: anywhere else a
+    // semihosting call would stop the core.
+    if (lockstep) flight_app.console().add(ulog_command.command());
     if (lockstep) {
         flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
                                     static_cast<long>(hil.time_subject()));

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "sim_host/can/capture.hpp"
+#include "sim_host/hil/hil_csv.hpp"
+#include "sim_host/hil/hil_ulog.hpp"
 #include "sim_host/hil/hil_vehicle.hpp"
 #include "sim_host/sitl/mission_run.hpp"
 #include "sim_host/sitl/options.hpp"
@@ -76,18 +78,14 @@ int main(int argc, char** argv) {
             "usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
             "--top prints the board's task timing (its `top`) after the flight, on stderr.\n"
             "--mavlink udp:HOST:PORT bridges the board's MAVLink UART (UART2) to a ground station there, one\n"
-            "frame a datagram, answering whoever last sent to it; --no-start leaves the start to it.\n%s",
+            "frame a datagram, answering whoever last sent to it; --no-start leaves the start to it.\n"
+            "--ulog: the board's own logger writes it, through QEMU's semihosting into the file.\n"
+            "--log: the truth and the IMU, fix and magnetometer samples sent to the board.\n%s",
             sitl::usage_text());
         return 0;
     }
     if (setup.firmware.empty()) return usage_error("--firmware FILE.elf is required (the mps2-an386 flight binary)");
     if (options.batch > 1) return usage_error("--batch is not supported by the HIL (one board, one flight)");
-    // The board's logger would fill a ring the host cannot drain: its one link, the SLCAN UART,
-    // already runs at a byte per ~45 us under QEMU, and the board has no RAM left for a ring.
-    if (!options.ulog_path.empty()) {
-        return usage_error("--ulog is not supported by the HIL yet (the board has no channel to drain a ULog ring); use dronecourse-sitl");
-    }
-
     if (!sim::split_sets(options.sets, setup.sim_config, setup.firmware_sets, error)) return usage_error(error);
     simcan::CaptureOutput pcap, candump;
     if (!options.capture_path.empty() && !pcap.open(options.capture_path, error)) return usage_error(error);
@@ -97,6 +95,14 @@ int main(int argc, char** argv) {
     setup.seed = options.seed;
     // Only links asked for: a HIL run is headless, whatever --realtime would open in the SITL.
     setup.mavlink = options.mavlink;
+    // The board's own logger writes the ULog, by semihosting (QEMU's, enabled only for this).
+    std::unique_ptr<simhil::HilUlog> ulog;
+    if (!options.ulog_path.empty()) {
+        ulog = std::make_unique<simhil::HilUlog>();
+        if (!ulog->prepare(options.ulog_path, setup, error)) return usage_error(error);
+    }
+    simhil::HilCsv log;
+    if (!options.log_path.empty() && !log.open(options.log_path, error)) return usage_error(error);
 
     std::FILE* report = (options.capture_path == "-" || options.candump_path == "-") ? stderr : stdout;
     auto wall_start = std::chrono::steady_clock::now();
@@ -108,6 +114,10 @@ int main(int argc, char** argv) {
         return 2;
     }
     simhil::HilVehicle& v = *vehicle;
+    if (ulog && !ulog->start(v, options.seed, sitl::mission_name(options.mission), error)) {
+        std::fprintf(stderr, "dronecourse-hil: %s\n", error.c_str());
+        return 2;
+    }
 
     std::map<std::string, double> params = board_params(v, "TRJ_*");
     for (const auto& kv : board_params(v, "POS_ACCEPT_RAD")) params.insert(kv);
@@ -132,8 +142,6 @@ int main(int argc, char** argv) {
     double finish_at = -1;
     bool timed_out = false;
     std::string failure;
-    std::FILE* log = options.log_path.empty() ? nullptr : std::fopen(options.log_path.c_str(), "w");
-    if (log) std::fputs("t_s,armed,x,y,z,vx,vy,vz\n", log);
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
     bool interrupted = false;
@@ -152,11 +160,7 @@ int main(int argc, char** argv) {
                 in.tracker_position_ned = Eigen::Vector3d(track.position_m[0], track.position_m[1], track.position_m[2]);
             }
             referee.observe(in);
-            if (log) {
-                std::fprintf(log, "%.3f,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f\n", in.t_s, in.armed ? 1 : 0,
-                             in.position_ned.x(), in.position_ned.y(), in.position_ned.z(), in.velocity_ned.x(),
-                             in.velocity_ned.y(), in.velocity_ned.z());
-            }
+            log.write(in, sim);
             if (finish_at < 0 && (referee.finished() || referee.failed())) finish_at = in.t_s + 1.0;
             if (finish_at >= 0 && in.t_s >= finish_at) break;
             if (in.t_s >= limit) {
@@ -167,7 +171,15 @@ int main(int argc, char** argv) {
     } catch (const std::runtime_error& e) {
         failure = e.what();
     }
-    if (log) std::fclose(log);
+    // Closed before the summary, as the SITL does; a ULog that lost anything fails the run.
+    bool ulog_ok = true;
+    if (ulog && failure.empty() && !ulog->finish(v, error)) {
+        std::fprintf(stderr, "dronecourse-hil: %s\n", error.c_str());
+        ulog_ok = false;
+    } else if (ulog && !failure.empty()) {
+        std::fprintf(stderr, "dronecourse-hil: ULog '%s' left unfinished: the board stopped answering\n",
+                     options.ulog_path.c_str());
+    }
     sitl::RunResult r;
     r.seed = options.seed;
     r.mission = options.mission;
@@ -211,5 +223,6 @@ int main(int argc, char** argv) {
                      static_cast<unsigned long>(bad.noise_bytes));
     }
     std::fputs(options.json ? (sitl::format_json(r) + "\n").c_str() : sitl::format_summary(r).c_str(), report);
+    if (!ulog_ok) return 2;
     return r.success ? 0 : 1;
 }

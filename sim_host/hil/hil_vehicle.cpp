@@ -46,7 +46,9 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
             if (!mavlink_udp_->add(spec, error)) throw std::runtime_error(error);
         }
     }
-    if (!board_.start(setup.qemu, setup.firmware, mavlink_udp_ != nullptr, error)) throw std::runtime_error(error);
+    if (!board_.start(setup.qemu, setup.firmware, mavlink_udp_ != nullptr, error, setup.semihosting_dir)) {
+        throw std::runtime_error(error);
+    }
     if (mavlink_udp_) {
         mavlink_uart_ = std::make_unique<FdSerial>(board_.mavlink_fd());
         mavlink_bridge_ = std::make_unique<MavlinkBridge>(*mavlink_uart_, *mavlink_udp_);
@@ -195,7 +197,8 @@ std::string HilVehicle::ask(const std::string& line, const std::string& until, d
     size_t from = board_.console_log().size();
     board_.skip_printed();  // the tail of an earlier answer is not this one's
     board_.type(line);
-    if (!board_.expect(until, timeout_s)) return std::string();
+    // Only what came after the line was typed: an earlier prompt or answer is not this one.
+    if (!board_.expect(until, timeout_s, from)) return std::string();
     const std::string& log = board_.console_log();
     size_t end = log.find(until, from);
     return end == std::string::npos ? std::string() : log.substr(from, end + until.size() - from);

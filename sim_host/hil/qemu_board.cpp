@@ -12,6 +12,8 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -63,11 +65,16 @@ int connect_when_open(int port, const QemuBoard& board) {
 
 QemuBoard::~QemuBoard() { stop(); }
 
-bool QemuBoard::start(const std::string& qemu, const std::string& elf, bool with_mavlink, std::string& error) {
-    if (access(elf.c_str(), R_OK) != 0) {
-        error = "cannot read firmware '" + elf + "': " + std::strerror(errno);
+bool QemuBoard::start(const std::string& qemu, const std::string& elf_path, bool with_mavlink, std::string& error,
+                      const std::string& semihosting_dir) {
+    if (access(elf_path.c_str(), R_OK) != 0) {
+        error = "cannot read firmware '" + elf_path + "': " + std::strerror(errno);
         return false;
     }
+    // Absolute, since QEMU may run in another directory.
+    char* resolved = realpath(elf_path.c_str(), nullptr);
+    const std::string elf = resolved != nullptr ? resolved : elf_path;
+    std::free(resolved);
     int to_board[2], from_board[2];
     if (pipe(to_board) != 0 || pipe(from_board) != 0) {
         error = std::string("pipe: ") + std::strerror(errno);
@@ -97,6 +104,14 @@ bool QemuBoard::start(const std::string& qemu, const std::string& elf, bool with
             argv.push_back(serial2.c_str());
         }
         for (const char* a : {"-kernel", elf.c_str()}) argv.push_back(a);
+        if (!semihosting_dir.empty()) {
+            if (chdir(semihosting_dir.c_str()) != 0) {
+                std::fprintf(stderr, "chdir %s: %s\n", semihosting_dir.c_str(), std::strerror(errno));
+                _exit(127);
+            }
+            argv.push_back("-semihosting-config");
+            argv.push_back("enable=on,target=native");
+        }
         argv.push_back(nullptr);
         execvp(argv[0], const_cast<char* const*>(argv.data()));
         std::fprintf(stderr, "exec %s: %s\n", qemu.c_str(), std::strerror(errno));
@@ -150,7 +165,8 @@ void QemuBoard::read_console(double timeout_s) {
     }
 }
 
-bool QemuBoard::expect(const std::string& text, double timeout_s) {
+bool QemuBoard::expect(const std::string& text, double timeout_s, size_t from) {
+    if (from > expect_from_) expect_from_ = from;
     auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
     for (;;) {
         size_t at = console_.find(text, expect_from_);

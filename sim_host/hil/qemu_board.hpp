@@ -6,7 +6,9 @@ namespace simhil {
 
 // The flight binary on QEMU's mps2-an386: UART0 (the console) on pipes, UART1 (the SLCAN CAN
 // link) and, when asked for, UART2 (the MAVLink link) on TCP ports of the loopback interface
-// that QEMU listens on. Killed on destruction.
+// that QEMU listens on. Killed on destruction. With a semihosting directory, QEMU runs there
+// with semihosting on (the board's `ulog start` writes its file through it, by a name relative
+// to that directory); without, semihosting is off, as on a board with no debugger.
 class QemuBoard {
 public:
     QemuBoard() = default;
@@ -17,12 +19,14 @@ public:
     // False with a one-line reason when QEMU cannot be started or its ports not reached.
     // with_mavlink: UART2 gets a port too (else QEMU leaves it unconnected: what the board
     // sends there is lost, as on a board without a radio).
-    bool start(const std::string& qemu, const std::string& elf, bool with_mavlink, std::string& error);
+    bool start(const std::string& qemu, const std::string& elf, bool with_mavlink, std::string& error,
+               const std::string& semihosting_dir = std::string());
     void stop();
 
     // Console: reads what the board printed until text appears (or timeout_s of wall time);
-    // true when it appeared. Everything read is kept in console_log().
-    bool expect(const std::string& text, double timeout_s);
+    // true when it appeared. Everything read is kept in console_log(). The search starts past
+    // the last text expected, and past `from` (a position in console_log()) when that is later.
+    bool expect(const std::string& text, double timeout_s, size_t from = 0);
     void type(const std::string& line);  // CR appended
     // The next expect() looks only at what the board prints from now on.
     void skip_printed() { expect_from_ = console_.size(); }
