@@ -70,6 +70,22 @@ dc_sitl_platform_test(20m_lowest_corner 0.12 130 ${DC_TALL} --set SL_AREA_SIZE=2
   --set SIM_PLAT_X=10 --set SIM_PLAT_Y=110 --set SIM_PLAT_HMIN=0.3 --set SIM_PLAT_HMAX=0.3)
 dc_sitl_platform_test(20m_highest_corner 0.12 130 ${DC_TALL} --set SL_AREA_SIZE=20 --set SIM_PLAT_AREA=0
   --set SIM_PLAT_X=-10 --set SIM_PLAT_Y=90 --set SIM_PLAT_HMIN=4 --set SIM_PLAT_HMAX=4)
+# The lowest supported top, 5 cm (SL_PLAT_HMIN=0.05, the step five times the sonar's noise), at
+# the corners: found and landed on, but slower than #17's 30 s / 90 s medians (the height
+# estimate's wander is as large as its thresholds' margins), hence the looser time bounds. In a
+# 5 m/s wind the tallest (4 m) at the corners, and the lowest that lands within these bounds
+# there, 0.15 m (a 5 cm top in that wind is not solved: README of the module).
+set(DC_LOW --set SL_PLAT_HMIN=0.05 --set SL_PLAT_HMAX=4)
+dc_sitl_platform_test(lowest_corner_5cm 0.12 60 ${DC_LOW} --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=-1.5 --set SIM_PLAT_Y=101.5 --set SIM_PLAT_HMIN=0.05 --set SIM_PLAT_HMAX=0.05)
+dc_sitl_platform_test(20m_lowest_corner_5cm 0.12 180 ${DC_LOW} --set SL_AREA_SIZE=20 --set SIM_PLAT_AREA=0
+  --set SIM_PLAT_X=10 --set SIM_PLAT_Y=110 --set SIM_PLAT_HMIN=0.05 --set SIM_PLAT_HMAX=0.05)
+dc_sitl_platform_test(wind_highest_corner 0.12 35 ${DC_LOW} --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=270
+  --set SIM_PLAT_AREA=0 --set SIM_PLAT_X=1.5 --set SIM_PLAT_Y=98.5 --set SIM_PLAT_HMIN=4 --set SIM_PLAT_HMAX=4)
+dc_sitl_platform_test(wind_low_corner_15cm 0.12 70 ${DC_LOW} --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=270
+  --set SIM_PLAT_AREA=0 --set SIM_PLAT_X=-1.5 --set SIM_PLAT_Y=101.5 --set SIM_PLAT_HMIN=0.15 --set SIM_PLAT_HMAX=0.15)
+dc_sitl_platform_test(20m_wind_highest_corner 0.12 130 ${DC_LOW} --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=45
+  --set SL_AREA_SIZE=20 --set SIM_PLAT_AREA=0 --set SIM_PLAT_X=-10 --set SIM_PLAT_Y=90 --set SIM_PLAT_HMIN=4 --set SIM_PLAT_HMAX=4)
 dc_sitl_platform_test(spiral 0.12 60 --set SL_PATTERN=1 --seed 1 --batch 3)
 dc_sitl_platform_test(wind_5 0.12 35 --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=270 --seed 1 --batch 3)
 

@@ -37,6 +37,29 @@ void EdgeEstimator::add_midpoint(int axis, float coordinate_m, float sigma_m) {
     edges_ += 2;
 }
 
+float EdgeEstimator::chord_distance2(int axis, float low_m, float low_sigma_m, float high_m, float high_sigma_m) const {
+    Vec3 h1 = Vec3::Zero();
+    h1(axis) = 1.f;
+    Vec3 h2 = h1;
+    h1(2) = -1.f;
+    h2(2) = 1.f;
+    const float y1 = low_m - h1.dot(x_);
+    const float y2 = high_m - h2.dot(x_);
+    // S = H P H' + R, inverted by hand (2 x 2).
+    const float s11 = h1.dot(P_ * h1) + low_sigma_m * low_sigma_m;
+    const float s22 = h2.dot(P_ * h2) + high_sigma_m * high_sigma_m;
+    const float s12 = h1.dot(P_ * h2);
+    const float det = s11 * s22 - s12 * s12;
+    if (!(det > 0.f)) return 0.f;  // degenerate: nothing to judge it by
+    return (s22 * y1 * y1 - 2.f * s12 * y1 * y2 + s11 * y2 * y2) / det;
+}
+
+float EdgeEstimator::midpoint_distance2(int axis, float coordinate_m, float sigma_m) const {
+    const float y = coordinate_m - x_(axis);
+    const float s = P_(axis, axis) + sigma_m * sigma_m;
+    return s > 0.f ? y * y / s : 0.f;
+}
+
 float EdgeEstimator::half_side_sigma() const { return std::sqrt(P_(2, 2)); }
 
 float EdgeEstimator::centre_sigma(int axis) const { return std::sqrt(P_(axis, axis)); }

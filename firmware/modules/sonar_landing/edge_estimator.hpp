@@ -34,6 +34,13 @@ public:
     // measured with sigma_m: the planner's figure of merit for the next pass.
     float predicted_sigma_after_chord(int axis, float sigma_m) const;
     uint32_t edges_fused() const { return edges_; }
+    // How far a chord is from what the estimate expects, before fusing it: the squared
+    // Mahalanobis distance of its two edge lines (low: side -1, high: +1) from c -+ a, with the
+    // estimate's covariance and the edges' own (chi-square, 2 dof), or of its midpoint from c
+    // (1 dof). A chord of steps that were not the platform (noise on a low top's threshold, a
+    // gust's tilt) lands metres from an estimate known to centimetres.
+    float chord_distance2(int axis, float low_m, float low_sigma_m, float high_m, float high_sigma_m) const;
+    float midpoint_distance2(int axis, float coordinate_m, float sigma_m) const;
 
 private:
     static void update(Vec3& x, Mat3& P, const Vec3& h, float z, float r2);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "firmware/modules/sonar_landing/chord_judge.hpp"
 #include "firmware/modules/sonar_landing/pass_planner.hpp"
 
 namespace sonar_landing {
@@ -53,6 +54,7 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     estimator_.reset(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
                      0.1f * config_.pad_size_m);
     passes_ = 0;
+    chords_refused_ = 0;
     search_misses_ = 0;
     last_dir_[0] = last_dir_[1] = -1.f;
     top_distance_ = distance_to_top;
@@ -66,6 +68,14 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
 
 bool SonarLandingController::reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const {
     return (position - target).norm() <= config_.accept_radius_m;
+}
+
+float SonarLandingController::step_sigma() const {
+    // A step is a reading against the ground reference of readings seconds earlier: the sonar's
+    // noise and what the height estimate wandered since (1.5 cm over a 2.5 s chord, measured in
+    // SITL), independent.
+    constexpr float kWander = 0.015f;
+    return std::sqrt(config_.sonar.noise_m * config_.sonar.noise_m + kWander * kWander);
 }
 
 float SonarLandingController::edge_sigma(float speed) const {
@@ -128,7 +138,7 @@ void SonarLandingController::plan_or_descend() {
                config_.fine_speed_m_s);
 }
 
-float SonarLandingController::edge_coordinate(bool rising, float speed, float* sigma) const {
+float SonarLandingController::edge_coordinate(bool rising, float speed, float* sigma, float* reach_out) const {
     // Moving along +dir, the cone's leading rim meets the near edge first and its trailing rim
     // leaves the far edge last, each footprint_radius(reading) from the axis. A low top seen
     // tilted shows only on the rim away from the lean (SonarGeometry::sensitive_reach): the part
@@ -142,6 +152,7 @@ float SonarLandingController::edge_coordinate(bool rising, float speed, float* s
     const float reach = low_steps() ? SonarGeometry::sensitive_reach(r, detector_.edge_lean(), unit(pass_axis_) * sign,
                                                                      top_mean_, threshold, &per_step)
                                     : r;
+    if (reach_out != nullptr) *reach_out = reach;
     float e = detector_.edge_position()(pass_axis_) + sign * reach;
     // A reading of the side wall places the edge exactly; one of the top or of the ground only
     // says the step fell since the previous reading: half a reading's travel back, on average.
@@ -149,50 +160,63 @@ float SonarLandingController::edge_coordinate(bool rising, float speed, float* s
     const bool wall = step > 0.1f && step < top_step_ - 0.1f;
     if (!wall) e -= pass_dir_ * speed * 0.5f * sonar_period_s_;
     if (sigma != nullptr) {
-        const float spread = config_.sonar.noise_m * per_step;
+        const float spread = step_sigma() * per_step;
         const float base = edge_sigma(speed);
         *sigma = std::sqrt(base * base + spread * spread);
     }
     return e;
 }
 
+void SonarLandingController::note_rise(float speed) {
+    pass_rise_seen_ = true;
+    pass_rise_ = edge_coordinate(true, speed, &pass_rise_sigma_, &pass_rise_reach_);
+    const Eigen::Vector2f& at = detector_.edge_position();
+    pass_rise_raw_ = at(pass_axis_);
+    pass_cross_ = at(1 - pass_axis_);
+    pass_rise_radius_ = config_.sonar.footprint_radius(detector_.edge_distance_m());
+    pass_rise_lean_ = detector_.edge_lean();
+}
+
+void SonarLandingController::refresh_rise() {
+    // A low top's near edge is where the part of the cone that sees it leads, which depends on
+    // the top's height: known at the rise only from earlier tops (or a guess), by the fall from
+    // this one's own readings (a search flown tilted in wind read 6 cm for a 14 cm top: its near
+    // edge came out 1.4 m short).
+    if (!low_steps()) return;
+    float per_step = 0.f;
+    const float reach = SonarGeometry::sensitive_reach(pass_rise_radius_, pass_rise_lean_, unit(pass_axis_) * pass_dir_,
+                                                       top_mean_, config_.detector.on_step_m, &per_step);
+    pass_rise_ += pass_dir_ * (reach - pass_rise_reach_);
+    pass_rise_reach_ = reach;
+    const float spread = step_sigma() * per_step;
+    const float base = edge_sigma(pass_speed_);
+    pass_rise_sigma_ = std::sqrt(base * base + spread * spread);
+}
+
 void SonarLandingController::on_chord(float near_edge, float far_edge, float near_sigma, float far_sigma,
                                       float raw_rise, float raw_fall, float cross) {
-    const bool near_low = near_edge <= far_edge;
-    const float low = near_low ? near_edge : far_edge;
-    const float high = near_low ? far_edge : near_edge;
-    // A tall top's edges are as sharp as the sampling: both edge_sigma() (a low top's each its own).
-    const float both = edge_sigma(pass_speed_);
-    const float low_sigma = !low_steps() ? both : near_low ? near_sigma
-                                                           : far_sigma;
-    const float high_sigma = !low_steps() ? both : near_low ? far_sigma
-                                                            : near_sigma;
-    const float sigma =
-        !low_steps() ? both : std::sqrt(0.5f * (low_sigma * low_sigma + high_sigma * high_sigma));
-    const int other = 1 - pass_axis_;
-    const float offset = std::fabs(cross - estimator_.centre()(other));
-    const float half = 0.5f * (high - low);
-    const float a = estimator_.half_side();
-    // The half chord measures the side (with the edges' noise halved) only where the pass runs
-    // across the pad's span; shorter, it crossed a corner.
-    const float a_sigma = std::sqrt(estimator_.half_side_sigma() * estimator_.half_side_sigma() + 0.5f * sigma * sigma);
-    const bool across_span = offset + 2.f * estimator_.centre_sigma(other) <= a;
-    const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f;
-    if (!pass_first_ && across_span && full_length) {
-        estimator_.add_edge(pass_axis_, -1.f, low, low_sigma);
-        estimator_.add_edge(pass_axis_, 1.f, high, high_sigma);
-    } else {
-        // The midpoint is on the centre line only for a round, continuous footprint; near the
-        // tangent of the region it can touch, a few rim rays see a short, lopsided chord. How
-        // much shorter than a full one it is bounds how far off its midpoint may be.
-        // A low top's chord (its ends each where the part of the cone that sees it reaches)
-        // may also come out long, a fall seen late by the height estimate's wander over the
-        // top: that bounds it as well.
-        const float full_half = a + config_.sonar.footprint_radius(top_distance_);
-        const float raw_half = 0.5f * std::fabs(raw_fall - raw_rise);
-        const float shortfall =
-            std::fmax((low_steps() ? std::fabs(a - half) : full_half - raw_half) - 2.f * sigma, 0.f);
-        estimator_.add_midpoint(pass_axis_, 0.5f * (low + high), std::sqrt(0.5f * sigma * sigma + shortfall * shortfall));
+    Chord c;
+    c.axis = pass_axis_;
+    c.direction = pass_dir_;
+    c.near_edge = near_edge;
+    c.far_edge = far_edge;
+    c.near_sigma = near_sigma;
+    c.far_sigma = far_sigma;
+    c.sampling_sigma = edge_sigma(pass_speed_);
+    c.low_steps = low_steps();
+    c.raw_rise = raw_rise;
+    c.raw_fall = raw_fall;
+    c.cross = cross;
+    c.footprint_m = config_.sonar.footprint_radius(top_distance_);
+    c.first = pass_first_;
+    const ChordVerdict v = judge_chord(estimator_, c);
+    switch (v.use) {
+        case ChordUse::Edges:
+            estimator_.add_edge(pass_axis_, -1.f, v.low, v.low_sigma);
+            estimator_.add_edge(pass_axis_, 1.f, v.high, v.high_sigma);
+            break;
+        case ChordUse::Midpoint: estimator_.add_midpoint(pass_axis_, v.midpoint, v.midpoint_sigma); break;
+        case ChordUse::Refused: ++chords_refused_; break;  // planned again
     }
     ++passes_;
     last_dir_[pass_axis_] = pass_dir_;
@@ -233,6 +257,11 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         const float max_tilt = low_steps() ? 0.3f : 0.5f;
         const bool steady = tilt <= max_tilt && std::fabs(in.velocity.z()) < 0.5f;
         edge = detector_.update(in.sonar_distance_m, in.sonar_valid && steady, ground, taken, lean);
+        if (state_ == State::Centre && settle_start_us_ != 0 && in.sonar_valid && steady &&
+            config_.sonar.usable(in.sonar_distance_m) && settle_count_ < 255) {
+            settle_sum_ += ground - in.sonar_distance_m - settle_ref_;
+            ++settle_count_;
+        }
         // The top's distance sets the footprint; a reading that already sees the ground again
         // (the first of a falling edge's confirming run) is not one.
         if (detector_.on_platform() && in.sonar_valid && config_.sonar.usable(in.sonar_distance_m) &&
@@ -302,10 +331,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                     const Eigen::Vector2f end = hit + unit(axis) * (dir * (2.f * reach + 0.5f +
                                                                            config_.search_speed_m_s / config_.position_gain));
                     pass_end_ = Eigen::Vector3f(end.x(), end.y(), search_z());
-                    pass_rise_seen_ = true;
-                    pass_rise_ = edge_coordinate(true, config_.search_speed_m_s, &pass_rise_sigma_);
-                    pass_rise_raw_ = hit(axis);
-                    pass_cross_ = hit(1 - axis);
+                    note_rise(config_.search_speed_m_s);
                     state_ = State::Pass;
                 } else {
                     begin_pass(0, 1.f, hit, 2.f * reach + 0.5f + config_.search_speed_m_s / config_.position_gain,
@@ -340,11 +366,9 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             out.speed_limit_m_s = pass_speed_;
             const Eigen::Vector2f at = detector_.edge_position();
             if (edge == PlatformDetector::Edge::Rising) {
-                pass_rise_seen_ = true;
-                pass_rise_ = edge_coordinate(true, pass_speed_, &pass_rise_sigma_);
-                pass_rise_raw_ = at(pass_axis_);
-                pass_cross_ = at(1 - pass_axis_);
+                note_rise(pass_speed_);
             } else if (edge == PlatformDetector::Edge::Falling && pass_rise_seen_) {
+                refresh_rise();
                 float fall_sigma = 0.f;
                 const float fall = edge_coordinate(false, pass_speed_, &fall_sigma);
                 on_chord(pass_rise_, fall, pass_rise_sigma_, fall_sigma, pass_rise_raw_, at(pass_axis_),
@@ -365,11 +389,26 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             // on the way down.
             const bool near = (here - hold_.head<2>()).norm() <= 0.3f && std::fabs(in.position.z() - hold_.z()) < 0.3f;
             if (!near) break;
-            if (detector_.on_platform()) {
+            // Arriving over a top of centimetres after a fall seen on it (its readings dip
+            // through the "off" threshold), the detector needs a few readings to see it again:
+            // half a second over the estimate before it is judged off the pad.
+            // The detector, once off, lets its reference creep up to such a top: the readings
+            // of that half second are judged against the reference as it was on arrival, their
+            // mean (a tenth of one reading's noise) against the "off" threshold.
+            if (settle_start_us_ == 0) {
+                settle_start_us_ = in.now_us;
+                settle_ref_ = detector_.ground_reference_m();
+                settle_sum_ = 0.f;
+                settle_count_ = 0;
+            }
+            const bool judged = !low_steps() || in.now_us - settle_start_us_ >= 500000u;
+            const bool settled_on = low_steps() && judged && settle_count_ >= 5 &&
+                                    settle_sum_ / static_cast<float>(settle_count_) > config_.detector.off_step_m;
+            if (detector_.on_platform() || settled_on) {
                 flare_z_ = in.position.z() + top_distance_ - config_.flare_height_m;
                 settle_start_us_ = in.now_us;
                 state_ = State::Descend;
-            } else {
+            } else if (judged) {
                 // The estimate is off the pad (a disturbed pass): measure again from here.
                 const float r = config_.sonar.footprint_radius(top_distance_);
                 const float reach = 0.5f * config_.pad_size_m + r;

@@ -88,6 +88,8 @@ public:
     const Eigen::Vector2f& pattern_point(size_t i) const { return pattern_[i]; }
     float spacing() const { return spacing_; }
     uint32_t passes_flown() const { return passes_; }
+    // Chords too far from the estimate to be the platform's (EdgeEstimator::chord_distance2).
+    uint32_t chords_refused() const { return chords_refused_; }
     const PlatformDetector& detector() const { return detector_; }
     // The detector's thresholds as configure() derived them from the expected heights.
     const PlatformDetector::Config& detector_config() const { return config_.detector; }
@@ -103,7 +105,12 @@ private:
     void plan_or_descend();
     // The edge line the detector's latest edge crossed, along the pass's axis.
     // *sigma: its standard deviation (edge_sigma, and the spread of a low top's segment end).
-    float edge_coordinate(bool rising, float speed, float* sigma) const;
+    // *reach: how far from the axis the edge was placed (sensitive_reach, or the rim).
+    float edge_coordinate(bool rising, float speed, float* sigma, float* reach = nullptr) const;
+    // The pass's rising edge, kept with what its reach was computed from ...
+    void note_rise(float speed);
+    // ... and placed again with the top's height this pass measured (a low top's only).
+    void refresh_rise();
     // A chord: its two edge lines with their sigmas, the raw positions of its edges and its mean
     // cross position.
     void on_chord(float near_edge, float far_edge, float near_sigma, float far_sigma, float raw_rise, float raw_fall,
@@ -114,6 +121,8 @@ private:
     // reaches nearest (sensitive_reach), and tilted readings kept.
     bool low_steps() const { return config_.detector.on_step_m < 0.25f; }
     float edge_sigma(float speed) const;
+    // One step's standard deviation (a low top's edge spreads by it times the reach's slope).
+    float step_sigma() const;
     float pass_half_length(int axis, float speed) const;
 
     Config config_;
@@ -137,15 +146,22 @@ private:
     float pass_rise_sigma_ = 0.f;
     float pass_rise_raw_ = 0.f;
     float pass_cross_ = 0.f;
+    float pass_rise_reach_ = 0.f;
+    float pass_rise_radius_ = 0.f;
+    Eigen::Vector2f pass_rise_lean_ = Eigen::Vector2f::Zero();
     float top_distance_ = 0.f;  // the sonar's latest reading of the top
     float top_step_ = 0.f;      // ... and the step it made (the platform's height)
     float top_mean_ = 0.f;      // ... averaged over the top's readings
     bool top_known_ = false;
     uint32_t passes_ = 0;
+    uint32_t chords_refused_ = 0;
 
     Eigen::Vector3f hold_ = Eigen::Vector3f::Zero();
     float flare_z_ = 0.f;
     uint64_t settle_start_us_ = 0;
+    float settle_ref_ = 0.f;    // Centre: the ground reference on arrival over the estimate ...
+    float settle_sum_ = 0.f;    // ... the steps read against it since ...
+    uint8_t settle_count_ = 0;  // ... and how many
     uint64_t last_sonar_us_ = 0;
     float sonar_period_s_ = 0.05f;
     uint8_t search_misses_ = 0;

@@ -132,3 +132,54 @@ TEST(PassPlanner, SceneThatNeedsOneMorePass) {
     EXPECT_LT(extra, 20);
     EXPECT_LE(e.centre_sigma(), 0.008f);
 }
+
+// The chord's distance from the estimate, by hand: centre (0, 0) sigma 0.1, half side 1 sigma
+// 0.05; a chord along north with edges at -1.2 (sigma 0.03) and 0.8 (0.04). Predicted -1 and 1,
+// innovations y = (-0.2, -0.2); S11 = 0.01 + 0.0025 + 0.0009 = 0.0134, S22 = 0.0141,
+// S12 = 0.01 - 0.0025 = 0.0075, det = 1.3269e-4; d2 = 0.04 (S22 - 2 S12 + S11) / det = 3.768.
+// Its midpoint 0.2 off with sigma 0.03: 0.04 / (0.01 + 0.0009) = 3.670.
+TEST(EdgeEstimator, ChordAndMidpointDistancesByHand) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 0.f), 0.1f, 1.f, 0.05f);
+    EXPECT_NEAR(e.chord_distance2(0, -1.2f, 0.03f, 0.8f, 0.04f), 3.768f, 2e-3f);
+    EXPECT_NEAR(e.midpoint_distance2(0, 0.2f, 0.03f), 3.670f, 2e-3f);
+    // Along east it is the same by symmetry; the estimate itself is at distance 0.
+    EXPECT_NEAR(e.chord_distance2(1, -1.2f, 0.03f, 0.8f, 0.04f), 3.768f, 2e-3f);
+    EXPECT_FLOAT_EQ(e.chord_distance2(0, -1.f, 0.03f, 1.f, 0.03f), 0.f);
+}
+
+// Over scenes drawn from the estimate's own belief (a prior, then some chords), a true chord's
+// distance is chi-square with 2 degrees of freedom: its mean over 4000 scenes within the 99 %
+// band of chi2(8000) / 4000 (Wilson-Hilferty: 1.919 .. 2.082), and past the gate (18.42, 1e-4)
+// in at most 3 (Poisson of mean 0.4: P(4 or more) = 8e-4). A midpoint's is chi-square with 1.
+TEST(EdgeEstimator, TrueChordsAreChiSquareAgainstTheEstimate) {
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<float> place(-10.f, 10.f), spread(0.02f, 1.f);
+    std::uniform_int_distribution<int> passes(0, 2), axis_of(0, 1);
+    const int scenes = 4000;
+    double chord_sum = 0, mid_sum = 0;
+    int gated = 0;
+    for (int k = 0; k < scenes; ++k) {
+        const float prior = spread(rng), side_sigma = 0.02f + 0.1f * spread(rng);
+        std::normal_distribution<float> centre_draw(0.f, prior), side_draw(1.f, side_sigma);
+        const Eigen::Vector2f guess(place(rng), place(rng));
+        Scene s{guess + Eigen::Vector2f(centre_draw(rng), centre_draw(rng)), side_draw(rng)};
+        EdgeEstimator e;
+        e.reset(guess, prior, 1.f, side_sigma);
+        const float sigma = 0.02f + 0.03f * static_cast<float>(k % 3);
+        for (int i = passes(rng); i > 0; --i) cross(e, s, axis_of(rng), sigma, rng);
+        std::normal_distribution<float> noise(0.f, sigma);
+        const int axis = axis_of(rng);
+        const float d2 = e.chord_distance2(axis, s.centre(axis) - s.half + noise(rng), sigma,
+                                           s.centre(axis) + s.half + noise(rng), sigma);
+        chord_sum += d2;
+        if (d2 > 18.42f) ++gated;
+        mid_sum += e.midpoint_distance2(axis, s.centre(axis) + noise(rng), sigma);
+    }
+    EXPECT_GT(chord_sum / scenes, 1.919);
+    EXPECT_LT(chord_sum / scenes, 2.082);
+    EXPECT_LE(gated, 3);
+    // chi2(4000) / 4000, 99 %: 0.943 .. 1.058.
+    EXPECT_GT(mid_sum / scenes, 0.943);
+    EXPECT_LT(mid_sum / scenes, 1.058);
+}

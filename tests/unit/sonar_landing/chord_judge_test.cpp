@@ -1,0 +1,99 @@
+#include "firmware/modules/sonar_landing/chord_judge.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace sonar_landing;
+
+namespace {
+
+// An estimate known along north to a few centimetres: centre (0.3, 100) sigma 0.02 on north,
+// 0.5 on east, half side 1 sigma 0.02.
+EdgeEstimator known_north() {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.3f, 100.f), 0.5f, 1.f, 0.02f);
+    e.add_midpoint(0, 0.3f, 0.02f);
+    return e;
+}
+
+// A pass along north (flying +north) of a tall top, its track over the estimate's east.
+Chord tall_chord(float near_edge, float far_edge) {
+    Chord c;
+    c.axis = 0;
+    c.direction = 1.f;
+    c.near_edge = near_edge;
+    c.far_edge = far_edge;
+    c.sampling_sigma = 0.036f;
+    c.footprint_m = 0.9f;
+    // The rim leads the axis by the footprint at the near edge and trails it at the far edge.
+    c.raw_rise = near_edge - c.footprint_m;
+    c.raw_fall = far_edge + c.footprint_m;
+    c.cross = 100.f;
+    return c;
+}
+
+}  // namespace
+
+// A chord of the pad's side across its span: both edges, as measured.
+TEST(ChordJudge, FullChordAcrossTheSpanGivesItsEdges) {
+    const EdgeEstimator e = known_north();
+    const ChordVerdict v = judge_chord(e, tall_chord(-0.68f, 1.29f));
+    EXPECT_EQ(v.use, ChordUse::Edges);
+    EXPECT_FLOAT_EQ(v.low, -0.68f);
+    EXPECT_FLOAT_EQ(v.high, 1.29f);
+    EXPECT_FLOAT_EQ(v.low_sigma, 0.036f);
+    EXPECT_FLOAT_EQ(v.high_sigma, 0.036f);
+    // Flown the other way, the near edge is the high one.
+    Chord back = tall_chord(1.29f, -0.68f);
+    back.direction = -1.f;
+    back.raw_rise = 1.29f + 0.9f;
+    back.raw_fall = -0.68f - 0.9f;
+    EXPECT_EQ(judge_chord(e, back).use, ChordUse::Edges);
+}
+
+// The rim grazing the pad: the step seen for 0.2 m of travel, so the far edge line (raw fall
+// minus the footprint) lies 1.6 m behind the near one. Sorted, that pair would pass for a full
+// chord of half 0.8 (within 3 sigma of the side); signed it is -0.8: a midpoint only, its sigma
+// grown by the shortfall, full_half - raw_half - 2 sigma = (1 + 0.9) - 0.1 - 0.072 = 1.728:
+// sqrt(0.5 * 0.036^2 + 1.728^2) = 1.7282, and so wide that the gate lets it through.
+TEST(ChordJudge, FarEdgeBehindTheNearOneIsNoFullChord) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.f, 100.f), 2.f, 1.f, 0.2f);
+    e.add_midpoint(1, 100.f, 0.05f);  // the track runs across the pad's span
+    Chord c = tall_chord(0.8f, -0.8f);
+    c.raw_rise = -0.1f;
+    c.raw_fall = 0.1f;
+    const ChordVerdict v = judge_chord(e, c);
+    EXPECT_EQ(v.use, ChordUse::Midpoint);
+    EXPECT_FLOAT_EQ(v.midpoint, 0.f);
+    EXPECT_NEAR(v.midpoint_sigma, 1.7282f, 1e-3f);
+}
+
+// Steps that were not the platform's, 4.9 m from an estimate known to 2 cm: refused. The pair
+// (4.2, 6.2) against the predicted (-0.7, 1.3): both innovations y = 4.9 m. With the centre's
+// variance p = 1 / (1 / 0.5^2 + 1 / 0.02^2) = 3.9936e-4, the side's q = 0.0004 and R = 0.036^2,
+// S11 = S22 = p + q + R and S12 = p - q, so d2 = 2 y^2 / (S11 + S12) = 48.02 / (2 p + R) = 22924.
+TEST(ChordJudge, ChordFarFromAKnownEstimateIsRefused) {
+    const EdgeEstimator e = known_north();
+    EXPECT_NEAR(e.chord_distance2(0, 4.2f, 0.036f, 6.2f, 0.036f), 22924.f, 5.f);
+    EXPECT_EQ(judge_chord(e, tall_chord(4.2f, 6.2f)).use, ChordUse::Refused);
+    // The same chord against an estimate that knows nothing yet (sigma 5 m) is news, not noise.
+    EdgeEstimator unknown;
+    unknown.reset(Eigen::Vector2f(0.3f, 100.f), 5.f, 1.f, 0.02f);
+    unknown.add_midpoint(1, 100.f, 0.02f);
+    EXPECT_EQ(judge_chord(unknown, tall_chord(4.2f, 6.2f)).use, ChordUse::Edges);
+}
+
+// The search's own chord is a midpoint whatever its length, and a midpoint far out is refused.
+TEST(ChordJudge, FirstChordIsAMidpointAndGated) {
+    const EdgeEstimator e = known_north();
+    Chord c = tall_chord(-0.68f, 1.29f);
+    c.first = true;
+    const ChordVerdict v = judge_chord(e, c);
+    EXPECT_EQ(v.use, ChordUse::Midpoint);
+    EXPECT_FLOAT_EQ(v.midpoint, 0.305f);
+    c = tall_chord(4.2f, 6.2f);
+    c.first = true;
+    EXPECT_EQ(judge_chord(e, c).use, ChordUse::Refused);
+}
