@@ -60,14 +60,28 @@ else()
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
-  # One GoogleTest executable per call; each TEST becomes its own CTest entry.
+  # dc_unit_target(TARGET...): what the tests labelled `unit` run, built together by the
+  # `unit-tests` target (the sanitizer build builds only that: it runs only those tests).
+  function(dc_unit_target)
+    set_property(GLOBAL APPEND PROPERTY DC_UNIT_TARGETS ${ARGN})
+  endfunction()
+  # One GoogleTest executable per call; each TEST becomes its own CTest entry. Its sources are
+  # compiled as one translation unit (a unity build), so GoogleTest's and Eigen's headers are
+  # parsed once per executable instead of once per file: the largest share of the suite's build.
   function(dc_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
     dc_host_target(${name})
+    # A fixture in a file's anonymous namespace is right in a test file; GCC warns about it only
+    # because the unity build includes that file into another.
+    target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
+    dc_unit_target(${name})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
   endfunction()
   add_subdirectory(sim_host)
   add_subdirectory(tests)
+  get_property(dc_unit_targets GLOBAL PROPERTY DC_UNIT_TARGETS)
+  add_custom_target(unit-tests DEPENDS ${dc_unit_targets})
 endif()

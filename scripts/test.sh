@@ -26,7 +26,10 @@ done
 for preset in host host-asan "${boards[@]}"; do
   echo "=== build $preset"
   cmake --preset "$preset" >/dev/null
-  cmake --build --preset "$preset" -j"$jobs"
+  # The sanitizer build runs only the unit tests: it builds what they run and nothing else.
+  target=()
+  [[ $preset == host-asan ]] && target=(--target unit-tests)
+  cmake --build --preset "$preset" -j"$jobs" "${target[@]}"
 done
 
 echo "=== test host-asan (unit tests under AddressSanitizer and UBSan)"

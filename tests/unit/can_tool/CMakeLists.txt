@@ -3,6 +3,8 @@
 add_executable(can_capture_gen capture_gen.cpp)
 target_link_libraries(can_capture_gen PRIVATE dc_sim_can dc_sonar dc_gimbal)
 dc_host_target(can_capture_gen)
+# The oracle tests below (label unit) run the generator and the real dronecourse-can.
+dc_unit_target(can_capture_gen dronecourse-can)
 
 dc_add_test(can_tool_unit_tests SOURCES can_log_reader_test.cpp LIBS dc_can_tool_lib dc_sim_can)
 

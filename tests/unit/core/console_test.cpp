@@ -22,7 +22,7 @@ struct Echo {
     }
 };
 
-const core::ParamDef kDefs[] = {
+const core::ParamDef kConsoleDefs[] = {
     {"POS_GAIN", core::ParamType::Float, 0.8f, 0.f, 20.f, "1/s", "position P gain"},
     {"POS_ACCEPT_RAD", core::ParamType::Float, 2.f, 0.1f, 50.f, "m", "acceptance radius"},
     {"TRK_SIG_VX", core::ParamType::Float, 1.f, 0.f, 10.f, "m/s", "velocity noise"},
@@ -33,7 +33,7 @@ struct ConsoleTest : ::testing::Test, ShellFixture {
 
     void SetUp() override {
         ASSERT_TRUE(console.add({"echo", "echo WORDS", &Echo::run, &echo}));
-        ASSERT_TRUE(params.add(kDefs, 3));
+        ASSERT_TRUE(params.add(kConsoleDefs, 3));
         ASSERT_TRUE(core::add_builtin_commands(console, builtin));
     }
     std::string type(const std::string& text) { return type_text(text); }

@@ -10,7 +10,7 @@
 
 namespace {
 
-const core::ParamDef kDefs[] = {
+const core::ParamDef kCommandDefs[] = {
     {"POS_GAIN", core::ParamType::Float, 0.8f, 0.f, 20.f, "1/s", "position P gain"},
     {"POS_ACCEPT_RAD", core::ParamType::Float, 2.f, 0.1f, 50.f, "m", "acceptance radius"},
     {"CAN_NODE_ID", core::ParamType::Int32, 10.f, 1.f, 127.f, "", "Cyphal node-ID"},
@@ -18,7 +18,7 @@ const core::ParamDef kDefs[] = {
 
 struct ParamCommand : ::testing::Test, ShellFixture {
     void SetUp() override {
-        ASSERT_TRUE(params.add(kDefs, 3));
+        ASSERT_TRUE(params.add(kCommandDefs, 3));
         ASSERT_TRUE(core::add_builtin_commands(console, builtin));
         console.set_prompt("");
     }

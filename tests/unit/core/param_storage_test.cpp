@@ -6,7 +6,7 @@
 
 namespace {
 
-const core::ParamDef kDefs[] = {
+const core::ParamDef kStorageDefs[] = {
     {"A_GAIN", core::ParamType::Float, 1.f, 0.f, 10.f, "", ""},
     {"B_COUNT", core::ParamType::Int32, 3.f, 0.f, 100.f, "", ""},
     {"C_UNTOUCHED", core::ParamType::Float, 0.5f, 0.f, 1.f, "", ""},
@@ -19,7 +19,7 @@ struct Storage : ::testing::Test {
     RamParamStore store;
     core::ParamStorage storage{reg, store};
     void SetUp() override {
-        ASSERT_TRUE(reg.add(kDefs, 3));
+        ASSERT_TRUE(reg.add(kStorageDefs, 3));
         reg.set("A_GAIN", 7.25f);
         reg.set("B_COUNT", 42.f);
         ASSERT_TRUE(storage.save());

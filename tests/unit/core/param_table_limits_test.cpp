@@ -10,14 +10,14 @@
 
 namespace {
 
-const core::ParamDef kDefs[] = {
+const core::ParamDef kLimitDefs[] = {
     {"SL_SPEED", core::ParamType::Float, 2.75f, 0.f, 10.f, "m/s", "search speed"},
     {"SL_PASSES", core::ParamType::Int32, 3.f, 1.f, 20.f, "", "passes before giving up"},
 };
 
 struct ParamLimits : ::testing::Test {
     core::ParamRegistry reg;
-    void SetUp() override { ASSERT_TRUE(reg.add(kDefs, 2)); }
+    void SetUp() override { ASSERT_TRUE(reg.add(kLimitDefs, 2)); }
 };
 
 }  // namespace

@@ -20,11 +20,11 @@ namespace {
 
 constexpr uint32_t kAnonymous = 1u << 24;
 
-struct Recorder {
+struct TransferRecorder {
     std::vector<Transfer> transfers;
     std::vector<std::vector<uint8_t>> payloads;
     static void handler(void* ctx, const Transfer& t) {
-        auto* self = static_cast<Recorder*>(ctx);
+        auto* self = static_cast<TransferRecorder*>(ctx);
         self->transfers.push_back(t);
         self->payloads.emplace_back(t.payload, t.payload + t.size);
     }
@@ -101,8 +101,8 @@ TEST(CyphalNodeLimits, PublicationTableRefusesInvalidSubjectsAndOverflow) {
 TEST(CyphalNodeLimits, AnonymousTransfersAreDeliveredOrCountedOversize) {
     FakeCanBus bus;
     Node node(bus, NodeConfig{});
-    Recorder rec;
-    ASSERT_TRUE(node.subscribe(1100, 4, "range", &Recorder::handler, &rec));
+    TransferRecorder rec;
+    ASSERT_TRUE(node.subscribe(1100, 4, "range", &TransferRecorder::handler, &rec));
     const uint32_t id = encode_message_id(Priority::High, 1100, 99) | kAnonymous;
     bus.inbox.push_back(single_frame(id, 7, {1, 2, 3}, 500));
     bus.inbox.push_back(single_frame(id, 8, {1, 2, 3, 4, 5}, 600));
@@ -139,8 +139,8 @@ TEST(CyphalNodeLimits, UnfinishedTransferTimesOutOnItsPort) {
     NodeConfig cfg;
     cfg.transfer_id_timeout_us = 100000;
     Node node(bus, cfg);
-    Recorder rec;
-    ASSERT_TRUE(node.subscribe(1100, 20, "range", &Recorder::handler, &rec));
+    TransferRecorder rec;
+    ASSERT_TRUE(node.subscribe(1100, 20, "range", &TransferRecorder::handler, &rec));
     uint8_t p[20] = {};
     hal::CanFrame f[4];
     ASSERT_EQ(split_transfer(encode_message_id(Priority::Nominal, 1100, 20), 0, p, 20, 1000, f, 4), 4u);
@@ -171,8 +171,8 @@ TEST(CyphalNodeLimits, QuietSourceGivesItsSlotToANewOne) {
     NodeConfig cfg;
     cfg.transfer_id_timeout_us = 1000000;
     Node node(bus, cfg);
-    Recorder rec;
-    ASSERT_TRUE(node.subscribe(1100, 8, "range", &Recorder::handler, &rec));
+    TransferRecorder rec;
+    ASSERT_TRUE(node.subscribe(1100, 8, "range", &TransferRecorder::handler, &rec));
     const auto from = [](uint8_t src, uint8_t tid, uint64_t t) {
         return single_frame(encode_message_id(Priority::Nominal, 1100, src), tid, {src}, t);
     };
@@ -288,8 +288,8 @@ TEST(CyphalNodeLimits, QueriesPastTheTablesAreRefused) {
 TEST(CyphalNodeLimits, ReservedBitAndErrorFramesAreCountedByName) {
     FakeCanBus bus;
     Node node(bus, NodeConfig{});
-    Recorder rec;
-    ASSERT_TRUE(node.subscribe(1100, 8, "range", &Recorder::handler, &rec));
+    TransferRecorder rec;
+    ASSERT_TRUE(node.subscribe(1100, 8, "range", &TransferRecorder::handler, &rec));
     hal::CanFrame f = single_frame(encode_message_id(Priority::Nominal, 1100, 20), 0, {1}, 10);
     f.id |= 1u << 23;
     bus.inbox.push_back(f);

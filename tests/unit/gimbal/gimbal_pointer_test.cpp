@@ -2,11 +2,12 @@
 
 #include <cmath>
 
+#include "firmware/core/angles.hpp"
 #include "firmware/modules/detection/frames.hpp"
 #include "firmware/modules/gimbal/gimbal_pointer.hpp"
 
 namespace {
-constexpr float kPi = 3.14159265358979f;
+using core::kPi;  // a using-declaration, so the unity build may repeat it
 constexpr float kHalfPi = kPi / 2;
 const Eigen::Quaternionf kLevel = Eigen::Quaternionf::Identity();
 

@@ -3,11 +3,12 @@
 #include <cmath>
 #include <random>
 
+#include "firmware/core/angles.hpp"
 #include "firmware/modules/detection/frames.hpp"
 #include "firmware/modules/gimbal/pointing.hpp"
 
 namespace {
-constexpr float kPi = 3.14159265358979f;
+using core::kPi;  // a using-declaration, so the unity build may repeat it
 }
 
 TEST(GimbalPointing, LevelVehicleKnownCases) {

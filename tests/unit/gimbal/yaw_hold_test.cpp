@@ -2,19 +2,20 @@
 
 #include <cmath>
 
+#include "firmware/core/angles.hpp"
 #include "firmware/modules/detection/frames.hpp"
 #include "firmware/modules/gimbal/pointing.hpp"
 #include "firmware/modules/gimbal/yaw_hold.hpp"
 
 namespace {
-constexpr float kPi = 3.14159265358979f;
-constexpr float kHalfPi = kPi / 2;
+using core::kPi;  // a using-declaration, so the unity build may repeat it
+constexpr float kRightAngle = kPi / 2;
 // Vertical half field of view of the course camera: atan(tan(0.5) * 480 / 640).
 const float kHalfVfov = std::atan(std::tan(0.5f) * 480.f / 640.f);
 
 // The camera axis in NED for commanded angles, pitch clamped at -pi/2 as the gimbal does.
 Eigen::Vector3f axis_ned(const Eigen::Quaternionf& q, const gimbal::GimbalAngles& a) {
-    return q * detection::camera_axis_body(std::fmax(-kHalfPi, a.pitch_rad), a.yaw_rad);
+    return q * detection::camera_axis_body(std::fmax(-kRightAngle, a.pitch_rad), a.yaw_rad);
 }
 }  // namespace
 
@@ -62,7 +63,7 @@ TEST(YawHold, PitchTiltsTowardsTargetInHeldPlane) {
     const gimbal::GimbalAngles a = hold.choose(dir, q, gimbal::point_at(dir, q, held_yaw), held_yaw);
     EXPECT_TRUE(hold.holding());
     EXPECT_FLOAT_EQ(a.yaw_rad, held_yaw);
-    EXPECT_NEAR(a.pitch_rad, -kHalfPi + 0.2f, 1e-5f);
+    EXPECT_NEAR(a.pitch_rad, -kRightAngle + 0.2f, 1e-5f);
     EXPECT_GT(axis_ned(q, a).dot(dir.normalized()), 0.99999f);
 }
 
@@ -78,7 +79,7 @@ TEST(YawHold, ReleasesFarFromNadirWithHysteresis) {
     gimbal::GimbalAngles a = at(0.6f, 2.f);  // well off nadir: direct
     EXPECT_FALSE(hold.holding());
     EXPECT_NEAR(a.yaw_rad, 2.f, 1e-5f);
-    EXPECT_NEAR(a.pitch_rad, -kHalfPi + 0.6f, 1e-5f);
+    EXPECT_NEAR(a.pitch_rad, -kRightAngle + 0.6f, 1e-5f);
     a = at(0.3f, 2.f);  // between hold and release, not yet holding: direct
     EXPECT_FALSE(hold.holding());
     a = at(0.1f, 2.f);  // near nadir: hold

@@ -9,7 +9,7 @@
 #include "sim_host/world/sim_params.hpp"
 
 namespace {
-std::function<double()> uniform_from(std::mt19937_64& g) {
+std::function<double()> bus_uniform_from(std::mt19937_64& g) {
     return [&g] { return std::uniform_real_distribution<double>(0.0, 1.0)(g); };
 }
 }  // namespace
@@ -41,7 +41,7 @@ TEST(SimCanParams, SimParametersDescribeThePlan) {
     EXPECT_EQ(p.bus_off_recovery_us, 50000u);
 
     std::mt19937_64 g(1);
-    simcan::VirtualBus bus(uniform_from(g));
+    simcan::VirtualBus bus(bus_uniform_from(g));
     bus.add_endpoint("fc");
     auto& sonar = bus.add_endpoint("sonar");
     simcan::FaultPlanRunner runner(p);
@@ -67,7 +67,7 @@ TEST(SimCanParams, SimParametersDescribeThePlan) {
 
 TEST(CanBridge, JoinsTwoBusesSoNodesSeeEachOther) {
     std::mt19937_64 g1(1), g2(2);
-    simcan::VirtualBus sim(uniform_from(g1)), real(uniform_from(g2));
+    simcan::VirtualBus sim(bus_uniform_from(g1)), real(bus_uniform_from(g2));
     auto& sim_node_ep = sim.add_endpoint("fc");
     auto& sim_bridge_ep = sim.add_endpoint("bridge");
     auto& real_bridge_ep = real.add_endpoint("bridge");

@@ -16,7 +16,7 @@ struct Delivered {
 };
 
 // Steps the model every 2 ms to end_s with a fixed truth, collecting what it delivers.
-std::vector<Delivered> fly(const sim::PositionFixConfig& c, double end_s, uint64_t seed = 1) {
+std::vector<Delivered> fly_fix(const sim::PositionFixConfig& c, double end_s, uint64_t seed = 1) {
     sim::Rng rng(seed);
     sim::PositionFixModel model(c, rng);
     std::vector<Delivered> out;
@@ -26,7 +26,7 @@ std::vector<Delivered> fly(const sim::PositionFixConfig& c, double end_s, uint64
     return out;
 }
 
-sim::PositionFixConfig quiet() {
+sim::PositionFixConfig quiet_fix() {
     sim::PositionFixConfig c;
     c.position_noise_m = c.velocity_noise_m_s = 0.0;
     return c;  // 10 Hz, 0.1 s delay
@@ -34,10 +34,10 @@ sim::PositionFixConfig quiet() {
 
 // Window [1.05, 3.05) s: the fixes due at 1.1 .. 3.0 s (measured 1.0 .. 2.9 s), twenty, never arrive.
 TEST(SimPositionFixFaults, LostDeliversNothingInTheWindowAndResumesAfter) {
-    sim::PositionFixConfig c = quiet();
+    sim::PositionFixConfig c = quiet_fix();
     c.faults.lost = {1.05, 2.0};
-    const auto got = fly(c, 5.0);
-    const auto all = fly(quiet(), 5.0);
+    const auto got = fly_fix(c, 5.0);
+    const auto all = fly_fix(quiet_fix(), 5.0);
     size_t before = 0, after = 0;
     for (const Delivered& d : got) {
         EXPECT_FALSE(d.at_us >= 1050000 && d.at_us < 3050000) << d.at_us;
@@ -57,12 +57,12 @@ TEST(SimPositionFixFaults, LostDeliversNothingInTheWindowAndResumesAfter) {
 
 // The fixes measured in the window carry the offset exactly; the others the truth.
 TEST(SimPositionFixFaults, JumpOffsetsByTheParameterFromItsStart) {
-    sim::PositionFixConfig c = quiet();
+    sim::PositionFixConfig c = quiet_fix();
     c.faults.jump = {2.05, 1.0};
     c.faults.jump_north_m = 5.0;
     c.faults.jump_east_m = -3.0;
     int jumped = 0;
-    for (const Delivered& d : fly(c, 5.0)) {
+    for (const Delivered& d : fly_fix(c, 5.0)) {
         const double measured_s = static_cast<double>(d.fix.timestamp_us) * 1e-6;
         const bool in = measured_s >= 2.05 && measured_s < 3.05;
         EXPECT_FLOAT_EQ(d.fix.position_m[0], in ? 15.0f : 10.0f) << measured_s;
@@ -84,7 +84,7 @@ TEST(SimPositionFixFaults, DegradedMultipliesTheNoiseButNotTheReportedStd) {
     const Vec3 truth(10, 20, -5);
     double sq_in = 0, sq_out = 0;
     long n_in = 0, n_out = 0;
-    for (const Delivered& d : fly(c, 400.0)) {
+    for (const Delivered& d : fly_fix(c, 400.0)) {
         const double measured_s = static_cast<double>(d.fix.timestamp_us) * 1e-6;
         const bool in = measured_s >= 100.05 && measured_s < 300.05;
         for (int i = 0; i < 3; ++i) {
@@ -107,8 +107,8 @@ TEST(SimPositionFixFaults, FaultsDrawNothingOutsideTheirWindowsTheFixesAreUnchan
     faulty.faults.lost = {1.05, 1.0};
     faulty.faults.degraded = {3.05, 1.0};
     faulty.faults.jump = {5.05, 1.0};
-    const auto a = fly(nominal, 8.0, 3);
-    const auto b = fly(faulty, 8.0, 3);
+    const auto a = fly_fix(nominal, 8.0, 3);
+    const auto b = fly_fix(faulty, 8.0, 3);
     size_t j = 0;
     for (const Delivered& d : a) {
         const double measured_s = static_cast<double>(d.fix.timestamp_us) * 1e-6;

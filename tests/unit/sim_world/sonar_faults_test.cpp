@@ -46,7 +46,7 @@ Counts read(const sim::SonarConfig& c, long n) {
 }
 
 // Within four binomial standard deviations of n p.
-void expect_binomial(long hits, long n, double p) {
+void expect_sonar_binomial(long hits, long n, double p) {
     const double sigma = std::sqrt(static_cast<double>(n) * p * (1 - p));
     EXPECT_NEAR(static_cast<double>(hits), static_cast<double>(n) * p, 4 * sigma) << hits << " of " << n;
 }
@@ -57,7 +57,7 @@ TEST(SimSonarFaults, DropoutsComeAtTheirRate) {
     c.faults.dropout_rate = 0.2;
     const Counts k = read(c, 5000);
     ASSERT_EQ(k.readings, 5000);
-    expect_binomial(k.invalid, k.readings, 0.2);
+    expect_sonar_binomial(k.invalid, k.readings, 0.2);
     EXPECT_EQ(k.short_of_truth, 0);
 }
 
@@ -68,7 +68,7 @@ TEST(SimSonarFaults, SpikesAreShortAtTheirRateAndUniformBelowTheTruth) {
     c.noise_m = 0;
     c.faults.spike_rate = 0.1;
     const Counts k = read(c, 10000);
-    expect_binomial(k.short_of_truth, k.readings, 0.1);
+    expect_sonar_binomial(k.short_of_truth, k.readings, 0.1);
     EXPECT_EQ(k.invalid, 0);
     const double mean = k.spike_sum / static_cast<double>(k.short_of_truth);
     const double se = (3.0 - 0.02) / std::sqrt(12.0 * static_cast<double>(k.short_of_truth));
