@@ -35,7 +35,7 @@ struct HilSetup {
     double step_timeout_s = 10.0;  // wall time the board may take for one tick before it counts as hung
     // --mavlink udp:HOST:PORT links: the board's UART2 bridged to them (none: UART2 unconnected).
     std::vector<std::string> mavlink;
-    std::string semihosting_dir;   // non-empty: QEMU runs there with semihosting on (--ulog)
+    std::string semihosting_dir;  // non-empty: QEMU runs there with semihosting on (--ulog)
 };
 
 // The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or
