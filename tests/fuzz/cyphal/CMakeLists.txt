@@ -1,6 +1,6 @@
 # libFuzzer targets for the Cyphal receive path and dronecourse-can's file reader. libFuzzer
-# needs clang; the project may be built with gcc, so the targets are compiled here by a direct
-# clang++ command (with a depfile, so header edits rebuild them). A bounded run of each is a
+# needs clang; the project may be built with gcc, so the targets are compiled here by direct
+# clang++ commands (with depfiles, so header edits rebuild them). A bounded run of each is a
 # CTest test; files in regressions_*/ (inputs that once crashed) are replayed by another.
 find_program(DC_CLANGXX NAMES clang++ clang++-14)
 if(NOT DC_CLANGXX)
@@ -22,15 +22,43 @@ set(_cyphal_sources
   ${_root}/drivers/cyphal/errors.cpp ${_root}/drivers/cyphal/rx_session.cpp ${_root}/drivers/cyphal/frame_parser.cpp
   ${_root}/drivers/cyphal/heartbeat.cpp ${_root}/drivers/cyphal/length_scalar.cpp ${_root}/drivers/cyphal/node.cpp)
 
+# Each source is compiled once into its own object (instrumented for coverage, ASan and UBSan),
+# shared by every target that uses it, and the objects are linked per target: ninja compiles
+# them in parallel, where one clang++ command per target compiled the console target's hundred
+# firmware sources in a row (two minutes on one core, the longest step of the host build).
+set(_fuzz_flags -std=c++17 -g -O1 -fsanitize=address,undefined -fno-sanitize-recover=undefined -DEIGEN_NO_MALLOC)
+function(dc_fuzz_objects out_var)
+  set(objects "")
+  foreach(src ${ARGN})
+    file(RELATIVE_PATH rel ${_root} ${src})
+    set(obj ${CMAKE_CURRENT_BINARY_DIR}/objects/${rel}.o)
+    get_property(made GLOBAL PROPERTY DC_FUZZ_OBJECTS)
+    if(NOT obj IN_LIST made)
+      get_filename_component(obj_dir ${obj} DIRECTORY)
+      file(MAKE_DIRECTORY ${obj_dir})
+      add_custom_command(
+        OUTPUT ${obj}
+        COMMAND ${DC_CLANGXX} ${_fuzz_flags} -fsanitize=fuzzer-no-link -I${_root} -isystem ${EIGEN3_INCLUDE_DIR}
+                -MD -MF ${obj}.d -c ${src} -o ${obj}
+        DEPENDS ${src}
+        DEPFILE ${obj}.d
+        COMMENT "clang++ (fuzz) ${rel}"
+        VERBATIM)
+      set_property(GLOBAL APPEND PROPERTY DC_FUZZ_OBJECTS ${obj})
+    endif()
+    list(APPEND objects ${obj})
+  endforeach()
+  set(${out_var} ${objects} PARENT_SCOPE)
+endfunction()
+
 function(dc_fuzz_target name)
   cmake_parse_arguments(F "" "SEEDS;REGRESSIONS" "SOURCES" ${ARGN})
   set(out ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  dc_fuzz_objects(objects ${F_SOURCES})
   add_custom_command(
     OUTPUT ${out}
-    COMMAND ${DC_CLANGXX} -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-            -DEIGEN_NO_MALLOC -I${_root} -isystem ${EIGEN3_INCLUDE_DIR} -MD -MF ${out}.d ${F_SOURCES} -o ${out}
-    DEPENDS ${F_SOURCES}
-    DEPFILE ${out}.d
+    COMMAND ${DC_CLANGXX} ${_fuzz_flags} -fsanitize=fuzzer ${objects} -o ${out}
+    DEPENDS ${objects}
     COMMENT "clang++ libFuzzer target ${name}"
     VERBATIM)
   add_custom_target(${name}_build ALL DEPENDS ${out})
