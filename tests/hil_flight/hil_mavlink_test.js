@@ -10,7 +10,7 @@
 const fs = require('fs');
 const path = require('path');
 const { execFileSync } = require('child_process');
-const { GroundStation, runSitl, check, common } = require('../sim/mavlink/gcs');
+const { GroundStation, runSitl, check, checkParamSetReadRefuse, common } = require('../sim/mavlink/gcs');
 
 const MAV_RESULT_ACCEPTED = 0;
 const MAV_TYPE_QUADROTOR = 2;
@@ -48,39 +48,12 @@ async function main() {
     check(true, 'SYS_STATUS stream');
 
     // A parameter set, read back, and a refused one.
-    const set = (id, value) => {
-      const s = new common.ParamSet();
-      s.targetSystem = 1;
-      s.targetComponent = 1;
-      s.paramId = id;
-      s.paramValue = value;
-      s.paramType = 9;  // MAV_PARAM_TYPE_REAL32
-      return s;
-    };
-    let since = gcs.mark();
-    await gcs.send(set('FS_RTL_ALT', 20));
-    let v = await gcs.wait('PARAM_VALUE', (d) => d.paramId === 'FS_RTL_ALT', 30000, since);
-    check(v.data.paramValue === 20, 'PARAM_SET FS_RTL_ALT 20 answered with 20');
-    since = gcs.mark();
-    const read = new common.ParamRequestRead();
-    read.targetSystem = 1;
-    read.targetComponent = 1;
-    read.paramId = 'FS_RTL_ALT';
-    read.paramIndex = -1;
-    await gcs.send(read);
-    v = await gcs.wait('PARAM_VALUE', (d) => d.paramId === 'FS_RTL_ALT', 30000, since);
-    check(v.data.paramValue === 20, 'PARAM_REQUEST_READ FS_RTL_ALT: 20');
-    since = gcs.mark();
-    await gcs.send(set('FS_RTL_ALT', 500));
-    v = await gcs.wait('PARAM_VALUE', (d) => d.paramId === 'FS_RTL_ALT', 30000, since);
-    const why = await gcs.wait('STATUSTEXT', (d) => /FS_RTL_ALT.*refused/.test(d.text), 30000, since);
-    check(v.data.paramValue === 20, 'PARAM_SET FS_RTL_ALT 500 refused: answered with the unchanged 20');
-    check(/\[2, 100\]/.test(why.data.text), `and why: "${why.data.text}"`);
+    await checkParamSetReadRefuse(gcs, 'FS_RTL_ALT', 20, 500, '[2, 100]', 30000);
 
     // Commands, and the vehicle acting on them.
     let ack = await gcs.commandAck(400, [1], 30000);  // MAV_CMD_COMPONENT_ARM_DISARM
     check(ack.result === MAV_RESULT_ACCEPTED, 'arm accepted');
-    since = gcs.mark();
+    let since = gcs.mark();
     await gcs.wait('HEARTBEAT', (d) => (d.baseMode & MAV_MODE_FLAG_SAFETY_ARMED) !== 0, 30000, since);
     check(true, 'HEARTBEAT says armed');
     ack = await gcs.commandAck(22, [0, 0, 0, 0, 0, 0, 2], 30000);  // MAV_CMD_NAV_TAKEOFF to 2 m

@@ -109,4 +109,39 @@ function check(condition, what) {
   console.log(`ok: ${what}`);
 }
 
-module.exports = { GroundStation, runSitl, check, m, common, minimal };
+// The parameter protocol on one parameter, as every client test asks it: PARAM_SET to a value
+// in range answered by PARAM_VALUE with it, PARAM_REQUEST_READ reading it back, and PARAM_SET to
+// a value out of range answered with the unchanged value and a STATUSTEXT giving the range.
+async function checkParamSetReadRefuse(gcs, id, good, bad, range, timeoutMs) {
+  const set = (value) => {
+    const s = new common.ParamSet();
+    s.targetSystem = 1;
+    s.targetComponent = 1;
+    s.paramId = id;
+    s.paramValue = value;
+    s.paramType = 9;  // MAV_PARAM_TYPE_REAL32
+    return s;
+  };
+  const valueOf = (d) => d.paramId === id;
+  let since = gcs.mark();
+  await gcs.send(set(good));
+  let v = await gcs.wait('PARAM_VALUE', valueOf, timeoutMs, since);
+  check(v.data.paramValue === good, `PARAM_SET ${id} ${good} answered with ${good}`);
+  since = gcs.mark();
+  const read = new common.ParamRequestRead();
+  read.targetSystem = 1;
+  read.targetComponent = 1;
+  read.paramId = id;
+  read.paramIndex = -1;
+  await gcs.send(read);
+  v = await gcs.wait('PARAM_VALUE', valueOf, timeoutMs, since);
+  check(v.data.paramValue === good, `PARAM_REQUEST_READ ${id}: ${good}`);
+  since = gcs.mark();
+  await gcs.send(set(bad));
+  v = await gcs.wait('PARAM_VALUE', valueOf, timeoutMs, since);
+  const why = await gcs.wait('STATUSTEXT', (d) => new RegExp(`${id}.*refused`).test(d.text), timeoutMs, since);
+  check(v.data.paramValue === good, `PARAM_SET ${id} ${bad} refused: answered with the unchanged ${good}`);
+  check(why.data.text.includes(range), `and why: "${why.data.text}"`);
+}
+
+module.exports = { GroundStation, runSitl, check, checkParamSetReadRefuse, m, common, minimal };

@@ -6,7 +6,7 @@
 // command is acknowledged UNSUPPORTED.
 //   sitl_params_commands_test.js DRONECOURSE_SITL
 'use strict';
-const { GroundStation, runSitl, check, common } = require('./gcs');
+const { GroundStation, runSitl, check, checkParamSetReadRefuse, common } = require('./gcs');
 
 const MAV_RESULT_ACCEPTED = 0;
 const MAV_RESULT_UNSUPPORTED = 3;
@@ -39,34 +39,7 @@ async function main() {
     check(sysid && sysid.data.paramValue === 1 && sysid.data.paramType === 6, 'MAV_SYS_ID listed as INT32 1');
 
     // Set one, and one refused.
-    const set = (id, value) => {
-      const s = new common.ParamSet();
-      s.targetSystem = 1;
-      s.targetComponent = 1;
-      s.paramId = id;
-      s.paramValue = value;
-      s.paramType = 9;
-      return s;
-    };
-    since = gcs.mark();
-    await gcs.send(set('FS_RTL_ALT', 20));
-    let v = await gcs.wait('PARAM_VALUE', (d) => d.paramId === 'FS_RTL_ALT', 10000, since);
-    check(v.data.paramValue === 20, 'PARAM_SET FS_RTL_ALT 20 answered with 20');
-    since = gcs.mark();
-    await gcs.send(set('FS_RTL_ALT', 500));
-    v = await gcs.wait('PARAM_VALUE', (d) => d.paramId === 'FS_RTL_ALT', 10000, since);
-    const why = await gcs.wait('STATUSTEXT', (d) => /FS_RTL_ALT.*refused/.test(d.text), 10000, since);
-    check(v.data.paramValue === 20, 'PARAM_SET FS_RTL_ALT 500 refused: answered with the unchanged 20');
-    check(/\[2, 100\]/.test(why.data.text), `and why: "${why.data.text}"`);
-    since = gcs.mark();
-    const read = new common.ParamRequestRead();
-    read.targetSystem = 1;
-    read.targetComponent = 1;
-    read.paramId = 'FS_RTL_ALT';
-    read.paramIndex = -1;
-    await gcs.send(read);
-    v = await gcs.wait('PARAM_VALUE', (d) => d.paramId === 'FS_RTL_ALT', 10000, since);
-    check(v.data.paramValue === 20, 'PARAM_REQUEST_READ FS_RTL_ALT: 20');
+    await checkParamSetReadRefuse(gcs, 'FS_RTL_ALT', 20, 500, '[2, 100]', 10000);
 
     // Commands.
     let ack = await gcs.commandAck(512, [33]);  // MAV_CMD_REQUEST_MESSAGE: not implemented
