@@ -195,7 +195,6 @@ void HilVehicle::tick() {
 std::string HilVehicle::ask(const std::string& line, const std::string& until, double timeout_s) {
     board_.read_console(0.0);
     size_t from = board_.console_log().size();
-    board_.skip_printed();  // the tail of an earlier answer is not this one's
     board_.type(line);
     // Only what came after the line was typed: an earlier prompt or answer is not this one.
     if (!board_.expect(until, timeout_s, from)) return std::string();

@@ -28,8 +28,6 @@ public:
     // the last text expected, and past `from` (a position in console_log()) when that is later.
     bool expect(const std::string& text, double timeout_s, size_t from = 0);
     void type(const std::string& line);  // CR appended
-    // The next expect() looks only at what the board prints from now on.
-    void skip_printed() { expect_from_ = console_.size(); }
     const std::string& console_log() const { return console_; }
     bool running() const;
 

@@ -23,7 +23,12 @@ def board_test_main(doc, run_test):
     p.add_argument("--qemu", default="qemu-system-arm")
     p.add_argument("--timeout", type=float, default=20.0, help="bound on each wait, seconds")
     p.add_argument("elf")
-    return run_test(p.parse_args())
+    # A failed check or a wait that ran out ends the test as a failure, saying which.
+    try:
+        return run_test(p.parse_args())
+    except (AssertionError, TimeoutError) as e:
+        print("\nFAIL: %s" % e)
+        return 1
 
 
 class Qemu:

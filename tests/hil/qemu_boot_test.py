@@ -107,9 +107,6 @@ def run_test(args):
         print("\nPASS: booted, %d parameters listed, %s range enforced, set took effect, save/reset/load round trip, "
               "errors reported, %s" % (total, name, stack_note))
         return 0
-    except (AssertionError, TimeoutError) as e:
-        print("\nFAIL: %s" % e)
-        return 1
     finally:
         q.close()
 

@@ -146,9 +146,6 @@ def run_test(args):
         print("\nPASS: heartbeats on the bus, peer node seen by the board, CAN_NODE_ID %d -> %d applied at reboot"
               % (node_id, new_id))
         return 0
-    except (AssertionError, TimeoutError) as e:
-        print("\nFAIL: %s" % e)
-        return 1
     finally:
         if bus is not None:
             bus.shutdown()

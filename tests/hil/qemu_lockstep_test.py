@@ -121,9 +121,6 @@ def run_test(args):
         print("\nPASS: frozen without time, heartbeats at simulated seconds %s, %d ticks for %d messages"
               % (uptimes, ticks, STEPS))
         return 0
-    except (AssertionError, TimeoutError) as e:
-        print("\nFAIL: %s" % e)
-        return 1
     finally:
         if bus is not None:
             bus.shutdown()

@@ -63,9 +63,6 @@ def run_test(args):
             assert re.search(rb"char\[5\] notehello", data), "note is not 'hello'"
             print("\nPASS: %d bytes (%d data messages) in %d writes, refusals as expected" % (nbytes, written, writes))
             return 0
-        except (AssertionError, TimeoutError) as e:
-            print("\nFAIL: %s" % e)
-            return 1
         finally:
             q.close()
 

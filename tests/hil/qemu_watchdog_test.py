@@ -52,9 +52,6 @@ def run_test(args):
         print("\nPASS: fed for 3 s without a reset; `hang` -> watchdog reset, reported at boot, disarmed, "
               "saved parameter kept")
         return 0
-    except (AssertionError, TimeoutError) as e:
-        print("\nFAIL: %s" % e)
-        return 1
     finally:
         q.close()
 
