@@ -40,7 +40,7 @@ CASES = [
     ("sonar spikes 1 %", s("SIM_SON_SPIKE=0.01"), "none"),
     ("sonar spikes 10 %", s("SIM_SON_SPIKE=0.1"), "any"),
     ("sonar stuck 5 s @50", s("SIM_SON_STUCK_S=50", "SIM_SON_STUCK_D=5"), "any"),
-    ("sonar stuck 60 s @50", s("SIM_SON_STUCK_S=50", "SIM_SON_STUCK_D=60"), "any"),
+    ("sonar stuck 60 s @50", s("SIM_SON_STUCK_S=50", "SIM_SON_STUCK_D=60"), "sonar"),
     ("sonar node off 60 s @50", BUS + s("SIM_CAN_BOFF_EP=1", "SIM_CAN_BOFF_S=50", "SIM_CAN_BOFF_MS=60000"), "sonar"),
     ("camera misses 10 %", s("SIM_CAM_MISS=0.1"), "none"),
     ("camera misses 50 %", s("SIM_CAM_MISS=0.5"), "any"),

@@ -49,6 +49,7 @@ struct EstimatorStatus {
     uint32_t resets_velocity = 0;
     uint32_t resets_heading = 0;
     uint32_t accel_clipped = 0;     // IMU samples with an accelerometer axis at its range
+    uint32_t imu_lost = 0;          // IMU samples missing between those that arrived
     uint32_t mag_disturbed = 0;     // magnetometer samples left out: strength or inclination off
     uint32_t rejected_samples = 0;  // IMU/fix/mag samples with non-finite values or bad time steps
     bool tilt_aligned = false;
@@ -92,6 +93,7 @@ inline void print_fields(const EstimatorStatus& m, core::Printer& out) {
     out.printf("  %-14s pos %lu vel %lu hdg %lu\n", "resets", static_cast<unsigned long>(m.resets_position),
                static_cast<unsigned long>(m.resets_velocity), static_cast<unsigned long>(m.resets_heading));
     print_uint(out, "accel_clipped", static_cast<unsigned long>(m.accel_clipped));
+    print_uint(out, "imu_lost", static_cast<unsigned long>(m.imu_lost));
     print_uint(out, "mag_disturbed", static_cast<unsigned long>(m.mag_disturbed));
     print_bool(out, "mag_dist_now", m.mag_disturbed_now);
     print_uint(out, "bad_samples", static_cast<unsigned long>(m.rejected_samples));
@@ -134,6 +136,7 @@ void visit_fields(const EstimatorStatus& m, V& v) {
     v("resets_velocity", m.resets_velocity);
     v("resets_heading", m.resets_heading);
     v("accel_clipped", m.accel_clipped);
+    v("imu_lost", m.imu_lost);
     v("mag_disturbed", m.mag_disturbed);
     v("rejected_samples", m.rejected_samples);
     v("tilt_aligned", m.tilt_aligned);

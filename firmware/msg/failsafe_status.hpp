@@ -8,7 +8,7 @@ namespace msg {
 // What can go wrong in flight, one bit each in FailsafeStatus's masks.
 enum class FailsafeCondition : uint8_t {
     Navigation = 0,   // position fix lost, or the estimator unhealthy
-    Sonar,            // no range reading while the sonar landing runs
+    Sonar,            // no range reading, or one stuck, while the sonar landing runs
     Target,           // the truck's track not corrected for too long while following it
     Gimbal,           // the gimbal offline while following
     CanNode,          // a CAN peripheral's heartbeat lost
@@ -16,8 +16,9 @@ enum class FailsafeCondition : uint8_t {
     Attitude,         // attitude far from its setpoint for too long (loss of control)
     BatteryLow,       // the battery's energy left below the low threshold
     BatteryCritical,  // ... below the critical one
+    Mission,          // the mission gave up on its own (e.g. no platform found) with the vehicle in the air
 };
-constexpr int kFailsafeConditionCount = 9;
+constexpr int kFailsafeConditionCount = 10;
 
 // What the vehicle does about it, least severe first: the most severe pending one wins.
 //   Warn: log only. Hold: stop where it is. Return: climb to the return height, fly home, land.
@@ -43,6 +44,7 @@ inline const char* failsafe_condition_name(FailsafeCondition c) {
         case FailsafeCondition::Attitude: return "attitude";
         case FailsafeCondition::BatteryLow: return "battery_low";
         case FailsafeCondition::BatteryCritical: return "battery_critical";
+        case FailsafeCondition::Mission: return "mission";
     }
     return "?";
 }

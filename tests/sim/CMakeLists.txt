@@ -171,7 +171,7 @@ add_test(NAME sitl.replay_reproduces_estimates
 set_tests_properties(sitl.replay_reproduces_estimates PROPERTIES LABELS sim TIMEOUT 600)
 # Failsafes flown: the condition provoked is the one that triggers, and its action is carried out
 # (tests/sim/failsafe.py).
-foreach(case geofence sonar fix_lost gimbal battery_low battery_critical)
+foreach(case geofence sonar fix_lost gimbal battery_low battery_critical sonar_stuck mission_gave_up)
   add_test(NAME sitl.failsafe.${case}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/failsafe.py ${case} ${SITL})
   set_tests_properties(sitl.failsafe.${case} PROPERTIES LABELS sim TIMEOUT 300)

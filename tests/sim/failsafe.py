@@ -8,7 +8,9 @@ in the CSV log's last row.
 CASE: geofence (a fence smaller than the waypoints), sonar (the sonar node silent, bus-off for
 a minute, during the sonar landing), fix_lost (no position fix from 15 s, in the waypoints),
 gimbal (the gimbal offline from 100 s, while following the truck in the full mission),
-battery_low and battery_critical (the full mission on a part-charged pack)."""
+battery_low and battery_critical (the full mission on a part-charged pack), sonar_stuck (one
+reading repeated for a minute in the sonar landing), mission_gave_up (the same, for good, with
+the stuck-sonar check off: the search gives up)."""
 import csv
 import os
 import subprocess
@@ -30,6 +32,14 @@ CASES = {
     "battery_low": (["--mission", "full", "--set", "SIM_BAT_SOC0=0.32"], "battery_low", "return"),
     # Nearly flat (12 % charged, 10.5 % of its energy): critical within seconds; down where it is.
     "battery_critical": (["--mission", "full", "--set", "SIM_BAT_SOC0=0.12"], "battery_critical", "land"),
+    # The sonar keeps sending its reading of 20 s for a minute: no platform can show up in it,
+    # and the landing would give up on the search and hold; caught as a lost sonar, back home.
+    "sonar_stuck": (["--mission", "sonar_landing", "--set", "SIM_SON_STUCK_S=20", "--set", "SIM_SON_STUCK_D=60"],
+                    "sonar", "return"),
+    # The same for good with that check off: the search sees no platform, flies its pattern
+    # twice and gives up; the vehicle must not hold in the air after it; back home.
+    "mission_gave_up": (["--mission", "sonar_landing", "--set", "FS_SON_STUCK=0", "--set", "SIM_SON_STUCK_S=20",
+                         "--set", "SIM_SON_STUCK_D=100000"], "mission", "return"),
 }
 
 

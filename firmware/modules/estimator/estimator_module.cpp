@@ -33,6 +33,8 @@ constexpr core::ParamField<EstimatorModule::Params> kParams[] = {
     core::param(&EstimatorModule::Params::ab_init, "EST_AB_INIT", 0.05f, 0.001f, 2.f, "m/s^2", "accel bias uncertainty at start (SD)"),
     core::param(&EstimatorModule::Params::acc_clip, "EST_ACC_CLIP", 150.f, 10.f, 1000.f, "m/s^2", "accel axis at this counts as clipped"),
     core::param(&EstimatorModule::Params::clip_noise, "EST_CLIP_NOISE", 0.5f, 0.f, 10.f, "m/s", "velocity uncertainty per clipped sample"),
+    core::param(&EstimatorModule::Params::gap_noise, "EST_GAP_NOISE", 0.3f, 0.f, 10.f, "m/s", "velocity uncertainty per IMU sample lost near a surface"),
+    core::param(&EstimatorModule::Params::gap_hagl, "EST_GAP_HAGL", 1.f, 0.f, 10.f, "m", "near a surface: the sonar reads at most this"),
     core::param(&EstimatorModule::Params::mag_str, "EST_MAG_STR", 0.5f, 0.01f, 1.f, "gauss", "expected field strength (world model)"),
     core::param(&EstimatorModule::Params::mag_incl, "EST_MAG_INCL", 60.f, -90.f, 90.f, "deg", "expected field inclination (down +)"),
     core::param(&EstimatorModule::Params::mag_str_tol, "EST_MAG_STR_TOL", 0.02f, 0.f, 1.f, "gauss", "strength off by more: disturbed (0 off)"),
@@ -50,7 +52,7 @@ void store(const Eigen::Vector3f& v, float out[3]) {
 
 EstimatorModule::EstimatorModule(const modules::ModuleContext& c)
     : imu_(c.topics.sensor_imu), fix_(c.topics.sensor_position_fix), mag_(c.topics.sensor_mag),
-      attitude_(c.topics.vehicle_attitude), position_(c.topics.vehicle_local_position),
+      sonar_(c.topics.distance_sensor), land_(c.topics.vehicle_land_detected), attitude_(c.topics.vehicle_attitude), position_(c.topics.vehicle_local_position),
       status_(c.topics.estimator_status), registry_(c.params), clock_(c.clock) {}
 
 bool EstimatorModule::init() {
@@ -79,6 +81,7 @@ void EstimatorModule::configure() {
     c.filter.init_accel_bias_sd = params_.get(p_.ab_init);
     c.accel_clip_m_s2 = params_.get(p_.acc_clip);
     c.filter.clip_velocity_sd = params_.get(p_.clip_noise);
+    c.filter.gap_velocity_sd = params_.get(p_.gap_noise);
     c.mag_strength_gauss = params_.get(p_.mag_str);
     c.mag_inclination_rad = params_.get(p_.mag_incl) * kDegToRad;
     c.mag_strength_tol_gauss = params_.get(p_.mag_str_tol);
@@ -137,8 +140,21 @@ void EstimatorModule::update() {
     // The first sample has no interval: it only starts the clock (its nominal period would do,
     // but a board's first sample may come from any moment).
     if (first) return;
+    nav_.set_near_surface(near_surface(imu.timestamp_us));
     nav_.add_imu(imu.timestamp_us, gyro, accel, dt);
     publish(clock_.now_us());
+}
+
+bool EstimatorModule::near_surface(uint64_t now_us) {
+    msg::DistanceSensor range;
+    if (sonar_.update(range) && range.valid) {
+        surface_m_ = range.distance_m;
+        surface_us_ = range.timestamp_us;
+    }
+    const bool sonar_close = surface_m_ >= 0.f && surface_m_ <= params_.get(p_.gap_hagl) &&
+                             now_us >= surface_us_ && now_us - surface_us_ < 1000000u;
+    const bool down = land_.published() && (land_.peek().maybe_landed || land_.peek().landed);
+    return sonar_close || down;
 }
 
 void EstimatorModule::publish(uint64_t now_us) {

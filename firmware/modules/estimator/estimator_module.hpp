@@ -5,11 +5,13 @@
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/estimator/nav_estimator.hpp"
 #include "firmware/core/param_set.hpp"
+#include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/estimator_status.hpp"
 #include "firmware/msg/sensor_imu.hpp"
 #include "firmware/msg/sensor_mag.hpp"
 #include "firmware/msg/sensor_position_fix.hpp"
 #include "firmware/msg/vehicle_attitude.hpp"
+#include "firmware/msg/vehicle_land_detected.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "hal/clock.hpp"
 #include "firmware/modules/base_rate.hpp"
@@ -48,6 +50,8 @@ public:
         core::FloatParam ab_init;      // EST_AB_INIT
         core::FloatParam acc_clip;     // EST_ACC_CLIP
         core::FloatParam clip_noise;   // EST_CLIP_NOISE
+        core::FloatParam gap_noise;    // EST_GAP_NOISE
+        core::FloatParam gap_hagl;     // EST_GAP_HAGL
         core::FloatParam mag_str;      // EST_MAG_STR
         core::FloatParam mag_incl;     // EST_MAG_INCL
         core::FloatParam mag_str_tol;  // EST_MAG_STR_TOL
@@ -67,11 +71,16 @@ private:
     void configure();
     void read_fix();
     void read_mag();
+    // Near a surface: the sonar's latest real reading within EST_GAP_HAGL, taken less than a
+    // second ago (below its minimum range it reads nothing, so the last one stands), or landed.
+    bool near_surface(uint64_t now_us);
     void publish(uint64_t now_us);
 
     core::Subscription<msg::SensorImu> imu_;
     core::Subscription<msg::SensorPositionFix> fix_;
     core::Subscription<msg::SensorMag> mag_;
+    core::Subscription<msg::DistanceSensor> sonar_;
+    core::Subscription<msg::VehicleLandDetected> land_;
     core::Topic<msg::VehicleAttitude>& attitude_;
     core::Topic<msg::VehicleLocalPosition>& position_;
     core::Topic<msg::EstimatorStatus>& status_;
@@ -82,6 +91,8 @@ private:
     NavEstimator nav_;
     Eigen::Vector3f mag_offset_ = Eigen::Vector3f::Zero();
     uint64_t last_imu_us_ = 0;
+    float surface_m_ = -1.f;   // the sonar's latest real reading (negative: none yet)
+    uint64_t surface_us_ = 0;  // ... when it was taken
     uint32_t rejected_ = 0;
 };
 

@@ -51,7 +51,25 @@ void NavEstimator::add_mag(const MagMeasurement& m) {
     if (config_.use_mag) mags_.push(m);
 }
 
+uint8_t NavEstimator::count_lost(float dt) {
+    // The period follows the intervals that look like one period (a slow average, so a jittery
+    // clock moves it little); an interval past 1.5 periods lost the samples between.
+    if (imu_period_s_ <= 0.f) {
+        imu_period_s_ = dt;
+        return 0;
+    }
+    if (dt < 1.5f * imu_period_s_) {
+        imu_period_s_ += 0.05f * (dt - imu_period_s_);
+        return 0;
+    }
+    const float n = std::floor(dt / imu_period_s_ + 0.5f) - 1.f;
+    const uint8_t lost = n >= 255.f ? 255 : (n >= 1.f ? static_cast<uint8_t>(n) : 1);
+    imu_lost_ += lost;
+    return lost;
+}
+
 void NavEstimator::add_imu(uint64_t time_us, const Eigen::Vector3f& gyro, const Eigen::Vector3f& accel, float dt) {
+    const uint8_t lost = count_lost(dt);
     if (!tilt_aligned_) {
         align(accel, dt, time_us);
         return;
@@ -63,6 +81,8 @@ void NavEstimator::add_imu(uint64_t time_us, const Eigen::Vector3f& gyro, const 
     d.delta_velocity = accel * dt;
     d.clipped = accel.cwiseAbs().maxCoeff() >= config_.accel_clip_m_s2;
     if (d.clipped) ++clipped_;
+    d.lost = lost;
+    d.near_surface = near_surface_;
     imu_.push(d);
     if (advance_horizon(time_us)) {
         repredict_output();
@@ -296,6 +316,7 @@ void NavEstimator::fill_status(msg::EstimatorStatus& s) const {
     s.nis_velocity_mean = mean_nis(vel_);
     s.nis_heading_mean = mean_nis(hdg_);
     s.accel_clipped = clipped_;
+    s.imu_lost = imu_lost_;
     s.mag_disturbed = mag_disturbed_;
     s.mag_disturbed_now = mag_disturbed_now_;
     s.fused_position = pos_.fused;

@@ -92,6 +92,11 @@ public:
     const Group& velocity_group() const { return vel_; }
     const Group& heading_group() const { return hdg_; }
     uint32_t clipped_samples() const { return clipped_; }
+    // IMU samples missing between those that arrived, judged by the sensor's own period.
+    uint32_t lost_imu_samples() const { return imu_lost_; }
+    // Whether the vehicle may touch a surface now (EstimatorModule: sonar close, or landing).
+    void set_near_surface(bool near) { near_surface_ = near; }
+    float imu_period_s() const { return imu_period_s_; }
     uint32_t mag_disturbed_samples() const { return mag_disturbed_; }
     // Strength or inclination of the field, rotated to NED with the horizon's attitude, outside
     // the configured tolerances.
@@ -100,6 +105,8 @@ public:
     void fill_status(msg::EstimatorStatus& s) const;
 
 private:
+    // Samples lost before one that came dt after its predecessor (and learns the period).
+    uint8_t count_lost(float dt);
     void align(const Eigen::Vector3f& accel, float dt, uint64_t time_us);
     // Moves the filter up to the horizon, fusing what is due; true when a fusion changed it.
     bool advance_horizon(uint64_t newest_us);
@@ -135,6 +142,9 @@ private:
     bool have_fix_ = false;
     Group pos_, vel_, hdg_;
     uint32_t clipped_ = 0;
+    uint32_t imu_lost_ = 0;
+    bool near_surface_ = false;
+    float imu_period_s_ = 0.f;  // learnt from the intervals; 0 before the first
     uint32_t mag_disturbed_ = 0;
     bool mag_disturbed_now_ = false;
     uint64_t mag_clean_since_us_ = 0;

@@ -61,6 +61,7 @@ void NavFilter::predict(const ImuDelta& d) {
     acc_dangle_var_ += da * da;
     acc_dvel_var_ += dv * dv;
     if (d.clipped) acc_dvel_var_ += config_.clip_velocity_sd * config_.clip_velocity_sd;
+    if (d.lost > 0 && d.near_surface) acc_dvel_var_ += static_cast<float>(d.lost) * config_.gap_velocity_sd * config_.gap_velocity_sd;
     if (acc_dt_ >= config_.cov_interval_s) flush_covariance();
 }
 

@@ -16,11 +16,15 @@ struct NavFilterConfig {
     // floor that keeps the bias variances from collapsing. A real IMU drifts with temperature and
     // needs PX4-like walks (1e-3 rad/s^2, 3e-3 m/s^3); larger values than the sensor's make the
     // filter pessimistic (its NEES low), which is what the earlier 5-7 times inflated noises did.
-    float gyro_noise = 0.003f;         // rad/s
-    float accel_noise = 0.05f;         // m/s^2
-    float gyro_bias_noise = 1e-6f;     // rad/s^2
-    float accel_bias_noise = 3e-5f;    // m/s^3
-    float clip_velocity_sd = 0.5f;     // m/s, velocity uncertainty added by one clipped sample
+    float gyro_noise = 0.003f;       // rad/s
+    float accel_noise = 0.05f;       // m/s^2
+    float gyro_bias_noise = 1e-6f;   // rad/s^2
+    float accel_bias_noise = 3e-5f;  // m/s^3
+    float clip_velocity_sd = 0.5f;   // m/s, velocity uncertainty added by one clipped sample
+    // m/s, velocity uncertainty added by one sample lost near a surface. In free flight the lost
+    // specific force is its neighbours' (a smooth flight); widening there too, as often as 5 %
+    // CAN loss loses samples, leaves the tilt unobservable (measured: tilt RMS 0.004 -> 0.23 rad).
+    float gap_velocity_sd = 0.3f;
     float cov_interval_s = 0.02f;      // covariance prediction period (decimated)
     float init_tilt_sd = 0.002f;       // rad, of the levelling at rest beyond the accel bias (noise)
     float init_yaw_sd = 0.5f;          // rad, when no heading reference aligned it

@@ -19,6 +19,11 @@ struct ImuDelta {
     // The accelerometer reached its range during the interval: delta_velocity is short by an
     // unknown amount (a hard touchdown is 0.7 m/s in 2 ms, 35 g).
     bool clipped = false;
+    // Samples lost before this one (a CAN transfer dropped): their specific force is unknown,
+    // and on contact with a surface one sample can carry half a metre per second ...
+    uint8_t lost = 0;
+    // ... which is possible only near one (the sonar sees it close, or the vehicle is landing).
+    bool near_surface = false;
 };
 
 // The nominal state of the navigation filter: attitude (body FRD -> NED), velocity and position

@@ -16,8 +16,8 @@ void ConditionMonitor::evaluate(const Inputs& in, bool (&raised)[FailsafePolicy:
     // (seen on the truck's bed with CAN frames lost): the vehicle is landing already.
     set(C::Navigation, !in.touching_down && (stale(in.fix_age_s, config_.fix_timeout_s) || !in.estimator_healthy));
     // The sonar and the target matter only to the phases that use them; out of range (no echo)
-    // still arrives as a reading: only silence is a lost sonar.
-    set(C::Sonar, in.phase == P::SonarLanding && stale(in.sonar_age_s, config_.sonar_timeout_s));
+    // still arrives as a reading: silence, or a reading frozen to the bit, is a lost sonar.
+    set(C::Sonar, in.phase == P::SonarLanding && (stale(in.sonar_age_s, config_.sonar_timeout_s) || in.sonar_stuck));
     set(C::Target, in.phase == P::TargetFollowing && in.target_seen_this_phase &&
                        stale(in.target_age_s, config_.target_timeout_s));
     set(C::Gimbal, in.phase == P::TargetFollowing && in.gimbal_reported && !in.gimbal_online);
@@ -30,6 +30,8 @@ void ConditionMonitor::evaluate(const Inputs& in, bool (&raised)[FailsafePolicy:
     const bool charge_known = in.battery_reported && in.battery_remaining >= 0.f;
     set(C::BatteryLow, charge_known && in.battery_remaining < config_.battery_low);
     set(C::BatteryCritical, charge_known && in.battery_remaining < config_.battery_critical);
+    // A mission that gave up leaves the vehicle holding where it was: nobody is coming for it.
+    set(C::Mission, in.airborne && in.mission_gave_up);
 }
 
 }  // namespace failsafe

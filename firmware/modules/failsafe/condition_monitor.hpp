@@ -28,6 +28,7 @@ public:
         float fix_age_s = -1.f;
         bool estimator_healthy = false;
         float sonar_age_s = -1.f;
+        bool sonar_stuck = false;             // FrozenReading: the same reading to the bit for too long
         bool target_seen_this_phase = false;  // the track corrected since following began
         float target_age_s = -1.f;            // since the track's newest correction
         bool gimbal_reported = false;
@@ -40,6 +41,8 @@ public:
         bool attitude_setpoint_fresh = false;
         bool battery_reported = false;   // a battery monitor has reported
         float battery_remaining = -1.f;  // its latest share of the energy left (negative: unknown)
+        // The mission failed by itself, not because a failsafe ended it (that one acts already).
+        bool mission_gave_up = false;
     };
 
     void configure(const Config& config) { config_ = config; }

@@ -34,8 +34,14 @@ constexpr core::ParamField<P> kParams[] = {
     core::param(&P::bat_low_hold, "FS_BLOW_HOLD", 2.f, 0.f, 60.f, "s", "battery low: hold-off"),
     core::param(&P::bat_crit_act, "FS_BCRIT_ACT", 4, 0, kActMax, "", "battery critical (FS_BAT_CRIT): action"),
     core::param(&P::bat_crit_hold, "FS_BCRIT_HOLD", 2.f, 0.f, 60.f, "s", "battery critical: hold-off"),
+    core::param(&P::mission_act, "FS_MIS_ACT", 3, 0, kActMax, "", "the mission gave up in the air: action"),
+    core::param(&P::mission_hold, "FS_MIS_HOLD", 0.f, 0.f, 60.f, "s", "the mission gave up in the air: hold-off"),
     core::param(&P::fix_tmo, "FS_POS_TMO", 1.f, 0.1f, 10.f, "s", "position fix older than this is lost"),
     core::param(&P::sonar_tmo, "FS_SON_TMO", 1.f, 0.1f, 10.f, "s", "sonar silent this long is lost"),
+    // Level over flat ground a sound sonar reads the same range but never the same bits (its
+    // noise); a frozen one is caught at once when the vehicle climbs or sinks.
+    core::param(&P::sonar_stuck, "FS_SON_STUCK", 10.f, 0.f, 600.f, "s", "sonar repeating one reading this long is lost (0 off)"),
+    core::param(&P::sonar_stuck_dz, "FS_SON_STK_DZ", 0.3f, 0.05f, 10.f, "m", "... or while the height changes this much"),
     core::param(&P::target_tmo, "FS_TGT_TMO", 120.f, 1.f, 600.f, "s", "truck unseen this long while following is lost"),
     core::param(&P::fence_r, "FS_FENCE_R", 400.f, 10.f, 10000.f, "m", "geofence radius around home (horizontal)"),
     core::param(&P::fence_alt, "FS_FENCE_ALT", 100.f, 5.f, 1000.f, "m", "geofence height above home"),
@@ -52,10 +58,12 @@ constexpr core::ParamField<P> kParams[] = {
 // In msg::FailsafeCondition's order.
 constexpr core::IntParam P::*kActs[FailsafePolicy::kCount] = {&P::nav_act, &P::sonar_act, &P::target_act,
                                                               &P::gimbal_act, &P::can_act, &P::fence_act,
-                                                              &P::att_act, &P::bat_low_act, &P::bat_crit_act};
+                                                              &P::att_act, &P::bat_low_act, &P::bat_crit_act,
+                                                              &P::mission_act};
 constexpr core::FloatParam P::*kHolds[FailsafePolicy::kCount] = {&P::nav_hold, &P::sonar_hold, &P::target_hold,
                                                                  &P::gimbal_hold, &P::can_hold, &P::fence_hold,
-                                                                 &P::att_hold, &P::bat_low_hold, &P::bat_crit_hold};
+                                                                 &P::att_hold, &P::bat_low_hold, &P::bat_crit_hold,
+                                                                 &P::mission_hold};
 
 float age_s(uint64_t now, uint64_t seen) { return seen == 0 ? -1.f : static_cast<float>(now - seen) * 1e-6f; }
 
@@ -94,6 +102,10 @@ void FailsafeModule::configure() {
     mc.battery_low = params_.get(p_.bat_low);
     mc.battery_critical = params_.get(p_.bat_crit);
     monitor_.configure(mc);
+    FrozenReading::Config fc;
+    fc.max_s = params_.get(p_.sonar_stuck);
+    fc.max_climb_m = params_.get(p_.sonar_stuck_dz);
+    sonar_frozen_.configure(fc);
     return_config_.height_m = params_.get(p_.rtl_alt);
     return_config_.speed_m_s = params_.get(p_.rtl_speed);
     descend_speed_ = params_.get(p_.descend_speed);
@@ -107,11 +119,16 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
     msg::SensorPositionFix fix;
     if (fix_.update(fix)) fix_seen_us_ = now;
     msg::DistanceSensor range;
-    if (sonar_.update(range)) sonar_seen_us_ = now;
+    const msg::VehicleLocalPosition& lp = position_.peek();
+    if (sonar_.update(range)) {
+        sonar_seen_us_ = now;
+        sonar_frozen_.add(range.timestamp_us, range.distance_m, range.valid, -lp.position_m[2]);
+    }
     msg::AttitudeSetpoint asp;
     if (attitude_sp_.update(asp)) attitude_sp_seen_us_ = now;
     in.fix_age_s = age_s(now, fix_seen_us_);
     in.sonar_age_s = age_s(now, sonar_seen_us_);
+    in.sonar_stuck = sonar_frozen_.stuck();
     // A heading not aligned yet (no compass: it aligns from the fix's velocity once the vehicle
     // moves) is not a navigation failure, nor is the fix's velocity alone refused (a jolt: seen
     // on the truck's bed with CAN frames lost); a tilt not aligned, or the fix's position
@@ -129,6 +146,13 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
         corrections_at_phase_start_ = track.corrections;
     }
     in.target_seen_this_phase = track.corrections > corrections_at_phase_start_;
+    if (ms.phase != msg::MissionPhase::Failed) {
+        mission_failed_seen_ = mission_gave_up_ = false;
+    } else if (!mission_failed_seen_) {
+        mission_failed_seen_ = true;
+        mission_gave_up_ = policy_.latched() == Action::None;
+    }
+    in.mission_gave_up = mission_gave_up_;
     in.target_age_s = age_s(now, track.last_correction_us);
     in.gimbal_reported = gimbal_.published();
     in.gimbal_online = gimbal_.peek().online;
@@ -140,7 +164,6 @@ ConditionMonitor::Inputs FailsafeModule::sense(uint64_t now) {
         }
     }
 
-    const msg::VehicleLocalPosition& lp = position_.peek();
     if (vs.armed && !home_set_ && lp.valid) {
         // Home is where the vehicle was first armed: the take-off point of the mission.
         for (int i = 0; i < 3; ++i) home_[i] = lp.position_m[i];

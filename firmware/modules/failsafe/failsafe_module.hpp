@@ -8,6 +8,7 @@
 #include "firmware/core/topic.hpp"
 #include "firmware/modules/failsafe/condition_monitor.hpp"
 #include "firmware/modules/failsafe/failsafe_policy.hpp"
+#include "firmware/modules/failsafe/frozen_reading.hpp"
 #include "firmware/modules/failsafe/return_planner.hpp"
 #include "firmware/modules/module_context.hpp"
 #include "hal/can_network.hpp"
@@ -24,20 +25,22 @@ public:
     struct Params {
         // Per condition, in msg::FailsafeCondition's order: its action and hold-off time.
         core::IntParam nav_act, sonar_act, target_act, gimbal_act, can_act, fence_act, att_act, bat_low_act,
-            bat_crit_act;
+            bat_crit_act, mission_act;
         core::FloatParam nav_hold, sonar_hold, target_hold, gimbal_hold, can_hold, fence_hold, att_hold, bat_low_hold,
-            bat_crit_hold;
-        core::FloatParam fix_tmo;        // FS_POS_TMO
-        core::FloatParam sonar_tmo;      // FS_SON_TMO
-        core::FloatParam target_tmo;     // FS_TGT_TMO
-        core::FloatParam fence_r;        // FS_FENCE_R
-        core::FloatParam fence_alt;      // FS_FENCE_ALT
-        core::FloatParam att_err;        // FS_ATT_ERR
-        core::FloatParam bat_low;        // FS_BAT_LOW
-        core::FloatParam bat_crit;       // FS_BAT_CRIT
-        core::FloatParam rtl_alt;        // FS_RTL_ALT
-        core::FloatParam rtl_speed;      // FS_RTL_SPD
-        core::FloatParam descend_speed;  // FS_DESC_SPD
+            bat_crit_hold, mission_hold;
+        core::FloatParam fix_tmo;         // FS_POS_TMO
+        core::FloatParam sonar_tmo;       // FS_SON_TMO
+        core::FloatParam sonar_stuck;     // FS_SON_STUCK
+        core::FloatParam sonar_stuck_dz;  // FS_SON_STK_DZ
+        core::FloatParam target_tmo;      // FS_TGT_TMO
+        core::FloatParam fence_r;         // FS_FENCE_R
+        core::FloatParam fence_alt;       // FS_FENCE_ALT
+        core::FloatParam att_err;         // FS_ATT_ERR
+        core::FloatParam bat_low;         // FS_BAT_LOW
+        core::FloatParam bat_crit;        // FS_BAT_CRIT
+        core::FloatParam rtl_alt;         // FS_RTL_ALT
+        core::FloatParam rtl_speed;       // FS_RTL_SPD
+        core::FloatParam descend_speed;   // FS_DESC_SPD
     };
     // 8 bytes: the time in milliseconds (49 days) keeps the log small on the board.
     struct Event {
@@ -88,6 +91,7 @@ private:
     core::ParamBinding params_;
     Params p_;
     ConditionMonitor monitor_;
+    FrozenReading sonar_frozen_;
     FailsafePolicy policy_;
     ReturnPlanner::Config return_config_;
     ReturnPlanner return_;
@@ -96,6 +100,8 @@ private:
     uint64_t fix_seen_us_ = 0, sonar_seen_us_ = 0, attitude_sp_seen_us_ = 0;
     uint32_t phase_seq_ = 0;
     uint32_t corrections_at_phase_start_ = 0;
+    bool mission_failed_seen_ = false;  // the mission's phase is Failed ...
+    bool mission_gave_up_ = false;      // ... and no failsafe action had ended it
     bool home_set_ = false;
     float home_[3] = {};
     msg::FailsafeAction acting_ = msg::FailsafeAction::None;

@@ -1,3 +1,3 @@
-dc_add_test(test_estimator SOURCES nav_filter_test.cpp LIBS dc_estimator_algo)
+dc_add_test(test_estimator SOURCES nav_filter_test.cpp imu_gap_test.cpp LIBS dc_estimator_algo)
 dc_add_test(test_estimator_module SOURCES estimator_module_test.cpp LIBS dc_mod_estimator)
 target_include_directories(test_estimator_module PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/module_support)

@@ -174,3 +174,25 @@ TEST(ConditionMonitor, BatteryLowAndCriticalByTheEnergyLeft) {
     EXPECT_TRUE(raised(m, in, FailsafeCondition::BatteryLow));
     EXPECT_FALSE(raised(m, in, FailsafeCondition::BatteryCritical));
 }
+
+TEST(ConditionMonitor, AStuckSonarIsALostSonarDuringTheSonarLanding) {
+    ConditionMonitor m;
+    ConditionMonitor::Inputs in = healthy(MissionPhase::SonarLanding);
+    in.sonar_stuck = true;  // readings arrive (age 0.05 s), all the same
+    EXPECT_TRUE(raised(m, in, FailsafeCondition::Sonar));
+    in.phase = MissionPhase::Waypoints;
+    EXPECT_FALSE(raised(m, in, FailsafeCondition::Sonar));
+}
+
+// A mission that gave up (the platform not found, say) in the air: the vehicle would hold there
+// until its battery ran out. On the ground it is nothing.
+TEST(ConditionMonitor, AMissionThatGaveUpInTheAirIsACondition) {
+    ConditionMonitor m;
+    ConditionMonitor::Inputs in = healthy(MissionPhase::Failed);
+    EXPECT_FALSE(raised(m, in, FailsafeCondition::Mission));
+    in.mission_gave_up = true;
+    EXPECT_TRUE(raised(m, in, FailsafeCondition::Mission));
+    EXPECT_EQ(raised_count(m, in), 1);
+    in.airborne = false;
+    EXPECT_FALSE(raised(m, in, FailsafeCondition::Mission));
+}
