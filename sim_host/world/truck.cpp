@@ -13,6 +13,7 @@ SmoothVariation::SmoothVariation(Rng& rng, double typical_period) {
         total += weight_[k];
     }
     for (double& w : weight_) w /= total;  // weights sum to 1: |value| <= 1
+    for (size_t k = 0; k < weight_.size(); ++k) cos_phase_[k] = std::cos(phase_[k]);
 }
 
 double SmoothVariation::value(double x) const {
@@ -24,7 +25,7 @@ double SmoothVariation::value(double x) const {
 double SmoothVariation::integral(double x) const {
     double v = 0;
     for (size_t k = 0; k < weight_.size(); ++k)
-        v += weight_[k] * (std::cos(phase_[k]) - std::cos(omega_[k] * x + phase_[k])) / omega_[k];
+        v += weight_[k] * (cos_phase_[k] - std::cos(omega_[k] * x + phase_[k])) / omega_[k];
     return v;
 }
 
@@ -39,7 +40,8 @@ Truck::Truck(World& world, const TruckConfig& config, Rng& rng)
     : config_(config),
       road_(config.start_north_m, config.start_east_m, config.road_radius_m),
       speed_(rng, config.speed_period_s),
-      lateral_(rng, config.lateral_period_m) {
+      lateral_(rng, config.lateral_period_m),
+      lateral_at_start_(lateral_.value(0.0)) {
     body_ = dBodyCreate(world.ode_world());
     dBodySetKinematic(body_);
     const Vec3& bed = config_.bed_size_m;
@@ -72,7 +74,7 @@ TruckState Truck::pose_at(double t) const {
     // bias swings at a rate proportional to speed. It starts at zero so the truck starts on the
     // road's centre line.
     const double half = 0.5 * config_.lateral_max_m;
-    const double lateral = half * (lateral_.value(travelled) - lateral_.value(0.0));
+    const double lateral = half * (lateral_.value(travelled) - lateral_at_start_);
     const double slope = half * lateral_.derivative(travelled);  // d lateral / d s
     const FigureEightRoad::Point p = road_.at(config_.start_s_m + travelled);
     const Vec3 right(-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0);
@@ -85,8 +87,10 @@ TruckState Truck::pose_at(double t) const {
 }
 
 void Truck::before_step(double t, double dt) {
-    TruckState now = pose_at(t);
+    TruckState now = t == next_t_ ? next_ : pose_at(t);
     const TruckState next = pose_at(t + dt);
+    next_t_ = t + dt;
+    next_ = next;
     now.velocity_ned = (next.position_ned - now.position_ned) / dt;
     now.yaw_rate_rad_s = std::remainder(next.yaw_rad - now.yaw_rad, 2.0 * M_PI) / dt;
     state_ = now;

@@ -38,6 +38,7 @@ private:
     std::array<double, 3> weight_{};
     std::array<double, 3> omega_{};
     std::array<double, 3> phase_{};
+    std::array<double, 3> cos_phase_{};  // the integral's constant terms, once
 };
 
 struct TruckState {
@@ -75,6 +76,12 @@ private:
     FigureEightRoad road_;
     SmoothVariation speed_;
     SmoothVariation lateral_;
+    double lateral_at_start_;  // lateral_.value(0), which pose_at takes off every pose
+    // The pose before_step computed for t + dt last time: most steps start exactly there (the
+    // step time is whole microseconds, so t + dt is the next step's time two times in three), and
+    // the same time gives the same pose, so it is taken instead of computed again.
+    double next_t_ = -1;
+    TruckState next_{};
     dBodyID body_ = nullptr;
     dGeomID bed_ = nullptr;
     dGeomID cab_ = nullptr;
