@@ -6,6 +6,7 @@
 #include "firmware/modules/land_detector/land_logic.hpp"
 #include "firmware/core/param_set.hpp"
 #include "firmware/msg/actuator_controls.hpp"
+#include "firmware/msg/distance_sensor.hpp"
 #include "firmware/msg/vehicle_land_detected.hpp"
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "firmware/msg/vehicle_status.hpp"
@@ -15,7 +16,8 @@
 namespace land_detector {
 
 // The land detector task: vehicle_status (armed), actuator_controls (collective thrust) and
-// vehicle_local_position (vertical speed and acceleration) -> vehicle_land_detected.
+// vehicle_local_position (vertical speed and acceleration), and in Descend distance_sensor (the
+// ground under the skids) -> vehicle_land_detected.
 class LandDetectorModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
@@ -24,6 +26,7 @@ public:
         core::FloatParam vz_max;     // LND_VZ_MAX
         core::FloatParam az_max;     // LND_AZ_MAX
         core::FloatParam trig_time;  // LND_TRIG_TIME
+        core::FloatParam gnd_range;  // LND_GND_RNG
     };
 
     static constexpr uint16_t kRateHz = 50;
@@ -36,12 +39,16 @@ private:
     core::Subscription<msg::VehicleStatus> status_;
     core::Subscription<msg::ActuatorControls> controls_;
     core::Subscription<msg::VehicleLocalPosition> position_;
+    core::Subscription<msg::DistanceSensor> sonar_;
     core::Topic<msg::VehicleLandDetected>& out_;
     core::ParamRegistry& registry_;
     const hal::Clock& clock_;
     core::ParamBinding params_;
     Params p_;
     LandLogic logic_;
+    float ground_range_m_ = 0.f;  // LND_GND_RNG
+    float sonar_m_ = -1.f;        // the sonar's latest real reading (negative: none yet) ...
+    uint64_t sonar_us_ = 0;       // ... and when it was taken
 };
 
 }  // namespace land_detector

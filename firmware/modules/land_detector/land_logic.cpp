@@ -10,8 +10,9 @@ void LandLogic::update(const Inputs& in) {
         timing_ = false;
         return;
     }
-    const bool quiet = in.thrust < config_.low_thrust && std::fabs(in.vertical_speed) < config_.max_vertical_speed &&
-                       std::fabs(in.vertical_accel) < config_.max_vertical_accel;
+    const bool quiet = in.ground_seen ||
+                       (in.thrust < config_.low_thrust && std::fabs(in.vertical_speed) < config_.max_vertical_speed &&
+                        std::fabs(in.vertical_accel) < config_.max_vertical_accel);
     if (!quiet) {
         landed_ = maybe_ = false;
         timing_ = false;

@@ -57,3 +57,26 @@ TEST(LandLogic, DescentIsNotLanding) {
         ASSERT_FALSE(l.landed());
     }
 }
+
+// Descending blind (the estimator's vertical speed is noise), tipped on the ground with the
+// attitude loop still pushing: thrust 0.35 and a vertical speed swinging by 2 m/s never look
+// quiet, but the sonar reading the ground under the skids does, for the trigger time.
+TEST(LandLogic, TheGroundUnderTheSkidsIsALandingWithoutANavigationSolution) {
+    LandLogic l;
+    l.configure(LandLogic::Config{});
+    for (uint64_t t = 0; t < 5000; t += 20) {
+        const float vz = (t / 200) % 2 == 0 ? 2.f : -2.f;
+        l.update(at(t, true, 0.35f, vz, 0.5f));
+        ASSERT_FALSE(l.landed());
+    }
+    for (uint64_t t = 5000; t < 5980; t += 20) {
+        LandLogic::Inputs in = at(t, true, 0.35f, 2.f, 0.5f);
+        in.ground_seen = true;
+        l.update(in);
+        ASSERT_FALSE(l.landed()) << t;
+    }
+    LandLogic::Inputs in = at(6000, true, 0.35f, -2.f, 0.5f);
+    in.ground_seen = true;
+    l.update(in);
+    EXPECT_TRUE(l.landed());
+}
