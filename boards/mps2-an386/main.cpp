@@ -2,7 +2,8 @@
 // a hal::Platform, then the CAN stack's hal::Devices, and hands them to the flight application. Nothing else belongs here.
 //
 // UART0: the console. UART1: the CAN link as SLCAN lines (QEMU has no CAN controller for this
-// board), carrying the Cyphal node and every CAN peripheral's driver. UART2: the ground station's
+// board), carrying the Cyphal node and every CAN peripheral's driver; or, with CAN_LINK 1, the
+// LAN9118 Ethernet carrying the same frames in packets (the HIL's fast link). UART2: the ground station's
 // MAVLink link (dronecourse-hil --mavlink bridges it to UDP). In HIL lockstep, the ULog goes to a
 // host file by semihosting (`ulog start`).
 #include "boards/common/board_command.hpp"
@@ -17,8 +18,10 @@
 #include "boards/common/ulog_command.hpp"
 #include "boards/common/startup.hpp"
 #include "boards/common/systick_clock.hpp"
+#include "boards/mps2-an386/can_link.hpp"
 #include "boards/mps2-an386/cmsdk_uart.hpp"
 #include "boards/mps2-an386/cmsdk_watchdog.hpp"
+#include "boards/mps2-an386/lan9118_can_bus.hpp"
 #include "boards/common/network/can_network_params.hpp"
 #include "drivers/slcan/slcan_bus.hpp"
 #include "firmware/app/flight_app.hpp"
@@ -30,7 +33,9 @@ namespace {
 constexpr uint32_t kSysclkHz = 25000000;  // AN386 SYSCLK (QEMU: the same)
 constexpr uint32_t kUart0Base = 0x40004000;
 constexpr uint32_t kUart1Base = 0x40005000;
-constexpr uint32_t kUart2Base = 0x40006000;  // QEMU's mps2.c and the AN386 note: RX IRQ 4, TX IRQ 5
+constexpr uint32_t kUart2Base = 0x40006000;     // QEMU's mps2.c and the AN386 note: RX IRQ 4, TX IRQ 5
+constexpr uint32_t kEthernetBase = 0x40200000;  // the LAN9118; QEMU's mps2.c: IRQ 13 on the AN386
+constexpr uint32_t kEthernetIrq = 13;
 constexpr uint32_t kBaud = 115200;
 // As ArduPilot's: long enough for any tick and for a loaded host stalling QEMU, short enough
 // that a hung vehicle is not left hanging.
@@ -63,6 +68,8 @@ boards::RamSector<kParamCopyBytes> param_sector_a(retained_params_a);
 boards::RamSector<kParamCopyBytes> param_sector_b(retained_params_b);
 boards::DualSectorParamStore param_store(param_sector_a, param_sector_b);
 slcan::SlcanBus can_bus(can_uart, &board_clock);
+mps2::Lan9118CanBus ethernet_bus(kEthernetBase, kEthernetIrq, &board_clock);
+bool on_ethernet = false;  // CAN_LINK 1 and the LAN9118 found
 boards::CanStack can_stack;
 mps2::CmsdkWatchdog watchdog(kSysclkHz);
 
@@ -84,10 +91,23 @@ void print_rings(core::Printer& out, const mps2::CmsdkUart& uart) {
                static_cast<unsigned long>(uart.rx_overruns()), static_cast<unsigned long>(uart.tx_ring().high_water()),
                static_cast<unsigned long>(uart.tx_ring().capacity()));
 }
+void print_ethernet(core::Printer& out) {
+    const mps2::Lan9118CanBus& e = ethernet_bus;
+    out.printf(
+        "CAN link: Ethernet (LAN9118), %lu packets in, %lu out (at most %lu of %lu frames), %lu bad, %lu of "
+        "another protocol, %lu lost, %lu bad frames\n",
+        static_cast<unsigned long>(e.packets_received()), static_cast<unsigned long>(e.packets_sent()),
+        static_cast<unsigned long>(e.tx_high_water()),
+        static_cast<unsigned long>(mps2::Lan9118CanBus::kTxRecords), static_cast<unsigned long>(e.bad_packets()),
+        static_cast<unsigned long>(e.other_packets()), static_cast<unsigned long>(e.sequence_gaps()),
+        static_cast<unsigned long>(e.bad_records()));
+}
 void print_links(core::Printer& out) {
     print_rings(out, console_uart);
-    out.printf("CAN link: SLCAN on UART1 115200 8N1, %lu receive bytes lost, %lu bad lines, %lu overlong lines\n",
-               static_cast<unsigned long>(can_uart.rx_overruns()), static_cast<unsigned long>(can_bus.bad_lines()),
+    if (on_ethernet) print_ethernet(out);
+    out.printf("%s: SLCAN on UART1 115200 8N1, %lu receive bytes lost, %lu bad lines, %lu overlong lines\n",
+               on_ethernet ? "UART1 (unused)" : "CAN link", static_cast<unsigned long>(can_uart.rx_overruns()),
+               static_cast<unsigned long>(can_bus.bad_lines()),
                static_cast<unsigned long>(can_bus.overlong_lines()));
     print_rings(out, can_uart);
     out.print("MAVLink: UART2 115200 8N1 (the `mavlink` command has its counters)\n");
@@ -101,6 +121,11 @@ void print_links(core::Printer& out) {
 boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
                                  "UART0 115200 8N1", &console_rx_overruns, &print_links};
 
+// The frames gathered for the Ethernet link go out as one packet (SLCAN sends as it goes).
+void flush_can_link() {
+    if (on_ethernet) ethernet_bus.flush();
+}
+
 // Free-running: one scheduler tick per SysTick, sleeping in between.
 [[noreturn]] void run_on_systick() {
     uint32_t last_tick = systick_clock.ticks();
@@ -108,8 +133,17 @@ boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
         while (systick_clock.ticks() == last_tick) cortex_m::wait_for_interrupt();
         last_tick = systick_clock.ticks();
         flight_app.tick();
+        flush_can_link();
         watchdog.feed();
     }
+}
+
+// Sleeps until an interrupt, unless a packet is already waiting: checked with interrupts off,
+// so one arriving between the check and the sleep still ends it (its interrupt is pending)
+// instead of waiting for the next SysTick. On SLCAN the next byte ends any such wait anyway.
+void wait_for_input() {
+    cortex_m::InterruptLock lock;
+    if (!on_ethernet || !ethernet_bus.rx_pending()) cortex_m::wait_for_interrupt();
 }
 
 // HIL lockstep: one scheduler tick per simulator time message, at that time, answered by a
@@ -119,13 +153,14 @@ boards::BoardStatus board_status{"mps2-an386", kSysclkHz, systick_clock,
 // between ticks too, so it answers while the simulator is paused.
 [[noreturn]] void run_in_lockstep() {
     for (;;) {
-        cortex_m::wait_for_interrupt();  // a UART byte or SysTick
-        watchdog.feed();                 // waiting for the simulator is not hanging
+        wait_for_input();  // a UART byte, a packet or SysTick
+        watchdog.feed();   // waiting for the simulator is not hanging
         can_stack.io().service(board_clock.now_us());
         while (lockstep_clock.take_step()) {
             flight_app.tick();
             lockstep_clock.step_done();
         }
+        flush_can_link();
         flight_app.console().poll();
     }
 }
@@ -139,6 +174,7 @@ extern "C" void board_uart1_rx_handler() { can_uart.on_rx_interrupt(); }
 extern "C" void board_uart1_tx_handler() { can_uart.on_tx_interrupt(); }
 extern "C" void board_uart2_rx_handler() { mavlink_uart.on_rx_interrupt(); }
 extern "C" void board_uart2_tx_handler() { mavlink_uart.on_tx_interrupt(); }
+extern "C" void board_ethernet_handler() { ethernet_bus.on_interrupt(); }
 
 void boards::panic_write(const char* text) { console_uart.write_blocking(text); }
 
@@ -150,9 +186,16 @@ int main() {
     if (cause == boards::ResetCause::Watchdog) console_uart.write_blocking("reset by the watchdog\r\n");
     boards::CanNetworkSettings network;
     boards::HilSettings hil;
-    if (!network.add(flight_app.params()) || !hil.add(flight_app.params())) boards::panic("board parameters rejected");
+    mps2::CanLinkSetting can_link;
+    if (!network.add(flight_app.params()) || !hil.add(flight_app.params()) || !can_link.add(flight_app.params())) {
+        boards::panic("board parameters rejected");
+    }
     if (!flight_app.init()) boards::panic("flight application init failed");
-    devices.emplace(can_stack.build(can_bus, network.config()));
+    // CAN_LINK 1 without a LAN9118 stays on SLCAN, and says so.
+    on_ethernet = can_link.ethernet() && ethernet_bus.start();
+    if (can_link.ethernet() && !on_ethernet) console_uart.write_blocking("CAN_LINK 1: no LAN9118, CAN on SLCAN\r\n");
+    hal::CanBus& bus = on_ethernet ? static_cast<hal::CanBus&>(ethernet_bus) : can_bus;
+    devices.emplace(can_stack.build(bus, network.config()));
     devices->mavlink = &mavlink_uart;
     devices->mavlink_datagrams = false;  // a byte stream: frames end where their length says
     const bool lockstep = hil.lockstep();
@@ -172,8 +215,8 @@ int main() {
     // semihosting call would stop the core.
     if (lockstep) flight_app.console().add(ulog_command.command());
     if (lockstep) {
-        flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld\n",
-                                    static_cast<long>(hil.time_subject()));
+        flight_app.printer().printf("HIL lockstep: one tick per time message on subject %ld, CAN on %s\n",
+                                    static_cast<long>(hil.time_subject()), on_ethernet ? "Ethernet" : "SLCAN");
     }
     if (!flight_app.start(*devices)) boards::panic("flight application start failed");
     watchdog.start(kWatchdogTimeoutMs);

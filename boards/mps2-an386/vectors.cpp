@@ -14,6 +14,7 @@ void board_uart1_rx_handler();
 void board_uart1_tx_handler();
 void board_uart2_rx_handler();
 void board_uart2_tx_handler();
+void board_ethernet_handler();
 }
 
 namespace {
@@ -39,14 +40,14 @@ extern "C" __attribute__((section(".isr_vector"), used)) const Handler dc_vector
     FAULT,  // PendSV (unused)
     &board_systick_handler,
     // External interrupts.
-    &board_uart0_rx_handler,                                               // 0  UART0 RX
-    &board_uart0_tx_handler,                                               // 1  UART0 TX
-    &board_uart1_rx_handler,                                               // 2  UART1 RX
-    &board_uart1_tx_handler,                                               // 3  UART1 TX
-    &board_uart2_rx_handler,                                               // 4  UART2 RX
-    &board_uart2_tx_handler,                                               // 5  UART2 TX
-    FAULT, FAULT, FAULT, FAULT,                                            // 6..9
-    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 10..19
-    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 20..29
-    FAULT, FAULT,                                                          // 30..31
+    &board_uart0_rx_handler,                                                                 // 0  UART0 RX
+    &board_uart0_tx_handler,                                                                 // 1  UART0 TX
+    &board_uart1_rx_handler,                                                                 // 2  UART1 RX
+    &board_uart1_tx_handler,                                                                 // 3  UART1 TX
+    &board_uart2_rx_handler,                                                                 // 4  UART2 RX
+    &board_uart2_tx_handler,                                                                 // 5  UART2 TX
+    FAULT, FAULT, FAULT, FAULT,                                                              // 6..9
+    FAULT, FAULT, FAULT, &board_ethernet_handler, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,  // 10..19: 13 Ethernet
+    FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT, FAULT,                    // 20..29
+    FAULT, FAULT,                                                                            // 30..31
 };

@@ -9,13 +9,17 @@ namespace simhil {
 
 size_t FdSerial::read(uint8_t* dst, size_t max_len) {
     ssize_t n = ::read(fd_, dst, max_len);
-    return n > 0 ? static_cast<size_t>(n) : 0;
+    ++reads_;
+    if (n <= 0) return 0;
+    bytes_read_ += static_cast<uint64_t>(n);
+    return static_cast<size_t>(n);
 }
 
 size_t FdSerial::write(const uint8_t* src, size_t len) {
     size_t done = 0;
     while (done < len) {
         ssize_t n = ::write(fd_, src + done, len - done);
+        ++writes_;
         if (n < 0 && errno == EINTR) continue;
         if (n < 0 && errno == EAGAIN) {
             pollfd p{fd_, POLLOUT, 0};
@@ -25,6 +29,7 @@ size_t FdSerial::write(const uint8_t* src, size_t len) {
         if (n <= 0) break;
         done += static_cast<size_t>(n);
     }
+    bytes_written_ += done;
     return done;
 }
 

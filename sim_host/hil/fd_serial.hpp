@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+
 #include "hal/serial.hpp"
 
 namespace simhil {
@@ -12,8 +14,19 @@ public:
     // Blocks up to timeout_ms for input; false on timeout.
     bool wait_readable(int timeout_ms) const;
 
+    // What crossed the descriptor, and in how many read() / write() calls (empty reads too).
+    uint64_t bytes_read() const { return bytes_read_; }
+    uint64_t bytes_written() const { return bytes_written_; }
+    uint64_t reads() const { return reads_; }
+    uint64_t writes() const { return writes_; }
+    void reset_counters() { bytes_read_ = bytes_written_ = reads_ = writes_ = 0; }
+
 private:
     int fd_;
+    uint64_t bytes_read_ = 0;
+    uint64_t bytes_written_ = 0;
+    uint64_t reads_ = 0;
+    uint64_t writes_ = 0;
 };
 
 }  // namespace simhil

@@ -36,7 +36,9 @@ int usage_error(const std::string& message) {
 // referee judges the waypoints the board flies, whatever --set or a saved store made of them.
 std::map<std::string, double> board_params(simhil::HilVehicle& v, const char* pattern) {
     std::map<std::string, double> out;
-    std::string listing = v.ask(std::string("param show ") + pattern, "parameters (");
+    // Up to the prompt after the listing: a prompt still on its way would pass for the answer
+    // to the next line typed (the start command, which must take effect before the first tick).
+    std::string listing = v.ask(std::string("param show ") + pattern, "nsh> ");
     size_t at = 0;
     while (at < listing.size()) {
         size_t end = listing.find('\n', at);
@@ -62,6 +64,11 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
         if (std::strcmp(argv[i], "--top") == 0) {
             print_top = true;
+        } else if (std::strcmp(argv[i], "--can-link") == 0) {
+            if (i + 1 >= argc) return usage_error("--can-link needs a value (ethernet or slcan)");
+            const std::string link = argv[++i];
+            if (link != "ethernet" && link != "slcan") return usage_error("--can-link: ethernet or slcan, not '" + link + "'");
+            setup.ethernet = link == "ethernet";
         } else if (std::strcmp(argv[i], "--firmware") == 0 || std::strcmp(argv[i], "--qemu") == 0) {
             if (i + 1 >= argc) return usage_error(std::string(argv[i]) + " needs a value");
             (std::strcmp(argv[i], "--firmware") == 0 ? setup.firmware : setup.qemu) = argv[i + 1];
@@ -75,8 +82,11 @@ int main(int argc, char** argv) {
     if (!sitl::parse_options(static_cast<int>(rest.size()), rest.data(), options, error)) return usage_error(error);
     if (options.help) {
         std::printf(
-            "usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [the options of dronecourse-sitl]\n"
+            "usage: dronecourse-hil --firmware FILE.elf [--qemu PATH] [--top] [--can-link ethernet|slcan]\n"
+            "       [the options of dronecourse-sitl]\n"
             "--top prints the board's task timing (its `top`) after the flight, on stderr.\n"
+            "--can-link: the board's CAN bus on its LAN9118 Ethernet (the default: a tick's frames in one packet\n"
+            "each way) or as SLCAN lines on UART1 (a byte at a time, ~0.3x real time); its traffic on stderr.\n"
             "--mavlink udp:HOST:PORT bridges the board's MAVLink UART (UART2) to a ground station there, one\n"
             "frame a datagram, answering whoever last sent to it; --no-start leaves the start to it.\n"
             "--ulog: the board's own logger writes it, through QEMU's semihosting into the file.\n"
@@ -137,7 +147,10 @@ int main(int argc, char** argv) {
     sitl::Referee referee(options.mission, rc);
     // --no-start: the board waits on the ground for its ground station (arm, take-off,
     // MAV_CMD_MISSION_START) or for a line typed on its console.
-    if (!options.no_start) v.command(sitl::start_command(options.mission));
+    if (!options.no_start && !v.command(sitl::start_command(options.mission))) {
+        std::fprintf(stderr, "dronecourse-hil: the board did not answer '%s'\n", sitl::start_command(options.mission));
+        return 2;
+    }
     double limit = options.time_limit_s > 0 ? options.time_limit_s : sitl::default_time_limit_s(options.mission);
     double finish_at = -1;
     bool timed_out = false;
@@ -211,6 +224,7 @@ int main(int argc, char** argv) {
         // The board's own side of the ground-station link (its `mavlink` counters).
         if (v.mavlink()) std::fputs(answer_of("mavlink").c_str(), stderr);
     }
+    std::fprintf(stderr, "%s\n", v.link_report().c_str());
     if (const simhil::MavlinkBridge* bridge = v.mavlink()) {
         const mavlink::ParserCounters& bad = bridge->from_board();
         std::fprintf(stderr,

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -46,9 +47,15 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
             if (!mavlink_udp_->add(spec, error)) throw std::runtime_error(error);
         }
     }
-    if (!board_.start(setup.qemu, setup.firmware, mavlink_udp_ != nullptr, error, setup.semihosting_dir)) {
+    if (setup.ethernet) {
+        eth_ = std::make_unique<EthCanLink>();
+        if (!eth_->open(error)) throw std::runtime_error(error);
+    }
+    if (!board_.start(setup.qemu, setup.firmware, mavlink_udp_ != nullptr, error, setup.semihosting_dir,
+                      eth_ ? eth_->port() : 0)) {
         throw std::runtime_error(error);
     }
+    if (eth_) eth_->connect_to(board_.ethernet_port());
     if (mavlink_udp_) {
         mavlink_uart_ = std::make_unique<FdSerial>(board_.mavlink_fd());
         mavlink_bridge_ = std::make_unique<MavlinkBridge>(*mavlink_uart_, *mavlink_udp_);
@@ -70,11 +77,16 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
         set(name, value);
     }
     set("HIL_LOCKSTEP", "1");
+    set("CAN_LINK", setup.ethernet ? "1" : "0");
     board_.type("param save");
     if (!board_.expect("parameters saved", 5.0)) throw std::runtime_error("the board could not save its parameters");
     board_.type("reboot");
     if (!board_.expect("HIL lockstep", 20.0)) {
         throw std::runtime_error("the board did not restart in lockstep: " + last_lines(board_.console_log()));
+    }
+    const char* link_name = setup.ethernet ? "CAN on Ethernet" : "CAN on SLCAN";
+    if (!board_.expect(link_name, 5.0)) {
+        throw std::runtime_error(std::string("the board did not say '") + link_name + "': " + last_lines(board_.console_log()));
     }
     link_ = std::make_unique<FdSerial>(board_.can_fd());
     // What the board sent before it restarted in lockstep (free-running ticks, as many as wall
@@ -82,14 +94,17 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     // In lockstep the board sends nothing until the first time message.
     for (int quiet_ms = 0; quiet_ms < 100;) {
         uint8_t junk[512];
-        if (link_->read(junk, sizeof junk) > 0) {
+        const bool any = link_->read(junk, sizeof junk) > 0;
+        if (any || (eth_ && eth_->drain() > 0)) {
             quiet_ms = 0;
         } else {
             link_->wait_readable(10);
             quiet_ms += 10;
         }
     }
+    link_->reset_counters();  // the flight's traffic only
     slcan_ = std::make_unique<slcan::SlcanBus>(*link_);
+    can_ = eth_ ? static_cast<hal::CanBus*>(eth_.get()) : slcan_.get();
 
     sim_ = std::make_unique<sim::Simulation>(setup.sim_config, setup.seed);
     sim::Rng& rng = sim_->rng();
@@ -171,7 +186,7 @@ void HilVehicle::tick() {
         bus_->advance_to(t);
         hal::CanFrame f;
         while (bridge_->receive(f)) {
-            slcan_->send(f);
+            can_->send(f);
             uint32_t subject = (f.id >> 8) & 0x1FFFu;
             bool single_frame = f.len == 8 && (f.data[7] & 0xC0u) == 0xC0u;
             if (subject == time_subject_ && (f.id & 0x7Fu) == nav_->node().node_id() && single_frame) {
@@ -181,7 +196,7 @@ void HilVehicle::tick() {
             }
         }
     }
-    slcan_->flush();
+    flush_link();
     if (!time_sent) throw std::runtime_error("the virtual bus could not carry the step's time within one tick");
 
     // 3. The board's tick: wait for its step-done; its outputs go onto the bus as they come.
@@ -203,11 +218,50 @@ std::string HilVehicle::ask(const std::string& line, const std::string& until, d
     return end == std::string::npos ? std::string() : log.substr(from, end + until.size() - from);
 }
 
+void HilVehicle::flush_link() {
+    if (eth_) {
+        eth_->flush();
+    } else {
+        slcan_->flush();
+    }
+}
+
+bool HilVehicle::link_readable(int timeout_ms) const {
+    return eth_ ? eth_->wait_readable(timeout_ms) : link_->wait_readable(timeout_ms);
+}
+
+std::string HilVehicle::link_report() const {
+    const double ticks = steps_ > 0 ? static_cast<double>(steps_) : 1.0;
+    char line[320];
+    if (eth_) {
+        const EthCanLinkCounters& c = eth_->link_counters();
+        std::snprintf(line, sizeof line,
+                      "CAN link: Ethernet, to the board %llu bytes in %llu packets, from it %llu bytes in %llu packets "
+                      "(%.0f and %.0f bytes a tick); %llu bad, %llu of another protocol, %llu lost, %llu bad frames",
+                      static_cast<unsigned long long>(c.bytes_sent), static_cast<unsigned long long>(c.packets_sent),
+                      static_cast<unsigned long long>(c.bytes_received),
+                      static_cast<unsigned long long>(c.packets_received), static_cast<double>(c.bytes_sent) / ticks,
+                      static_cast<double>(c.bytes_received) / ticks, static_cast<unsigned long long>(c.bad_packets),
+                      static_cast<unsigned long long>(c.other_packets), static_cast<unsigned long long>(c.sequence_gaps),
+                      static_cast<unsigned long long>(c.bad_records));
+    } else {
+        std::snprintf(line, sizeof line,
+                      "CAN link: SLCAN, to the board %llu bytes in %llu writes, from it %llu bytes in %llu reads "
+                      "(%.0f and %.0f bytes a tick); %lu bad lines",
+                      static_cast<unsigned long long>(link_->bytes_written()),
+                      static_cast<unsigned long long>(link_->writes()),
+                      static_cast<unsigned long long>(link_->bytes_read()), static_cast<unsigned long long>(link_->reads()),
+                      static_cast<double>(link_->bytes_written()) / ticks, static_cast<double>(link_->bytes_read()) / ticks,
+                      static_cast<unsigned long>(slcan_->bad_lines()));
+    }
+    return line;
+}
+
 void HilVehicle::wait_step_done(uint64_t t_us) {
     auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(setup_.step_timeout_s);
     for (;;) {
         hal::CanFrame f;
-        while (slcan_->receive(f)) {
+        while (can_->receive(f)) {
             f.timestamp_us = t_us;
             bridge_->send(f);
             bool from_board = (f.id & 0x7Fu) == board_node_id_ && (f.id & (1u << 25)) == 0;
@@ -221,7 +275,7 @@ void HilVehicle::wait_step_done(uint64_t t_us) {
         service_mavlink();  // a long tick must not fill QEMU's socket
         // Whether QEMU still runs (a waitpid) is asked only when the link went quiet: it sends
         // a byte at a time, and asking on every byte cost a system call per byte.
-        const bool quiet = !link_->wait_readable(5);
+        const bool quiet = !link_readable(5);
         if (std::chrono::steady_clock::now() >= deadline || (quiet && !board_.running())) {
             throw std::runtime_error("the board stopped answering at t = " + std::to_string(static_cast<double>(t_us) * 1e-6) +
                                      " s: " + last_lines(board_.console_log()));

@@ -12,6 +12,7 @@
 #include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
 #include "sim_host/hal/udp_links.hpp"
+#include "sim_host/hil/eth_can_link.hpp"
 #include "sim_host/hil/fd_serial.hpp"
 #include "sim_host/hil/mavlink_bridge.hpp"
 #include "sim_host/can/ground_station_node.hpp"
@@ -36,11 +37,14 @@ struct HilSetup {
     // --mavlink udp:HOST:PORT links: the board's UART2 bridged to them (none: UART2 unconnected).
     std::vector<std::string> mavlink;
     std::string semihosting_dir;  // non-empty: QEMU runs there with semihosting on (--ulog)
+    // The board's CAN link: its LAN9118 Ethernet (CAN_LINK 1, a tick's frames in one packet each
+    // way) or SLCAN on UART1 (--can-link slcan: what a real SLCAN adapter speaks; ~0.3x real time).
+    bool ethernet = true;
 };
 
 // The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or
 // drives crosses its CAN link: the simulator is the navigation node (IMU, position fix), the ESCs,
-// the sonar, the gimbal and the camera; the board's UART1 SLCAN link is bridged onto the virtual bus. In
+// the sonar, the gimbal and the camera; the board's CAN link (Ethernet, or SLCAN on UART1) is bridged onto the virtual bus. In
 // lockstep: each tick the simulator publishes the sensors and then its time, the board runs one
 // scheduler tick and answers step-done, and only then does physics advance.
 class HilVehicle {
@@ -48,7 +52,11 @@ public:
     // Throws std::runtime_error with a one-line reason (QEMU missing, board silent, a parameter
     // refused by the board's console).
     explicit HilVehicle(const HilSetup& setup);
-    void command(const std::string& line) { board_.type(line); }
+    // Types a console line and waits for the prompt after it (false when none came within 5 s).
+    // The board runs a line between two ticks, while the simulator waits; not waiting, the tick
+    // it took effect at would depend on how fast the line crossed the console (on the Ethernet
+    // link a tick can take less than typing a line).
+    bool command(const std::string& line) { return !ask(line, "nsh> ").empty(); }
     // Types a console line and returns what the board printed in answer, up to and including
     // `until` (empty when that never came within timeout_s of wall time).
     std::string ask(const std::string& line, const std::string& until, double timeout_s = 5.0);
@@ -63,9 +71,13 @@ public:
     bool target_estimate(cyphal::TargetEstimate& out) const { return ground_->latest_target(out); }
     // The MAVLink bridge, null without --mavlink.
     const MavlinkBridge* mavlink() const { return mavlink_bridge_.get(); }
+    // One line: which link carried the CAN bus, and its bytes and system calls each way.
+    std::string link_report() const;
 
 private:
     void wait_step_done(uint64_t t_us);
+    void flush_link();
+    bool link_readable(int timeout_ms) const;
     void service_mavlink() {
         if (mavlink_bridge_) mavlink_bridge_->service();
     }
@@ -74,6 +86,8 @@ private:
     QemuBoard board_;
     std::unique_ptr<FdSerial> link_;
     std::unique_ptr<slcan::SlcanBus> slcan_;
+    std::unique_ptr<EthCanLink> eth_;
+    hal::CanBus* can_ = nullptr;  // slcan_ or eth_
     std::unique_ptr<sim::Simulation> sim_;
     std::unique_ptr<simcan::VirtualBus> bus_;
     std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*, when any is set

@@ -22,8 +22,8 @@
 namespace simhil {
 namespace {
 
-int free_tcp_port() {
-    int s = socket(AF_INET, SOCK_STREAM, 0);
+int free_port(int type) {
+    int s = socket(AF_INET, type, 0);
     sockaddr_in a{};
     a.sin_family = AF_INET;
     a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
@@ -66,7 +66,7 @@ int connect_when_open(int port, const QemuBoard& board) {
 QemuBoard::~QemuBoard() { stop(); }
 
 bool QemuBoard::start(const std::string& qemu, const std::string& elf_path, bool with_mavlink, std::string& error,
-                      const std::string& semihosting_dir) {
+                      const std::string& semihosting_dir, int ethernet_port) {
     if (access(elf_path.c_str(), R_OK) != 0) {
         error = "cannot read firmware '" + elf_path + "': " + std::strerror(errno);
         return false;
@@ -80,11 +80,20 @@ bool QemuBoard::start(const std::string& qemu, const std::string& elf_path, bool
         error = std::string("pipe: ") + std::strerror(errno);
         return false;
     }
-    const int can_port = free_tcp_port();
+    const int can_port = free_port(SOCK_STREAM);
     int mavlink_port = -1;
     for (int attempt = 0; with_mavlink && attempt < 10 && (mavlink_port <= 0 || mavlink_port == can_port); ++attempt) {
-        mavlink_port = free_tcp_port();
+        mavlink_port = free_port(SOCK_STREAM);
     }
+    ethernet_qemu_port_ = 0;
+    for (int attempt = 0; ethernet_port > 0 && attempt < 10 && (ethernet_qemu_port_ <= 0 || ethernet_qemu_port_ == ethernet_port);
+         ++attempt) {
+        ethernet_qemu_port_ = free_port(SOCK_DGRAM);
+    }
+    // The LAN9118 is mps2's first NIC; the socket backend sends each frame to udp= and receives
+    // on localaddr=.
+    const std::string nic = "socket,model=lan9118,udp=127.0.0.1:" + std::to_string(ethernet_port) +
+                            ",localaddr=127.0.0.1:" + std::to_string(ethernet_qemu_port_);
     const std::string serial1 = tcp_serial(can_port, true);
     const std::string serial2 = with_mavlink ? tcp_serial(mavlink_port, true) : std::string();
     pid_ = fork();
@@ -102,6 +111,10 @@ bool QemuBoard::start(const std::string& qemu, const std::string& elf_path, bool
         if (with_mavlink) {
             argv.push_back("-serial");
             argv.push_back(serial2.c_str());
+        }
+        if (ethernet_port > 0) {
+            argv.push_back("-nic");
+            argv.push_back(nic.c_str());
         }
         for (const char* a : {"-kernel", elf.c_str()}) argv.push_back(a);
         if (!semihosting_dir.empty()) {

@@ -14,10 +14,12 @@ set(DC_IMAGE_FLASH_BUDGET_KIB 256)
 set(DC_IMAGE_RAM_BUDGET_KIB 64)
 
 # Vector table entries to check, as exception numbers (16 + IRQ): SysTick is 15; MPS2 AN386
-# (application note, QEMU's mps2.c): UART0 RX/TX IRQ 0/1, UART1 RX/TX 2/3, UART2 RX/TX 4/5;
+# (application note, QEMU's mps2.c): UART0 RX/TX IRQ 0/1, UART1 RX/TX 2/3, UART2 RX/TX 4/5, the
+# LAN9118 Ethernet IRQ 13;
 # STM32F427 (RM0090 table 62): CAN1 TX 19, RX0 20, SCE 22, USART2 38, UART7 82.
 set(DC_VECTORS_mps2-an386 15=board_systick_handler 16=board_uart0_rx_handler 17=board_uart0_tx_handler
-    18=board_uart1_rx_handler 19=board_uart1_tx_handler 20=board_uart2_rx_handler 21=board_uart2_tx_handler)
+    18=board_uart1_rx_handler 19=board_uart1_tx_handler 20=board_uart2_rx_handler 21=board_uart2_tx_handler
+    29=board_ethernet_handler)
 set(DC_VECTORS_fmuv3 15=board_systick_handler 35=board_can1_tx_handler 36=board_can1_rx0_handler
     38=board_can1_sce_handler 54=board_usart2_handler 98=board_uart7_handler)
 
