@@ -32,7 +32,7 @@ hil)
   # The board's own logger, its bytes out by semihosting, in two seconds of a hover with one
   # parameter set over the console: every topic with the board's publication counts (its
   # `listener`), every parameter at the host build's default (dronecourse-sitl --params) but the
-  # one set and the HIL's own, the mission's log lines, and the IMU, fix and magnetometer samples
+  # one set and the HIL's own (the board's CAN_LINK among them), the mission's log lines, and the IMU, fix and magnetometer samples
   # the simulator sent the board (the HIL's --log). The magnetometer crosses CAN in tesla (two
   # float roundings: 3e-7 relative); the board stamps IMU samples on arrival (matched by order).
   elf=$4 sitl=$5
@@ -51,7 +51,7 @@ hil)
     --expect-info sys_name=dronecourse --expect-info ver_hw=mps2-an386 --expect-info ver_sw=dronecourse-hil \
     --expect-info sim_seed=4 --expect-info sim_mission=hover --expect-param POS_ACCEPT_RAD=2.5 \
     --expect-param HIL_LOCKSTEP=1 --expect-param HIL_TIME_SUBJ=1500 --expect-param HIL_DONE_SUBJ=1501 \
-    --expect-log "mission: idle -> takeoff" --expect-log "control: takeoff to 5.0 m"
+    --expect-param CAN_LINK=1 --expect-log "mission: idle -> takeoff" --expect-log "control: takeoff to 5.0 m"
   ;;
 *) echo "ulog_check.sh: unknown kind '$kind'" >&2; exit 2 ;;
 esac
