@@ -19,8 +19,8 @@ namespace mps2 {
 // another protocol, malformed ones and bad records are counted and dropped.
 class Lan9118CanBus : public hal::CanBus {
 public:
-    // Records a packet carries from the board: a tick's outputs took at most 11 frames in the
-    // full HIL mission (`board` shows the most); more go out in a second packet.
+    // Records a packet carries from the board (276 bytes of RAM): a tick's outputs took at most
+    // 9 frames in the full HIL mission (`board` shows the most); more go out in a second packet.
     static constexpr size_t kTxRecords = 16;
 
     Lan9118CanBus(uint32_t base, uint32_t irq, const hal::Clock* clock) : base_(base), irq_(irq), clock_(clock) {}

@@ -8,6 +8,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "sim_host/can/capture.hpp"
@@ -87,6 +88,7 @@ int main(int argc, char** argv) {
             "--top prints the board's task timing (its `top`) after the flight, on stderr.\n"
             "--can-link: the board's CAN bus on its LAN9118 Ethernet (the default: a tick's frames in one packet\n"
             "each way) or as SLCAN lines on UART1 (a byte at a time, ~0.3x real time); its traffic on stderr.\n"
+            "--realtime [--speed F] paces the flight at F times real time (a ground station's clock).\n"
             "--mavlink udp:HOST:PORT bridges the board's MAVLink UART (UART2) to a ground station there, one\n"
             "frame a datagram, answering whoever last sent to it; --no-start leaves the start to it.\n"
             "--ulog: the board's own logger writes it, through QEMU's semihosting into the file.\n"
@@ -103,7 +105,8 @@ int main(int argc, char** argv) {
     setup.pcap = pcap.file();
     setup.candump = candump.file();
     setup.seed = options.seed;
-    // Only links asked for: a HIL run is headless, whatever --realtime would open in the SITL.
+    // Only links asked for: a HIL run is headless, whatever --realtime would open in the SITL
+    // (there --realtime only paces the flight).
     setup.mavlink = options.mavlink;
     // The board's own logger writes the ULog, by semihosting (QEMU's, enabled only for this).
     std::unique_ptr<simhil::HilUlog> ulog;
@@ -158,6 +161,10 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
     bool interrupted = false;
+    // --realtime [--speed F]: the lockstep runs faster than real time on the Ethernet link, so a
+    // ground station watching it sees its clock; the ticks are held back, never their content.
+    const auto paced_from = std::chrono::steady_clock::now();
+    const double paced_sim_s = v.sim().time_s();
     try {
         for (;;) {
             if (g_interrupted != 0) {
@@ -166,6 +173,10 @@ int main(int argc, char** argv) {
             }
             v.tick();
             const sim::Simulation& sim = v.sim();
+            if (options.realtime) {
+                std::this_thread::sleep_until(paced_from + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                               std::chrono::duration<double>((sim.time_s() - paced_sim_s) / options.speed)));
+            }
             sitl::RefereeInput in = sitl::truth_input(sim, v.armed());
             cyphal::TargetEstimate track;
             if (v.target_estimate(track) && track.valid) {
@@ -218,6 +229,11 @@ int main(int argc, char** argv) {
         if (at != std::string::npos && std::sscanf(answer.c_str() + at, "main stack: high water %u of %u", &high, &size) == 2) {
             r.stack_high_water_bytes = high;
             r.stack_size_bytes = size;
+        }
+        // The board's own count of its CAN link (packets, losses, the most frames in one packet).
+        const size_t link_line = answer.find("CAN link:");
+        if (link_line != std::string::npos) {
+            std::fprintf(stderr, "board: %s\n", answer.substr(link_line, answer.find('\n', link_line) - link_line).c_str());
         }
         // Every task's mean and worst run time over the flight, as the board measured them.
         if (print_top) std::fputs(answer_of("top").c_str(), stderr);
