@@ -82,6 +82,11 @@ if(DC_QEMU_ARM)
            COMMAND ${DC_HIL_CAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_lockstep_test.py --qemu ${DC_QEMU_ARM}
                    ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
   set_tests_properties(hil.qemu_lockstep.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # CAN_LINK 1: the CAN bus in Ethernet packets on the LAN9118 (packets built and read in Python).
+  add_test(NAME hil.qemu_ethernet.mps2-an386
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/qemu_ethernet_test.py --qemu ${DC_QEMU_ARM}
+                   ${DC_BOARD_BUILD_ROOT}/mps2-an386/boards/mps2-an386/dronecourse-mps2-an386.elf)
+  set_tests_properties(hil.qemu_ethernet.mps2-an386 PROPERTIES LABELS hil SKIP_RETURN_CODE 77 TIMEOUT 120)
   # The `ulog` command (semihosting): only in lockstep, its refusals, a log's bytes and writes.
   add_test(NAME hil.qemu_ulog_command.mps2-an386
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/qemu_ulog_command_test.py --qemu ${DC_QEMU_ARM}

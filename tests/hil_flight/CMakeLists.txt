@@ -47,8 +47,8 @@ if(DC_QEMU_ARM_FLIGHT)
   # re-take-off, tracking, following and landing on the truck, the camera's detections arriving
   # over CAN) with the same trajectory as the SITL's on the same vehicle bus. Measured: every
   # phase succeeds, platform 0.022 m and cargo bed 0.310 m from their centres, trajectories
-  # within 0.099 m of each other over 192 s; 10-11 min of wall time (QEMU moves the SLCAN link a
-  # byte at a time): the longest test of the suite.
+  # within 0.099 m of each other over 192 s (at an earlier stop). On the Ethernet CAN link about
+  # 40 s of wall time, the SITL run included (10-11 min on the SLCAN link): the longest HIL flight.
   add_test(NAME hil.flight.full_mission_matches_sitl
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/hil_vs_sitl.py $<TARGET_FILE:dronecourse-hil>
                    $<TARGET_FILE:dronecourse-sitl> ${DC_MPS2_ELF} full 0.5)
