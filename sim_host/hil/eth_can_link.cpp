@@ -40,7 +40,16 @@ bool EthCanLink::open(std::string& error) {
     return true;
 }
 
-void EthCanLink::connect_to(int qemu_port) { qemu_port_ = qemu_port; }
+bool EthCanLink::connect_to(int qemu_port, std::string& error) {
+    // Connected: datagrams go to QEMU's port, and only QEMU's (sent from that port) are received,
+    // so a stray sender on the loopback cannot slip frames into the lockstep.
+    const sockaddr_in to = loopback(qemu_port);
+    if (connect(fd_, reinterpret_cast<const sockaddr*>(&to), sizeof to) != 0) {
+        error = std::string("the Ethernet link's UDP socket: ") + std::strerror(errno);
+        return false;
+    }
+    return true;
+}
 
 bool EthCanLink::send(const hal::CanFrame& frame) {
     if (tx_count_ == ethcan::kMaxRecords) flush();
@@ -60,9 +69,8 @@ void EthCanLink::flush() {
     header.sequence = tx_sequence_++;
     ethcan::write_header(tx_, kBoardMac, kHostMac, header);
     const size_t size = ethcan::kHeaderBytes + tx_count_ * ethcan::kRecordBytes;
-    const sockaddr_in to = loopback(qemu_port_);
     // Loopback UDP does not drop for lack of room while the receiver reads; a refusal is counted.
-    const ssize_t n = sendto(fd_, tx_, size, 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    const ssize_t n = ::send(fd_, tx_, size, 0);
     if (n == static_cast<ssize_t>(size)) {
         ++link_.packets_sent;
         link_.bytes_sent += size;

@@ -32,8 +32,9 @@ public:
 
     // Binds a loopback port of its own (port() says which): QEMU is then told to send there.
     bool open(std::string& error);
-    // Where QEMU receives (its localaddr): datagrams go there.
-    void connect_to(int qemu_port);
+    // Where QEMU receives (its localaddr) and sends from: datagrams go there, and only its are
+    // read. False with the reason when the socket refuses.
+    bool connect_to(int qemu_port, std::string& error);
     int port() const { return port_; }
     int fd() const { return fd_; }
 
@@ -52,7 +53,6 @@ private:
 
     int fd_ = -1;
     int port_ = 0;
-    int qemu_port_ = 0;
     uint8_t tx_[ethcan::kMaxFrameBytes] = {};
     size_t tx_count_ = 0;
     uint16_t tx_sequence_ = 0;

@@ -55,7 +55,7 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
                       eth_ ? eth_->port() : 0)) {
         throw std::runtime_error(error);
     }
-    if (eth_) eth_->connect_to(board_.ethernet_port());
+    if (eth_ && !eth_->connect_to(board_.ethernet_port(), error)) throw std::runtime_error(error);
     if (mavlink_udp_) {
         mavlink_uart_ = std::make_unique<FdSerial>(board_.mavlink_fd());
         mavlink_bridge_ = std::make_unique<MavlinkBridge>(*mavlink_uart_, *mavlink_udp_);
