@@ -48,6 +48,7 @@ bool EthCanLink::connect_to(int qemu_port, std::string& error) {
         error = std::string("the Ethernet link's UDP socket: ") + std::strerror(errno);
         return false;
     }
+    connected_ = true;
     return true;
 }
 
@@ -70,7 +71,7 @@ void EthCanLink::flush() {
     ethcan::write_header(tx_, kBoardMac, kHostMac, header);
     const size_t size = ethcan::kHeaderBytes + tx_count_ * ethcan::kRecordBytes;
     // Loopback UDP does not drop for lack of room while the receiver reads; a refusal is counted.
-    const ssize_t n = ::send(fd_, tx_, size, 0);
+    const ssize_t n = connected_ ? ::send(fd_, tx_, size, 0) : -1;
     if (n == static_cast<ssize_t>(size)) {
         ++link_.packets_sent;
         link_.bytes_sent += size;

@@ -53,6 +53,7 @@ private:
 
     int fd_ = -1;
     int port_ = 0;
+    bool connected_ = false;  // nothing is sent before connect_to()
     uint8_t tx_[ethcan::kMaxFrameBytes] = {};
     size_t tx_count_ = 0;
     uint16_t tx_sequence_ = 0;
