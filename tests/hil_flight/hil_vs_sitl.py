@@ -73,6 +73,10 @@ def main():
                 first[level] = t
         if e > plain_worst:
             plain_worst, plain_at = e, t
+        # The window's nearest point is at most e away (the same instant is in it): an instant
+        # no farther than the worst so far cannot raise it, so its window is not searched.
+        if e <= worst:
+            continue
         # The nearest point of the SITL path within +-SHIFT_S of this instant.
         i = index[t]
         lo, hi = i, i
