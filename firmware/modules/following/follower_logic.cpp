@@ -33,6 +33,13 @@ float facing_yaw(const Eigen::Vector2f& to_bed, float height_m, float held_rad, 
     return facing ? std::atan2(to_bed.y(), to_bed.x()) : held_rad;
 }
 
+Eigen::Vector2f pursuit_point(const Eigen::Vector2f& vehicle, const Eigen::Vector2f& bed, float pursue_range_m) {
+    const Eigen::Vector2f away = vehicle - bed;
+    const float distance = away.norm();
+    if (!(distance > pursue_range_m) || !away.allFinite()) return vehicle;
+    return bed + away * (pursue_range_m / distance);
+}
+
 void FollowerLogic::face(const Eigen::Vector2f& to_bed, float height_m, float dt_s) {
     if (!config_.face_target) {
         yaw_sp_ = yaw_goal_ = 0.f;
@@ -89,6 +96,10 @@ bool FollowerLogic::velocity_known(const Inputs& in) const {
     return in.target.track.var_velocity.head<2>().maxCoeff() <= config_.var_velocity_gate_m2_s2;
 }
 
+bool FollowerLogic::pursuing(const Inputs& in) const {
+    return config_.pursue_range_m > 0.f && in.target.initialised && track_age_s(in) <= config_.pursue_time_s;
+}
+
 FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
     Outputs out;
     // Step since the previous call, bounded so a long gap cannot drop the vehicle at once.
@@ -121,7 +132,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         case State::Search: {
             // A fresh detection, even one still too uncertain to follow: stop sweeping and keep
             // the camera on it (automatic), so the next detections come and the variance drops.
-            if (fresh(in)) {
+            if (fresh(in) || pursuing(in)) {
                 out.gimbal_automatic = true;
             } else {
                 out.gimbal_automatic = false;
@@ -217,7 +228,9 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
     }
 
     if (state_ == State::Search) {
-        out.setpoint = Eigen::Vector3f(in.position.x(), in.position.y(), -config_.search_height_m);
+        const Eigen::Vector2f to = pursuing(in) ? pursuit_point(in.position.head<2>(), bed.position.head<2>(), config_.pursue_range_m)
+                                                : Eigen::Vector2f(in.position.head<2>());
+        out.setpoint = Eigen::Vector3f(to.x(), to.y(), -config_.search_height_m);
         out.velocity_ff.setZero();
         out.speed_limit_m_s = config_.guidance.max_speed_m_s;
     } else if (state_ == State::Done) {

@@ -61,6 +61,19 @@ public:
         // the vehicle's centre is above the bed's top, so the sonar's nonsense there (which
         // the commit is for) never meets this.
         float below_bed_abort_m = 0.15f;
+        // Searching with a track that is only uncertain or a few seconds lost, the vehicle flies
+        // at the search height to pursue_range_m from where the track says the bed is now, and
+        // the camera stays on that prediction, instead of holding its place while the truck
+        // drives beyond the camera's 80 m (full mission at 6 m/s: the search waited up to 50 s
+        // there, and the far, coasted track was most of the run's tracking error). Nearer, the
+        // detections are better (distance noise 10 %) and the velocity is learnt sooner. Not
+        // closer than pursue_range_m: the intercept waits for a known velocity
+        // (var_velocity_gate), and 30 m moved the landings at 6 m/s (the approach started
+        // nearer and sooner, on another stretch of the road): following at 6 m/s, runs losing a
+        // capture of the final descent 10 -> 36 of 100; 50 m: 11. A track older than
+        // pursue_time_s is no prediction to fly to; 0 m: hold the place, as before.
+        float pursue_range_m = 50.f;
+        float pursue_time_s = 10.f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
         // Feed the track's acceleration (omega x v of the turn model) forward, so the vehicle
@@ -141,6 +154,7 @@ private:
     bool fresh(const Inputs& in) const;  // a correction within stale_time
     bool track_good(const Inputs& in) const;
     bool velocity_known(const Inputs& in) const;
+    bool pursuing(const Inputs& in) const;  // searching towards the track's prediction
     void enter(State s, uint64_t now_us);
     void abort(uint64_t now_us);
     static float track_age_s(const Inputs& in);  // since the newest detection in the track
@@ -165,6 +179,10 @@ private:
 // The heading that faces the bed from the vehicle, or held_rad while the bed is close to the
 // vertical below the vehicle (its bearing there is the noise of a small offset): facing turns on
 // above release_rad off the vertical and off below hold_rad. to_bed: horizontal, vehicle to bed.
+// The point pursue_range_m from the bed on the line to the vehicle, or the vehicle's own position
+// when it is already that close: where a search flies to keep the bed well in the camera's range.
+Eigen::Vector2f pursuit_point(const Eigen::Vector2f& vehicle, const Eigen::Vector2f& bed, float pursue_range_m);
+
 float facing_yaw(const Eigen::Vector2f& to_bed, float height_m, float held_rad, float hold_rad, float release_rad,
                  bool& facing);
 

@@ -28,6 +28,8 @@ constexpr core::ParamField<FollowingModule::Params> kParams[] = {
     core::param(&FollowingModule::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
     core::param(&FollowingModule::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
     core::param(&FollowingModule::Params::face, "FOL_FACE", 1.f, 0.f, 1.f, "", "yaw faces the bed off the vertical (0: yaw 0, north)"),
+    core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 50.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
+    core::param(&FollowingModule::Params::pursue_time, "FOL_PURSUE_TIME", 10.f, 0.f, 60.f, "s", "searching, pursue a track corrected at most this long ago"),
     core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 0.5f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
 };
 // Used from other tables (the position controller's gain: the intercept closes at its rate).
@@ -76,6 +78,8 @@ void FollowingModule::update() {
         c.accel_feed_forward = params_.get(p_.acc_ff) != 0;
         c.face_target = params_.get(p_.face) != 0;
         c.face_rate_rad_s = params_.get(p_.face_rate);
+        c.pursue_range_m = params_.get(p_.pursue_rng);
+        c.pursue_time_s = params_.get(p_.pursue_time);
         c.gate.height_high_m = c.follow_height_m;
         c.gate.height_low_m = c.final_height_m;
         c.guidance.position_gain_1_s = params_.get(p_.pos_gain);

@@ -49,6 +49,8 @@ public:
         core::IntParam acc_ff;         // FOL_ACC_FF
         core::IntParam face;           // FOL_FACE
         core::FloatParam face_rate;    // FOL_FACE_RATE
+        core::FloatParam pursue_rng;   // FOL_PURSUE_RNG
+        core::FloatParam pursue_time;  // FOL_PURSUE_TIME
         core::FloatParam pos_gain;     // POS_GAIN, another module's (kUses)
     };
 

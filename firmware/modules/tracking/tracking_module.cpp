@@ -32,6 +32,18 @@ constexpr core::ParamField<TrackingModule::Params> kParams[] = {
     // landing at 6 m/s needs the quicker curve: following at 6 m/s, touchdown 0.17 -> 0.19 m from
     // the bed's centre (median; p90 0.29 -> 0.36 m). So 0.05 stays.
     core::param(&TrackingModule::Params::sig_w, "TRK_SIG_W", 0.05f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: noise on the turn rate"),
+    // Far from the truck a detection is metres uncertain along its ray (10 % of the distance,
+    // and the ray's height hardly helps at 0.05 rad below the horizon), the turn rate's changes
+    // cannot be seen, and a turn rate free to wander swung the track with that noise: while the
+    // last detection's mean variance is over TRK_FAR_VAR the turn rate takes the quieter
+    // TRK_SIG_W_FAR (the simulated truck's drifts at only 0.003-0.005 rad/s/sqrt(s) between the
+    // figure-eight's crossings). Near, where the landing needs the quicker curve, TRK_SIG_W: 0.01
+    // everywhere took the full mission's RMS at 4.2 m/s to 1.83 m, but at 6 m/s 2.33 -> 2.66 m
+    // (a crossing's reversal followed late), more aborts, and 0.02 everywhere slid two of 100
+    // non-RTK landings off the bed's edge just past a crossing. 0.01 far: 1.86 / 2.57 m; 0.02
+    // far: 1.95 / 2.34 m (100 seeds, README).
+    core::param(&TrackingModule::Params::sig_w_far, "TRK_SIG_W_FAR", 0.02f, 0.f, 2.f, "rad/s/sqrt(s)", "turn model: turn-rate noise while the detections are far (= TRK_SIG_W: off)"),
+    core::param(&TrackingModule::Params::far_var, "TRK_FAR_VAR", 1.f, 0.f, 1e4f, "m^2", "turn model: mean detection variance above which it is far"),
     core::param(&TrackingModule::Params::init_var_w, "TRK_INIT_VAR_W", 0.01f, 1e-6f, 1.f, "rad^2/s^2", "turn model: initial turn-rate variance"),
     core::param(&TrackingModule::Params::cam_delay, "TRK_CAM_DELAY", 0.1f, 0.f, 0.5f, "s", "detection latency, exposure to detection (SIM_CAM_DELAY)"),
     core::param(&TrackingModule::Params::nis_gate, "TRK_NIS_GATE", 16.3f, 1.f, 1000.f, "", "innovation gate, NIS of 3 dof (16.3: 99.9 %)"),
@@ -112,6 +124,7 @@ void TrackingModule::start_track(const PendingDetection& d) {
         ct_.set_covariance(p);
     }
     queue_.clear();
+    note_precision(d);
     filter_time_us_ = d.exposure_us;
     last_correction_us_ = d.exposure_us;
     gated_in_a_row_ = 0;
@@ -126,7 +139,7 @@ void TrackingModule::advance_to(uint64_t horizon_us) {
     } else {
         const float tau = us_to_seconds(static_cast<int64_t>(horizon_us - filter_time_us_));
         const TurnVector& x = ct_.state();
-        ct_.predict(turn_transition(x, tau), turn_jacobian(x, tau), turn_process_noise(turn_noise_, tau));
+        ct_.predict(turn_transition(x, tau), turn_jacobian(x, tau), turn_process_noise(current_noise(), tau));
     }
     filter_time_us_ = horizon_us;
 }
@@ -187,9 +200,20 @@ void TrackingModule::fuse(const PendingDetection& d) {
         ++rejected_;
         return;
     }
+    note_precision(d);
     gated_in_a_row_ = 0;
     if (d.exposure_us > last_correction_us_) last_correction_us_ = d.exposure_us;
     ++corrections_;
+}
+
+void TrackingModule::note_precision(const PendingDetection& d) {
+    far_ = d.covariance.trace() / 3.f > params_.get(p_.far_var);
+}
+
+TurnNoise TrackingModule::current_noise() const {
+    TurnNoise n = turn_noise_;
+    if (far_) n.sigma_turn_rate = params_.get(p_.sig_w_far);
+    return n;
 }
 
 void TrackingModule::horizon_state(TurnVector& x, TurnMatrix& p) const {
@@ -243,7 +267,7 @@ void TrackingModule::publish(uint64_t now_us) {
         TurnVector x;
         TurnMatrix p;
         horizon_state(x, p);
-        TurnNoise noise = turn_noise_;
+        TurnNoise noise = current_noise();
         if (model_ == Model::ConstantVelocity) noise.sigma_turn_rate = 0.f;
         const float tau = us_to_seconds(static_cast<int64_t>(now_us) - static_cast<int64_t>(filter_time_us_));
         const TurnMatrix f = turn_jacobian(x, tau);

@@ -42,6 +42,8 @@ public:
         core::FloatParam lost_time;    // TRK_LOST_TIME
         core::IntParam model;          // TRK_MODEL
         core::FloatParam sig_w;        // TRK_SIG_W
+        core::FloatParam sig_w_far;    // TRK_SIG_W_FAR
+        core::FloatParam far_var;      // TRK_FAR_VAR
         core::FloatParam init_var_w;   // TRK_INIT_VAR_W
         core::FloatParam cam_delay;    // TRK_CAM_DELAY
         core::FloatParam nis_gate;     // TRK_NIS_GATE
@@ -74,6 +76,8 @@ public:
     uint32_t gated() const { return gated_; }
     uint32_t resets() const { return resets_; }
     uint32_t manoeuvres() const { return manoeuvres_; }
+    // The last detection fused was far (its mean variance over TRK_FAR_VAR): TRK_SIG_W_FAR applies.
+    bool far() const { return far_; }
     // The instant the filter's state is for (the delayed horizon).
     uint64_t filter_time_us() const { return filter_time_us_; }
 
@@ -87,6 +91,8 @@ private:
     // The active filter's state and covariance in the turn model's 7 states (turn rate 0 and
     // certain for the constant-velocity model, which is the turn model with omega = 0).
     void horizon_state(TurnVector& x, TurnMatrix& p) const;
+    void note_precision(const PendingDetection& d);  // far or near, by the detection's covariance
+    TurnNoise current_noise() const;                 // the turn model's, quieter while far
     void publish(uint64_t now_us);
 
     core::Subscription<msg::TargetPositionNed> detections_;
@@ -104,6 +110,7 @@ private:
     TargetFilter::StateVector noise_ = TargetFilter::StateVector::Zero();
     bool initialised_ = false;
     bool configured_ = false;
+    bool far_ = false;
     uint64_t filter_time_us_ = 0;
     uint64_t last_correction_us_ = 0;
     uint32_t corrections_ = 0;

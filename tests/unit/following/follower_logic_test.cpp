@@ -483,3 +483,67 @@ TEST(Follower, FacesTheBedOverTheTruckNotOnTheApproach) {
         EXPECT_FALSE(out.yaw_free);
     }
 }
+
+// The pursuit point is pursue_range_m from the bed on the line to the vehicle (a 3-4-5 triangle:
+// 50 m away, 30 m is 0.6 of the way back from the bed), and the vehicle itself when it is nearer.
+TEST(Follower, PursuitPointKeepsTheCameraRangeFromTheBed) {
+    const Eigen::Vector2f bed(0.f, 0.f);
+    const Eigen::Vector2f far = following::pursuit_point(Eigen::Vector2f(30.f, 40.f), bed, 30.f);
+    EXPECT_NEAR(far.x(), 18.f, 1e-5f);
+    EXPECT_NEAR(far.y(), 24.f, 1e-5f);
+    const Eigen::Vector2f east = following::pursuit_point(Eigen::Vector2f(-100.f, 5.f), Eigen::Vector2f(0.f, 5.f), 30.f);
+    EXPECT_NEAR(east.x(), -30.f, 1e-5f);
+    EXPECT_NEAR(east.y(), 5.f, 1e-5f);
+    const Eigen::Vector2f near = following::pursuit_point(Eigen::Vector2f(20.f, 0.f), bed, 30.f);
+    EXPECT_FLOAT_EQ(near.x(), 20.f);
+    EXPECT_FLOAT_EQ(near.y(), 0.f);
+}
+
+// Searching on a track too uncertain to intercept (its velocity), 80 m from the bed: the setpoint
+// is at the search height FOL_PURSUE_RNG (50 m) from the bed towards the vehicle, the camera on
+// the track. Six
+// seconds after the last detection (stale, but within FOL_PURSUE_TIME) the bed is where the
+// track's velocity has carried it (2 m/s north for 6 s: 12 m). Twelve seconds after, or with
+// the pursuit off, the search holds its place and sweeps, as before.
+TEST(Follower, SearchPursuesTheTracksPredictionAtTheCameraRange) {
+    FollowerLogic::Config c;
+    FollowerLogic f;
+    f.configure(c);
+    Scene s;
+    s.p = Eigen::Vector3f(0.f, 30.f, -12.f);
+    f.start(s.now);
+    s.last_fix = s.now;
+    FollowerLogic::Inputs in = s.inputs();
+    in.target.track.var_velocity = Eigen::Vector3f::Constant(9.f);
+    FollowerLogic::Outputs out = f.update(in);
+    ASSERT_EQ(f.state(), State::Search);
+    EXPECT_TRUE(out.gimbal_automatic);
+    EXPECT_NEAR(out.setpoint.x(), 0.f, 1e-4f);
+    ASSERT_FLOAT_EQ(c.pursue_range_m, 50.f);
+    EXPECT_NEAR(out.setpoint.y(), -50.f + 50.f, 1e-4f);
+    EXPECT_FLOAT_EQ(out.setpoint.z(), -c.search_height_m);
+
+    in.now_us += 6000000;  // the track's state still the one of six seconds ago
+    out = f.update(in);
+    ASSERT_EQ(f.state(), State::Search);
+    EXPECT_TRUE(out.gimbal_automatic);
+    EXPECT_NEAR(out.setpoint.x(), 0.f, 1e-3f);
+    EXPECT_NEAR(out.setpoint.y(), -50.f + 12.f + 50.f, 1e-3f);
+
+    in.now_us += 6000000;  // twelve seconds: no prediction to fly to
+    out = f.update(in);
+    EXPECT_FALSE(out.gimbal_automatic);
+    EXPECT_FLOAT_EQ(out.setpoint.x(), s.p.x());
+    EXPECT_FLOAT_EQ(out.setpoint.y(), s.p.y());
+
+    c.pursue_range_m = 0.f;
+    FollowerLogic off;
+    off.configure(c);
+    off.start(s.now);
+    in = s.inputs();
+    in.target.track.var_velocity = Eigen::Vector3f::Constant(9.f);
+    in.now_us += 3000000;
+    out = off.update(in);
+    EXPECT_FALSE(out.gimbal_automatic);
+    EXPECT_FLOAT_EQ(out.setpoint.y(), s.p.y());
+}

@@ -102,3 +102,34 @@ TEST_F(TrackerTest, NewTrackTakesTheBedHeightPrior) {
     tick();
     EXPECT_NEAR(sub.peek().position_m[2], -3.f, 1e-3f);
 }
+
+// The turn rate is a random walk (its row of the transition is the identity), so over one 0.02 s
+// tick without a detection its published variance grows by exactly sigma^2 dt of the noise in
+// use: TRK_SIG_W_FAR's (0.02) while the last detection was far (5 m standard deviation each way,
+// a mean variance of 25 m^2 over TRK_FAR_VAR), TRK_SIG_W's (0.05) once one is near (0.1 m).
+float turn_variance_growth(TrackerTest& t, float detection_var, Eigen::Vector3f& p) {
+    core::Subscription<msg::TargetPositionNedFiltered> sub(t.topics.target_position_ned_filtered);
+    float growth = NAN;
+    for (int k = 0; k < 50 * 10; ++k) {
+        p.x() += 4.2f / TrackingModule::kRateHz;
+        if (k % 25 == 0) t.detect(p, detection_var);
+        const float before = sub.peek().var_turn_rate;
+        t.tick();
+        if (k % 25 == 16) growth = sub.peek().var_turn_rate - before;  // fused at 8 (0.15 s late)
+    }
+    return growth;
+}
+
+TEST_F(TrackerTest, TurnRateQuieterWhileTheDetectionsAreFar) {
+    const float sig_w = params.get_float(params.find("TRK_SIG_W"));
+    const float sig_w_far = params.get_float(params.find("TRK_SIG_W_FAR"));
+    ASSERT_FLOAT_EQ(sig_w, 0.05f);
+    ASSERT_FLOAT_EQ(sig_w_far, 0.02f);
+    Eigen::Vector3f truck(0.f, -50.f, -1.f);  // driving north at 4.2 m/s
+    const float far = turn_variance_growth(*this, 25.f, truck);
+    EXPECT_TRUE(tracker.far());
+    EXPECT_NEAR(far, sig_w_far * sig_w_far * 0.02f, 0.05f * sig_w_far * sig_w_far * 0.02f);
+    const float near = turn_variance_growth(*this, 0.01f, truck);
+    EXPECT_FALSE(tracker.far());
+    EXPECT_NEAR(near, sig_w * sig_w * 0.02f, 0.05f * sig_w * sig_w * 0.02f);
+}
