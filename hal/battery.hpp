@@ -1,6 +1,8 @@
 #pragma once
 #include <cstdint>
 
+#include "hal/sample_source.hpp"
+
 namespace hal {
 
 // The flight battery as its monitor reports it (UDRAL's electricity source): the terminal
@@ -20,11 +22,6 @@ inline float remaining_fraction(const BatterySample& s) {
     return s.full_energy_j > 0.f ? s.energy_j / s.full_energy_j : -1.f;
 }
 
-class Battery {
-public:
-    virtual ~Battery() = default;
-    // True when a sample newer than the previous call was written to out.
-    virtual bool read(BatterySample& out) = 0;
-};
+using Battery = SampleSource<BatterySample>;
 
 }  // namespace hal

@@ -2,15 +2,14 @@
 
 #include "hal/camera.hpp"
 #include "hal/can_network.hpp"
+#include "hal/can_sensors.hpp"
 #include "hal/clock.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
 #include "hal/magnetometer.hpp"
-#include "hal/battery.hpp"
 #include "hal/motors.hpp"
 #include "hal/param_store.hpp"
 #include "hal/position_fix.hpp"
-#include "hal/range_finder.hpp"
 #include "hal/serial.hpp"
 #include "hal/telemetry.hpp"
 
@@ -43,13 +42,12 @@ struct Devices {
     PositionFix& position_fix;
     Motors& motors;
     Camera& camera;
-    RangeFinder& range_finder;
     Gimbal& gimbal;
     IoService& io;
     CanNetworkStatus* can_status = nullptr;
     Telemetry* telemetry = nullptr;
     Magnetometer* magnetometer = nullptr;
-    Battery* battery = nullptr;  // null: no battery monitor (the battery failsafes then never fire)
+    CanSensors sensors = {};  // the registered CAN sensors (hal/can_sensors.hpp), each null when absent
     // The ground-station link (MAVLink), null on a vehicle without one. mavlink_datagrams: it
     // carries datagrams (UDP), handed out in pieces, the last piece of each being a read() that
     // returns less than was asked (0 when it ended exactly): a frame open there was cut off.

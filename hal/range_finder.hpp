@@ -1,6 +1,8 @@
 #pragma once
 #include <cstdint>
 
+#include "hal/sample_source.hpp"
+
 namespace hal {
 
 struct RangeSample {
@@ -13,11 +15,7 @@ struct RangeSample {
     bool valid = false;
 };
 
-class RangeFinder {
-public:
-    virtual ~RangeFinder() = default;
-    // Fills the latest sample; true when it is newer than at the previous call.
-    virtual bool read(RangeSample& out) = 0;
-};
+// read() fills the latest sample; true when it is newer than at the previous call.
+using RangeFinder = SampleSource<RangeSample>;
 
 }  // namespace hal

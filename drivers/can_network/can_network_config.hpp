@@ -1,13 +1,12 @@
 #pragma once
 
-#include "drivers/battery/cyphal_battery.hpp"
 #include "drivers/camera/cyphal_camera.hpp"
+#include "drivers/can_sensors/can_sensor_drivers.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
 #include "drivers/mag/cyphal_mag.hpp"
-#include "drivers/sonar/cyphal_sonar.hpp"
 #include "drivers/telemetry/cyphal_telemetry.hpp"
 
 namespace can_network {
@@ -17,11 +16,13 @@ namespace can_network {
 // (boards/common/network/can_network_params.hpp).
 struct CanNetworkConfig {
     cyphal::NodeConfig node;
-    sonar::CyphalSonarConfig sonar;
+    // The registered CAN sensors (hal/can_sensors.hpp), each by its name: sonar, battery, ...
+#define CAN_NETWORK_SENSOR_CONFIG(name, Sample, topic) can_sensors::ConfigOf<hal::Sample> name;
+    HAL_CAN_SENSORS(CAN_NETWORK_SENSOR_CONFIG)
+#undef CAN_NETWORK_SENSOR_CONFIG
     gimbal::CyphalGimbalConfig gimbal;
-    nav::CyphalNavConfig nav;              // IMU and position fix, when they sit on the bus (HIL)
-    mag::CyphalMagConfig mag;              // the magnetometer, on the navigation node
-    battery::CyphalBatteryConfig battery;  // the battery monitor (UDRAL energy source)
+    nav::CyphalNavConfig nav;  // IMU and position fix, when they sit on the bus (HIL)
+    mag::CyphalMagConfig mag;  // the magnetometer, on the navigation node
     esc::CyphalMotorsConfig esc;
     camera::CyphalCameraConfig camera;           // target detections from a camera node (HIL)
     telemetry::CyphalTelemetryConfig telemetry;  // what the flight controller reports

@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 
+#include "drivers/can_sensors/sensor_driver.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "hal/board.hpp"
 #include "hal/range_finder.hpp"
@@ -46,3 +47,15 @@ private:
 };
 
 }  // namespace sonar
+
+// The sonar in the registration (hal/can_sensors.hpp): its own driver (validity judged at read,
+// range limits and timeout from CAN_SONAR_TMO_MS/_MIN_M/_MAX_M), its IDs as every sensor's.
+namespace can_sensors {
+template <>
+struct SensorDriver<hal::RangeSample> {
+    using Type = sonar::CyphalSonar;
+    using Config = sonar::CyphalSonarConfig;
+    static constexpr IdParam kNode{"CAN_SONAR_NODE", 20, kMaxNodeId, "node-ID of the CAN sonar"};
+    static constexpr IdParam kSubject{"CAN_SONAR_SUBJ", 1100, kMaxSubjectId, "subject-ID of the sonar range (length.Scalar)"};
+};
+}  // namespace can_sensors

@@ -2,6 +2,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/core/field_printer.hpp"
 #include "firmware/core/printer.hpp"
 #include "firmware/core/ulog_fields.hpp"
 
@@ -63,7 +64,8 @@ private:
 };
 
 // A typed topic keeping the last Depth messages. T needs a uint64_t timestamp_us member and a
-// free function `void print_fields(const T&, core::Printer&)` found by ADL.
+// free function `void print_fields(const T&, core::Printer&)` found by ADL, or only its
+// visit_fields (core/field_printer.hpp prints those).
 template <class T, size_t Depth = 4>
 class Topic : public TopicBase {
     static_assert(Depth >= 1, "a topic keeps at least its latest message");

@@ -5,6 +5,23 @@
 #include "firmware/core/log.hpp"
 
 namespace modules {
+namespace {
+
+// What the flight stack makes sure of in a sample, whatever the driver: nothing, for most.
+template <class Sample>
+void sanitise(Sample&) {}
+void sanitise(hal::RangeSample& range) { range.valid = range.valid && std::isfinite(range.distance_m); }
+
+// A registered CAN sensor's new sample, if it has one, to its topic.
+template <class Sample, size_t Depth>
+void publish_new(hal::SampleSource<Sample>* source, core::Topic<Sample, Depth>& topic) {
+    Sample s;
+    if (source == nullptr || !source->read(s)) return;
+    sanitise(s);
+    topic.publish(s);
+}
+
+}  // namespace
 
 FlightStack::FlightStack(const hal::Clock& clock, core::ParamRegistry& params)
     : clock_(clock),
@@ -58,13 +75,9 @@ void FlightStack::read_sensors() {
     if (devices_->position_fix.read(fix)) topics_.sensor_position_fix.publish(fix);
     msg::SensorMag mag;
     if (devices_->magnetometer != nullptr && devices_->magnetometer->read(mag)) topics_.sensor_mag.publish(mag);
-    msg::BatteryStatus battery;
-    if (devices_->battery != nullptr && devices_->battery->read(battery)) topics_.battery_status.publish(battery);
-    msg::DistanceSensor range;
-    if (devices_->range_finder.read(range)) {
-        range.valid = range.valid && std::isfinite(range.distance_m);  // whatever the driver
-        topics_.distance_sensor.publish(range);
-    }
+#define FLIGHT_STACK_READ_SENSOR(name, Sample, topic) publish_new(devices_->sensors.name, topics_.topic);
+    HAL_CAN_SENSORS(FLIGHT_STACK_READ_SENSOR)
+#undef FLIGHT_STACK_READ_SENSOR
     msg::TargetPositionImage image;
     if (devices_->camera.read(image)) topics_.target_position_image.publish(image);
     const msg::GimbalStatus angles = devices_->gimbal.status();

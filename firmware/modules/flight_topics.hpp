@@ -28,6 +28,7 @@
 #include "firmware/msg/vehicle_local_position.hpp"
 #include "firmware/msg/vehicle_status.hpp"
 #include "firmware/msg/velocity_setpoint.hpp"
+#include "hal/can_sensors.hpp"
 
 namespace modules {
 
@@ -44,8 +45,12 @@ struct FlightTopics {
     core::Topic<msg::SensorImu> sensor_imu{list, "sensor_imu"};
     core::Topic<msg::SensorPositionFix> sensor_position_fix{list, "sensor_position_fix"};
     core::Topic<msg::SensorMag> sensor_mag{list, "sensor_mag"};
-    core::Topic<msg::BatteryStatus> battery_status{list, "battery_status"};
-    core::Topic<msg::DistanceSensor> distance_sensor{list, "distance_sensor"};
+    // The registered CAN sensors (hal/can_sensors.hpp): battery_status, distance_sensor, ...; each
+    // sample is its topic's message (firmware/msg/ where it prints itself, else its visit_fields).
+// NOLINTNEXTLINE(bugprone-macro-parentheses): topic is the member's name
+#define FLIGHT_TOPICS_SENSOR_TOPIC(name, Sample, topic) core::Topic<hal::Sample> topic{list, #topic};
+    HAL_CAN_SENSORS(FLIGHT_TOPICS_SENSOR_TOPIC)
+#undef FLIGHT_TOPICS_SENSOR_TOPIC
     core::Topic<msg::TargetPositionImage> target_position_image{list, "target_position_image"};
     core::Topic<msg::GimbalStatus> gimbal_status{list, "gimbal_status"};
     // Estimation and control.

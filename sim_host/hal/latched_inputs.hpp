@@ -1,5 +1,6 @@
 #pragma once
 #include "hal/battery.hpp"
+#include "hal/sample_source.hpp"
 #include "hal/camera.hpp"
 #include "hal/imu.hpp"
 #include "hal/magnetometer.hpp"
@@ -59,14 +60,18 @@ private:
     Latch<hal::MagSample> latch_;
 };
 
-class SimBattery : public hal::Battery {
+// Any sensor of the registration (hal/can_sensors.hpp) in the direct SITL.
+template <class Sample>
+class SimSource : public hal::SampleSource<Sample> {
 public:
-    void push(const hal::BatterySample& s) { latch_.push(s); }
-    bool read(hal::BatterySample& out) override { return latch_.take(out); }
+    void push(const Sample& s) { latch_.push(s); }
+    bool read(Sample& out) override { return latch_.take(out); }
 
 private:
-    Latch<hal::BatterySample> latch_;
+    Latch<Sample> latch_;
 };
+
+using SimBattery = SimSource<hal::BatterySample>;
 
 class SimCamera : public hal::Camera {
 public:

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "drivers/cyphal/can_id.hpp"
@@ -109,11 +108,17 @@ HilVehicle::HilVehicle(const HilSetup& setup) : setup_(setup) {
     }
     nav_ = std::make_unique<simcan::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
     esc_ = std::make_unique<simcan::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
-    sonar_ = std::make_unique<simcan::SimSonarNode>(bus_->add_endpoint("sonar"),
-                                                    simcan::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
+    // The endpoints in the SITL's order (SIM_CAN_BUSOFF_EP): the registered sensors the direct
+    // SITL has on CAN (the sonar) before the gimbal, the others after the camera.
+#define HIL_SENSOR_JOIN(name, Sample, topic)                             \
+    if (simcan::SimPeripheral<hal::Sample>::kOnBusInDirectSitl == first) \
+        name##_ = simcan::SimPeripheral<hal::Sample>::make(bus_->add_endpoint(#name), can.name, setup.sim_config);
+    const auto join_registered = [&](bool first) { HAL_CAN_SENSORS(HIL_SENSOR_JOIN) };
+#undef HIL_SENSOR_JOIN
+    join_registered(true);
     gimbal_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simcan::gimbal_node_config(can));
     camera_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
-    battery_ = std::make_unique<simcan::SimBatteryNode>(bus_->add_endpoint("battery"), can.battery);
+    join_registered(false);
     ground_ = std::make_unique<simcan::GroundStationNode>(bus_->add_endpoint("ground_station"), kGroundStationNodeId,
                                                           board_node_id_, can.telemetry);
     for (const auto& [name, value] : setup.firmware_sets) {
@@ -144,21 +149,21 @@ void HilVehicle::tick() {
         if (sim_->position_fix().fresh) nav_->publish_fix(sim_->position_fix().sample, now);
         if (sim_->magnetometer().fresh) nav_->publish_mag(sim_->magnetometer().sample, now);
         if (sim_->camera().fresh) camera_->publish(sim_->camera().sample, now);
-        if (sim_->battery().fresh) battery_->publish(sim_->battery().sample, now);
-        if (sim_->sonar().fresh) {
-            const hal::RangeSample& s = sim_->sonar().sample;
-            sonar_->set_distance(s.valid ? s.distance_m : std::numeric_limits<float>::quiet_NaN());
-        }
+#define HIL_SENSOR_FEED(name, Sample, topic) \
+    if (sim_->name().fresh) simcan::SimPeripheral<hal::Sample>::feed(*name##_, sim_->name().sample, now);
+        HAL_CAN_SENSORS(HIL_SENSOR_FEED)
+#undef HIL_SENSOR_FEED
     }
     hal::GimbalStatus g = sim_->gimbal_status();
     gimbal_->set_status(g.pitch_rad, g.yaw_rad);
     gimbal_->set_silent(!g.online);  // SIM_GMB_OFF_*: an offline gimbal says nothing on the bus
     nav_->service(now);
     esc_->service(now);
-    sonar_->service(now);
+#define HIL_SENSOR_SERVICE(name, Sample, topic) name##_->service(now);
+    HAL_CAN_SENSORS(HIL_SENSOR_SERVICE)
+#undef HIL_SENSOR_SERVICE
     gimbal_->service(now);
     camera_->service(now);
-    battery_->service(now);
     ground_->service(now);
 
     // 2. The step's time goes out after its sensors; the wire carries them to the board.

@@ -9,17 +9,16 @@
 #include "sim_host/can/capture.hpp"
 #include "sim_host/can/fault_plan.hpp"
 #include "sim_host/can/sim_gimbal_node.hpp"
-#include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
 #include "sim_host/hal/udp_links.hpp"
 #include "sim_host/hil/fd_serial.hpp"
 #include "sim_host/hil/mavlink_bridge.hpp"
 #include "sim_host/can/ground_station_node.hpp"
 #include "sim_host/hil/qemu_board.hpp"
-#include "sim_host/can/sim_battery_node.hpp"
 #include "sim_host/can/sim_camera_node.hpp"
 #include "sim_host/can/sim_esc_node.hpp"
 #include "sim_host/can/sim_nav_node.hpp"
+#include "sim_host/can/sim_peripheral.hpp"
 #include "sim_host/world/simulation.hpp"
 
 namespace simhil {
@@ -40,7 +39,7 @@ struct HilSetup {
 
 // The flight binary on the emulated board, flying the simulated vehicle. Everything it senses or
 // drives crosses its CAN link: the simulator is the navigation node (IMU, position fix), the ESCs,
-// the sonar, the gimbal and the camera; the board's UART1 SLCAN link is bridged onto the virtual bus. In
+// the gimbal, the camera and every registered CAN sensor (hal/can_sensors.hpp: sonar, battery, ...); the board's UART1 SLCAN link is bridged onto the virtual bus. In
 // lockstep: each tick the simulator publishes the sensors and then its time, the board runs one
 // scheduler tick and answers step-done, and only then does physics advance.
 class HilVehicle {
@@ -82,10 +81,11 @@ private:
     std::unique_ptr<simcan::CandumpWriter> candump_;
     std::unique_ptr<simcan::SimNavNode> nav_;
     std::unique_ptr<simcan::SimEscNode> esc_;
-    std::unique_ptr<simcan::SimSonarNode> sonar_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_;
     std::unique_ptr<simcan::SimCameraNode> camera_;
-    std::unique_ptr<simcan::SimBatteryNode> battery_;
+#define HIL_SENSOR_NODE(name, Sample, topic) std::unique_ptr<simcan::SimPeripheral<hal::Sample>::Node> name##_;
+    HAL_CAN_SENSORS(HIL_SENSOR_NODE)  // the registered CAN sensors' nodes: sonar_, battery_, ...
+#undef HIL_SENSOR_NODE
     std::unique_ptr<simcan::GroundStationNode> ground_;
     std::unique_ptr<simhal::UdpLinks> mavlink_udp_;
     std::unique_ptr<FdSerial> mavlink_uart_;

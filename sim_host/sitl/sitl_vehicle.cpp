@@ -1,7 +1,6 @@
 #include "sim_host/sitl/sitl_vehicle.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 
 #include "sim_host/can/peripheral_configs.hpp"
@@ -10,6 +9,11 @@
 
 namespace sitl {
 namespace {
+
+template <class Sample>
+constexpr bool on_bus_in_direct_sitl() {
+    return simcan::SimPeripheral<Sample>::kOnBusInDirectSitl;
+}
 
 // --set on the firmware's own registry, after boot and before the drivers are built.
 void apply_sets(core::ParamRegistry& registry, const std::vector<std::pair<std::string, std::string>>& sets) {
@@ -61,9 +65,17 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
     if (!app_->init()) throw std::runtime_error("firmware init failed: " + console_tail());
     apply_sets(app_->params(), sim::with_compass_calibration(setup.sim_config.magnetometer, setup.firmware_sets));
     const can_network::CanNetworkConfig can = network_.config();
+    vehicle_bus_ = setup.vehicle_bus;
+    node_ = std::make_unique<cyphal::Node>(*fc_port_, can.node);
 
-    sonar_node_ = std::make_unique<simcan::SimSonarNode>(
-        bus_->add_endpoint("sonar"), simcan::sonar_node_config(can, setup.sim_config.sonar.rate_hz));
+    // The endpoints in a fixed order (SIM_CAN_BUSOFF_EP counts them): the flight controller, the
+    // registered sensors the direct SITL has on CAN too (the sonar), the gimbal; with the vehicle
+    // bus then the navigation node, the ESCs, the camera and the other registered sensors.
+#define SITL_JOIN_BUS(name, Sample, topic)             \
+    if (on_bus_in_direct_sitl<hal::Sample>() == first) \
+        name##_.join_bus(*bus_, #name, *node_, can.name, setup.sim_config);
+    const auto join_registered = [&](bool first) { HAL_CAN_SENSORS(SITL_JOIN_BUS) };
+    join_registered(true);
     gimbal_node_ = std::make_unique<simcan::SimGimbalNode>(bus_->add_endpoint("gimbal"), simcan::gimbal_node_config(can));
 
     if (setup.can_backend.rfind("socketcan:", 0) == 0) {
@@ -74,34 +86,35 @@ SitlVehicle::SitlVehicle(const VehicleSetup& setup) {
         bridge_ = std::make_unique<simcan::CanBridge>(bus_->add_endpoint("socketcan:" + iface), *socketcan_);
     }
 
-    node_ = std::make_unique<cyphal::Node>(*fc_port_, can.node);
-    sonar_ = std::make_unique<sonar::CyphalSonar>(*node_, can.sonar);
     gimbal_ = std::make_unique<gimbal::CyphalGimbal>(*node_, can.gimbal);
-    io_.add(*node_);
-    io_.add(*sonar_);
-    io_.add(*gimbal_);
-    vehicle_bus_ = setup.vehicle_bus;
     if (vehicle_bus_) {
         nav_node_ = std::make_unique<simcan::SimNavNode>(bus_->add_endpoint("nav"), can.nav, can.mag);
         esc_node_ = std::make_unique<simcan::SimEscNode>(bus_->add_endpoint("esc"), 30, can.esc);
         camera_node_ = std::make_unique<simcan::SimCameraNode>(bus_->add_endpoint("camera"), can.camera);
-        battery_node_ = std::make_unique<simcan::SimBatteryNode>(bus_->add_endpoint("battery"), can.battery);
+        join_registered(false);
         nav_ = std::make_unique<nav::CyphalNav>(*node_, can.nav);
         mag_driver_ = std::make_unique<mag::CyphalMag>(*node_, can.mag);
-        battery_driver_ = std::make_unique<battery::CyphalBattery>(*node_, can.battery);
         esc_ = std::make_unique<esc::CyphalMotors>(*node_, can.esc);
         camera_driver_ = std::make_unique<camera::CyphalCamera>(*node_, can.camera);
         telemetry_ = std::make_unique<telemetry::CyphalTelemetry>(*node_, can.telemetry);
-        io_.add(*esc_);
     }
+#undef SITL_JOIN_BUS
+    io_.add(*node_);
+#define SITL_ADD_DRIVER(name, Sample, topic) name##_.add_driver_to(io_);
+    HAL_CAN_SENSORS(SITL_ADD_DRIVER)
+#undef SITL_ADD_DRIVER
+    io_.add(*gimbal_);
+    if (esc_) io_.add(*esc_);
     hal::Imu& imu = vehicle_bus_ ? static_cast<hal::Imu&>(*nav_) : imu_;
     hal::PositionFix& fix = vehicle_bus_ ? static_cast<hal::PositionFix&>(*nav_) : fix_;
     hal::Motors& motors = vehicle_bus_ ? static_cast<hal::Motors&>(*esc_) : motors_;
     hal::Camera& camera = vehicle_bus_ ? static_cast<hal::Camera&>(*camera_driver_) : camera_;
     hal::Magnetometer* mag = vehicle_bus_ ? static_cast<hal::Magnetometer*>(mag_driver_.get()) : &mag_;
-    hal::Battery* battery = vehicle_bus_ ? static_cast<hal::Battery*>(battery_driver_.get()) : &battery_;
     devices_ = std::make_unique<hal::Devices>(
-        hal::Devices{imu, fix, motors, camera, *sonar_, *gimbal_, io_, node_.get(), telemetry_.get(), mag, battery});
+        hal::Devices{imu, fix, motors, camera, *gimbal_, io_, node_.get(), telemetry_.get(), mag});
+#define SITL_DEVICE(name, Sample, topic) devices_->sensors.name = name##_.source();
+    HAL_CAN_SENSORS(SITL_DEVICE)
+#undef SITL_DEVICE
     if (!setup.mavlink.empty()) {
         mavlink_ = std::make_unique<simhal::UdpLinks>();
         std::string error;
@@ -140,19 +153,16 @@ void SitlVehicle::tick() {
             if (sim_->position_fix().fresh) nav_node_->publish_fix(sim_->position_fix().sample, sim_->time_us());
             if (sim_->magnetometer().fresh) nav_node_->publish_mag(sim_->magnetometer().sample, sim_->time_us());
             if (sim_->camera().fresh) camera_node_->publish(sim_->camera().sample, sim_->time_us());
-            if (sim_->battery().fresh) battery_node_->publish(sim_->battery().sample, sim_->time_us());
         } else {
             if (sim_->imu().fresh) imu_.push(sim_->imu().sample);
             if (sim_->position_fix().fresh) fix_.push(sim_->position_fix().sample);
             if (sim_->magnetometer().fresh) mag_.push(sim_->magnetometer().sample);
             if (sim_->camera().fresh) camera_.push(sim_->camera().sample);
-            if (sim_->battery().fresh) battery_.push(sim_->battery().sample);
         }
-        if (sim_->sonar().fresh) {
-            const hal::RangeSample& s = sim_->sonar().sample;
-            // No echo inside the usable range goes out as NaN: the driver reports it invalid.
-            sonar_node_->set_distance(s.valid ? s.distance_m : std::numeric_limits<float>::quiet_NaN());
-        }
+        // Each registered sensor's sample to its node, or in the direct SITL to its latch.
+#define SITL_TAKE(name, Sample, topic) name##_.take(sim_->name(), sim_->time_us());
+        HAL_CAN_SENSORS(SITL_TAKE)
+#undef SITL_TAKE
     }
     uint64_t now = sim_->time_us();
     clock_.set_us(now);
@@ -161,13 +171,14 @@ void SitlVehicle::tick() {
     hal::GimbalStatus g = sim_->gimbal_status();
     gimbal_node_->set_status(g.pitch_rad, g.yaw_rad);
     gimbal_node_->set_silent(!g.online);  // SIM_GMB_OFF_*: an offline gimbal says nothing on the bus
-    sonar_node_->service(now);
+#define SITL_SERVICE(name, Sample, topic) name##_.service(now);
+    HAL_CAN_SENSORS(SITL_SERVICE)
+#undef SITL_SERVICE
     gimbal_node_->service(now);
     if (vehicle_bus_) {
         nav_node_->service(now);
         esc_node_->service(now);
         camera_node_->service(now);
-        battery_node_->service(now);
         // As on the HIL board: the firmware's tick starts once this step's frames are across.
         bus_->advance_to(now + tick_us_ / 2);
     } else {

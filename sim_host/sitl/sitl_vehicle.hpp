@@ -5,13 +5,11 @@
 #include <vector>
 
 #include "boards/common/network/can_network_params.hpp"
-#include "drivers/battery/cyphal_battery.hpp"
 #include "drivers/camera/cyphal_camera.hpp"
 #include "drivers/cyphal/io_service_group.hpp"
 #include "drivers/cyphal/node.hpp"
 #include "drivers/gimbal/cyphal_gimbal.hpp"
 #include "drivers/mag/cyphal_mag.hpp"
-#include "drivers/sonar/cyphal_sonar.hpp"
 #include "firmware/app/flight_app.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "drivers/nav/cyphal_nav.hpp"
@@ -20,18 +18,17 @@
 #include "sim_host/can/can_bridge.hpp"
 #include "sim_host/can/capture.hpp"
 #include "sim_host/can/fault_plan.hpp"
-#include "sim_host/can/sim_battery_node.hpp"
 #include "sim_host/can/sim_camera_node.hpp"
 #include "sim_host/can/sim_esc_node.hpp"
 #include "sim_host/can/sim_nav_node.hpp"
 #include "sim_host/can/sim_gimbal_node.hpp"
-#include "sim_host/can/sim_sonar_node.hpp"
 #include "sim_host/can/virtual_bus.hpp"
 #include "sim_host/hal/latched_inputs.hpp"
 #include "sim_host/hal/ram_param_store.hpp"
 #include "sim_host/hal/sim_clock.hpp"
 #include "sim_host/hal/stdio_serial.hpp"
 #include "sim_host/hal/udp_links.hpp"
+#include "sim_host/sitl/sitl_sensor.hpp"
 #include "sim_host/world/simulation.hpp"
 
 namespace sitl {
@@ -56,7 +53,7 @@ struct VehicleSetup {
 };
 
 // One simulated vehicle in lockstep: the ODE world, the virtual CAN bus with the simulated sonar
-// and gimbal nodes, the host HAL, and the flight firmware on top. tick() is one scheduler period:
+// and gimbal nodes (and with --vehicle-bus every other peripheral's), the host HAL, and the flight firmware on top. tick() is one scheduler period:
 // physics steps, peripherals, bus, then exactly one firmware tick.
 class SitlVehicle {
 public:
@@ -84,7 +81,6 @@ private:
     std::unique_ptr<simcan::VirtualBus> bus_;
     std::unique_ptr<simcan::FaultPlanRunner> can_faults_;  // SIM_CAN_*, when any is set
     simcan::VirtualBus::Endpoint* fc_port_ = nullptr;
-    std::unique_ptr<simcan::SimSonarNode> sonar_node_;
     std::unique_ptr<simcan::SimGimbalNode> gimbal_node_;
     std::unique_ptr<simcan::PcapWriter> pcap_;
     std::unique_ptr<simcan::CandumpWriter> candump_;
@@ -93,10 +89,8 @@ private:
     std::unique_ptr<simcan::SimNavNode> nav_node_;
     std::unique_ptr<simcan::SimEscNode> esc_node_;
     std::unique_ptr<simcan::SimCameraNode> camera_node_;
-    std::unique_ptr<simcan::SimBatteryNode> battery_node_;
     std::unique_ptr<nav::CyphalNav> nav_;
     std::unique_ptr<mag::CyphalMag> mag_driver_;
-    std::unique_ptr<battery::CyphalBattery> battery_driver_;
     std::unique_ptr<esc::CyphalMotors> esc_;
     std::unique_ptr<camera::CyphalCamera> camera_driver_;
     std::unique_ptr<telemetry::CyphalTelemetry> telemetry_;
@@ -110,13 +104,15 @@ private:
     simhal::SimImu imu_;
     simhal::SimPositionFix fix_;
     simhal::SimMagnetometer mag_;
-    simhal::SimBattery battery_;
     simhal::SimMotors motors_;
     simhal::SimCamera camera_;
     std::unique_ptr<cyphal::Node> node_;
-    std::unique_ptr<sonar::CyphalSonar> sonar_;
     std::unique_ptr<gimbal::CyphalGimbal> gimbal_;
-    cyphal::IoServiceGroup<5> io_;
+#define SITL_SENSOR_SLOT(name, Sample, topic) SitlSensor<hal::Sample> name##_;
+    HAL_CAN_SENSORS(SITL_SENSOR_SLOT)  // the registered CAN sensors: sonar_, battery_, ...
+#undef SITL_SENSOR_SLOT
+    // The node, every registered sensor's driver, the gimbal and the ESCs.
+    cyphal::IoServiceGroup<3 + hal::kCanSensorCount> io_;
     boards::CanNetworkSettings network_;
     std::unique_ptr<hal::Platform> platform_;
     std::unique_ptr<hal::Devices> devices_;

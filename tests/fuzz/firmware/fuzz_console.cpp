@@ -65,7 +65,11 @@ struct NoDevices : hal::Imu, hal::PositionFix, hal::Motors, hal::Camera, hal::Ra
 
 FuzzClock g_clock;
 NoDevices g_none;
-hal::Devices g_devices{g_none, g_none, g_none, g_none, g_none, g_none, g_none};
+hal::Devices g_devices = [] {
+    hal::Devices d{g_none, g_none, g_none, g_none, g_none, g_none};
+    d.sensors.sonar = &g_none;
+    return d;
+}();
 FuzzSerial g_serial;
 RamStore g_store;
 hal::Platform g_platform{g_clock, g_serial, g_store, "fuzz"};

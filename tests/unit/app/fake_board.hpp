@@ -48,7 +48,8 @@ struct FakeBoard {
     NullGimbal gimbal;
     CountingIo io;
     hal::Platform platform{clock, serial, store, "test board"};
-    hal::Devices devices{imu, fix, motors, camera, range, gimbal, io};
+    hal::Devices devices{imu, fix, motors, camera, gimbal, io};
 
+    FakeBoard() { devices.sensors.sonar = &range; }
     void advance_us(uint64_t us) { clock.now += us; }
 };

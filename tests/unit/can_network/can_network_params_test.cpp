@@ -86,6 +86,11 @@ TEST(NetworkSubjects, DefaultSubjectIdsAreDistinct) {
         if (name.size() > 5 && name.compare(name.size() - 5, 5, "_SUBJ") == 0)
             subjects.emplace_back(name, static_cast<int>(f.def.default_value));
     }
+    for (const core::ParamDef& d : boards::kCanSensorIdParams) {
+        const std::string name = d.name;
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, "_SUBJ") == 0)
+            subjects.emplace_back(name, static_cast<int>(d.default_value));
+    }
     for (const auto& f : boards::kHilParams) {
         const std::string name = f.def.name;
         if (name.size() > 5 && name.compare(name.size() - 5, 5, "_SUBJ") == 0)
@@ -95,4 +100,75 @@ TEST(NetworkSubjects, DefaultSubjectIdsAreDistinct) {
     for (size_t i = 0; i < subjects.size(); ++i)
         for (size_t j = i + 1; j < subjects.size(); ++j)
             EXPECT_NE(subjects[i].second, subjects[j].second) << subjects[i].first << " and " << subjects[j].first;
+}
+
+// The registration (hal/can_sensors.hpp) gives each sensor CAN_<X>_NODE then CAN_<X>_SUBJ, with
+// its driver's defaults, and they reach that sensor's configuration and no other's.
+TEST_F(Network, EveryRegisteredSensorsIdsReachItsConfig) {
+    ASSERT_EQ(boards::kCanSensorIdParamCount, 2u * hal::kCanSensorCount);
+    int k = 0;
+#define SET_IDS(sensor, Sample, topic)                                                                           \
+    EXPECT_EQ(r.set(can_sensors::SensorDriver<hal::Sample>::kNode.name, 100 + k), core::ParamSetResult::Ok);     \
+    EXPECT_EQ(r.set(can_sensors::SensorDriver<hal::Sample>::kSubject.name, 3000 + k), core::ParamSetResult::Ok); \
+    ++k;
+    HAL_CAN_SENSORS(SET_IDS)
+#undef SET_IDS
+    const can_network::CanNetworkConfig c = settings.config();
+    const can_network::CanNetworkConfig drivers;
+    k = 0;
+#define CHECK_IDS(sensor, Sample, topic)                       \
+    EXPECT_EQ(c.sensor.source_node_id, 100 + k) << #sensor;    \
+    EXPECT_EQ(c.sensor.subject_id, 3000 + k) << #sensor;       \
+    EXPECT_NE(drivers.sensor.subject_id, 3000 + k) << #sensor; \
+    ++k;
+    HAL_CAN_SENSORS(CHECK_IDS)
+#undef CHECK_IDS
+}
+
+TEST_F(Network, RegisteredSensorsDefaultToTheirDriversIds) {
+    const can_network::CanNetworkConfig c = settings.config();
+    const can_network::CanNetworkConfig drivers;
+#define CHECK_DEFAULTS(name, Sample, topic)                                 \
+    EXPECT_EQ(c.name.source_node_id, drivers.name.source_node_id) << #name; \
+    EXPECT_EQ(c.name.subject_id, drivers.name.subject_id) << #name;
+    HAL_CAN_SENSORS(CHECK_DEFAULTS)
+#undef CHECK_DEFAULTS
+}
+
+// Names as the convention says (CAN_<X>_NODE, CAN_<X>_SUBJ, at most 16 characters), node-IDs
+// within 0..127 and subject-IDs within the unregulated 0..6143.
+TEST(NetworkRegistration, IdParametersFollowTheConvention) {
+    for (size_t k = 0; k < boards::kCanSensorIdParamCount; ++k) {
+        const core::ParamDef& d = boards::kCanSensorIdParams[k];
+        const std::string name = d.name;
+        const std::string suffix = k % 2 == 0 ? "_NODE" : "_SUBJ";
+        EXPECT_EQ(name.rfind("CAN_", 0), 0u) << name;
+        ASSERT_GT(name.size(), suffix.size()) << name;
+        EXPECT_EQ(name.substr(name.size() - suffix.size()), suffix) << name;
+        EXPECT_LE(name.size(), core::ParamRegistry::kMaxNameLength) << name;
+        EXPECT_EQ(d.max_value, k % 2 == 0 ? 127.f : 6143.f) << name;
+        EXPECT_GE(d.default_value, 0.f) << name;
+        EXPECT_LE(d.default_value, d.max_value) << name;
+    }
+}
+
+// Every node-ID the defaults give is one node's: two sensors on one ID would each take the
+// other's transfers for their own (the drivers filter by source).
+TEST(NetworkNodes, DefaultNodeIdsAreDistinct) {
+    std::vector<std::pair<std::string, int>> nodes;
+    for (const auto& f : boards::kCanNetworkParams) {
+        const std::string name = f.def.name;
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, "_NODE") == 0)
+            nodes.emplace_back(name, static_cast<int>(f.def.default_value));
+    }
+    for (const core::ParamDef& d : boards::kCanSensorIdParams) {
+        const std::string name = d.name;
+        if (name.size() > 5 && name.compare(name.size() - 5, 5, "_NODE") == 0)
+            nodes.emplace_back(name, static_cast<int>(d.default_value));
+    }
+    nodes.emplace_back("CAN_NODE_ID", 1);
+    ASSERT_GE(nodes.size(), 6u);
+    for (size_t i = 0; i < nodes.size(); ++i)
+        for (size_t j = i + 1; j < nodes.size(); ++j)
+            EXPECT_NE(nodes[i].second, nodes[j].second) << nodes[i].first << " and " << nodes[j].first;
 }

@@ -109,9 +109,10 @@ struct BodyBoard {
         }
     } downlink;
     hal::Platform platform{clock, serial, store, "body board"};
-    hal::Devices devices{imu, fix, motors, camera, range, gimbal, io, nullptr, &downlink};
+    hal::Devices devices{imu, fix, motors, camera, gimbal, io, nullptr, &downlink};
 
     BodyBoard() {
+        devices.sensors.sonar = &range;
         imu.b = fix.b = mag.b = motors.b = range.b = gimbal.b = this;
         body.on_ground = true;
     }
