@@ -1,4 +1,5 @@
 #pragma once
+#include "hal/baro.hpp"
 #include "hal/battery.hpp"
 #include "hal/range_finder.hpp"
 #include "hal/sample_source.hpp"
@@ -22,7 +23,8 @@
 //   X(name, Sample, topic)
 #define HAL_CAN_SENSORS(X)                    \
     X(battery, BatterySample, battery_status) \
-    X(sonar, RangeSample, distance_sensor)
+    X(sonar, RangeSample, distance_sensor)    \
+    X(baro, BaroSample, sensor_baro)
 
 namespace hal {
 

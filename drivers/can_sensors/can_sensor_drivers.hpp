@@ -2,6 +2,7 @@
 
 // The driver of every registered CAN sensor (hal/can_sensors.hpp), each with its
 // can_sensors::SensorDriver<Sample>: one include a sensor.
+#include "drivers/baro/cyphal_baro.hpp"
 #include "drivers/battery/cyphal_battery.hpp"
 #include "drivers/sonar/cyphal_sonar.hpp"
 #include "hal/can_sensors.hpp"

@@ -38,7 +38,7 @@ struct NodeConfig {
 // subscribers' handlers, sends the heartbeat when due, ages the node table and flushes the queue.
 class Node : public hal::CanNetworkStatus, public hal::IoService {
 public:
-    static constexpr size_t kMaxSubscriptions = 12;  // a HIL board uses 11: heartbeat, sonar, gimbal, IMU x2, fix, magnetometer, battery, camera, ESC readiness, HIL time
+    static constexpr size_t kMaxSubscriptions = 12;  // a HIL board uses all 12: heartbeat, sonar, gimbal, IMU x2, fix, magnetometer, battery, barometer, camera, ESC readiness, HIL time
     static constexpr size_t kSessionsPerSubscription = 4;
     static constexpr size_t kMaxPublications = 12;
     static constexpr size_t kMaxPayload = 64;  // largest extent a port may have

@@ -12,6 +12,7 @@ add_library(dc_sim_world STATIC
   imu_model.cpp
   position_fix_model.cpp
   battery_model.cpp
+  baro_model.cpp
   magnetometer_model.cpp
   sonar_model.cpp
   camera_model.cpp

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sim_host/world/baro_model.hpp"
 #include "sim_host/world/battery_model.hpp"
 #include "sim_host/world/camera_model.hpp"
 #include "sim_host/world/gimbal_model.hpp"
@@ -59,6 +60,7 @@ struct SimConfig {
     GimbalConfig gimbal;
     MagnetometerConfig magnetometer;
     BatteryConfig battery;
+    BaroConfig baro;
     WindConfig wind;
     CanFaultConfig can;
     OutcomeLimits outcome;

@@ -28,7 +28,8 @@ Simulation::Simulation(const SimConfig& config, uint64_t seed)
       gimbal_(config_.gimbal),
       mag_(config_.magnetometer, rng_),
       turbulence_(config_.wind.turbulence_w20_m_s, rng_),
-      battery_(config_.battery) {
+      battery_(config_.battery),
+      baro_(config_.baro, seed) {
     sonar_.add_target(world_.ground());
     sonar_.add_target(platform_.geom());
     sonar_.add_target(truck_.bed_geom());
@@ -75,7 +76,8 @@ void Simulation::apply_faults(double dt) {
 
 void Simulation::step() {
     const double dt = world_.dt();
-    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = battery_out_.fresh = false;
+    imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = battery_out_.fresh = baro_out_.fresh =
+        false;
 
     gimbal_.step(dt, time_s());
     apply_faults(dt);
@@ -118,6 +120,11 @@ void Simulation::step() {
     if (battery_.step(now, dt, thrust, battery_out_.sample)) {
         battery_out_.fresh = true;
         ++battery_out_.count;
+    }
+    // The barometer's port at the airframe's underside, the height SIM_BARO_ALT0 is added to.
+    if (baro_.step(now, height_m, baro_out_.sample)) {
+        baro_out_.fresh = true;
+        ++baro_out_.count;
     }
 }
 

@@ -5,6 +5,7 @@
 #include "hal/camera.hpp"
 #include "hal/gimbal.hpp"
 #include "hal/imu.hpp"
+#include "hal/baro.hpp"
 #include "hal/battery.hpp"
 #include "hal/magnetometer.hpp"
 #include "hal/motors.hpp"
@@ -13,6 +14,7 @@
 #include "sim_host/world/camera_model.hpp"
 #include "sim_host/world/gimbal_model.hpp"
 #include "sim_host/world/imu_model.hpp"
+#include "sim_host/world/baro_model.hpp"
 #include "sim_host/world/battery_model.hpp"
 #include "sim_host/world/magnetometer_model.hpp"
 #include "sim_host/world/platform.hpp"
@@ -81,6 +83,7 @@ public:
     const SensorOutput<hal::CameraDetection>& camera() const { return camera_out_; }
     const SensorOutput<hal::MagSample>& magnetometer() const { return mag_out_; }
     const SensorOutput<hal::BatterySample>& battery() const { return battery_out_; }
+    const SensorOutput<hal::BaroSample>& baro() const { return baro_out_; }
     hal::GimbalStatus gimbal_status() const { return gimbal_.status(time_us()); }
     // The turbulence's gust of the last step (NED, on top of the mean wind; zero without it).
     const Vec3& gust_ned() const { return gust_ned_; }
@@ -103,6 +106,7 @@ public:
     const ImuModel& imu_model() const { return imu_; }
     const MagnetometerModel& magnetometer_model() const { return mag_; }
     const BatteryModel& battery_model() const { return battery_; }
+    const BaroModel& baro_model() const { return baro_; }
     const PositionFixModel& position_fix_model() const { return fix_; }
     const GimbalModel& gimbal_model() const { return gimbal_; }
     Rng& rng() { return rng_; }
@@ -125,6 +129,7 @@ private:
     MagnetometerModel mag_;
     DrydenTurbulence turbulence_;
     BatteryModel battery_;
+    BaroModel baro_;
     Vec3 gust_ned_ = Vec3::Zero();
     SensorOutput<hal::ImuSample> imu_out_;
     SensorOutput<hal::PositionFixSample> fix_out_;
@@ -132,6 +137,7 @@ private:
     SensorOutput<hal::CameraDetection> camera_out_;
     SensorOutput<hal::MagSample> mag_out_;
     SensorOutput<hal::BatterySample> battery_out_;
+    SensorOutput<hal::BaroSample> baro_out_;
     bool diverged_ = false;
 };
 

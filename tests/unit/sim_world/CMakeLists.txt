@@ -20,4 +20,5 @@ dc_add_test(sim_world_tests
     magnetometer_event_test.cpp
     rotor_fault_test.cpp
     battery_model_test.cpp
+    baro_model_test.cpp
   LIBS dc_sim_world)

@@ -1,1 +1,1 @@
-dc_add_test(vehicle_bus_tests SOURCES cyphal_nav_test.cpp cyphal_motors_test.cpp cyphal_camera_test.cpp cyphal_mag_test.cpp cyphal_battery_test.cpp LIBS dc_nav dc_mag dc_battery dc_esc dc_camera dc_sim_can)
+dc_add_test(vehicle_bus_tests SOURCES cyphal_nav_test.cpp cyphal_motors_test.cpp cyphal_camera_test.cpp cyphal_mag_test.cpp cyphal_battery_test.cpp cyphal_baro_test.cpp LIBS dc_nav dc_mag dc_battery dc_esc dc_camera dc_sim_can)
