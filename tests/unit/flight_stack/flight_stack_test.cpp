@@ -163,8 +163,9 @@ struct FlightStackTest : ::testing::Test {
 }  // namespace
 
 TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
-    EXPECT_EQ(list.size(), 30u);
+    EXPECT_EQ(list.size(), 31u);
     EXPECT_NE(list.find("battery_status"), nullptr);
+    EXPECT_NE(list.find("sensor_baro"), nullptr);  // by its registration alone
     EXPECT_NE(list.find("vehicle_local_position"), nullptr);
     EXPECT_NE(list.find("estimator_status"), nullptr);
     EXPECT_NE(list.find("sensor_mag"), nullptr);
