@@ -109,9 +109,10 @@ struct BodyBoard {
         }
     } downlink;
     hal::Platform platform{clock, serial, store, "body board"};
-    hal::Devices devices{imu, fix, motors, camera, range, gimbal, io, nullptr, &downlink};
+    hal::Devices devices{imu, fix, motors, camera, gimbal, io, nullptr, &downlink};
 
     BodyBoard() {
+        devices.sensors.sonar = &range;
         imu.b = fix.b = mag.b = motors.b = range.b = gimbal.b = this;
         body.on_ground = true;
     }
@@ -162,8 +163,9 @@ struct FlightStackTest : ::testing::Test {
 }  // namespace
 
 TEST_F(FlightStackTest, EveryTopicIsListedByItsConsoleName) {
-    EXPECT_EQ(list.size(), 30u);
+    EXPECT_EQ(list.size(), 31u);
     EXPECT_NE(list.find("battery_status"), nullptr);
+    EXPECT_NE(list.find("sensor_baro"), nullptr);  // by its registration alone
     EXPECT_NE(list.find("vehicle_local_position"), nullptr);
     EXPECT_NE(list.find("estimator_status"), nullptr);
     EXPECT_NE(list.find("sensor_mag"), nullptr);
