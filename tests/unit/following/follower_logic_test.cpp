@@ -507,6 +507,7 @@ TEST(Follower, PursuitPointKeepsTheCameraRangeFromTheBed) {
 // the pursuit off, the search holds its place and sweeps, as before.
 TEST(Follower, SearchPursuesTheTracksPredictionAtTheCameraRange) {
     FollowerLogic::Config c;
+    c.pursue_range_m = 50.f;  // off by default (FOL_PURSUE_RNG 0): it chases tracks of false detections
     FollowerLogic f;
     f.configure(c);
     Scene s;
@@ -519,7 +520,6 @@ TEST(Follower, SearchPursuesTheTracksPredictionAtTheCameraRange) {
     ASSERT_EQ(f.state(), State::Search);
     EXPECT_TRUE(out.gimbal_automatic);
     EXPECT_NEAR(out.setpoint.x(), 0.f, 1e-4f);
-    ASSERT_FLOAT_EQ(c.pursue_range_m, 50.f);
     EXPECT_NEAR(out.setpoint.y(), -50.f + 50.f, 1e-4f);
     EXPECT_FLOAT_EQ(out.setpoint.z(), -c.search_height_m);
 
