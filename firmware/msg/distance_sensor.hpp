@@ -10,6 +10,23 @@ namespace msg {
 // One struct from the driver to the topic: the HAL's sample is the message.
 using DistanceSensor = hal::RangeSample;
 
+// The sonar's latest real reading (inside its range) and when it was taken. Below its minimum
+// range the sonar reads nothing, so a reader near the ground lets the last one stand a while.
+struct LastEcho {
+    float distance_m = -1.f;  // negative: none yet
+    uint64_t time_us = 0;
+
+    void take(const DistanceSensor& s) {
+        if (!s.valid) return;
+        distance_m = s.distance_m;
+        time_us = s.timestamp_us;
+    }
+    // At most max_m away, taken less than max_age_us before now.
+    bool within(float max_m, uint64_t now_us, uint64_t max_age_us) const {
+        return distance_m >= 0.f && distance_m <= max_m && now_us >= time_us && now_us - time_us < max_age_us;
+    }
+};
+
 }  // namespace msg
 
 // Printed by `listener` (found by argument-dependent lookup on the HAL type).

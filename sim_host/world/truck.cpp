@@ -88,9 +88,9 @@ TruckState Truck::pose_at(double t) const {
 
 void Truck::before_step(double t, double dt) {
     TruckState now = t == next_t_ ? next_ : pose_at(t);
-    const TruckState next = pose_at(t + dt);
     next_t_ = t + dt;
-    next_ = next;
+    next_ = pose_at(next_t_);
+    const TruckState& next = next_;
     now.velocity_ned = (next.position_ned - now.position_ned) / dt;
     now.yaw_rate_rad_s = std::remainder(next.yaw_rad - now.yaw_rad, 2.0 * M_PI) / dt;
     state_ = now;

@@ -147,12 +147,8 @@ void EstimatorModule::update() {
 
 bool EstimatorModule::near_surface(uint64_t now_us) {
     msg::DistanceSensor range;
-    if (sonar_.update(range) && range.valid) {
-        surface_m_ = range.distance_m;
-        surface_us_ = range.timestamp_us;
-    }
-    const bool sonar_close = surface_m_ >= 0.f && surface_m_ <= params_.get(p_.gap_hagl) &&
-                             now_us >= surface_us_ && now_us - surface_us_ < 1000000u;
+    if (sonar_.update(range)) surface_.take(range);
+    const bool sonar_close = surface_.within(params_.get(p_.gap_hagl), now_us, 1000000u);
     const bool down = land_.published() && (land_.peek().maybe_landed || land_.peek().landed);
     return sonar_close || down;
 }

@@ -91,8 +91,7 @@ private:
     NavEstimator nav_;
     Eigen::Vector3f mag_offset_ = Eigen::Vector3f::Zero();
     uint64_t last_imu_us_ = 0;
-    float surface_m_ = -1.f;   // the sonar's latest real reading (negative: none yet)
-    uint64_t surface_us_ = 0;  // ... when it was taken
+    msg::LastEcho surface_;
     uint32_t rejected_ = 0;
 };
 

@@ -40,8 +40,7 @@ public:
     // Whether the run of identical readings is a stuck sensor, as of its newest sample.
     bool stuck() const {
         if (config_.max_s <= 0.f || count_ < 2) return false;
-        const float run_s = static_cast<float>(last_us_ - since_us_) * 1e-6f;
-        if (run_s >= config_.max_s) return true;
+        if (run_s() >= config_.max_s) return true;
         const float climb = climb_m_ < 0.f ? -climb_m_ : climb_m_;
         return count_ >= config_.min_samples && climb >= config_.max_climb_m;
     }

@@ -41,14 +41,10 @@ void LandDetectorModule::update() {
         in.vertical_accel = position_.peek().acceleration_m_s2[2];
     }
     msg::DistanceSensor range;
-    if (sonar_.update(range) && range.valid) {
-        sonar_m_ = range.distance_m;
-        sonar_us_ = range.timestamp_us;
-    }
+    if (sonar_.update(range)) echo_.take(range);
     // Below its minimum range the sonar reads nothing, so its last reading stands for half a second.
     const bool descending_blind = status_.published() && status_.peek().mode == msg::VehicleStatus::Mode::Descend;
-    in.ground_seen = descending_blind && ground_range_m_ > 0.f && sonar_m_ >= 0.f && sonar_m_ <= ground_range_m_ &&
-                     in.now_us >= sonar_us_ && in.now_us - sonar_us_ < 500000u;
+    in.ground_seen = descending_blind && ground_range_m_ > 0.f && echo_.within(ground_range_m_, in.now_us, 500000u);
     logic_.update(in);
     msg::VehicleLandDetected out;
     out.timestamp_us = in.now_us;

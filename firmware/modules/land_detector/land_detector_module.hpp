@@ -47,8 +47,7 @@ private:
     Params p_;
     LandLogic logic_;
     float ground_range_m_ = 0.f;  // LND_GND_RNG
-    float sonar_m_ = -1.f;        // the sonar's latest real reading (negative: none yet) ...
-    uint64_t sonar_us_ = 0;       // ... and when it was taken
+    msg::LastEcho echo_;
 };
 
 }  // namespace land_detector
