@@ -8,6 +8,11 @@
 #     --build-dir DIR  build folder holding compile_commands.json (default build/host; configured
 #                      with the host preset when missing)
 #     -j N             clang-tidy processes at once (default 2)
+#     --unity N        sources that share their compile flags checked N to a translation unit
+#                      (default 12 for the whole tree, 1 when FILEs are given): Eigen and the
+#                      project's headers are parsed and matched once a unit instead of once a
+#                      source, about 4x less CPU; a unit that does not compile as one (two
+#                      sources defining one internal name) is checked source by source instead
 #     FILE...          only these sources (default: every .cpp under firmware/, drivers/)
 # CLANG_TIDY names another binary.
 set -euo pipefail
@@ -17,13 +22,15 @@ cd "$root"
 
 build_dir=build/host
 jobs=2
+unity=
 files=()
 while (($# > 0)); do
   case "$1" in
     --build-dir) build_dir=$2; shift 2 ;;
     -j) jobs=$2; shift 2 ;;
     -j*) jobs=${1#-j}; shift ;;
-    -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --unity) unity=$2; shift 2 ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "tidy.sh: unknown option $1" >&2; exit 2 ;;
     *) files+=("$1"); shift ;;
   esac
@@ -50,6 +57,7 @@ if [[ ! -f "$build_dir/compile_commands.json" ]]; then
   }
 fi
 
+given_files=${#files[@]}
 if ((${#files[@]} == 0)); then
   if git -C "$root" rev-parse --is-inside-work-tree > /dev/null 2>&1; then
     mapfile -t files < <(git ls-files --cached --others --exclude-standard -- firmware drivers hal |
@@ -59,17 +67,57 @@ if ((${#files[@]} == 0)); then
   fi
 fi
 
+if [[ -z "$unity" ]]; then
+  if ((given_files)); then unity=1; else unity=12; fi
+fi
+[[ "$unity" =~ ^[1-9][0-9]*$ ]] || { echo "tidy.sh: --unity takes a count from 1, not '$unity'" >&2; exit 2; }
+
 out=$(mktemp)
-trap 'rm -f "$out"' EXIT
+units=$(mktemp -d)
+trap 'rm -rf "$out" "$units"' EXIT
 # Diagnostics from headers count only for the project's own firmware, driver and HAL headers
 # (Eigen and the standard library are system headers and never reported).
-printf '%s\0' "${files[@]}" |
-  xargs -0 -P "$jobs" -n 4 "$clang_tidy" -p "$build_dir" --quiet \
-        --header-filter="^$root/(firmware|drivers|hal)/" > "$out" 2> /dev/null || true
+tidy_one() {  # database folder, source: its findings on stdout
+  "$clang_tidy" -p "$1" --config-file="$root/.clang-tidy" --quiet --header-filter="^$root/(firmware|drivers|hal)/" "$2" 2> /dev/null || true
+}
+export -f tidy_one
+export clang_tidy root
+run_tidy() {  # database folder, then the sources to check; each one's findings in $units/PATH.tidy
+  local db=$1
+  shift
+  (($# > 0)) || return 0
+  printf '%s\0' "$@" | xargs -0 -P "$jobs" -I{} bash -c 'tidy_one "$0" "$1" > "$2/${1//\//_}.tidy"' "$db" {} "$units"
+}
+if ((unity == 1)); then
+  run_tidy "$build_dir" "${files[@]}"
+  cat "$units"/*.tidy > "$out" 2> /dev/null || true
+else
+  # Units of sources with the same compile flags, each a generated file that includes them, with
+  # its own compile database; the sources that are in no database entry are checked alone.
+  mapfile -t unit_files < <(python3 "$root/scripts/tidy_units.py" "$build_dir/compile_commands.json" "$units" \
+                            "$unity" "${files[@]}")
+  mapfile -t alone < "$units/alone.txt"
+  run_tidy "$units" "${unit_files[@]}"
+  for unit in "${unit_files[@]}"; do
+    result="$units/${unit//\//_}.tidy"
+    # (The unit's own lines are includes of .cpp files, which bugprone-suspicious-include names.)
+    if grep -E '^/[^:]+:[0-9]+:[0-9]+: (warning|error): ' "$result" | grep -qv "^$units/"; then
+      # Found something: the unit's sources are checked one by one, and only what they find
+      # counts. A finding may be the unit's own (two sources defining one internal name, or
+      # one shadowing another's), and a source alone is what the build compiles.
+      echo "tidy.sh: $(basename "$unit") has findings; its sources checked one by one" >&2
+      mapfile -t members < <(sed -n 's/^#include "\(.*\)"$/\1/p' "$unit")
+      alone+=("${members[@]}")
+    fi
+  done
+  rm -f "$units"/*.tidy
+  run_tidy "$build_dir" "${alone[@]}"
+  cat "$units"/*.tidy >> "$out" 2> /dev/null || true
+fi
 
-python3 - "$out" "$root" "${#files[@]}" <<'EOF'
+python3 - "$out" "$root" "${#files[@]}" "$units" <<'EOF'
 import collections, re, sys
-path, root, nfiles = sys.argv[1], sys.argv[2] + '/', sys.argv[3]
+path, root, nfiles, units = sys.argv[1], sys.argv[2] + '/', sys.argv[3], sys.argv[4] + '/'
 head = re.compile(r'^(/[^:]+):(\d+):(\d+): (warning|error): (.*?)(?: \[([^\]]+)\])?$')
 blocks, current = {}, None
 for line in open(path, errors='replace'):
@@ -78,7 +126,8 @@ for line in open(path, errors='replace'):
     if m:
         check = ','.join(c for c in (m.group(6) or 'clang-error').split(',') if c != '-warnings-as-errors')
         key = (m.group(1), int(m.group(2)), int(m.group(3)), check)
-        current = None if key in blocks else key
+        # The generated units hold nothing but includes: what is found there is not the code's.
+        current = None if key in blocks or key[0].startswith(units) else key
         if current:
             blocks[current] = [line.replace(root, '')]
     elif current and not line.endswith('warnings generated.'):

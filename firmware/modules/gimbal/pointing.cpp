@@ -2,10 +2,11 @@
 
 #include <cmath>
 
+#include "firmware/core/angles.hpp"
+
 namespace gimbal {
 
 namespace {
-constexpr float kHalfPi = 1.57079632679f;
 
 float angle_between(const Eigen::Vector3f& a, const Eigen::Vector3f& b) {
     // atan2 of |a x b| and a.b stays accurate near 0 and pi, where acos does not.
@@ -21,7 +22,7 @@ GimbalAngles point_at(const Eigen::Vector3f& target_direction_ned, const Eigen::
     const Eigen::Vector3f& t = target_direction_ned;
 
     GimbalAngles out;
-    out.pitch_rad = angle_between(z_axis, t) - kHalfPi;
+    out.pitch_rad = angle_between(z_axis, t) - core::kHalfPi;
 
     const Eigen::Vector3f n = z_axis.cross(t);
     if (n.norm() <= 1e-6f * t.norm()) {

@@ -2,15 +2,13 @@
 
 #include <cmath>
 
-namespace gimbal {
+#include "firmware/core/angles.hpp"
 
-namespace {
-constexpr float kHalfPi = 1.57079632679f;
-}  // namespace
+namespace gimbal {
 
 GimbalAngles YawHold::choose(const Eigen::Vector3f& direction_ned, const Eigen::Quaternionf& q_body_to_ned,
                              const GimbalAngles& direct, float current_yaw_rad) {
-    const float off_nadir = direct.pitch_rad + kHalfPi;  // 0 straight down, pi/2 at the horizon
+    const float off_nadir = direct.pitch_rad + core::kHalfPi;  // 0 straight down, pi/2 at the horizon
     if (off_nadir < config_.hold_rad) holding_ = true;
     else if (off_nadir > config_.release_rad) holding_ = false;
     if (!holding_) return direct;

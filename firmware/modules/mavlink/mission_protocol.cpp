@@ -3,15 +3,14 @@
 #include <cmath>
 
 #include "firmware/core/format.hpp"
+#include "firmware/modules/mavlink/frames.hpp"
 
 namespace mavlink_link {
 namespace {
 
 constexpr uint16_t kNavWaypoint = 16;  // MAV_CMD_NAV_WAYPOINT
 constexpr uint8_t kFrameGlobalRelativeAlt = 3;
-constexpr uint8_t kFrameLocalNed = 1;
 constexpr uint8_t kFrameGlobalRelativeAltInt = 6;
-constexpr double kEarthRadiusM = 6371000.0;
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 bool within(const core::ParamDef& d, float v) { return std::isfinite(v) && v >= d.min_value && v <= d.max_value; }

@@ -2,10 +2,11 @@
 
 #include <cmath>
 
+#include "firmware/modules/mavlink/frames.hpp"
+
 namespace mavlink_link {
 namespace {
 
-constexpr double kEarthRadiusM = 6371000.0;
 constexpr double kPi = 3.14159265358979323846;
 
 int16_t to_cm_s(float v) {
@@ -143,7 +144,6 @@ mavlink::GimbalDeviceAttitudeStatus gimbal_status(const msg::GimbalStatus& g, ui
 
 mavlink::LandingTarget landing_target(const msg::TargetPositionNedFiltered& t, const msg::VehicleLocalPosition& p,
                                       uint64_t time_us) {
-    constexpr uint8_t kFrameLocalNed = 1;
     constexpr uint8_t kTypeVisionOther = 3;  // LANDING_TARGET_TYPE_VISION_OTHER: the camera's truck
     mavlink::LandingTarget m;
     m.time_usec = time_us;

@@ -6,7 +6,7 @@ namespace position_control {
 
 namespace {
 // The course's waypoints (local NED), a fourth slot spare.
-constexpr core::ParamField<TrajectoryModule::Params> kParams[] = {
+constexpr core::ParamField<TrajectoryModule::Params> kTrajectoryParams[] = {
     core::param(&TrajectoryModule::Params::wp_count, "TRJ_WP_COUNT", 3.f, 0.f, 4.f, "", "number of waypoints used (TRJ_WP1..TRJ_WP4)"),
     core::param(&TrajectoryModule::Params::wp1_x, "TRJ_WP1_X", 35.f, -1e4f, 1e4f, "m", "waypoint 1 north"),
     core::param(&TrajectoryModule::Params::wp1_y, "TRJ_WP1_Y", 60.f, -1e4f, 1e4f, "m", "waypoint 1 east"),
@@ -31,7 +31,7 @@ TrajectoryModule::TrajectoryModule(const modules::ModuleContext& c)
       clock_(c.clock) {}
 
 bool TrajectoryModule::init() {
-    if (!params_.add(registry_, kParams, p_) || !params_.use(registry_, kUses, p_)) return false;
+    if (!params_.add(registry_, kTrajectoryParams, p_) || !params_.use(registry_, kUses, p_)) return false;
     load_route();
     return true;
 }
