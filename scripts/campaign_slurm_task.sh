@@ -14,7 +14,9 @@ while IFS= read -r c; do
     name=${c%%|*}
     read -r -a args <<<"${c#*|}"
     rc=0
-    "$sitl" "${args[@]}" --seed "$start" --batch "$seeds" --shard "$k/$tasks" --json > "$out/task_$k.$name.tmp" || rc=$?
+    # As many runs at a time as the task was given cores (Slurm's count; one when it says none).
+    "$sitl" "${args[@]}" --seed "$start" --batch "$seeds" --shard "$k/$tasks" --jobs "${SLURM_CPUS_PER_TASK:-1}" \
+        --json > "$out/task_$k.$name.tmp" || rc=$?
     if [ $rc -gt 1 ]; then
         echo "campaign_slurm_task: $name: dronecourse-sitl exited $rc" >&2
         exit $rc

@@ -1,6 +1,6 @@
 # Pieces of the SITL that need neither the simulator nor the firmware: command line, results,
 # the truth-based referee and its scoring of the navigation estimate.
-add_library(dc_sitl_support STATIC batch_progress.cpp estimation_math.cpp estimation_score.cpp options.cpp outcome.cpp referee.cpp run_result.cpp
+add_library(dc_sitl_support STATIC batch_progress.cpp batch_workers.cpp estimation_math.cpp estimation_score.cpp options.cpp outcome.cpp referee.cpp run_result.cpp
             truth_history.cpp)
 target_include_directories(dc_sitl_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dc_sitl_support PUBLIC Eigen3::Eigen)

@@ -55,7 +55,7 @@ const char* mission_name(MissionKind kind) {
 
 const char* usage_text() {
     return "usage: dronecourse-sitl [--mission full|waypoints|sonar_landing|target_following|hover]\n"
-           "                        [--seed N] [--batch N [--shard K/N]] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
+           "                        [--seed N] [--batch N [--shard K/N] [--jobs N]] [--set NAME=VALUE]... [--time-limit SECONDS]\n"
            "                        [--log FILE.csv] [--ulog FILE.ulg] [--report FILE.html] [--capture FILE.pcap|-]\n"
            "                        [--candump FILE.log|-]\n"
            "                        [--can virtual|socketcan:IFACE] [--vehicle-bus] [--realtime] [--console] [--json]\n"
@@ -66,6 +66,8 @@ const char* usage_text() {
            "--params lists every parameter --set accepts (firmware and SIM_*), with range and unit.\n"
            "--batch N flies seeds SEED..SEED+N-1 (progress on a terminal's stderr); --shard K/N only every\n"
            "N-th of them from the K-th, so N machines share one batch; --json prints one line a run.\n"
+           "--jobs N flies a batch's runs N at a time, each in a process of its own (default: every core);\n"
+           "the output and every run are the same as with --jobs 1.\n"
            "--ulog writes the firmware's ULog (PX4's format: every topic, parameters, log lines).\n"
            "--vehicle-bus puts the IMU, position fix and motors on CAN too, as the HIL board has them.\n"
            "--set takes firmware (see `param show` on the console) and simulator (SIM_*) parameters.\n"
@@ -120,6 +122,15 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
                 return false;
             }
             out.batch = static_cast<uint32_t>(n);
+        } else if (std::strcmp(a, "--jobs") == 0) {
+            const char* v = need_value(i, a);
+            if (!v) return false;
+            uint64_t n = 0;
+            if (!parse_u64(v, n) || n == 0 || n > 1024) {
+                error = std::string("--jobs takes a count from 1 to 1024, not '") + v + "'";
+                return false;
+            }
+            out.jobs = static_cast<uint32_t>(n);
         } else if (std::strcmp(a, "--shard") == 0) {
             const char* v = need_value(i, a);
             if (!v) return false;

@@ -22,6 +22,8 @@ struct Options {
     // so N machines given the same command line and K = 1..N fly the batch between them.
     uint32_t shard_index = 0;  // K - 1
     uint32_t shard_count = 1;
+    // --jobs N: a batch's runs N at a time, each in its own process (0: every core online).
+    uint32_t jobs = 0;
     std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE, in order
     double time_limit_s = 0;                                // 0: the mission's own default
     std::string log_path;

@@ -13,6 +13,7 @@
 #include "sim_host/report/sitl_report.hpp"
 #include "sim_host/sitl/mission_run.hpp"
 #include "sim_host/sitl/batch_progress.hpp"
+#include "sim_host/sitl/batch_workers.hpp"
 #include "sim_host/sitl/options.hpp"
 #include "sim_host/sitl/run_result.hpp"
 #include "sim_host/sitl/sitl_vehicle.hpp"
@@ -75,14 +76,15 @@ int main(int argc, char** argv) {
     options.log_path = flight_report.log_path();
 
     std::vector<sitl::RunResult> results;
+    // The batch's runs k = 0..batch-1 (seed + k) this process flies: every shard_count-th from
+    // shard_index.
+    std::vector<uint32_t> mine;
+    for (uint32_t k = options.shard_index; k < options.batch; k += options.shard_count) mine.push_back(k);
     // A batch on a terminal shows how far it is; into a file or a pipe (a campaign's workers)
     // it says nothing extra.
-    const uint32_t runs = options.batch > options.shard_index
-                            ? (options.batch - options.shard_index + options.shard_count - 1) / options.shard_count
-                            : 0;
-    sitl::BatchProgress progress(runs, options.batch > 1 && isatty(fileno(stderr)) ? stderr : nullptr);
-    for (uint32_t k = 0; k < options.batch; ++k) {
-        if (k % options.shard_count != options.shard_index) continue;
+    sitl::BatchProgress progress(static_cast<uint32_t>(mine.size()),
+                                 options.batch > 1 && isatty(fileno(stderr)) ? stderr : nullptr);
+    auto settings_of = [&](uint32_t k) {
         sitl::RunSettings settings;
         settings.options = options;
         settings.seed = options.seed + k;
@@ -91,25 +93,56 @@ int main(int argc, char** argv) {
         settings.pcap = pcap.file();
         settings.candump = candump.file();
         settings.progress = options.batch == 1 && !options.json ? report : nullptr;
-        sitl::RunResult result;
-        try {
-            result = sitl::fly(settings);
-        } catch (const sitl::SetupError& e) {
-            return usage_error(e.what());
-        }
+        return settings;
+    };
+    // What is printed for a run, the same whichever process flew it.
+    auto printed = [&](const sitl::RunResult& result) {
+        if (options.json) return sitl::format_json(result) + "\n";
+        if (options.batch == 1) return sitl::format_summary(result);
+        return "seed " + std::to_string(result.seed) + ": " + (result.success ? "ok" : "FAILED - " + result.failure_reason) +
+               "\n";
+    };
+    auto reported = [&](const std::string& text, const sitl::RunResult& row) {
         progress.clear();
-        if (options.json) {
-            std::fprintf(report, "%s\n", sitl::format_json(result).c_str());
-        } else if (options.batch == 1) {
-            std::fputs(sitl::format_summary(result).c_str(), report);
-        } else {
-            std::fprintf(report, "seed %llu: %s%s%s\n", static_cast<unsigned long long>(result.seed),
-                         result.success ? "ok" : "FAILED - ", "", result.success ? "" : result.failure_reason.c_str());
-        }
+        std::fputs(text.c_str(), report);
         std::fflush(report);
-        if (!flight_report.finish(sitl::format_json(result), error)) return usage_error(error);
-        results.push_back(result);
-        progress.done(result.success);
+        results.push_back(row);
+        progress.done(row.success);
+    };
+    const uint32_t jobs = options.jobs > 0 ? options.jobs : sitl::online_cores();
+    if (mine.size() > 1 && jobs > 1) {
+        // Each run in a process of its own, N at a time; printed in the runs' order.
+        const sitl::BatchError failed = sitl::run_batch_workers(
+            static_cast<uint32_t>(mine.size()), jobs,
+            [&](uint32_t run, sitl::BatchReport& out, std::string& why) {
+                try {
+                    out.row = sitl::fly(settings_of(mine[run]));
+                } catch (const sitl::SetupError& e) {
+                    why = e.what();
+                    return false;
+                }
+                out.printed = printed(out.row);
+                return true;
+            },
+            [&](uint32_t, const sitl::BatchReport& r) { reported(r.printed, r.row); });
+        if (failed.setup) return usage_error(failed.error);
+        if (!failed.error.empty()) {
+            // A run that cannot be reported is a failed run, not bad usage.
+            progress.clear();
+            std::fprintf(stderr, "dronecourse-sitl: %s\n", failed.error.c_str());
+            return 1;
+        }
+    } else {
+        for (uint32_t k : mine) {
+            sitl::RunResult result;
+            try {
+                result = sitl::fly(settings_of(k));
+            } catch (const sitl::SetupError& e) {
+                return usage_error(e.what());
+            }
+            reported(printed(result), result);
+            if (!flight_report.finish(sitl::format_json(result), error)) return usage_error(error);
+        }
     }
     progress.finish();
     if (options.batch > 1 && !options.json) std::fputs(sitl::format_batch_table(results).c_str(), report);

@@ -3,7 +3,8 @@
 # --batch, line for line (wall-clock figures aside): --shard K/3 on three "machines" merged;
 # campaign.sh through GNU parallel, on this machine and through --sshlogin ':' (parallel's name
 # for it, the path a remote host takes); merging refuses a seed found twice with two results.
-# And --batch is quiet when its stderr is not a terminal, and shows progress when it is.
+# --jobs 1 and 4 give the default's runs and table. And --batch is quiet when its stderr is not a
+# terminal, and shows progress when it is.
 set -u
 src=$1 sitl=$2
 dir=$(mktemp -d)
@@ -15,6 +16,17 @@ merge() { python3 "$src/scripts/campaign_merge.py" --without-timing "$@"; }
 [ ! -s "$dir/batch.err" ] || fail "--batch wrote to a stderr that is not a terminal: $(head -c 200 "$dir/batch.err")"
 merge "$dir/batch.jsonl" > "$dir/want"
 [ "$(wc -l < "$dir/want")" -eq 6 ] || fail "the batch did not give 6 runs"
+
+# --jobs: the batch's runs in 1 and in 4 processes are the runs of the default (every core), and
+# so is the table printed without --json.
+for jobs in 1 4; do
+    "$sitl" --mission hover --seed 3 --batch 6 --jobs $jobs --json > "$dir/jobs$jobs.jsonl" || fail "--jobs $jobs failed"
+    merge "$dir/jobs$jobs.jsonl" | diff - "$dir/want" > /dev/null || fail "--jobs $jobs differs from the batch"
+    "$sitl" --mission hover --seed 3 --batch 6 --jobs $jobs --time-limit 8 | grep -v 'seed [0-9]*: ok' > "$dir/table$jobs" ||
+        fail "--jobs $jobs table"
+done
+diff "$dir/table1" "$dir/table4" > /dev/null || fail "the batch's table differs with --jobs 4: $(diff "$dir/table1" "$dir/table4" | head -5)"
+grep -q "^outcomes: success" "$dir/table4" || fail "no outcomes line in the batch's table: $(tail -3 "$dir/table4")"
 
 for k in 1 2 3; do "$sitl" --mission hover --seed 3 --batch 6 --shard "$k/3" --json > "$dir/shard$k.jsonl"; done
 [ "$(wc -l < "$dir/shard1.jsonl")" -eq 2 ] || fail "shard 1/3 of 6 runs did not fly 2"
