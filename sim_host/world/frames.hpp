@@ -6,6 +6,9 @@
 // simulators instead: world ENU (x east, y north, z up, gravity along -z) and body FLU (x forward,
 // y left, z up). Every value crossing the boundary goes through the functions below, and nothing
 // else in the simulator swaps axes by hand.
+#include <array>
+#include <cmath>
+
 #include <Eigen/Geometry>
 #include <ode/ode.h>
 
@@ -57,5 +60,19 @@ inline void to_ode_rotation(const Mat3& m, dMatrix3 out) {
     }
 }
 inline Vec3 from_ode(const dReal* v) { return Vec3(v[0], v[1], v[2]); }
+
+// ODE's rotation of a body (FLU in ENU) that is turned by `yaw` (NED) about the vertical and
+// level: what to_ode_rotation(enu_flu_from_ned_frd(rotation_from_euler(0, 0, yaw))) gives, to
+// the bit, from the same half-angle products Eigen's quaternion-to-matrix forms, without the
+// general products around them (the truck is set so every physics step).
+inline std::array<dReal, 12> ode_rotation_of_yaw(double yaw) {
+    const double half = 0.5 * yaw;
+    const double w = std::cos(half);
+    const double z = std::sin(half);
+    const double tz = 2 * z;
+    const double c = 1 - tz * z;  // cos(yaw)
+    const double s = tz * w;      // sin(yaw)
+    return {s, -c, 0, 0, c, s, 0, 0, 0, 0, 1, 0};
+}
 
 }  // namespace sim

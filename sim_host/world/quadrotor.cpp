@@ -58,6 +58,7 @@ void Quadrotor::reset(const VehicleState& s, double throttle) {
     speed_.fill(std::sqrt(t));
     velocity_before_ = s.velocity_ned;
     acceleration_ned_.setZero();
+    state_ = read_state();
 }
 
 Vec3 Quadrotor::rotor_position_frd(int i) const {
@@ -86,7 +87,7 @@ void Quadrotor::apply_forces(double dt) {
         torque_frd += rotor_position_frd(i).cross(f);
         torque_frd.z() += reaction_sign(i) * config_.torque_per_thrust_m * thrust;
     }
-    const VehicleState s = state();
+    const VehicleState& s = state_;
     // Drag opposes the motion through the air, not over the ground: in wind the airframe is
     // pushed downwind until the controller tilts against it.
     const Vec3 v_frd = s.attitude.transpose() * (s.velocity_ned - wind_ned_);
@@ -102,10 +103,11 @@ void Quadrotor::apply_forces(double dt) {
 }
 
 void Quadrotor::after_step(double dt) {
-    acceleration_ned_ = (state().velocity_ned - velocity_before_) / dt;
+    state_ = read_state();
+    acceleration_ned_ = (state_.velocity_ned - velocity_before_) / dt;
 }
 
-VehicleState Quadrotor::state() const {
+VehicleState Quadrotor::read_state() const {
     VehicleState s;
     s.position_ned = enu_to_ned(from_ode(dBodyGetPosition(body_)));
     s.velocity_ned = enu_to_ned(from_ode(dBodyGetLinearVel(body_)));

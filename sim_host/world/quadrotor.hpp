@@ -77,7 +77,10 @@ public:
     // After World::step: updates the acceleration measured over the step.
     void after_step(double dt);
 
-    VehicleState state() const;
+    // The body's state as of the last after_step() or reset(), read from ODE then: the sensors,
+    // the forces and the referee ask for it several times a step, and the conversion of ODE's
+    // rotation to NED/FRD is a good part of a step's cost.
+    const VehicleState& state() const { return state_; }
     // Acceleration over the last step (NED, m/s^2), from the change of velocity: contact forces
     // included, which is what an accelerometer senses.
     const Vec3& acceleration_ned() const { return acceleration_ned_; }
@@ -105,6 +108,9 @@ private:
     Vec3 acceleration_ned_ = Vec3::Zero();
     Vec3 wind_ned_ = Vec3::Zero();
     uint32_t rejected_ = 0;
+    VehicleState state_;
+
+    VehicleState read_state() const;
 };
 
 }  // namespace sim

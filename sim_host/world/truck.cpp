@@ -64,6 +64,15 @@ Truck::~Truck() {
     dBodyDestroy(body_);
 }
 
+void SmoothVariation::value_and_derivative(double x, double& value, double& derivative) const {
+    value = derivative = 0;
+    for (size_t k = 0; k < weight_.size(); ++k) {
+        const double a = omega_[k] * x + phase_[k];
+        value += weight_[k] * std::sin(a);
+        derivative += weight_[k] * omega_[k] * std::cos(a);
+    }
+}
+
 TruckState Truck::pose_at(double t) const {
     TruckState s;
     const double v0 = config_.speed_m_s;
@@ -74,8 +83,10 @@ TruckState Truck::pose_at(double t) const {
     // bias swings at a rate proportional to speed. It starts at zero so the truck starts on the
     // road's centre line.
     const double half = 0.5 * config_.lateral_max_m;
-    const double lateral = half * (lateral_.value(travelled) - lateral_at_start_);
-    const double slope = half * lateral_.derivative(travelled);  // d lateral / d s
+    double bias = 0, bias_rate = 0;
+    lateral_.value_and_derivative(travelled, bias, bias_rate);
+    const double lateral = half * (bias - lateral_at_start_);
+    const double slope = half * bias_rate;  // d lateral / d s
     const FigureEightRoad::Point p = road_.at(config_.start_s_m + travelled);
     const Vec3 right(-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0);
     s.position_ned = Vec3(p.north_m, p.east_m, 0.0) + lateral * right;
@@ -97,9 +108,7 @@ void Truck::before_step(double t, double dt) {
 
     const Vec3 p = ned_to_enu(now.position_ned);
     dBodySetPosition(body_, p.x(), p.y(), p.z());
-    dMatrix3 r;
-    to_ode_rotation(enu_flu_from_ned_frd(rotation_from_euler(0, 0, now.yaw_rad)), r);
-    dBodySetRotation(body_, r);
+    dBodySetRotation(body_, ode_rotation_of_yaw(now.yaw_rad).data());
     const Vec3 v = ned_to_enu(now.velocity_ned);
     dBodySetLinearVel(body_, v.x(), v.y(), v.z());
     dBodySetAngularVel(body_, 0, 0, -now.yaw_rate_rad_s);  // NED yaw is about -z in ENU

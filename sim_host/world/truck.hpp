@@ -33,6 +33,9 @@ public:
     double value(double x) const;
     double integral(double x) const;  // from 0 to x
     double derivative(double x) const;
+    // value(x) and derivative(x) from one sine and cosine of each term (the truck asks for both
+    // at the same distance every step).
+    void value_and_derivative(double x, double& value, double& derivative) const;
 
 private:
     std::array<double, 3> weight_{};

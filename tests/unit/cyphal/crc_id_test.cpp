@@ -22,6 +22,27 @@ TEST(CyphalCrc, ContinuationEqualsOneRun) {
     EXPECT_EQ(crc16_ccitt_false(data + 4, 6, crc16_ccitt_false(data, 4)), crc16_ccitt_false(data, 10));
 }
 
+TEST(CyphalCrc, EqualsTheBitwiseDefinitionOnEveryByteAndLength) {
+    // The polynomial division a bit at a time, as the CRC is defined, against the table's.
+    auto bitwise = [](const uint8_t* p, size_t n, uint16_t crc) {
+        for (size_t i = 0; i < n; ++i) {
+            crc = static_cast<uint16_t>(crc ^ (p[i] << 8));
+            for (int bit = 0; bit < 8; ++bit)
+                crc = static_cast<uint16_t>((crc & 0x8000u) != 0 ? (crc << 1) ^ 0x1021u : crc << 1);
+        }
+        return crc;
+    };
+    uint8_t buf[300];
+    uint32_t x = 12345;
+    for (uint8_t& b : buf) b = static_cast<uint8_t>((x = x * 1103515245u + 12345u) >> 16);
+    for (int v = 0; v < 256; ++v) {  // every byte value alone, from two starting registers
+        const uint8_t one = static_cast<uint8_t>(v);
+        EXPECT_EQ(crc16_ccitt_false(&one, 1), bitwise(&one, 1, 0xFFFF)) << v;
+        EXPECT_EQ(crc16_ccitt_false(&one, 1, 0x1234), bitwise(&one, 1, 0x1234)) << v;
+    }
+    for (size_t n = 0; n <= sizeof buf; ++n) EXPECT_EQ(crc16_ccitt_false(buf, n), bitwise(buf, n, 0xFFFF)) << n;
+}
+
 TEST(CyphalCanId, HeartbeatIdentifierFromNode42) {
     // 4<<26 | 3<<21 (reserved ones) | 7509<<8 | 42, by hand: 0x10000000+0x600000+0x1D5500+0x2A.
     EXPECT_EQ(encode_message_id(Priority::Nominal, 7509, 42), 0x107D552Au);

@@ -60,4 +60,20 @@ TEST(SimFrames, OdeRotationLayout) {
     EXPECT_EQ(ode[4], r(1, 0));
 }
 
+TEST(SimFrames, YawOnlyOdeRotationIsTheGeneralPathsToTheBit) {
+    // The truck's shortcut against the general conversion it replaces, over every quadrant and
+    // the wrap (== on doubles: the same value, a zero's sign aside).
+    for (int k = -400; k <= 400; ++k) {
+        const double yaw = k * 0.0173;
+        dMatrix3 general;
+        sim::to_ode_rotation(sim::enu_flu_from_ned_frd(sim::rotation_from_euler(0, 0, yaw)), general);
+        const std::array<dReal, 12> fast = sim::ode_rotation_of_yaw(yaw);
+        for (int i = 0; i < 12; ++i) EXPECT_EQ(fast[i], general[i]) << "yaw " << yaw << " entry " << i;
+    }
+    // And by hand: heading east (yaw 90 deg), the body's forward axis is ENU x.
+    const std::array<dReal, 12> east = sim::ode_rotation_of_yaw(M_PI / 2);
+    EXPECT_NEAR(east[0], 1.0, 1e-15);  // row 0, column 0: forward's east component
+    EXPECT_NEAR(east[4], 0.0, 1e-15);
+}
+
 }  // namespace

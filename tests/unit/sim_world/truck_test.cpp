@@ -48,6 +48,19 @@ TEST(SimRoad, ContinuousHeadingMatchesDirectionOfTravel) {
     }
 }
 
+TEST(SimSmoothVariation, ValueAndDerivativeTogetherAreEachAlone) {
+    sim::Rng rng(7);
+    const sim::SmoothVariation f(rng, 40.0);
+    for (double x = -50; x < 400; x += 0.37) {
+        double v = 0, d = 0;
+        f.value_and_derivative(x, v, d);
+        EXPECT_EQ(v, f.value(x)) << x;
+        EXPECT_EQ(d, f.derivative(x)) << x;
+        // and the derivative is the value's slope (central difference)
+        EXPECT_NEAR(d, (f.value(x + 1e-4) - f.value(x - 1e-4)) / 2e-4, 1e-6) << x;
+    }
+}
+
 TEST(SimTruck, FollowsTheRoadWithinTheLateralBias) {
     sim::SimConfig c;
     sim::Simulation sim(c, 11);

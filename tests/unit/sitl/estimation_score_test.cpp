@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include "sim_host/sitl/estimation_math.hpp"
 #include "sim_host/sitl/estimation_score.hpp"
 #include "sim_host/sitl/referee.hpp"
@@ -80,6 +82,23 @@ TEST(Nees, DiagonalAndCoupledCovariances) {
     const float coupled[6] = {2, 1, 0, 2, 0, 1};
     ASSERT_TRUE(sitl::nees3({1, 1, 1}, sitl::symmetric_from_upper(coupled), v));
     EXPECT_NEAR(v, 5.0 / 3.0, 1e-12);
+}
+
+TEST(Nees, EqualsTheQuadraticFormWithTheInverse) {
+    // Random covariances A A^T + 0.01 I, from tiny to large and strongly coupled, against
+    // e^T P^-1 e with Eigen's inverse.
+    uint32_t x = 99;
+    auto uniform = [&x] { return ((x = x * 1664525u + 1013904223u) >> 8) / 16777216.0 * 2.0 - 1.0; };
+    for (int k = 0; k < 500; ++k) {
+        Eigen::Matrix3d a;
+        for (int i = 0; i < 9; ++i) a(i / 3, i % 3) = uniform() * std::pow(10.0, k % 5 - 2);
+        const Eigen::Matrix3d P = a * a.transpose() + 0.01 * Eigen::Matrix3d::Identity();
+        const Eigen::Vector3d e(uniform(), uniform(), uniform());
+        double v = 0;
+        ASSERT_TRUE(sitl::nees3(e, P, v)) << k;
+        const double want = e.dot(P.inverse() * e);
+        EXPECT_NEAR(v, want, 1e-9 * (1 + want)) << k;
+    }
 }
 
 TEST(Nees, RefusesACovarianceThatIsNotPositiveDefinite) {
