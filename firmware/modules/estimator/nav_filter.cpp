@@ -73,16 +73,24 @@ void NavFilter::flush_covariance() {
     // specific force and the attitude at its end.
     const Eigen::Matrix3f R = state_.q.toRotationMatrix();
     const Eigen::Vector3f f = acc_dvel_ned_ / T;
-    Matrix A = Matrix::Zero();
-    A.block<3, 3>(kAtt, kGyroBias) = -R * T;
-    A.block<3, 3>(kVel, kAtt) = -skew(f) * T;
-    A.block<3, 3>(kVel, kAccelBias) = -R * T;
-    A.block<3, 3>(kPos, kVel) = Eigen::Matrix3f::Identity() * T;
-    // Coefficient-wise (lazy) products: Eigen's blocked GEMM path would want a heap workspace
-    // on the board, and at 15x15 it buys nothing.
-    Matrix phi = A.lazyProduct(A);
-    phi *= 0.5f;
-    phi += A;
+    // A's four non-zero blocks; A^2's are three products of them (A's bias rows are zero):
+    // velocity on the gyro bias (through attitude), position on attitude and on the
+    // accelerometer bias (through velocity). phi - I = A + A^2/2 is written block by block, the
+    // values the dense 15x15 products would give (their other terms are exact zeros), at a
+    // fraction of their cost. Coefficient-wise (lazy) products: Eigen's blocked GEMM path would
+    // want a heap workspace on the board.
+    const Eigen::Matrix3f a_att_gb = -R * T;
+    const Eigen::Matrix3f a_vel_att = -skew(f) * T;
+    const Eigen::Matrix3f a_vel_ab = -R * T;
+    const Eigen::Matrix3f a_pos_vel = Eigen::Matrix3f::Identity() * T;
+    Matrix phi = Matrix::Zero();
+    phi.block<3, 3>(kAtt, kGyroBias) = a_att_gb;
+    phi.block<3, 3>(kVel, kAtt) = a_vel_att;
+    phi.block<3, 3>(kVel, kAccelBias) = a_vel_ab;
+    phi.block<3, 3>(kPos, kVel) = a_pos_vel;
+    phi.block<3, 3>(kVel, kGyroBias) = 0.5f * a_vel_att.lazyProduct(a_att_gb);
+    phi.block<3, 3>(kPos, kAtt) = 0.5f * a_pos_vel.lazyProduct(a_vel_att);
+    phi.block<3, 3>(kPos, kAccelBias) = 0.5f * a_pos_vel.lazyProduct(a_vel_ab);
     // phi = I + A + A^2/2 has 7 non-zero 3x3 blocks off its identity diagonal (attitude and
     // velocity on the gyro bias, velocity on attitude and accelerometer bias, position on
     // attitude, velocity and accelerometer bias): phi P phi^T is P plus those blocks' products,

@@ -118,6 +118,60 @@ TEST(NavFilter, ConstantRateRotationMatchesClosedForm) {
     EXPECT_LT(navtest::attitude_error(expected, f.state().q).norm(), 1e-3);
 }
 
+// One covariance prediction against the error dynamics' transition written densely in double:
+// phi = I + A + A^2/2 (A from the attitude and the interval's specific force), P' = phi P phi^T
+// plus the interval's noise. The filter writes phi block by block and multiplies only its
+// non-zero blocks; this is the full 15x15 arithmetic.
+TEST(NavFilter, CovariancePredictionIsTheDenseTransitionsProduct) {
+    estimator::NavFilter f;
+    estimator::NavState s;
+    s.q = Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f(0.2f, -0.4f, 0.9f).normalized()));
+    f.reset(s, 0.3f, true);
+    // Correlations in P first, so the product has more than a diagonal to carry.
+    f.fuse_position(0, 0.4f, 0.04f, 100.f);
+    f.fuse_velocity(1, -0.2f, 0.01f, 100.f);
+    const Eigen::MatrixXd P0 = f.covariance().cast<double>();
+    const float T = f.config().cov_interval_s;
+    estimator::ImuDelta d;
+    d.time_us = 20000;
+    d.dt = T;
+    const Eigen::Vector3f accel_body(1.5f, -2.f, -11.f);  // a tilted climb: f x dtheta matters
+    d.delta_velocity = accel_body * T;
+    const Eigen::Matrix3d R = f.state().q.toRotationMatrix().cast<double>();  // no rotation: the end's
+    f.predict(d);                                                             // T reaches the covariance interval: one prediction
+    const Eigen::Vector3d fn = R * accel_body.cast<double>();
+    Eigen::Matrix3d fx;
+    fx << 0, -fn.z(), fn.y(), fn.z(), 0, -fn.x(), -fn.y(), fn.x(), 0;
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(15, 15);
+    A.block(0, 9, 3, 3) = -R * T;
+    A.block(3, 0, 3, 3) = -fx * T;
+    A.block(3, 12, 3, 3) = -R * T;
+    A.block(6, 3, 3, 3) = Eigen::Matrix3d::Identity() * T;
+    const Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(15, 15) + A + 0.5 * A * A;
+    Eigen::MatrixXd want = phi * P0 * phi.transpose();
+    const estimator::NavFilterConfig& c = f.config();
+    const double dv = c.accel_noise * T, da = c.gyro_noise * T;
+    for (int i = 0; i < 3; ++i) {
+        want(i, i) += da * da;
+        want(3 + i, 3 + i) += dv * dv;
+        want(6 + i, 6 + i) += dv * dv * T * T * 0.25;
+        want(9 + i, 9 + i) += c.gyro_bias_noise * c.gyro_bias_noise * T;
+        want(12 + i, 12 + i) += c.accel_bias_noise * c.accel_bias_noise * T;
+    }
+    const Eigen::MatrixXd got = f.covariance().cast<double>();
+    for (int i = 0; i < 15; ++i)
+        for (int j = 0; j < 15; ++j)
+            EXPECT_NEAR(got(i, j), want(i, j), 2e-6 * std::sqrt(want(i, i) * want(j, j)) + 1e-12) << i << "," << j;
+    // The scene is one where the second-order terms show: without A^2/2 some entry would be
+    // off by far more than the tolerance above.
+    const Eigen::MatrixXd first = Eigen::MatrixXd::Identity(15, 15) + A;
+    const Eigen::MatrixXd without = first * P0 * first.transpose() - phi * P0 * phi.transpose();
+    double worst = 0;
+    for (int i = 0; i < 15; ++i)
+        for (int j = 0; j < 15; ++j) worst = std::fmax(worst, std::fabs(without(i, j)) / std::sqrt(want(i, i) * want(j, j)));
+    EXPECT_GT(worst, 1e-4);
+}
+
 // A coordinated turn with 3 m/s^2 of lateral acceleration held for 20 s (where a filter that
 // trusts the accelerometer as "down" tilts by atan(3/g) = 0.3 rad): the fix's velocity keeps the
 // tilt within 0.02 rad throughout.
