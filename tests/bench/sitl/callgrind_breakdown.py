@@ -24,7 +24,8 @@ PARTS = [
                                                    "simcan::SimNavNode::service", "simcan::SimEscNode::service",
                                                    "simcan::SimCameraNode::service", "simcan::SimBatteryNode::service",
                                                    "simcan::VirtualBus::advance_to"]),
-    ("referee and estimation score (judging from truth)", ["sitl::Referee::observe", "sitl::EstimationScore::observe"]),
+    # (Referee::observe calls EstimationScore::observe: its inclusive cost holds the score's.)
+    ("referee and estimation score (judging from truth)", ["sitl::Referee::observe"]),
 ]
 TASK = re.compile(r"core::call_member<([\w:]+), &[\w:]+::(\w+)>")
 LINE = re.compile(r"^\s*([\d,]+)\s+\([\s\d.]+%\)\s+(.*)$")
