@@ -31,6 +31,12 @@ void PlatformDetector::reset() {
     on_ = false;
     run_ = 0;
     last_step_ = 0.f;
+    top_level_ = 0.f;
+}
+
+float PlatformDetector::fall_step_m() const {
+    const bool tall = config_.tall_top_m > 0.f && top_level_ >= config_.tall_top_m;
+    return tall ? std::fmax(config_.off_step_m, 0.5f * top_level_) : config_.off_step_m;
 }
 
 PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, float height_above_ground_m,
@@ -41,6 +47,7 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
         return Edge::None;  // no evidence: keep the state and the run in progress
     }
     const float raw = height_above_ground_m - distance_m;
+    const float previous_step = last_step_;
     last_step_ = raw - ground_ref_;
     if (!ground_known_) {
         // The first reading after a start is taken over the take-off point or a waypoint, not
@@ -55,9 +62,24 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
         const float pull = std::fmin(std::fmax(raw - ground_ref_, -config_.ground_pull_m), config_.ground_pull_m);
         ground_ref_ += config_.ground_rate * pull;
     }
-    const bool against = on_ ? (last_step_ < config_.off_step_m) : (last_step_ > config_.on_step_m);
+    if (on_ && config_.tall_top_m > 0.f && last_step_ >= config_.tall_top_m &&
+        last_step_ - previous_step > 0.5f * last_step_ && top_level_ < 0.5f * last_step_) {
+        // A tall top's rise is one reading from ground to top (its rim meets the top's corner):
+        // a low top seen tilted ramps up by a few centimetres a reading instead, never this.
+        run_ = 0;
+        top_level_ = last_step_;
+        edge_position_ = position;
+        edge_distance_ = distance_m;
+        edge_step_ = last_step_;
+        edge_lean_ = lean;
+        return Edge::Rerise;
+    }
+    const bool against = on_ ? (last_step_ < fall_step_m()) : (last_step_ > config_.on_step_m);
     if (!against) {
         run_ = 0;
+        // The top's height: readings of its side wall (between half of it and the ground) are
+        // no part of it.
+        if (on_) top_level_ += (top_level_ > 0.f ? 0.2f : 1.f) * (last_step_ - top_level_);
         return Edge::None;
     }
     if (run_ == 0) {
@@ -69,6 +91,7 @@ PlatformDetector::Edge PlatformDetector::update(float distance_m, bool valid, fl
     if (++run_ < config_.confirm_samples) return Edge::None;
     run_ = 0;
     on_ = !on_;
+    top_level_ = on_ ? last_step_ : 0.f;
     edge_position_ = run_start_;
     edge_distance_ = run_start_distance_;
     edge_step_ = run_start_step_;

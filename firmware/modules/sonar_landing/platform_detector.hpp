@@ -58,10 +58,20 @@ public:
         uint8_t confirm_samples = 2;
         float ground_rate = 0.05f;   // per reading: the reference's time constant is 20 readings
         float ground_pull_m = 0.2f;  // the largest difference one reading pulls it by
+        // A top at least this tall (0: none) is judged against its own height as well: its fall
+        // is a step under half the top's, and a jump to it in one reading is its rise. With
+        // thresholds of centimetres the ground's reading against a reference a few centimetres
+        // off decides both otherwise: after a tall top the sonar's rim slides down its side wall
+        // and then reads ground that stays past the "off" threshold, and the fall came a metre
+        // late (or the rise a metre early on ground read "on").
+        float tall_top_m = 0.f;
     };
+    // Rerise: on the platform already, the step jumped in one reading to a tall top: the rise
+    // before it was ground read "on", and edge_position() is now this reading's.
     enum class Edge : uint8_t { None,
                                 Rising,
-                                Falling };
+                                Falling,
+                                Rerise };
 
     void configure(const Config& config, const SonarGeometry& sonar) {
         config_ = config;
@@ -91,6 +101,10 @@ public:
     float edge_step_m() const { return edge_step_; }
     const Eigen::Vector2f& edge_lean() const { return edge_lean_; }
     float last_step_m() const { return last_step_; }
+    // The step a reading on the top must exceed to be the top's (the "off" threshold, or half a
+    // tall top's height), and that height as the detector follows it.
+    float fall_step_m() const;
+    float top_level_m() const { return top_level_; }
     uint32_t ignored_samples() const { return ignored_; }
 
 private:
@@ -107,6 +121,7 @@ private:
     float edge_distance_ = 0.f;
     float edge_step_ = 0.f;
     float last_step_ = 0.f;
+    float top_level_ = 0.f;  // while on: the top's step, followed over its readings
     float ground_ref_ = 0.f;
     bool ground_known_ = false;
     uint32_t ignored_ = 0;

@@ -38,6 +38,10 @@ void SonarLandingController::configure(const Config& config) {
     // The lowest platform must still clear the "on" threshold, with the hysteresis below it.
     config_.detector.on_step_m = std::fmin(config_.detector.on_step_m, 0.625f * config_.platform_min_height_m);
     config_.detector.off_step_m = std::fmin(config_.detector.off_step_m, 0.375f * config_.platform_min_height_m);
+    // Thresholds of centimetres: a top of 0.2 m and more is judged against its own height too
+    // (PlatformDetector::Config::tall_top_m), 0.1 m clear of the ground's few centimetres of
+    // error. Thresholds of decimetres need not: the ground's error is a small part of them.
+    config_.detector.tall_top_m = low_steps() ? 0.2f : 0.f;
     detector_.configure(config_.detector, config_.sonar);
 }
 
@@ -265,7 +269,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         // The top's distance sets the footprint; a reading that already sees the ground again
         // (the first of a falling edge's confirming run) is not one.
         if (detector_.on_platform() && in.sonar_valid && config_.sonar.usable(in.sonar_distance_m) &&
-            detector_.last_step_m() > config_.detector.on_step_m) {
+            detector_.last_step_m() > std::fmax(config_.detector.on_step_m, detector_.fall_step_m())) {
             top_distance_ = in.sonar_distance_m;
             top_step_ = detector_.last_step_m();
             // The top's height averaged over readings: a low one's reach depends on it
@@ -365,7 +369,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             out.setpoint = pass_end_;
             out.speed_limit_m_s = pass_speed_;
             const Eigen::Vector2f at = detector_.edge_position();
-            if (edge == PlatformDetector::Edge::Rising) {
+            if (edge == PlatformDetector::Edge::Rising || edge == PlatformDetector::Edge::Rerise) {
                 note_rise(pass_speed_);
             } else if (edge == PlatformDetector::Edge::Falling && pass_rise_seen_) {
                 refresh_rise();

@@ -24,7 +24,7 @@ struct SyntheticWorld {
     std::uniform_real_distribution<float> unit{0.f, 1.f};
     float dropout = 0.05f;
 
-    SyntheticWorld(Eigen::Vector2f c, float h, uint32_t seed) : platform_centre(c), platform_height(h), rng(seed) {}
+    SyntheticWorld(const Eigen::Vector2f& c, float h, uint32_t seed) : platform_centre(c), platform_height(h), rng(seed) {}
 
     bool on_pad(const Eigen::Vector2f& p) const {
         const Eigen::Vector2f d = (p - platform_centre).cwiseAbs();
@@ -102,10 +102,10 @@ Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
             v = Eigen::Vector3f(0.f, 0.f, 0.7f);
             p.z() = std::fmin(p.z() + 0.7f * dt, floor_z);
             if (p.z() >= floor_z && touchdown_s < 0) {
-                touchdown_s = k * dt;
+                touchdown_s = static_cast<double>(k) * dt;
                 f.touchdown = p;
             }
-            if (touchdown_s >= 0 && k * dt - touchdown_s > 1.0) landed = true;
+            if (touchdown_s >= 0 && static_cast<double>(k) * dt - touchdown_s > 1.0) landed = true;
             continue;
         }
         v = 1.5f * (f.out.setpoint - p);
@@ -229,13 +229,16 @@ TEST(SonarGeometry, SensitiveReachOfALowTopSeenTilted) {
 // The detector as the controller configures it for the lowest platform, SL_PLAT_HMIN 0.05 m
 // (on 5/8 of it, off 3/8), fed the simulated sonar's 1 cm of noise 3.5 m above flat ground.
 namespace {
-PlatformDetector low_detector() {
+PlatformDetector::Config low_detector_config() {
     SonarLandingController::Config c = config_for(3.f, PatternType::LawnMower);
     c.platform_min_height_m = 0.05f;
     SonarLandingController slc;
     slc.configure(c);
+    return slc.detector_config();
+}
+PlatformDetector low_detector() {
     PlatformDetector d;
-    d.configure(slc.detector_config(), SonarGeometry{});
+    d.configure(low_detector_config(), SonarGeometry{});
     return d;
 }
 }  // namespace
@@ -287,6 +290,108 @@ TEST(PlatformDetector, LowThresholdNoiseAloneIsNoStep) {
         }
     }
     EXPECT_LE(edges, 5);
+}
+
+// A pass at 1.5 m/s and 20 Hz, 4.8 m up, level, across a 2.5 m top (its edges at x = -1 and
+// +1; the leading rim meets it at x = -1.62, the trailing leaves it at +1.62) cast by the ray model above (its side walls too), the thresholds for SL_PLAT_HMIN 0.05 m.
+// bias(x): what the height estimate adds at x (its wander against the ground reference). The
+// edges as the controller places them: the first reading of the confirming run, plus or minus
+// the footprint's radius at that reading's distance (its rim, or where the rim met the wall).
+namespace {
+struct TallPass {
+    float rise = NAN, fall = NAN;
+    int rises = 0, rerises = 0;
+};
+template <typename Bias>
+TallPass fly_tall_pass(bool judged_by_top, uint32_t seed, Bias bias) {
+    SyntheticWorld world(Eigen::Vector2f(0.f, 0.f), 2.5f, seed);
+    PlatformDetector::Config c = low_detector_config();
+    if (!judged_by_top) c.tall_top_m = 0.f;
+    PlatformDetector d;
+    d.configure(c, world.sonar);
+    TallPass out;
+    for (int k = 0; k < 300; ++k) {
+        const float x = -12.f + 0.075f * static_cast<float>(k);  // 4 m of ground first: the reference settles
+        if (k == 40) d.reset();                                  // the pass starts here, off the platform (as the controller's)
+        float distance = 0.f;
+        const bool valid = world.read(Eigen::Vector3f(x, 0.f, -4.8f), distance);
+        const PlatformDetector::Edge e = d.update(distance, valid, 4.8f + bias(x), Eigen::Vector2f(x, 0.f));
+        if (k < 40) continue;
+        const float at = d.edge_position().x();
+        const float r = world.sonar.footprint_radius(d.edge_distance_m());
+        if (e == PlatformDetector::Edge::Rising) {
+            out.rise = at + r;
+            ++out.rises;
+        } else if (e == PlatformDetector::Edge::Rerise) {
+            out.rise = at + r;
+            ++out.rerises;
+        } else if (e == PlatformDetector::Edge::Falling) {
+            out.fall = at - r;
+            break;  // the chord's end, as the controller's pass
+        }
+    }
+    return out;
+}
+}  // namespace
+
+// #17, 20 m region, 0.05-4 m tops in wind, seed 38 (0.52 m off, sigma 0.026): past a tall top the
+// rim slides down the side wall and then reads ground, which with the height estimate 3 cm off
+// since the reference was taken stays past the 1.9 cm "off" threshold (1.1 sigma): the fall came
+// late by metres. Judged against half the top's height it is the first wall reading's, which
+// places the edge as the rim meets the wall: within 0.1 m of x = +1 in each of 200 noisy
+// passes (within 1 cm, measured); judged against the ground alone, over half are 0.1 m late or
+// more (up to 0.9 m).
+TEST(PlatformDetector, TallTopFallsAtItsSideWallWhateverTheGroundReads) {
+    const auto bias = [](float x) { return x > -1.5f ? 0.03f : 0.f; };  // from over the top on
+    int late_before = 0;
+    for (uint32_t seed = 1; seed <= 200; ++seed) {
+        const TallPass now = fly_tall_pass(true, seed, bias);
+        EXPECT_NEAR(now.fall, 1.f, 0.1f) << "seed " << seed;
+        EXPECT_NEAR(now.rise, -1.f, 0.1f) << "seed " << seed;
+        const TallPass ground_only = fly_tall_pass(false, seed, bias);
+        if (!(ground_only.fall < 1.1f)) ++late_before;
+    }
+    EXPECT_GE(late_before, 80);  // 109 with these seeds
+}
+
+// #17, 20 m region, 0.05-4 m tops, seed 1 (0.38 m off): with the height estimate 4 cm high
+// before a tall top, ground read "on" (3.1 cm threshold) and the rise came 0.76 m early. The
+// jump to the top in one reading places it again (Rerise), at the leading rim's meeting the top
+// (x = -1), over 200 noisy passes. (The leading rim slides down the near wall as well; a jump
+// there places the rise again as exactly, at the wall.)
+TEST(PlatformDetector, TallTopsRiseIsTheJumpToIt) {
+    const auto bias = [](float x) { return x > -3.2f && x < 0.f ? 0.045f : 0.f; };
+    int placed_again = 0, early_before = 0;
+    for (uint32_t seed = 1; seed <= 200; ++seed) {
+        const TallPass now = fly_tall_pass(true, seed, bias);
+        EXPECT_EQ(now.rises, 1) << "seed " << seed;
+        EXPECT_NEAR(now.rise, -1.f, 0.1f) << "seed " << seed;
+        if (now.rerises > 0) ++placed_again;
+        if (fly_tall_pass(false, seed, bias).rise < -1.5f) ++early_before;
+    }
+    EXPECT_GE(placed_again, 190);  // 199: one pass saw no ground "on" before the wall
+    EXPECT_GE(early_before, 190);
+}
+
+// A low top seen tilted ramps up across the cone, from the threshold to its height, by at most
+// a reading's travel times tan(tilt) a reading (0.075 m x tan 0.3 = 2.3 cm): never the jump of
+// a tall top's rise, even to a 0.3 m top, so its rise stays where the ramp began.
+TEST(PlatformDetector, LowTopsRampIsNoRerise) {
+    std::mt19937 rng(5);
+    std::normal_distribution<float> noise(0.f, 0.01f);
+    for (int scene = 0; scene < 500; ++scene) {
+        PlatformDetector d;
+        d.configure(low_detector_config(), SonarGeometry{});
+        int rerises = 0;
+        for (int k = 0; k < 120; ++k) {
+            const float step = k < 20 ? 0.f : std::fmin(0.025f + 0.023f * static_cast<float>(k - 20), 0.3f);
+            if (d.update(3.5f - step + noise(rng), true, 3.5f, Eigen::Vector2f::Zero()) ==
+                PlatformDetector::Edge::Rerise) {
+                ++rerises;
+            }
+        }
+        EXPECT_EQ(rerises, 0);
+    }
 }
 
 TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
