@@ -28,6 +28,7 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& c) {
     const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f;
     if (!c.first && across_span && full_length) {
         const float d2 = estimator.chord_distance2(c.axis, v.low, v.low_sigma, v.high, v.high_sigma);
+        v.form = ChordUse::Edges;
         v.use = d2 > kChordGate2 ? ChordUse::Refused : ChordUse::Edges;
         return v;
     }

@@ -25,6 +25,7 @@ enum class ChordUse : unsigned char { Edges,
 
 struct ChordVerdict {
     ChordUse use = ChordUse::Refused;
+    ChordUse form = ChordUse::Midpoint;                              // Edges or Midpoint: what it is (or would be) fused as
     float low = 0.f, high = 0.f, low_sigma = 0.f, high_sigma = 0.f;  // Edges: side -1 and +1
     float midpoint = 0.f, midpoint_sigma = 0.f;                      // Midpoint
 };

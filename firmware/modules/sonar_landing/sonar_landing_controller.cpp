@@ -55,8 +55,8 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     pattern_index_ = 0;
     detector_.reset();
     detector_.reset_ground();
-    estimator_.reset(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
-                     0.1f * config_.pad_size_m);
+    reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
+                   0.1f * config_.pad_size_m);
     passes_ = 0;
     chords_refused_ = 0;
     search_misses_ = 0;
@@ -68,6 +68,12 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     last_sonar_us_ = 0;
     hold_ = Eigen::Vector3f(position.x(), position.y(), search_z());
     state_ = pattern_count_ > 0 ? State::Climb : State::Failed;
+}
+
+void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m,
+                                            float half_side_sigma_m) {
+    estimator_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
+    chords_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
 }
 
 bool SonarLandingController::reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const {
@@ -222,6 +228,10 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
         case ChordUse::Midpoint: estimator_.add_midpoint(pass_axis_, v.midpoint, v.midpoint_sigma); break;
         case ChordUse::Refused: ++chords_refused_; break;  // planned again
     }
+    // Judged again against all the others: a wrong chord fused early is dropped once the later
+    // ones outvote it, and the ones it had refused are fused (ChordLog).
+    chords_.add(pass_axis_, v, v.use != ChordUse::Refused);
+    chords_.refit(&estimator_);
     ++passes_;
     last_dir_[pass_axis_] = pass_dir_;
     plan_or_descend();
@@ -326,7 +336,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 const float dir = leg(axis) >= 0.f ? 1.f : -1.f;
                 Eigen::Vector2f guess = hit;
                 if (aligned) guess(axis) += dir * reach;
-                estimator_.reset(guess, reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                reset_estimate(guess, reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
                 passes_ = 0;
                 last_dir_[0] = last_dir_[1] = -1.f;
                 if (aligned) {
@@ -416,7 +426,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 // The estimate is off the pad (a disturbed pass): measure again from here.
                 const float r = config_.sonar.footprint_radius(top_distance_);
                 const float reach = 0.5f * config_.pad_size_m + r;
-                estimator_.reset(hold_.head<2>(), reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                reset_estimate(hold_.head<2>(), reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
                 passes_ = 0;
                 begin_pass(0, 1.f, hold_.head<2>(), 2.f * reach + 0.5f + config_.search_speed_m_s / config_.position_gain,
                            config_.fine_speed_m_s);

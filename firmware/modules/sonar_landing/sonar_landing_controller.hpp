@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "firmware/modules/sonar_landing/chord_log.hpp"
 #include "firmware/modules/sonar_landing/edge_estimator.hpp"
 #include "firmware/modules/sonar_landing/platform_detector.hpp"
 #include "firmware/modules/sonar_landing/search_pattern.hpp"
@@ -90,6 +91,8 @@ public:
     uint32_t passes_flown() const { return passes_; }
     // Chords too far from the estimate to be the platform's (EdgeEstimator::chord_distance2).
     uint32_t chords_refused() const { return chords_refused_; }
+    // The measurement's chords, and how many fused ones the later chords outvoted (ChordLog).
+    const ChordLog& chord_log() const { return chords_; }
     const PlatformDetector& detector() const { return detector_; }
     // The detector's thresholds as configure() derived them from the expected heights.
     const PlatformDetector::Config& detector_config() const { return config_.detector; }
@@ -101,6 +104,8 @@ public:
     int plan_next_axis() const;
 
 private:
+    // The estimator and the chord log from the same prior.
+    void reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m, float half_side_sigma_m);
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
     void plan_or_descend();
     // The edge line the detector's latest edge crossed, along the pass's axis.
@@ -128,6 +133,7 @@ private:
     Config config_;
     PlatformDetector detector_;
     EdgeEstimator estimator_;
+    ChordLog chords_;
     State state_ = State::Idle;
     Eigen::Vector2f pattern_[kMaxPatternPoints];
     size_t pattern_count_ = 0;
