@@ -25,7 +25,12 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& c) {
     // across the pad's span; shorter, it crossed a corner.
     const float a_sigma = std::sqrt(estimator.half_side_sigma() * estimator.half_side_sigma() + 0.5f * sigma * sigma);
     const bool across_span = offset + 2.f * estimator.centre_sigma(other) <= a;
-    const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f;
+    // Or as configured: a side estimated from one wrong chord (a low top's edge late with a small
+    // sigma) would otherwise make every right chord after it a midpoint, which says nothing of
+    // the side, and nothing could outvote it (ChordLog).
+    const float pad_sigma = std::sqrt(c.pad_half_sigma_m * c.pad_half_sigma_m + 0.5f * sigma * sigma);
+    const bool nominal_length = c.pad_half_m > 0.f && std::fabs(half - c.pad_half_m) <= 3.f * pad_sigma + 0.1f;
+    const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f || nominal_length;
     if (!c.first && across_span && full_length) {
         const float d2 = estimator.chord_distance2(c.axis, v.low, v.low_sigma, v.high, v.high_sigma);
         v.form = ChordUse::Edges;

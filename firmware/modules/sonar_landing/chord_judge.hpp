@@ -17,6 +17,8 @@ struct Chord {
     float cross = 0.f;        // the pass's mean position across its axis
     float footprint_m = 0.f;  // the cone's radius at the top
     bool first = false;       // the search's own chord: midpoint only
+    // The pad's half side as configured (SL_PAD_SIZE) and its prior sigma; 0: not known.
+    float pad_half_m = 0.f, pad_half_sigma_m = 0.f;
 };
 
 enum class ChordUse : unsigned char { Edges,
@@ -32,7 +34,7 @@ struct ChordVerdict {
 
 // What the estimator should make of a chord. Both edges, where the pass ran across the pad's
 // span (its track within the side, the other axis's doubt included) and the half chord agrees
-// with the side; otherwise only its midpoint, with an uncertainty grown by how much the chord
+// with the side, as estimated or as configured; otherwise only its midpoint, with an uncertainty grown by how much the chord
 // falls short of a full one. A far edge line behind the near one (the rim grazing the pad's
 // side or corner) is never a full chord. Either is refused when it is further from the estimate
 // than chi-square allows at 1e-4 (EdgeEstimator::chord_distance2, midpoint_distance2): steps that

@@ -219,6 +219,8 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.cross = cross;
     c.footprint_m = config_.sonar.footprint_radius(top_distance_);
     c.first = pass_first_;
+    c.pad_half_m = 0.5f * config_.pad_size_m;
+    c.pad_half_sigma_m = 0.1f * config_.pad_size_m;
     const ChordVerdict v = judge_chord(estimator_, c);
     switch (v.use) {
         case ChordUse::Edges:

@@ -97,3 +97,39 @@ TEST(ChordJudge, FirstChordIsAMidpointAndGated) {
     c.first = true;
     EXPECT_EQ(judge_chord(e, c).use, ChordUse::Refused);
 }
+
+// #17, 20 m region, 0.05-0.3 m tops in wind, seed 8 (0.31 m off): the first chord across east
+// had its far edge 0.57 m late with a sharp edge's sigma, and set the side to 1.264 m (sigma
+// 0.026). Every north chord after it was 2 m long, the pad's own side, yet against that side it
+// was "short": a midpoint only, which says nothing of the side, so nothing could show the east
+// chord wrong. Against the configured side (1 m, sigma 0.2) it is a full chord: both edges,
+// refused by the gate against the wrong estimate, and left to ChordLog to outvote.
+TEST(ChordJudge, AChordOfThePadsOwnSideIsFullWhateverTheEstimateSays) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(8.33f, 106.49f), 1.9f, 1.f, 0.2f);
+    e.add_midpoint(0, 8.382f, 0.072f);
+    e.add_edge(1, -1.f, 106.278f, 0.038f);
+    e.add_edge(1, 1.f, 108.817f, 0.038f);
+    ASSERT_NEAR(e.half_side(), 1.264f, 0.01f);
+    Chord c;
+    c.axis = 0;
+    c.direction = -1.f;
+    c.near_edge = 9.346f;
+    c.far_edge = 7.302f;
+    c.near_sigma = 0.038f;
+    c.far_sigma = 0.049f;
+    c.sampling_sigma = 0.036f;
+    c.low_steps = true;
+    c.raw_rise = 10.199f;
+    c.raw_fall = 6.36f;
+    c.cross = 107.841f;
+    c.footprint_m = 0.9f;
+    EXPECT_EQ(judge_chord(e, c).form, ChordUse::Midpoint);  // the side not configured: as before
+    c.pad_half_m = 1.f;
+    c.pad_half_sigma_m = 0.2f;
+    const ChordVerdict v = judge_chord(e, c);
+    EXPECT_EQ(v.form, ChordUse::Edges);
+    EXPECT_EQ(v.use, ChordUse::Refused);
+    EXPECT_FLOAT_EQ(v.low, 7.302f);
+    EXPECT_FLOAT_EQ(v.high, 9.346f);
+}
