@@ -86,6 +86,13 @@ dc_sitl_platform_test(wind_low_corner_15cm 0.12 70 ${DC_LOW} --set SIM_WIND_SPD=
   --set SIM_PLAT_AREA=0 --set SIM_PLAT_X=-1.5 --set SIM_PLAT_Y=101.5 --set SIM_PLAT_HMIN=0.15 --set SIM_PLAT_HMAX=0.15)
 dc_sitl_platform_test(20m_wind_highest_corner 0.12 130 ${DC_LOW} --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=45
   --set SL_AREA_SIZE=20 --set SIM_PLAT_AREA=0 --set SIM_PLAT_X=-10 --set SIM_PLAT_Y=90 --set SIM_PLAT_HMIN=4 --set SIM_PLAT_HMAX=4)
+# The outliers #17's session 12 traced and fixed (firmware/modules/sonar_landing/README.md): a
+# 2.5 m top in a 5 m/s wind whose fall waited on the ground's reading (0.56 m off), and a 14 cm
+# top whose first chord across east was wrong and then refused the right ones (0.36 m off).
+set(DC_LOW_TOPS --set SL_PLAT_HMIN=0.05 --set SIM_PLAT_HMIN=0.05 --set SIM_PLAT_HMAX=0.3)
+dc_sitl_platform_test(20m_wind_tall_seed38 0.12 130 ${DC_LOW} --set SIM_PLAT_HMIN=0.05 --set SIM_PLAT_HMAX=4
+  --set SIM_PLAT_AREA=20 --set SL_AREA_SIZE=20 --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=135 --seed 38)
+dc_sitl_platform_test(wind_low_seed83 0.12 70 ${DC_LOW_TOPS} --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=270 --seed 83)
 dc_sitl_platform_test(spiral 0.12 60 --set SL_PATTERN=1 --seed 1 --batch 3)
 dc_sitl_platform_test(wind_5 0.12 35 --set SIM_WIND_SPD=5 --set SIM_WIND_DIR=270 --seed 1 --batch 3)
 

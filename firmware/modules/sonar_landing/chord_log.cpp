@@ -52,7 +52,7 @@ bool ChordLog::refit(EdgeEstimator* estimator) {
     for (size_t i = 0; i < count_; ++i) use[i] = true;
     size_t left = count_;
     // Each round drops one chord, while three are left to judge it.
-    while (left >= 3) {
+    for (int round = 0; round < kMaxDrops && left >= 3; ++round) {
         size_t worst = count_;
         float worst_excess = 1.f;
         for (size_t i = 0; i < count_; ++i) {

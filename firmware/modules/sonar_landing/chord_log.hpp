@@ -17,16 +17,20 @@ namespace sonar_landing {
 // then again, until every chord left agrees: the majority wins, whichever came first.
 class ChordLog {
 public:
-    static constexpr size_t kMaxChords = 12;  // the search's chord, 8 passes and re-measurements
+    static constexpr size_t kMaxChords = 10;  // the search's chord, 8 passes and one more
+    static constexpr int kMaxDrops = 3;       // per refit: bounds its work in one sonar task run
 
     // The estimator's prior, as EdgeEstimator::reset() takes it; forgets every chord.
     void reset(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m, float half_side_sigma_m);
     // A chord as judge_chord() made it (its form: both edges or the midpoint only), fused or not.
     // Full: the oldest is forgotten.
     void add(int axis, const ChordVerdict& verdict, bool fused);
-    // Drops, one at a time, the chord furthest past its gate from the estimate of the others,
-    // until none is; the others are fused (afresh, from the prior) into *estimator. Returns
-    // whether the set of chords fused changed (then *estimator is replaced; else untouched).
+    // Drops, one at a time (at most kMaxDrops), the chord furthest past its gate from the
+    // estimate of the others, until none is; the others are fused (afresh, from the prior) into
+    // *estimator. Returns whether the set of chords fused changed (then *estimator is replaced;
+    // else untouched). Every chord counts, fused or refused: a chord that passed its gate
+    // against a wrong estimate may be the wrong one (3 m, 0.05-0.3 m in wind, seed 66). Work:
+    // kMaxChords fits of up to kMaxChords chords a round, about 200 fusions of 3 states.
     bool refit(EdgeEstimator* estimator);
 
     size_t size() const { return count_; }
