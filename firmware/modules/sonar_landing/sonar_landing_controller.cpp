@@ -38,6 +38,10 @@ void SonarLandingController::configure(const Config& config) {
     // The lowest platform must still clear the "on" threshold, with the hysteresis below it.
     config_.detector.on_step_m = std::fmin(config_.detector.on_step_m, 0.625f * config_.platform_min_height_m);
     config_.detector.off_step_m = std::fmin(config_.detector.off_step_m, 0.375f * config_.platform_min_height_m);
+    // Thresholds of centimetres: a top of 0.2 m and more is judged against its own height too
+    // (PlatformDetector::Config::tall_top_m), 0.1 m clear of the ground's few centimetres of
+    // error. Thresholds of decimetres need not: the ground's error is a small part of them.
+    config_.detector.tall_top_m = low_steps() ? 0.2f : 0.f;
     detector_.configure(config_.detector, config_.sonar);
 }
 
@@ -51,8 +55,8 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     pattern_index_ = 0;
     detector_.reset();
     detector_.reset_ground();
-    estimator_.reset(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
-                     0.1f * config_.pad_size_m);
+    reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
+                   0.1f * config_.pad_size_m);
     passes_ = 0;
     chords_refused_ = 0;
     search_misses_ = 0;
@@ -64,6 +68,12 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     last_sonar_us_ = 0;
     hold_ = Eigen::Vector3f(position.x(), position.y(), search_z());
     state_ = pattern_count_ > 0 ? State::Climb : State::Failed;
+}
+
+void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m,
+                                            float half_side_sigma_m) {
+    estimator_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
+    chords_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
 }
 
 bool SonarLandingController::reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const {
@@ -209,6 +219,8 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.cross = cross;
     c.footprint_m = config_.sonar.footprint_radius(top_distance_);
     c.first = pass_first_;
+    c.pad_half_m = 0.5f * config_.pad_size_m;
+    c.pad_half_sigma_m = 0.1f * config_.pad_size_m;
     const ChordVerdict v = judge_chord(estimator_, c);
     switch (v.use) {
         case ChordUse::Edges:
@@ -218,6 +230,10 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
         case ChordUse::Midpoint: estimator_.add_midpoint(pass_axis_, v.midpoint, v.midpoint_sigma); break;
         case ChordUse::Refused: ++chords_refused_; break;  // planned again
     }
+    // Judged again against all the others: a wrong chord fused early is dropped once the later
+    // ones outvote it, and the ones it had refused are fused (ChordLog).
+    chords_.add(pass_axis_, v, v.use != ChordUse::Refused);
+    chords_.refit(&estimator_);
     ++passes_;
     last_dir_[pass_axis_] = pass_dir_;
     plan_or_descend();
@@ -265,7 +281,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         // The top's distance sets the footprint; a reading that already sees the ground again
         // (the first of a falling edge's confirming run) is not one.
         if (detector_.on_platform() && in.sonar_valid && config_.sonar.usable(in.sonar_distance_m) &&
-            detector_.last_step_m() > config_.detector.on_step_m) {
+            detector_.last_step_m() > std::fmax(config_.detector.on_step_m, detector_.fall_step_m())) {
             top_distance_ = in.sonar_distance_m;
             top_step_ = detector_.last_step_m();
             // The top's height averaged over readings: a low one's reach depends on it
@@ -322,7 +338,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 const float dir = leg(axis) >= 0.f ? 1.f : -1.f;
                 Eigen::Vector2f guess = hit;
                 if (aligned) guess(axis) += dir * reach;
-                estimator_.reset(guess, reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                reset_estimate(guess, reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
                 passes_ = 0;
                 last_dir_[0] = last_dir_[1] = -1.f;
                 if (aligned) {
@@ -365,7 +381,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             out.setpoint = pass_end_;
             out.speed_limit_m_s = pass_speed_;
             const Eigen::Vector2f at = detector_.edge_position();
-            if (edge == PlatformDetector::Edge::Rising) {
+            if (edge == PlatformDetector::Edge::Rising || edge == PlatformDetector::Edge::Rerise) {
                 note_rise(pass_speed_);
             } else if (edge == PlatformDetector::Edge::Falling && pass_rise_seen_) {
                 refresh_rise();
@@ -412,7 +428,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 // The estimate is off the pad (a disturbed pass): measure again from here.
                 const float r = config_.sonar.footprint_radius(top_distance_);
                 const float reach = 0.5f * config_.pad_size_m + r;
-                estimator_.reset(hold_.head<2>(), reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                reset_estimate(hold_.head<2>(), reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
                 passes_ = 0;
                 begin_pass(0, 1.f, hold_.head<2>(), 2.f * reach + 0.5f + config_.search_speed_m_s / config_.position_gain,
                            config_.fine_speed_m_s);
