@@ -32,6 +32,9 @@ struct TargetPositionNedFiltered {
     // Initialised and corrected within TRK_LOST_TIME: a track that is only being coasted for
     // longer than that is lost, and the next detection starts a new one.
     bool valid = false;
+    // A run of detections at the camera's rate made this track (TRK_CONF_*): the truck, not
+    // stray detections; it stays so until the track is replaced. What the search may pursue.
+    bool confirmed = false;
 };
 
 inline void print_fields(const TargetPositionNedFiltered& m, core::Printer& out) {
@@ -51,6 +54,7 @@ inline void print_fields(const TargetPositionNedFiltered& m, core::Printer& out)
     print_uint(out, "model", m.model);
     print_bool(out, "initialised", m.initialised);
     print_bool(out, "valid", m.valid);
+    print_bool(out, "confirmed", m.confirmed);
 }
 
 // The fields in order, for the ULog logger (core/ulog_fields.hpp).
@@ -75,6 +79,7 @@ void visit_fields(const TargetPositionNedFiltered& m, V& v) {
     v("model", m.model);
     v("initialised", m.initialised);
     v("valid", m.valid);
+    v("confirmed", m.confirmed);
 }
 
 }  // namespace msg

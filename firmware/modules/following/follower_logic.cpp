@@ -97,7 +97,8 @@ bool FollowerLogic::velocity_known(const Inputs& in) const {
 }
 
 bool FollowerLogic::pursuing(const Inputs& in) const {
-    return config_.pursue_range_m > 0.f && in.target.initialised && track_age_s(in) <= config_.pursue_time_s;
+    return config_.pursue_range_m > 0.f && in.target.initialised && in.target.confirmed && in.navigation_ok &&
+           track_age_s(in) <= config_.pursue_time_s;
 }
 
 FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
@@ -153,7 +154,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         case State::Follow:
             if (!good) enter(State::Search, in.now_us);
             else if (horizontal > 2.f * config_.approach_radius_m) enter(State::Approach, in.now_us);
-            else if (out.gate == DescentGate::Verdict::Open) enter(State::Descend, in.now_us);
+            else if (out.gate == DescentGate::Verdict::Open && in.navigation_ok) enter(State::Descend, in.now_us);
             break;
         case State::Descend:
             if (!good) {
@@ -161,7 +162,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 break;
             }
             // Outside the gate the height is held: the guidance closes the gap first.
-            if (out.gate == DescentGate::Verdict::Open) descent_rate = config_.descend_speed_m_s;
+            if (out.gate == DescentGate::Verdict::Open && in.navigation_ok) descent_rate = config_.descend_speed_m_s;
             height_ -= descent_rate * dt;
             if (height_ <= config_.land_height_m) enter(State::Land, in.now_us);
             break;
@@ -196,7 +197,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 } else if (sonar_says_truck) {
                     no_truck_samples_ = 0;
                 }
-                if (!fresh(in)) {
+                if (!fresh(in) || !in.navigation_ok) {
                     abort(in.now_us);
                     break;
                 }

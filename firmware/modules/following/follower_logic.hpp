@@ -75,7 +75,9 @@ public:
         // default (FOL_PURSUE_RNG 0): with 10 % false detections (SIM_CAM_FALSE) it pursued tracks
         // begun by them, away from the truck, until the battery or the fence ended the flight (2
         // flyaways and 1 still airborne of 20), and a lost fix near the truck came down under its
-        // cab (1 of 20); it needs to follow only a confirmed track first.
+        // cab (1 of 20). So only a confirmed track is pursued (Target::confirmed: a run of
+        // detections at the camera's rate, which stray detections do not make), and never while
+        // the position fix is lost or refused (Inputs::navigation_ok).
         float pursue_range_m = 0.f;
         float pursue_time_s = 10.f;
         float sweep_pitch_rad = -0.5f;
@@ -112,6 +114,7 @@ public:
         uint64_t timestamp_us = 0;  // the instant the track's state is for
         uint64_t last_correction_us = 0;
         bool initialised = false;
+        bool confirmed = false;  // the tracker's word: the truck, not stray detections
     };
     struct Inputs {
         uint64_t now_us = 0;
@@ -122,6 +125,11 @@ public:
         bool sonar_valid = false;
         bool landed = false;
         bool armed = true;
+        // The position fix is trusted: the failsafe raises its navigation condition when the
+        // fix is lost or the estimator refuses it. Without it the vehicle's own position (and so
+        // every offset from the bed) is a guess: no pursuit, no descent, an abort in the Land
+        // phase before the commit (the failsafe's own action follows its hold-off).
+        bool navigation_ok = true;
     };
     struct Outputs {
         Eigen::Vector3f setpoint = Eigen::Vector3f::Zero();

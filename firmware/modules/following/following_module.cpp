@@ -39,7 +39,8 @@ constexpr core::ParamUse<FollowingModule::Params> kUses[] = {core::uses(&Followi
 FollowingModule::FollowingModule(const modules::ModuleContext& c)
     : mission_(c.topics.mission_status), target_(c.topics.target_position_ned_filtered),
       position_(c.topics.vehicle_local_position), sonar_(c.topics.distance_sensor),
-      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), setpoint_(c.topics.position_setpoint),
+      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), failsafe_(c.topics.failsafe_status),
+      setpoint_(c.topics.position_setpoint),
       gimbal_(c.topics.gimbal_request), command_(c.topics.vehicle_command), report_(c.topics.follower_status),
       registry_(c.params), clock_(c.clock) {}
 
@@ -111,12 +112,15 @@ void FollowingModule::update() {
     in.target.timestamp_us = t.timestamp_us != 0 ? t.timestamp_us : now;
     in.target.last_correction_us = t.last_correction_us;
     in.target.initialised = target_.published() && t.initialised;
+    in.target.confirmed = in.target.initialised && t.confirmed;
     const msg::DistanceSensor& ds = sonar_.peek();
     // A sonar reading older than half a second is no reading.
     in.sonar_valid = sonar_.published() && ds.valid && now - ds.timestamp_us < 500000u;
     in.sonar_distance_m = ds.distance_m;
     in.landed = land_.published() && land_.peek().landed;
     in.armed = status_.published() && status_.peek().armed;
+    constexpr uint16_t kNavigation = 1u << static_cast<int>(msg::FailsafeCondition::Navigation);
+    in.navigation_ok = !failsafe_.published() || (failsafe_.peek().raised_mask & kNavigation) == 0;
 
     const FollowerLogic::State before = logic_.state();
     const FollowerLogic::Outputs out = logic_.update(in);

@@ -6,6 +6,7 @@
 #include "firmware/modules/following/follower_logic.hpp"
 #include "firmware/core/param_set.hpp"
 #include "firmware/msg/distance_sensor.hpp"
+#include "firmware/msg/failsafe_status.hpp"
 #include "firmware/msg/gimbal_request.hpp"
 #include "firmware/msg/mission_status.hpp"
 #include "firmware/msg/phase_report.hpp"
@@ -72,6 +73,7 @@ private:
     core::Subscription<msg::DistanceSensor> sonar_;
     core::Subscription<msg::VehicleLandDetected> land_;
     core::Subscription<msg::VehicleStatus> status_;
+    core::Subscription<msg::FailsafeStatus> failsafe_;
     core::Topic<msg::PositionSetpoint>& setpoint_;
     core::Topic<msg::GimbalRequest>& gimbal_;
     core::Topic<msg::VehicleCommand, 8>& command_;

@@ -53,6 +53,19 @@ constexpr core::ParamField<TrackingModule::Params> kParams[] = {
     core::param(&TrackingModule::Params::bed_h, "TRK_BED_H", 1.f, 0.f, 10.f, "m", "cargo bed's top above the take-off ground"),
     core::param(&TrackingModule::Params::bed_sd, "TRK_BED_SD", 0.1f, 0.f, 10.f, "m", "uncertainty of TRK_BED_H (0: no height prior)"),
     core::param(&TrackingModule::Params::init_var_vz, "TRK_INIT_VAR_VZ", 0.01f, 1e-6f, 1e4f, "m^2/s^2", "initial vertical velocity variance with the height prior"),
+    // Confirmation (track_confirmation.hpp): 6 detections in a row, each within 1.2 s of the one
+    // before (the 2 Hz camera's next frame, or the one after a miss), on a track at least 1 s old
+    // with its horizontal position variance at most 25 m^2 (the initial one, TRK_INIT_VAR_P).
+    // False detections in 10 % of the frames (SIM_CAM_FALSE 0.1) begin a run in a frame with the
+    // chance 0.1 * 0.9^2 (a detection after two empty frames) and carry it on with 1 - 0.9^2 per
+    // detection: 0.1 * 0.9^2 * (1 - 0.9^2)^5 = 2.0e-5 per frame, once in 7 hours at 2 Hz, even if
+    // every one of them passed the gate; 4 within 1.5 s would be 0.1 * 0.9^3 * (1 - 0.9^3)^3 =
+    // 1.5e-3, once in 6 minutes. The truck seen in every frame confirms 2.5 s after its first
+    // detection; with half the frames missed (SIM_CAM_MISS 0.5) a run goes on with 0.75 a step.
+    core::param(&TrackingModule::Params::conf_hits, "TRK_CONF_HITS", 6.f, 1.f, 100.f, "", "detections in a row that confirm a track"),
+    core::param(&TrackingModule::Params::conf_gap, "TRK_CONF_GAP", 1.2f, 0.05f, 60.f, "s", "largest gap between detections in a confirming run"),
+    core::param(&TrackingModule::Params::conf_age, "TRK_CONF_AGE", 1.f, 0.f, 600.f, "s", "youngest track that may be confirmed"),
+    core::param(&TrackingModule::Params::conf_var, "TRK_CONF_VAR", 25.f, 0.01f, 1e4f, "m^2", "largest horizontal position variance confirmed"),
 };
 
 uint64_t seconds_to_us(float s) { return static_cast<uint64_t>(std::lround(std::fmax(0.f, s) * 1e6f)); }
@@ -88,6 +101,12 @@ void TrackingModule::refresh_params() {
     turn_noise_.sigma_position = w.head<3>();
     turn_noise_.sigma_velocity = w.tail<3>();
     turn_noise_.sigma_turn_rate = params_.get(p_.sig_w);
+    TrackConfirmation::Config cc;
+    cc.hits = static_cast<uint32_t>(params_.get(p_.conf_hits));
+    cc.max_gap_s = params_.get(p_.conf_gap);
+    cc.min_age_s = params_.get(p_.conf_age);
+    cc.var_max_m2 = params_.get(p_.conf_var);
+    confirmation_.configure(cc);
     const Model m = params_.get(p_.model) == 0 ? Model::ConstantVelocity : Model::ConstantTurn;
     if (m != model_) {
         model_ = m;
@@ -129,6 +148,7 @@ void TrackingModule::start_track(const PendingDetection& d) {
     last_correction_us_ = d.exposure_us;
     gated_in_a_row_ = 0;
     initialised_ = true;
+    confirmation_.start(d.exposure_us);
     ++corrections_;
 }
 
@@ -203,6 +223,7 @@ void TrackingModule::fuse(const PendingDetection& d) {
     note_precision(d);
     gated_in_a_row_ = 0;
     if (d.exposure_us > last_correction_us_) last_correction_us_ = d.exposure_us;
+    confirmation_.hit(d.exposure_us, horizontal_variance());
     ++corrections_;
 }
 
@@ -214,6 +235,11 @@ TurnNoise TrackingModule::current_noise() const {
     TurnNoise n = turn_noise_;
     if (far_) n.sigma_turn_rate = params_.get(p_.sig_w_far);
     return n;
+}
+
+float TrackingModule::horizontal_variance() const {
+    if (model_ == Model::ConstantTurn) return std::fmax(ct_.covariance()(0, 0), ct_.covariance()(1, 1));
+    return std::fmax(cv_.covariance()(0, 0), cv_.covariance()(1, 1));
 }
 
 void TrackingModule::horizon_state(TurnVector& x, TurnMatrix& p) const {
@@ -301,6 +327,7 @@ void TrackingModule::publish(uint64_t now_us) {
     out.nis = last_nis_;
     out.initialised = initialised_;
     out.valid = initialised_ && fresh(now_us);
+    out.confirmed = confirmed();
     estimate_.publish(out);
 }
 

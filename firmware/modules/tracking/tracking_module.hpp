@@ -6,6 +6,7 @@
 #include "firmware/core/param_set.hpp"
 #include "firmware/modules/tracking/constant_velocity_model.hpp"
 #include "firmware/modules/tracking/detection_queue.hpp"
+#include "firmware/modules/tracking/track_confirmation.hpp"
 #include "firmware/modules/tracking/turn_model.hpp"
 #include "firmware/msg/target_position_ned.hpp"
 #include "firmware/msg/target_position_ned_filtered.hpp"
@@ -27,6 +28,8 @@ namespace tracking {
 // published is the horizon's state carried forward to now by the model, with its covariance.
 // Each detection passes an innovation gate first (NIS against TRK_NIS_GATE, 3 degrees of
 // freedom); TRK_GATE_RESET gated in a row means the track is wrong, and the next starts a new one.
+// A track is published as confirmed (TrackConfirmation, TRK_CONF_*) once a run of detections at
+// the camera's rate says it is the truck and not stray detections: what may be pursued.
 class TrackingModule {
 public:
     // Every parameter of the module, named as the table in the .cpp names it.
@@ -53,6 +56,10 @@ public:
         core::FloatParam bed_h;        // TRK_BED_H
         core::FloatParam bed_sd;       // TRK_BED_SD
         core::FloatParam init_var_vz;  // TRK_INIT_VAR_VZ
+        core::IntParam conf_hits;      // TRK_CONF_HITS
+        core::FloatParam conf_gap;     // TRK_CONF_GAP
+        core::FloatParam conf_age;     // TRK_CONF_AGE
+        core::FloatParam conf_var;     // TRK_CONF_VAR
     };
 
     static constexpr uint16_t kRateHz = 50;
@@ -76,6 +83,7 @@ public:
     uint32_t gated() const { return gated_; }
     uint32_t resets() const { return resets_; }
     uint32_t manoeuvres() const { return manoeuvres_; }
+    bool confirmed() const { return initialised_ && confirmation_.confirmed(); }
     // The last detection fused was far (its mean variance over TRK_FAR_VAR): TRK_SIG_W_FAR applies.
     bool far() const { return far_; }
     // The instant the filter's state is for (the delayed horizon).
@@ -93,6 +101,7 @@ private:
     void horizon_state(TurnVector& x, TurnMatrix& p) const;
     void note_precision(const PendingDetection& d);  // far or near, by the detection's covariance
     TurnNoise current_noise() const;                 // the turn model's, quieter while far
+    float horizontal_variance() const;               // the active filter's, at the horizon
     void publish(uint64_t now_us);
 
     core::Subscription<msg::TargetPositionNed> detections_;
@@ -106,6 +115,7 @@ private:
     TurnFilter ct_;
     TurnNoise turn_noise_;
     DetectionQueue queue_;
+    TrackConfirmation confirmation_;
     Model model_ = Model::ConstantTurn;
     TargetFilter::StateVector noise_ = TargetFilter::StateVector::Zero();
     bool initialised_ = false;

@@ -27,6 +27,8 @@ struct Scene {
     bool truck_under_sonar_possible = true;
     bool contact_reads_ground = false;  // in contact the sonar reads about the height above ground
     bool landed = false, armed = true;
+    bool confirmed = true;      // the tracker calls the track the truck's
+    bool navigation_ok = true;  // the failsafe's navigation condition not raised
     bool touched_ground = false;
     float lowest_off_bed = 100.f;  // lowest height above the ground while not over the bed
 
@@ -47,6 +49,8 @@ struct Scene {
         in.target.timestamp_us = now;
         in.target.last_correction_us = last_fix;
         in.target.initialised = last_fix != 0;
+        in.target.confirmed = in.target.initialised && confirmed;
+        in.navigation_ok = navigation_ok;
         const bool below = over() && truck_under_sonar_possible;
         in.sonar_distance_m = below ? -p.z() - 1.2f : -p.z();
         in.sonar_valid = in.sonar_distance_m > 0.12f && in.sonar_distance_m < 4.9f;
@@ -507,7 +511,7 @@ TEST(Follower, PursuitPointKeepsTheCameraRangeFromTheBed) {
 // the pursuit off, the search holds its place and sweeps, as before.
 TEST(Follower, SearchPursuesTheTracksPredictionAtTheCameraRange) {
     FollowerLogic::Config c;
-    c.pursue_range_m = 50.f;  // off by default (FOL_PURSUE_RNG 0): it chases tracks of false detections
+    c.pursue_range_m = 50.f;
     FollowerLogic f;
     f.configure(c);
     Scene s;
@@ -546,4 +550,60 @@ TEST(Follower, SearchPursuesTheTracksPredictionAtTheCameraRange) {
     out = off.update(in);
     EXPECT_FALSE(out.gimbal_automatic);
     EXPECT_FLOAT_EQ(out.setpoint.y(), s.p.y());
+}
+
+// The pursuit flies only to a confirmed track and only on a trusted fix: the same scene as
+// above (a fresh track 80 m away whose velocity is too uncertain to intercept), unconfirmed (the
+// tracker's word for stray detections) or with the failsafe's navigation condition raised, holds
+// its place with the camera on the track; confirmed on a good fix, it pursues to 50 m from the bed.
+TEST(Follower, PursuesOnlyAConfirmedTrackOnATrustedFix) {
+    FollowerLogic::Config c;
+    c.pursue_range_m = 50.f;
+    for (int k = 0; k < 3; ++k) {
+        FollowerLogic f;
+        f.configure(c);
+        Scene s;
+        s.p = Eigen::Vector3f(0.f, 30.f, -12.f);
+        s.confirmed = k != 0;
+        s.navigation_ok = k != 1;
+        f.start(s.now);
+        s.last_fix = s.now;
+        FollowerLogic::Inputs in = s.inputs();
+        in.target.track.var_velocity = Eigen::Vector3f::Constant(9.f);
+        const FollowerLogic::Outputs out = f.update(in);
+        ASSERT_EQ(f.state(), State::Search) << k;
+        EXPECT_TRUE(out.gimbal_automatic) << k;  // fresh: the camera stays on it all the same
+        EXPECT_FLOAT_EQ(out.setpoint.x(), 0.f) << k;
+        EXPECT_FLOAT_EQ(out.setpoint.y(), k == 2 ? -50.f + 50.f : s.p.y()) << k;
+    }
+}
+
+// A fix lost (the failsafe's navigation condition) while descending over the bed: the height is
+// held while the gate stays open, no lower than it was; in the Land phase before the commit it
+// is an abort, upwards; with the fix back the descent resumes and lands.
+TEST(Follower, LostFixHoldsTheDescentAndAbortsTheLanding) {
+    FollowerLogic f;
+    f.configure(FollowerLogic::Config{});
+    Scene s;
+    f.start(s.now);
+    fly_until(f, s, State::Descend, 60.f);
+    ASSERT_EQ(f.state(), State::Descend);
+    for (int k = 0; k < 50; ++k) s.step(f.update(s.inputs()), 0.02f);  // 1 s of descent
+    s.navigation_ok = false;
+    const float held = f.height_above_target();
+    ASSERT_GT(held, FollowerLogic::Config{}.land_height_m);
+    for (int k = 0; k < 250; ++k) s.step(f.update(s.inputs()), 0.02f);
+    EXPECT_EQ(f.state(), State::Descend);
+    EXPECT_FLOAT_EQ(f.height_above_target(), held);
+    s.navigation_ok = true;
+    fly_until(f, s, State::Land, 30.f);
+    ASSERT_EQ(f.state(), State::Land);
+    s.navigation_ok = false;
+    s.step(f.update(s.inputs()), 0.02f);
+    EXPECT_EQ(f.state(), State::Abort);
+    EXPECT_EQ(f.aborts(), 1u);
+    s.navigation_ok = true;
+    fly(f, s, 120.f);
+    EXPECT_EQ(f.state(), State::Done);
+    EXPECT_FALSE(s.touched_ground);
 }

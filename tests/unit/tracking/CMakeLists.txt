@@ -1,2 +1,2 @@
-dc_add_test(test_tracking SOURCES kalman_filter_test.cpp tracking_module_test.cpp track_prediction_test.cpp turn_model_test.cpp tracker_timing_test.cpp height_prior_test.cpp LIBS dc_mod_tracking)
+dc_add_test(test_tracking SOURCES kalman_filter_test.cpp tracking_module_test.cpp track_confirmation_test.cpp track_prediction_test.cpp turn_model_test.cpp tracker_timing_test.cpp height_prior_test.cpp LIBS dc_mod_tracking)
 target_include_directories(test_tracking PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/module_support)

@@ -133,3 +133,62 @@ TEST_F(TrackerTest, TurnRateQuieterWhileTheDetectionsAreFar) {
     EXPECT_FALSE(tracker.far());
     EXPECT_NEAR(near, sig_w * sig_w * 0.02f, 0.05f * sig_w * sig_w * 0.02f);
 }
+
+// The truck seen in every 2 Hz frame (6 m/s, 0.3 m of noise): the published track is confirmed
+// once its sixth detection (exposure 2.5 s after the first) has been fused, TRK_CAM_DELAY plus
+// the detector's period (0.15 s) later, and not before. Detections that stop fitting (100 m off,
+// gated) replace it after TRK_GATE_RESET (4) in a row, and the new track is not confirmed.
+TEST_F(TrackerTest, ConfirmsTheTruckAndNotTheTrackThatReplacesIt) {
+    core::Subscription<msg::TargetPositionNedFiltered> sub(topics.target_position_ned_filtered);
+    std::mt19937 rng(5);
+    std::normal_distribution<float> n(0.f, 0.3f);
+    Eigen::Vector3f p(0.f, -50.f, -1.f);
+    const Eigen::Vector3f v(0.f, 6.f, 0.f);
+    const uint64_t first = clock.now;
+    uint64_t confirmed_at = 0;
+    for (int k = 0; k < 50 * 5; ++k) {
+        if (k % 25 == 0) detect(p + Eigen::Vector3f(n(rng), n(rng), n(rng)), 0.09f);
+        p += v / TrackingModule::kRateHz;
+        tick();
+        if (confirmed_at == 0 && sub.peek().confirmed) confirmed_at = clock.now;
+    }
+    ASSERT_NE(confirmed_at, 0u);
+    const float after_s = static_cast<float>(confirmed_at - first) * 1e-6f;
+    EXPECT_GE(after_s, 2.5f + 0.15f);
+    EXPECT_LE(after_s, 2.5f + 0.15f + 0.02f + 1e-4f);
+    EXPECT_EQ(sub.peek().gated, 0u);
+
+    for (int k = 0; k < 50 * 3; ++k) {
+        if (k % 25 == 0) detect(p + Eigen::Vector3f(100.f, 0.f, 0.f), 0.09f);
+        p += v / TrackingModule::kRateHz;
+        tick();
+        if (tracker.resets() == 0) {
+            EXPECT_TRUE(sub.peek().confirmed) << k;
+        }
+    }
+    EXPECT_EQ(tracker.resets(), 1u);
+    EXPECT_FALSE(sub.peek().confirmed);
+    EXPECT_TRUE(sub.peek().initialised);
+}
+
+// No truck, only stray detections, in 10 % of the 2 Hz frames (SIM_CAM_FALSE 0.1) for 20 minutes,
+// anywhere in a 50 m x 40 m patch 50 m away with the camera's 10 % distance noise (5 m): tracks
+// begin and are replaced, and none is ever confirmed (the expected number of confirmations over
+// that time, from the rate TrackConfirmation's test checks, is 0.05).
+TEST_F(TrackerTest, StrayDetectionsNeverConfirm) {
+    core::Subscription<msg::TargetPositionNedFiltered> sub(topics.target_position_ned_filtered);
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> u(0.f, 1.f);
+    uint32_t detections = 0;
+    bool ever = false;
+    for (int k = 0; k < 50 * 60 * 20; ++k) {
+        if (k % 25 == 0 && u(rng) < 0.1f) {
+            detect(Eigen::Vector3f(50.f + 40.f * (u(rng) - 0.5f), 50.f * (u(rng) - 0.5f), -1.f), 25.f);
+            ++detections;
+        }
+        tick();
+        ever = ever || sub.peek().confirmed;
+    }
+    EXPECT_GT(detections, 200u);
+    EXPECT_FALSE(ever);
+}
