@@ -71,14 +71,14 @@ public:
         // (var_velocity_gate), and 30 m moved the landings at 6 m/s (the approach started
         // nearer and sooner, on another stretch of the road): following at 6 m/s, runs losing a
         // capture of the final descent 10 -> 36 of 100; 50 m: 11. A track older than
-        // pursue_time_s is no prediction to fly to; 0 m: hold the place, as before. Off by
-        // default (FOL_PURSUE_RNG 0): with 10 % false detections (SIM_CAM_FALSE) it pursued tracks
-        // begun by them, away from the truck, until the battery or the fence ended the flight (2
-        // flyaways and 1 still airborne of 20), and a lost fix near the truck came down under its
-        // cab (1 of 20). So only a confirmed track is pursued (Target::confirmed: a run of
-        // detections at the camera's rate, which stray detections do not make), and never while
-        // the position fix is lost or refused (Inputs::navigation_ok).
-        float pursue_range_m = 0.f;
+        // pursue_time_s is no prediction to fly to; 0 m: hold the place, as before. Pursuing any
+        // track, with 10 % false detections (SIM_CAM_FALSE) it pursued tracks begun by them, away
+        // from the truck, until the battery or the fence ended the flight (2 flyaways and 1 still
+        // airborne of 20), and a lost fix near the truck came down under its cab (1 of 20). So
+        // only a confirmed track is pursued (Target::confirmed: a run of detections at the
+        // camera's rate, which stray detections do not make), and never while the position fix
+        // is lost or refused (Inputs::navigation_ok).
+        float pursue_range_m = 50.f;
         float pursue_time_s = 10.f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;

@@ -28,7 +28,7 @@ constexpr core::ParamField<FollowingModule::Params> kParams[] = {
     core::param(&FollowingModule::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
     core::param(&FollowingModule::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
     core::param(&FollowingModule::Params::face, "FOL_FACE", 1.f, 0.f, 1.f, "", "yaw faces the bed off the vertical (0: yaw 0, north)"),
-    core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 0.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
+    core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 50.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
     core::param(&FollowingModule::Params::pursue_time, "FOL_PURSUE_TIME", 10.f, 0.f, 60.f, "s", "searching, pursue a track corrected at most this long ago"),
     core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 0.5f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
 };
