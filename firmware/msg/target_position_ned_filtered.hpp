@@ -32,8 +32,9 @@ struct TargetPositionNedFiltered {
     // Initialised and corrected within TRK_LOST_TIME: a track that is only being coasted for
     // longer than that is lost, and the next detection starts a new one.
     bool valid = false;
-    // A run of detections at the camera's rate made this track (TRK_CONF_*): the truck, not
-    // stray detections; it stays so until the track is replaced. What the search may pursue.
+    // The latest run of detections at the camera's rate in this track is long enough
+    // (TRK_CONF_*): the truck, not stray detections; kept while the track coasts, lost with a
+    // detection after a gap until a new run earns it. What the search may pursue.
     bool confirmed = false;
 };
 

@@ -10,9 +10,12 @@ namespace tracking {
 // 0.5 s, 1 s past a missed frame); false detections come at a fraction of that rate
 // (SIM_CAM_FALSE 10 %: one every 5 s on average) and so almost never in a run (TRK_CONF_HITS's
 // comment has the numbers). The innovation gate alone cannot tell them apart: a young coasted
-// track's covariance is so wide that any of them passes it. Confirmed, the track stays so until it
-// is replaced (lost for TRK_LOST_TIME, or TRK_GATE_RESET detections gated in a row): a lone miss
-// or stray detection does not undo it.
+// track's covariance is so wide that any of them passes it. Coasting (no detection at all, the
+// truck out of view or beyond the camera's range) keeps the confirmation: the pursuit of the
+// prediction is for that. A detection fused after a gap begins a new run and the confirmation
+// with it: a confirmed track that lost the truck took in stray detections through its widened
+// gate, drifted with them and was pursued away from the road (camera false 10 %, seed 5: left
+// airborne at the time limit 200-300 m from the truck).
 class TrackConfirmation {
 public:
     struct Config {
@@ -37,6 +40,7 @@ public:
     void hit(uint64_t t_us, float var_horizontal_m2) {
         const float gap_s = t_us > last_us_ ? static_cast<float>(t_us - last_us_) * 1e-6f : 0.f;
         run_ = gap_s > config_.max_gap_s ? 1u : run_ + 1u;
+        if (run_ == 1u) confirmed_ = false;
         if (t_us > last_us_) last_us_ = t_us;
         const float age_s = t_us > started_us_ ? static_cast<float>(t_us - started_us_) * 1e-6f : 0.f;
         if (run_ >= config_.hits && age_s >= config_.min_age_s && var_horizontal_m2 <= config_.var_max_m2) {

@@ -13,7 +13,9 @@ constexpr uint64_t kFrameUs = 500000;  // the 2 Hz camera
 
 // Seen in every frame, the track confirms at its sixth detection (2.5 s after the first) and not
 // before; a missed frame (1 s between detections) carries the run on, two (1.5 s, past
-// TRK_CONF_GAP's 1.2 s) begin it again, so five more are needed after the gap.
+// TRK_CONF_GAP's 1.2 s) begin it again, so five more are needed after the gap. Confirmed, a
+// detection after a long coast begins a new run and takes the confirmation away until that run
+// is six long too.
 TEST(TrackConfirmation, ConfirmsOnTheSixthDetectionInARun) {
     TrackConfirmation c;
     c.start(0);
@@ -34,9 +36,13 @@ TEST(TrackConfirmation, ConfirmsOnTheSixthDetectionInARun) {
     EXPECT_FALSE(gaps.confirmed());
     gaps.hit(10 * kFrameUs, 1.f);
     EXPECT_TRUE(gaps.confirmed());
-    gaps.hit(100 * kFrameUs, 1.f);  // a long gap later: confirmed until the track is replaced
+    gaps.hit(100 * kFrameUs, 1.f);  // a detection after a long coast: a new run to earn it again
+    EXPECT_FALSE(gaps.confirmed());
+    for (uint64_t k = 101; k < 105; ++k) gaps.hit(k * kFrameUs, 1.f);
+    EXPECT_FALSE(gaps.confirmed());
+    gaps.hit(105 * kFrameUs, 1.f);
     EXPECT_TRUE(gaps.confirmed());
-    gaps.start(101 * kFrameUs);
+    gaps.start(106 * kFrameUs);  // a new track
     EXPECT_FALSE(gaps.confirmed());
 }
 

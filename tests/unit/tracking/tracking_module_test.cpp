@@ -136,8 +136,9 @@ TEST_F(TrackerTest, TurnRateQuieterWhileTheDetectionsAreFar) {
 
 // The truck seen in every 2 Hz frame (6 m/s, 0.3 m of noise): the published track is confirmed
 // once its sixth detection (exposure 2.5 s after the first) has been fused, TRK_CAM_DELAY plus
-// the detector's period (0.15 s) later, and not before. Detections that stop fitting (100 m off,
-// gated) replace it after TRK_GATE_RESET (4) in a row, and the new track is not confirmed.
+// the detector's period (0.15 s) later, and not before. Coasting keeps it; a detection after the
+// coast begins a run to earn it again. Detections that stop fitting (100 m off, gated) replace it
+// after TRK_GATE_RESET (4) in a row, and the new track is not confirmed.
 TEST_F(TrackerTest, ConfirmsTheTruckAndNotTheTrackThatReplacesIt) {
     core::Subscription<msg::TargetPositionNedFiltered> sub(topics.target_position_ned_filtered);
     std::mt19937 rng(5);
@@ -156,6 +157,25 @@ TEST_F(TrackerTest, ConfirmsTheTruckAndNotTheTrackThatReplacesIt) {
     const float after_s = static_cast<float>(confirmed_at - first) * 1e-6f;
     EXPECT_GE(after_s, 2.5f + 0.15f);
     EXPECT_LE(after_s, 2.5f + 0.15f + 0.02f + 1e-4f);
+    EXPECT_EQ(sub.peek().gated, 0u);
+
+    // Four seconds out of view: still confirmed while it coasts; the next detection (on the
+    // truck, fused) begins a new run, confirmed again at its sixth.
+    for (int k = 0; k < 50 * 4; ++k) {
+        p += v / TrackingModule::kRateHz;
+        tick();
+        EXPECT_TRUE(sub.peek().confirmed) << k;
+    }
+    int fused = 0;
+    for (int k = 0; k < 50 * 3 && fused < 6; ++k) {
+        if (k % 25 == 0) detect(p + Eigen::Vector3f(n(rng), n(rng), n(rng)), 0.09f);
+        p += v / TrackingModule::kRateHz;
+        const uint32_t before = sub.peek().corrections;
+        tick();
+        if (sub.peek().corrections != before) ++fused;
+        EXPECT_EQ(sub.peek().confirmed, fused == 0 || fused >= 6) << k;  // coasting until the first is fused
+    }
+    EXPECT_EQ(fused, 6);
     EXPECT_EQ(sub.peek().gated, 0u);
 
     for (int k = 0; k < 50 * 3; ++k) {
