@@ -132,7 +132,7 @@ set_tests_properties(sitl.can_faults.off PROPERTIES LABELS sim TIMEOUT 300)
 # Simulator faults of #13 (SIM_POS_*, SIM_CAM_*, SIM_ROT_FAIL_*, SIM_WIND_TURB) from --set: each
 # takes effect as its JSON figures say, and the referee's outcome follows (a lost rotor is a
 # crash, a fix that jumps out of a small geofence a flyaway); with none set, success and no figures.
-foreach(kind fix_lost camera_miss rotor_crash jump_flyaway turbulence off)
+foreach(kind fix_lost camera_miss camera_false rotor_crash jump_flyaway turbulence off)
   add_test(NAME sitl.sim_faults.${kind}
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/sim_faults.py ${kind} ${SITL})
   set_tests_properties(sitl.sim_faults.${kind} PROPERTIES LABELS sim TIMEOUT 300)

@@ -9,6 +9,9 @@ outcome it leads to.
   camera_miss  target following, 30 % of the detections missed at 30 Hz: the missed share of
                the detections the camera would have made is 30 % within 4 binomial sigmas, and
                the mission still succeeds.
+  camera_false full mission, 10 % of the captures a false detection anywhere in the image (at the
+               ground's distance): with the search pursuing only confirmed tracks the vehicle
+               still lands on the truck (pursuing any track, this fault flew 2 of 20 runs away).
   rotor_crash  hover, one rotor's thrust to nothing at 15 s: the referee calls it a crash.
   jump_flyaway hover, the fix jumps 10 m north at 15 s with a 3 m geofence and the navigation
                failsafe not watched (FS_NAV_ACT=0; with it, the rejected fix makes it descend):
@@ -62,6 +65,13 @@ def main():
         assert abs(missed - 0.3 * n) <= 4 * sigma, "%d of %d missed, expected %.0f +- %.0f" % (missed, n, 0.3 * n, 4 * sigma)
         assert r["success"] and r["outcome"] == "success", (r["failure_reason"], r["outcome"])
         print("camera: %d of %d detections missed (%.1f %%); mission succeeded" % (missed, n, 100.0 * missed / n))
+    elif kind == "camera_false":
+        r = fly(sitl, "--mission", "full", *sets("SIM_CAM_FALSE=0.1"))
+        false = run_json.num(r, "fault_camera_false")
+        assert false >= 10, "%d false detections" % false
+        assert r["success"] and r["outcome"] == "success", (r["failure_reason"], r["outcome"], r["outcome_reason"])
+        print("camera: %d false detections; mission succeeded, %.3f m from the bed's centre" %
+              (false, r["truck_touchdown_offset_m"]))
     elif kind == "rotor_crash":
         r = fly(sitl, *hover, *sets("SIM_ROT_FAIL_S=15", "SIM_ROT_FAIL_F=0"))
         assert r["outcome"] == "crash", (r["outcome"], r["outcome_reason"])
