@@ -105,7 +105,10 @@ public:
         // full mission at 4.2 m/s 8 -> 5, following at 6 m/s 5 -> 3.
         float face_hold_rad = 0.05f;
         float face_release_rad = 0.08f;
-        float face_rate_rad_s = 0.5f;  // the heading turns no faster (0: no limit)
+        // The heading turns no faster (0: no limit). 1 rad/s instead of 0.5 (800 runs, the rows that
+        // lose captures of the final descent, seeds 1-200): runs losing one 52 -> 39, the bed
+        // sooner ahead after the 6 m/s arrival's overshoot.
+        float face_rate_rad_s = 1.f;
         InterceptGuidance::Config guidance;
         DescentGate::Config gate;
     };

@@ -30,7 +30,7 @@ constexpr core::ParamField<FollowingModule::Params> kParams[] = {
     core::param(&FollowingModule::Params::face, "FOL_FACE", 1.f, 0.f, 1.f, "", "yaw faces the bed off the vertical (0: yaw 0, north)"),
     core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 50.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
     core::param(&FollowingModule::Params::pursue_time, "FOL_PURSUE_TIME", 10.f, 0.f, 60.f, "s", "searching, pursue a track corrected at most this long ago"),
-    core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 0.5f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
+    core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 1.f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
 };
 // Used from other tables (the position controller's gain: the intercept closes at its rate).
 constexpr core::ParamUse<FollowingModule::Params> kUses[] = {core::uses(&FollowingModule::Params::pos_gain, "POS_GAIN")};
