@@ -71,12 +71,14 @@ public:
         // (var_velocity_gate), and 30 m moved the landings at 6 m/s (the approach started
         // nearer and sooner, on another stretch of the road): following at 6 m/s, runs losing a
         // capture of the final descent 10 -> 36 of 100; 50 m: 11. A track older than
-        // pursue_time_s is no prediction to fly to; 0 m: hold the place, as before. Off by
-        // default (FOL_PURSUE_RNG 0): with 10 % false detections (SIM_CAM_FALSE) it pursued tracks
-        // begun by them, away from the truck, until the battery or the fence ended the flight (2
-        // flyaways and 1 still airborne of 20), and a lost fix near the truck came down under its
-        // cab (1 of 20); it needs to follow only a confirmed track first.
-        float pursue_range_m = 0.f;
+        // pursue_time_s is no prediction to fly to; 0 m: hold the place, as before. Pursuing any
+        // track, with 10 % false detections (SIM_CAM_FALSE) it pursued tracks begun by them, away
+        // from the truck, until the battery or the fence ended the flight (2 flyaways and 1 still
+        // airborne of 20), and a lost fix near the truck came down under its cab (1 of 20). So
+        // only a confirmed track is pursued (Target::confirmed: a run of detections at the
+        // camera's rate, which stray detections do not make), and never while the position fix
+        // is lost or refused (Inputs::navigation_ok).
+        float pursue_range_m = 50.f;
         float pursue_time_s = 10.f;
         float sweep_pitch_rad = -0.5f;
         float sweep_rate_rad_s = 0.5f;
@@ -103,7 +105,10 @@ public:
         // full mission at 4.2 m/s 8 -> 5, following at 6 m/s 5 -> 3.
         float face_hold_rad = 0.05f;
         float face_release_rad = 0.08f;
-        float face_rate_rad_s = 0.5f;  // the heading turns no faster (0: no limit)
+        // The heading turns no faster (0: no limit). 1 rad/s instead of 0.5 (800 runs, the rows that
+        // lose captures of the final descent, seeds 1-200): runs losing one 52 -> 39, the bed
+        // sooner ahead after the 6 m/s arrival's overshoot.
+        float face_rate_rad_s = 1.f;
         InterceptGuidance::Config guidance;
         DescentGate::Config gate;
     };
@@ -112,6 +117,7 @@ public:
         uint64_t timestamp_us = 0;  // the instant the track's state is for
         uint64_t last_correction_us = 0;
         bool initialised = false;
+        bool confirmed = false;  // the tracker's word: the truck, not stray detections
     };
     struct Inputs {
         uint64_t now_us = 0;
@@ -122,6 +128,11 @@ public:
         bool sonar_valid = false;
         bool landed = false;
         bool armed = true;
+        // The position fix is trusted: the failsafe raises its navigation condition when the
+        // fix is lost or the estimator refuses it. Without it the vehicle's own position (and so
+        // every offset from the bed) is a guess: no pursuit, no descent, an abort in the Land
+        // phase before the commit (the failsafe's own action follows its hold-off).
+        bool navigation_ok = true;
     };
     struct Outputs {
         Eigen::Vector3f setpoint = Eigen::Vector3f::Zero();

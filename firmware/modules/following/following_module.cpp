@@ -28,9 +28,9 @@ constexpr core::ParamField<FollowingModule::Params> kParams[] = {
     core::param(&FollowingModule::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
     core::param(&FollowingModule::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
     core::param(&FollowingModule::Params::face, "FOL_FACE", 1.f, 0.f, 1.f, "", "yaw faces the bed off the vertical (0: yaw 0, north)"),
-    core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 0.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
+    core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 50.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
     core::param(&FollowingModule::Params::pursue_time, "FOL_PURSUE_TIME", 10.f, 0.f, 60.f, "s", "searching, pursue a track corrected at most this long ago"),
-    core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 0.5f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
+    core::param(&FollowingModule::Params::face_rate, "FOL_FACE_RATE", 1.f, 0.f, 3.f, "rad/s", "fastest turn of the facing heading (0: no limit)"),
 };
 // Used from other tables (the position controller's gain: the intercept closes at its rate).
 constexpr core::ParamUse<FollowingModule::Params> kUses[] = {core::uses(&FollowingModule::Params::pos_gain, "POS_GAIN")};
@@ -39,7 +39,8 @@ constexpr core::ParamUse<FollowingModule::Params> kUses[] = {core::uses(&Followi
 FollowingModule::FollowingModule(const modules::ModuleContext& c)
     : mission_(c.topics.mission_status), target_(c.topics.target_position_ned_filtered),
       position_(c.topics.vehicle_local_position), sonar_(c.topics.distance_sensor),
-      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), setpoint_(c.topics.position_setpoint),
+      land_(c.topics.vehicle_land_detected), status_(c.topics.vehicle_status), failsafe_(c.topics.failsafe_status),
+      setpoint_(c.topics.position_setpoint),
       gimbal_(c.topics.gimbal_request), command_(c.topics.vehicle_command), report_(c.topics.follower_status),
       registry_(c.params), clock_(c.clock) {}
 
@@ -111,12 +112,15 @@ void FollowingModule::update() {
     in.target.timestamp_us = t.timestamp_us != 0 ? t.timestamp_us : now;
     in.target.last_correction_us = t.last_correction_us;
     in.target.initialised = target_.published() && t.initialised;
+    in.target.confirmed = in.target.initialised && t.confirmed;
     const msg::DistanceSensor& ds = sonar_.peek();
     // A sonar reading older than half a second is no reading.
     in.sonar_valid = sonar_.published() && ds.valid && now - ds.timestamp_us < 500000u;
     in.sonar_distance_m = ds.distance_m;
     in.landed = land_.published() && land_.peek().landed;
     in.armed = status_.published() && status_.peek().armed;
+    constexpr uint16_t kNavigation = 1u << static_cast<int>(msg::FailsafeCondition::Navigation);
+    in.navigation_ok = !failsafe_.published() || (failsafe_.peek().raised_mask & kNavigation) == 0;
 
     const FollowerLogic::State before = logic_.state();
     const FollowerLogic::Outputs out = logic_.update(in);
