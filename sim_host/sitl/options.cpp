@@ -85,6 +85,18 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
         }
         return argv[++i];
     };
+    // A count from 1 to `most` after the option at i.
+    auto need_count = [&](int& i, const char* name, uint64_t most, uint32_t& count) {
+        const char* v = need_value(i, name);
+        if (!v) return false;
+        uint64_t n = 0;
+        if (!parse_u64(v, n) || n == 0 || n > most) {
+            error = std::string(name) + " takes a count from 1 to " + std::to_string(most) + ", not '" + v + "'";
+            return false;
+        }
+        count = static_cast<uint32_t>(n);
+        return true;
+    };
     for (int i = 1; i < argc; ++i) {
         const char* a = argv[i];
         if (std::strcmp(a, "--help") == 0 || std::strcmp(a, "-h") == 0) {
@@ -114,23 +126,9 @@ bool parse_options(int argc, const char* const* argv, Options& out, std::string&
                 return false;
             }
         } else if (std::strcmp(a, "--batch") == 0) {
-            const char* v = need_value(i, a);
-            if (!v) return false;
-            uint64_t n = 0;
-            if (!parse_u64(v, n) || n == 0 || n > 100000) {
-                error = std::string("--batch takes a count from 1 to 100000, not '") + v + "'";
-                return false;
-            }
-            out.batch = static_cast<uint32_t>(n);
+            if (!need_count(i, a, 100000, out.batch)) return false;
         } else if (std::strcmp(a, "--jobs") == 0) {
-            const char* v = need_value(i, a);
-            if (!v) return false;
-            uint64_t n = 0;
-            if (!parse_u64(v, n) || n == 0 || n > 1024) {
-                error = std::string("--jobs takes a count from 1 to 1024, not '") + v + "'";
-                return false;
-            }
-            out.jobs = static_cast<uint32_t>(n);
+            if (!need_count(i, a, 1024, out.jobs)) return false;
         } else if (std::strcmp(a, "--shard") == 0) {
             const char* v = need_value(i, a);
             if (!v) return false;

@@ -22,6 +22,7 @@ TEST(SitlOptions, DefaultsAreTheFullMissionSeedOne) {
     EXPECT_EQ(o.mission, sitl::MissionKind::Full);
     EXPECT_EQ(o.seed, 1u);
     EXPECT_EQ(o.batch, 1u);
+    EXPECT_EQ(o.jobs, 0u);  // every core
     EXPECT_FALSE(o.realtime);
 }
 
@@ -56,6 +57,9 @@ TEST(SitlOptions, BadWordsAreNamed) {
         {{"--seed", "-3"}, "--seed takes a non-negative integer, not '-3'"},
         {{"--seed", "12x"}, "not '12x'"},
         {{"--batch", "0"}, "--batch takes a count"},
+        {{"--jobs", "0"}, "--jobs takes a count from 1 to 1024, not '0'"},
+        {{"--jobs", "1025"}, "--jobs takes a count from 1 to 1024, not '1025'"},
+        {{"--jobs"}, "--jobs needs a value"},
         {{"--set", "POS_GAIN"}, "--set takes NAME=VALUE, not 'POS_GAIN'"},
         {{"--set", "=3"}, "--set takes NAME=VALUE"},
         {{"--time-limit", "-1"}, "--time-limit takes a positive number"},
