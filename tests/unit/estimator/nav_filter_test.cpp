@@ -123,6 +123,8 @@ TEST(NavFilter, ConstantRateRotationMatchesClosedForm) {
 // plus the interval's noise. The filter writes phi block by block and multiplies only its
 // non-zero blocks; this is the full 15x15 arithmetic.
 TEST(NavFilter, CovariancePredictionIsTheDenseTransitionsProduct) {
+    // Fixed-size: the tests, as the firmware, are built with EIGEN_NO_MALLOC.
+    using M15 = Eigen::Matrix<double, 15, 15>;
     estimator::NavFilter f;
     estimator::NavState s;
     s.q = Eigen::Quaternionf(Eigen::AngleAxisf(0.7f, Eigen::Vector3f(0.2f, -0.4f, 0.9f).normalized()));
@@ -130,7 +132,7 @@ TEST(NavFilter, CovariancePredictionIsTheDenseTransitionsProduct) {
     // Correlations in P first, so the product has more than a diagonal to carry.
     f.fuse_position(0, 0.4f, 0.04f, 100.f);
     f.fuse_velocity(1, -0.2f, 0.01f, 100.f);
-    const Eigen::MatrixXd P0 = f.covariance().cast<double>();
+    const M15 P0 = f.covariance().cast<double>();
     const float T = f.config().cov_interval_s;
     estimator::ImuDelta d;
     d.time_us = 20000;
@@ -142,13 +144,13 @@ TEST(NavFilter, CovariancePredictionIsTheDenseTransitionsProduct) {
     const Eigen::Vector3d fn = R * accel_body.cast<double>();
     Eigen::Matrix3d fx;
     fx << 0, -fn.z(), fn.y(), fn.z(), 0, -fn.x(), -fn.y(), fn.x(), 0;
-    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(15, 15);
-    A.block(0, 9, 3, 3) = -R * T;
-    A.block(3, 0, 3, 3) = -fx * T;
-    A.block(3, 12, 3, 3) = -R * T;
-    A.block(6, 3, 3, 3) = Eigen::Matrix3d::Identity() * T;
-    const Eigen::MatrixXd phi = Eigen::MatrixXd::Identity(15, 15) + A + 0.5 * A * A;
-    Eigen::MatrixXd want = phi * P0 * phi.transpose();
+    M15 A = M15::Zero();
+    A.block<3, 3>(0, 9) = -R * T;
+    A.block<3, 3>(3, 0) = -fx * T;
+    A.block<3, 3>(3, 12) = -R * T;
+    A.block<3, 3>(6, 3) = Eigen::Matrix3d::Identity() * T;
+    const M15 phi = M15::Identity() + A + 0.5 * A * A;
+    M15 want = phi * P0 * phi.transpose();
     const estimator::NavFilterConfig& c = f.config();
     const double dv = c.accel_noise * T, da = c.gyro_noise * T;
     for (int i = 0; i < 3; ++i) {
@@ -158,14 +160,14 @@ TEST(NavFilter, CovariancePredictionIsTheDenseTransitionsProduct) {
         want(9 + i, 9 + i) += c.gyro_bias_noise * c.gyro_bias_noise * T;
         want(12 + i, 12 + i) += c.accel_bias_noise * c.accel_bias_noise * T;
     }
-    const Eigen::MatrixXd got = f.covariance().cast<double>();
+    const M15 got = f.covariance().cast<double>();
     for (int i = 0; i < 15; ++i)
         for (int j = 0; j < 15; ++j)
             EXPECT_NEAR(got(i, j), want(i, j), 2e-6 * std::sqrt(want(i, i) * want(j, j)) + 1e-12) << i << "," << j;
     // The scene is one where the second-order terms show: without A^2/2 some entry would be
     // off by far more than the tolerance above.
-    const Eigen::MatrixXd first = Eigen::MatrixXd::Identity(15, 15) + A;
-    const Eigen::MatrixXd without = first * P0 * first.transpose() - phi * P0 * phi.transpose();
+    const M15 first = M15::Identity() + A;
+    const M15 without = first * P0 * first.transpose() - phi * P0 * phi.transpose();
     double worst = 0;
     for (int i = 0; i < 15; ++i)
         for (int j = 0; j < 15; ++j) worst = std::fmax(worst, std::fabs(without(i, j)) / std::sqrt(want(i, i) * want(j, j)));
