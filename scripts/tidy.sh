@@ -88,10 +88,10 @@ run_tidy() {  # database folder, then the sources to check; each one's findings 
   (($# > 0)) || return 0
   printf '%s\0' "$@" | xargs -0 -P "$jobs" -I{} bash -c 'tidy_one "$0" "$1" > "$2/${1//\//_}.tidy"' "$db" {} "$units"
 }
-if ((unity == 1)); then
-  run_tidy "$build_dir" "${files[@]}"
-  cat "$units"/*.tidy > "$out" 2> /dev/null || true
-else
+# The sources to check one by one: all of them, or (units) those in no unit and those of a unit
+# that found something.
+alone=("${files[@]}")
+if ((unity > 1)); then
   # Units of sources with the same compile flags, each a generated file that includes them, with
   # its own compile database; the sources that are in no database entry are checked alone.
   mapfile -t unit_files < <(python3 "$root/scripts/tidy_units.py" "$build_dir/compile_commands.json" "$units" \
@@ -103,21 +103,21 @@ else
     # (The unit's own lines are includes of .cpp files, which bugprone-suspicious-include names.)
     if grep -E '^/[^:]+:[0-9]+:[0-9]+: (warning|error): ' "$result" | grep -qv "^$units/"; then
       # Found something: the unit's sources are checked one by one, and only what they find
-      # counts. A finding may be the unit's own (two sources defining one internal name, or
-      # one shadowing another's), and a source alone is what the build compiles.
+      # counts (a unit never reports): a finding may be the unit's own (two sources defining one
+      # internal name, or one shadowing another's), and a source alone is what the build compiles.
       echo "tidy.sh: $(basename "$unit") has findings; its sources checked one by one" >&2
       mapfile -t members < <(sed -n 's/^#include "\(.*\)"$/\1/p' "$unit")
       alone+=("${members[@]}")
     fi
   done
   rm -f "$units"/*.tidy
-  run_tidy "$build_dir" "${alone[@]}"
-  cat "$units"/*.tidy >> "$out" 2> /dev/null || true
 fi
+run_tidy "$build_dir" "${alone[@]}"
+cat "$units"/*.tidy > "$out" 2> /dev/null || true
 
-python3 - "$out" "$root" "${#files[@]}" "$units" <<'EOF'
+python3 - "$out" "$root" "${#files[@]}" <<'EOF'
 import collections, re, sys
-path, root, nfiles, units = sys.argv[1], sys.argv[2] + '/', sys.argv[3], sys.argv[4] + '/'
+path, root, nfiles = sys.argv[1], sys.argv[2] + '/', sys.argv[3]
 head = re.compile(r'^(/[^:]+):(\d+):(\d+): (warning|error): (.*?)(?: \[([^\]]+)\])?$')
 blocks, current = {}, None
 for line in open(path, errors='replace'):
@@ -126,8 +126,7 @@ for line in open(path, errors='replace'):
     if m:
         check = ','.join(c for c in (m.group(6) or 'clang-error').split(',') if c != '-warnings-as-errors')
         key = (m.group(1), int(m.group(2)), int(m.group(3)), check)
-        # The generated units hold nothing but includes: what is found there is not the code's.
-        current = None if key in blocks or key[0].startswith(units) else key
+        current = None if key in blocks else key
         if current:
             blocks[current] = [line.replace(root, '')]
     elif current and not line.endswith('warnings generated.'):
