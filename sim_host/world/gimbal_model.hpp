@@ -8,8 +8,12 @@
 namespace sim {
 
 struct GimbalConfig {
-    double rate_rad_s = 2.0;           // slew rate limit of each axis
-    double pitch_min_rad = -M_PI / 2;  // straight down
+    double rate_rad_s = 2.0;  // slew rate limit of each axis
+    // 30 degrees past straight down (-pi/2): tilted over nadir the camera looks behind the yaw's
+    // plane, so a bed that passes under the vehicle is followed by the pitch while the yaw, at
+    // its slew rate, comes round (a stop at -pi/2 left the camera looking straight down, away
+    // from a bed behind it, and lost it in the last metre of a landing).
+    double pitch_min_rad = -2 * M_PI / 3;
     double pitch_max_rad = 0.5;
     double yaw_limit_rad = M_PI;  // yaw within +-limit (no slip ring)
     double initial_pitch_rad = 0.0;

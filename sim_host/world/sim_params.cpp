@@ -141,7 +141,7 @@ const SimParamDef kTable[] = {
     SIM_PARAM("SIM_CAN_BOFF_S", can.bus_off_at_s, 10.0f, 0.0f, 100000.0f, "s", "time of the bus-off"),
     SIM_PARAM("SIM_CAN_BOFF_MS", can.bus_off_recovery_ms, 100, 1, 60000, "ms", "bus-off duration before recovery"),
     SIM_PARAM("SIM_GMB_RATE", gimbal.rate_rad_s, 2.0f, 0.01f, 20.0f, "rad/s", "gimbal slew rate per axis"),
-    SIM_PARAM("SIM_GMB_PMIN", gimbal.pitch_min_rad, -1.57079633f, -3.1416f, 0.0f, "rad", "lowest gimbal pitch (-pi/2 = down)"),
+    SIM_PARAM("SIM_GMB_PMIN", gimbal.pitch_min_rad, -2.09439510f, -3.1416f, 0.0f, "rad", "lowest gimbal pitch (-pi/2 = down, below: tilted over nadir)"),
     SIM_PARAM("SIM_GMB_PMAX", gimbal.pitch_max_rad, 0.5f, -1.5708f, 3.1416f, "rad", "highest gimbal pitch"),
     SIM_PARAM("SIM_GMB_YMAX", gimbal.yaw_limit_rad, 3.14159265f, 0.0f, 3.1416f, "rad", "gimbal yaw limit either side"),
     SIM_PARAM("SIM_GMB_OFF_S", gimbal.offline.start_s, -1.0f, -1.0f, 100000.0f, "s", "gimbal offline from then: no status, no heartbeat (< 0 never)"),

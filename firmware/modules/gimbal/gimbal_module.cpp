@@ -8,7 +8,12 @@ namespace gimbal {
 
 namespace {
 constexpr core::ParamField<GimbalModule::Params> kParams[] = {
-    core::param(&GimbalModule::Params::pitch_min, "GMB_PITCH_MIN", -1.5708f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down)"),
+    // The gimbal tilts 30 degrees over nadir (SIM_GMB_PMIN): the pitch for the yaw the gimbal has
+    // (GimbalPointer) then looks at a bed behind the yaw's plane instead of straight down while
+    // the yaw slews round. With the stop at -pi/2, 100 seeds each, the final descent lost the bed
+    // in a capture in 7 runs following the truck at 6 m/s and 4 in the full mission at 4.2 m/s;
+    // with -2.0944, 2 and 2.
+    core::param(&GimbalModule::Params::pitch_min, "GMB_PITCH_MIN", -2.0944f, -3.1416f, 0.f, "rad", "lowest gimbal pitch (-pi/2: down, below: over nadir)"),
     core::param(&GimbalModule::Params::pitch_max, "GMB_PITCH_MAX", 0.5f, 0.f, 3.1416f, "rad", "highest gimbal pitch"),
     core::param(&GimbalModule::Params::yaw_rate, "GMB_YAW_RATE", 2.f, 0.f, 20.f, "rad/s", "servo yaw slew rate the pointing plans on (0: none)"),
     core::param(&GimbalModule::Params::watch, "GMB_WATCH", 1.f, 0.f, 1.f, "", "until first commanded, point at a valid track (0: hold rest)"),

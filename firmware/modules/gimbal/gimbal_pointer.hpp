@@ -62,7 +62,7 @@ private:
 float lead_yaw(const Eigen::Vector3f& lead_ned, const Eigen::Quaternionf& q_body_to_ned, float min_off_vertical_rad);
 
 // The pitch that looks at the target (body frame) from the yaw plane at yaw_rad: -pi/2 is straight
-// down; below -pi/2 when the target is behind that plane (the gimbal clamps it to straight down).
+// down; below -pi/2 when the target is behind that plane (over nadir, down to GMB_PITCH_MIN).
 float pitch_in_yaw_plane(const Eigen::Vector3f& direction_body, float yaw_rad);
 
 // Of yaw_rad and its turns by +-2 pi, the one within +-limit nearest to current_rad (the servo

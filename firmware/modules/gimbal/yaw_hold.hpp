@@ -10,8 +10,9 @@ namespace gimbal {
 // of a small, noisy horizontal offset: it swings by up to pi when the truck passes under the
 // vehicle, and the yaw servo (SIM_GMB_RATE 2 rad/s, no wrap past +-pi) cannot follow, so the
 // truck left the image. Near nadir the yaw barely matters: with the yaw held, the pitch tilts the
-// camera towards the target's projection on the held yaw plane (pitch beyond -pi/2 is clamped to
-// straight down), and the camera misses the target by at most its angle from nadir, inside the
+// camera towards the target's projection on the held yaw plane (past -pi/2 when it is behind:
+// over nadir where the gimbal tilts so far, else clamped to straight down), and the camera misses
+// the target by at most its angle from nadir (with a stop at -pi/2), inside the
 // half field of view (0.39 rad vertically at HFOV 1 rad, 640x480). The hold starts below
 // hold_rad and ends above release_rad (hysteresis against chatter).
 class YawHold {

@@ -62,6 +62,10 @@ TEST_F(GimbalTest, ManualThenAutomaticPointsAtTarget) {
 TEST_F(GimbalTest, PitchClampedToGimbalRange) {
     g.set_command(-3.f, 0.f);
     g.update();
+    EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -2.0944f, 1e-4f);  // 30 degrees over nadir
+    ASSERT_EQ(params.set("GMB_PITCH_MIN", -1.5708f), core::ParamSetResult::Ok);
+    g.set_command(-3.f, 0.f);
+    g.update();
     EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -1.5708f, 1e-4f);
     g.set_command(2.f, 0.f);
     g.update();
@@ -167,4 +171,50 @@ TEST_F(GimbalTest, CommandedAutomaticFollowsACoastingTrack) {
     g.set_automatic();
     g.update();
     EXPECT_NEAR(topics.gimbal_command.latest().pitch_rad, -0.78539816f, 1e-5f);
+}
+
+// A level vehicle 3 m above the bed, the bed 1 m behind it (south), the gimbal's yaw at 0
+// (looking north) and its servo too slow to turn in one update (GMB_YAW_RATE 0.01 rad/s): the
+// pitch for that yaw's plane is -atan2(3, -1) = -(pi - atan(3)) = -1.89255, over nadir, and the
+// camera's axis is on the bed. With the gimbal's stop at straight down (GMB_PITCH_MIN -pi/2) the
+// command is clamped there and the axis misses the bed by its angle from nadir, atan(1/3) =
+// 0.32175 rad, past the image's half height (0.39 rad at HFOV 1 rad, 640x480) at 1.3 m behind.
+TEST_F(GimbalTest, TiltsOverNadirToABedBehindTheYawsPlane) {
+    ASSERT_EQ(params.set("GMB_YAW_RATE", 0.01f), core::ParamSetResult::Ok);
+    for (float pitch_min : {-2.0944f, -1.5708f}) {
+        ASSERT_EQ(params.set("GMB_PITCH_MIN", pitch_min), core::ParamSetResult::Ok);
+        msg::VehicleAttitude att;
+        att.q[0] = 1.f;
+        topics.vehicle_attitude.publish(att);
+        msg::VehicleLocalPosition lp;
+        lp.position_m[2] = -4.f;
+        lp.valid = true;
+        topics.vehicle_local_position.publish(lp);
+        msg::TargetPositionNedFiltered t;
+        t.timestamp_us = clock.now;
+        t.position_m[0] = -1.f;
+        t.position_m[2] = -1.f;
+        t.initialised = true;
+        t.valid = true;
+        topics.target_position_ned_filtered.publish(t);
+        msg::GimbalRequest req;
+        req.pitch_rad = -1.2f;
+        req.yaw_rad = 0.f;
+        topics.gimbal_request.publish(req);
+        g.update();
+        req.automatic = true;
+        topics.gimbal_request.publish(req);
+        g.update();
+        const msg::GimbalCommand& c = topics.gimbal_command.latest();
+        EXPECT_NEAR(c.yaw_rad, 0.f, 1e-3f);
+        const Eigen::Vector3f axis = detection::camera_axis_body(c.pitch_rad, c.yaw_rad);
+        const float miss = std::acos(std::fmin(1.f, axis.dot(Eigen::Vector3f(-1.f, 0.f, 3.f).normalized())));
+        if (pitch_min < -1.6f) {
+            EXPECT_NEAR(c.pitch_rad, -1.89255f, 1e-4f);
+            EXPECT_LT(miss, 1e-3f);
+        } else {
+            EXPECT_NEAR(c.pitch_rad, -1.5708f, 1e-4f);
+            EXPECT_NEAR(miss, 0.32175f, 1e-3f);
+        }
+    }
 }

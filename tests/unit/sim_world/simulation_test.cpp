@@ -186,9 +186,9 @@ TEST(SimSimulation, GimbalIsRateLimited) {
     for (int i = 0; i < 250; ++i) sim.step();
     EXPECT_NEAR(sim.gimbal_pitch(), -M_PI / 2, 1e-9);
     EXPECT_NEAR(sim.gimbal_yaw(), 1.0, 1e-9);
-    sim.set_gimbal_command(-3.0, 5.0);  // clamped to the limits
+    sim.set_gimbal_command(-3.0, 5.0);  // clamped to the limits: 30 degrees over nadir, +pi
     for (int i = 0; i < 2000; ++i) sim.step();
-    EXPECT_NEAR(sim.gimbal_pitch(), -M_PI / 2, 1e-6);
+    EXPECT_NEAR(sim.gimbal_pitch(), -2 * M_PI / 3, 1e-6);
     EXPECT_NEAR(sim.gimbal_yaw(), M_PI, 1e-6);
     EXPECT_TRUE(sim.gimbal_status().online);
 }
