@@ -31,7 +31,15 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& c) {
     const float pad_sigma = std::sqrt(c.pad_half_sigma_m * c.pad_half_sigma_m + 0.5f * sigma * sigma);
     const bool nominal_length = c.pad_half_m > 0.f && std::fabs(half - c.pad_half_m) <= 3.f * pad_sigma + 0.1f;
     const bool full_length = std::fabs(half - a) <= 3.f * a_sigma + 0.1f || nominal_length;
-    if (!c.first && across_span && full_length) {
+    // Both edges placed by a segment's end sideways (a low top seen tilted, flown across the
+    // lean): each reach is the continuous cone's half chord of that segment, which the beam's
+    // rim may not echo from (the simulated sonar's 8 rim rays: 0.64 m or nothing where the
+    // model says 0.58-0.8 m). The error is the same at both ends: the length is the model's,
+    // the midpoint is the pad's (20 m, 0.05-0.3 m in wind, seed 43: every north chord 0.3-0.5 m
+    // short, fused as full, set the side to 0.78 m, and the one sharp east edge placed the
+    // centre 0.2 m off).
+    const bool sideways = c.low_steps && c.across_m > kSidewaysM;
+    if (!c.first && across_span && full_length && !sideways) {
         const float d2 = estimator.chord_distance2(c.axis, v.low, v.low_sigma, v.high, v.high_sigma);
         v.form = ChordUse::Edges;
         v.use = d2 > kChordGate2 ? ChordUse::Refused : ChordUse::Edges;
@@ -44,7 +52,10 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& c) {
     // fall seen late by the height estimate's wander over the top: that bounds it as well.
     const float full_half = a + c.footprint_m;
     const float raw_half = 0.5f * std::fabs(c.raw_fall - c.raw_rise);
-    const float shortfall = std::fmax((c.low_steps ? std::fabs(a - half) : full_half - raw_half) - 2.f * sigma, 0.f);
+    // Sideways, the chord may be short by as much as the reach the model gave each end.
+    const float model_slack = sideways ? c.across_m : 0.f;
+    const float shortfall =
+        std::fmax((c.low_steps ? std::fabs(a - half) : full_half - raw_half) - model_slack - 2.f * sigma, 0.f);
     v.midpoint = 0.5f * (v.low + v.high);
     v.midpoint_sigma = std::sqrt(0.5f * sigma * sigma + shortfall * shortfall);
     const float d2 = estimator.midpoint_distance2(c.axis, v.midpoint, v.midpoint_sigma);

@@ -17,6 +17,10 @@ struct Chord {
     float cross = 0.f;        // the pass's mean position across its axis
     float footprint_m = 0.f;  // the cone's radius at the top
     bool first = false;       // the search's own chord: midpoint only
+    // A low top's: the least of its two edges' sideways reach (SonarGeometry::sensitive_reach's
+    // across), 0 when either edge is the rim's. Over kSidewaysM (0.1 m) the chord's length is the cone's
+    // model as much as the pad's: its midpoint only.
+    float across_m = 0.f;
     // The pad's half side as configured (SL_PAD_SIZE) and its prior sigma; 0: not known.
     float pad_half_m = 0.f, pad_half_sigma_m = 0.f;
 };
@@ -43,6 +47,8 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& chord);
 
 // The chi-square gates at 1e-4: 2 degrees of freedom (both edges) and 1 (a midpoint).
 constexpr float kChordGate2 = 18.42f;
+// A low top's chord whose two edges both reach sideways further than this is its midpoint only.
+constexpr float kSidewaysM = 0.1f;
 constexpr float kChordGate1 = 15.14f;
 
 }  // namespace sonar_landing

@@ -79,4 +79,13 @@ float EdgeEstimator::predicted_sigma_after_chord(int axis, float sigma_m) const 
     return std::sqrt(std::fmax(P(0, 0), P(1, 1)));
 }
 
+float EdgeEstimator::predicted_sigma_after_midpoint(int axis, float sigma_m) const {
+    Vec3 x = x_;
+    Mat3 P = P_;
+    Vec3 h = Vec3::Zero();
+    h(axis) = 1.f;
+    update(x, P, h, h.dot(x), sigma_m * sigma_m);
+    return std::sqrt(std::fmax(P(0, 0), P(1, 1)));
+}
+
 }  // namespace sonar_landing

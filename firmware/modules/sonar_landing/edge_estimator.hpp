@@ -33,6 +33,8 @@ public:
     // The centre's sigma (larger axis) expected after a full chord on an axis, both edges
     // measured with sigma_m: the planner's figure of merit for the next pass.
     float predicted_sigma_after_chord(int axis, float sigma_m) const;
+    // ... and after a midpoint alone on that axis, measured with sigma_m.
+    float predicted_sigma_after_midpoint(int axis, float sigma_m) const;
     uint32_t edges_fused() const { return edges_; }
     // How far a chord is from what the estimate expects, before fusing it: the squared
     // Mahalanobis distance of its two edge lines (low: side -1, high: +1) from c -+ a, with the

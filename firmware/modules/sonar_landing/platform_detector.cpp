@@ -5,8 +5,9 @@
 namespace sonar_landing {
 
 float SonarGeometry::sensitive_reach(float radius_m, const Eigen::Vector2f& lean, const Eigen::Vector2f& d,
-                                     float step_m, float threshold_m, float* per_step) {
+                                     float step_m, float threshold_m, float* per_step, float* across) {
     if (per_step != nullptr) *per_step = 0.f;
+    if (across != nullptr) *across = 0.f;
     const float tan_tilt = lean.norm();
     const float sin_tilt = tan_tilt / std::sqrt(1.f + tan_tilt * tan_tilt);
     const float margin = step_m - threshold_m;
@@ -24,6 +25,7 @@ float SonarGeometry::sensitive_reach(float radius_m, const Eigen::Vector2f& lean
         const float per_g = c + (w > 1e-4f ? s * (radius_m - g) / w : 0.f);
         *per_step = per_g / sin_tilt;
     }
+    if (across != nullptr) *across = w * s;
     return (g - radius_m) * c + w * s;
 }
 

@@ -35,9 +35,13 @@ struct SonarGeometry {
     // low step seen tilted it is the end of the circular segment of depth g on the rim away from
     // the lean (forward flight leans back: the front rim sees a low top, and its far edge is seen
     // when the front segment leaves it). *per_step, if given, is the reach's change per metre of
-    // step (0 at the rim): a reading's noise times it is that edge's spread along d.
+    // step (0 at the rim): a reading's noise times it is that edge's spread along d. *across, if
+    // given, is the part of the reach the segment's half chord makes (w |d x b|: 0 at the rim or
+    // along the lean): how far the continuous cone's segment reaches sideways, which a beam
+    // sampled by a few rays at its rim (or whose rim echoes weakly) may not.
     static float sensitive_reach(float radius_m, const Eigen::Vector2f& lean, const Eigen::Vector2f& d,
-                                 float step_m, float threshold_m, float* per_step = nullptr);
+                                 float step_m, float threshold_m, float* per_step = nullptr,
+                                 float* across = nullptr);
     bool usable(float distance_m) const {
         return distance_m >= min_range_m + dead_zone_margin_m && distance_m <= max_range_m - dead_zone_margin_m;
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "firmware/modules/sonar_landing/chord_judge.hpp"
+#include "firmware/modules/sonar_landing/fall_odds.hpp"
 #include "firmware/modules/sonar_landing/pass_planner.hpp"
 
 namespace sonar_landing {
@@ -88,6 +89,18 @@ float SonarLandingController::step_sigma() const {
     return std::sqrt(config_.sonar.noise_m * config_.sonar.noise_m + kWander * kWander);
 }
 
+float SonarLandingController::fall_doubt(float chord_m) const {
+    // Thresholds of decimetres are far from a top's readings; a few readings say nothing of
+    // their spread.
+    if (!low_steps() || pass_top_n_ < 5) return 0.f;
+    const float n = static_cast<float>(pass_top_n_);
+    const float mean = pass_top_sum_ / n;
+    const float var = std::fmax(pass_top_sum2_ / n - mean * mean, 0.f);
+    // At least the sonar's own noise: a handful of readings can look steadier than it is.
+    const float sd = std::fmax(std::sqrt(var), config_.sonar.noise_m);
+    return premature_fall_sigma(mean, sd, detector_.fall_step_m(), chord_m);
+}
+
 float SonarLandingController::edge_sigma(float speed) const {
     // An edge falls anywhere between two readings: uniform over one sample's travel.
     const float travel = speed * sonar_period_s_;
@@ -117,11 +130,22 @@ void SonarLandingController::begin_pass(int axis, float direction, const Eigen::
     state_ = State::PassStart;
 }
 
+bool SonarLandingController::sideways(int axis) const {
+    if (!low_steps()) return false;
+    const float r = config_.sonar.footprint_radius(top_distance_);
+    float rise = 0.f;
+    float fall = 0.f;
+    SonarGeometry::sensitive_reach(r, last_lean_, unit(axis), top_mean_, config_.detector.on_step_m, nullptr, &rise);
+    SonarGeometry::sensitive_reach(r, last_lean_, -unit(axis), top_mean_, config_.detector.off_step_m, nullptr, &fall);
+    return std::fmin(rise, fall) > kSidewaysM;
+}
+
 int SonarLandingController::plan_next_axis() const {
     if (passes_ >= config_.max_passes) return -1;
     // Two chords at least: one alone never crossed both axes.
     const float goal = passes_ >= 2 ? config_.centre_sigma_m : 0.f;
-    return plan_next_pass(estimator_, edge_sigma(config_.fine_speed_m_s), goal);
+    const bool midpoint_only[2] = {sideways(0), sideways(1)};
+    return plan_next_pass(estimator_, edge_sigma(config_.fine_speed_m_s), goal, midpoint_only);
 }
 
 void SonarLandingController::plan_or_descend() {
@@ -148,7 +172,8 @@ void SonarLandingController::plan_or_descend() {
                config_.fine_speed_m_s);
 }
 
-float SonarLandingController::edge_coordinate(bool rising, float speed, float* sigma, float* reach_out) const {
+float SonarLandingController::edge_coordinate(bool rising, float speed, float* sigma, float* reach_out,
+                                              float* across_out) const {
     // Moving along +dir, the cone's leading rim meets the near edge first and its trailing rim
     // leaves the far edge last, each footprint_radius(reading) from the axis. A low top seen
     // tilted shows only on the rim away from the lean (SonarGeometry::sensitive_reach): the part
@@ -158,11 +183,13 @@ float SonarLandingController::edge_coordinate(bool rising, float speed, float* s
     const float r = config_.sonar.footprint_radius(detector_.edge_distance_m());
     const float threshold = rising ? config_.detector.on_step_m : config_.detector.off_step_m;
     float per_step = 0.f;
+    float across = 0.f;
     // (A tall top, against thresholds of decimetres, shows over the whole footprint.)
     const float reach = low_steps() ? SonarGeometry::sensitive_reach(r, detector_.edge_lean(), unit(pass_axis_) * sign,
-                                                                     top_mean_, threshold, &per_step)
+                                                                     top_mean_, threshold, &per_step, &across)
                                     : r;
     if (reach_out != nullptr) *reach_out = reach;
+    if (across_out != nullptr) *across_out = across;
     float e = detector_.edge_position()(pass_axis_) + sign * reach;
     // A reading of the side wall places the edge exactly; one of the top or of the ground only
     // says the step fell since the previous reading: half a reading's travel back, on average.
@@ -179,7 +206,10 @@ float SonarLandingController::edge_coordinate(bool rising, float speed, float* s
 
 void SonarLandingController::note_rise(float speed) {
     pass_rise_seen_ = true;
-    pass_rise_ = edge_coordinate(true, speed, &pass_rise_sigma_, &pass_rise_reach_);
+    pass_top_sum_ = 0.f;
+    pass_top_sum2_ = 0.f;
+    pass_top_n_ = 0;
+    pass_rise_ = edge_coordinate(true, speed, &pass_rise_sigma_, &pass_rise_reach_, &pass_rise_across_);
     const Eigen::Vector2f& at = detector_.edge_position();
     pass_rise_raw_ = at(pass_axis_);
     pass_cross_ = at(1 - pass_axis_);
@@ -195,7 +225,8 @@ void SonarLandingController::refresh_rise() {
     if (!low_steps()) return;
     float per_step = 0.f;
     const float reach = SonarGeometry::sensitive_reach(pass_rise_radius_, pass_rise_lean_, unit(pass_axis_) * pass_dir_,
-                                                       top_mean_, config_.detector.on_step_m, &per_step);
+                                                       top_mean_, config_.detector.on_step_m, &per_step,
+                                                       &pass_rise_across_);
     pass_rise_ += pass_dir_ * (reach - pass_rise_reach_);
     pass_rise_reach_ = reach;
     const float spread = step_sigma() * per_step;
@@ -204,7 +235,7 @@ void SonarLandingController::refresh_rise() {
 }
 
 void SonarLandingController::on_chord(float near_edge, float far_edge, float near_sigma, float far_sigma,
-                                      float raw_rise, float raw_fall, float cross) {
+                                      float raw_rise, float raw_fall, float cross, float across) {
     Chord c;
     c.axis = pass_axis_;
     c.direction = pass_dir_;
@@ -219,6 +250,7 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.cross = cross;
     c.footprint_m = config_.sonar.footprint_radius(top_distance_);
     c.first = pass_first_;
+    c.across_m = across;
     c.pad_half_m = 0.5f * config_.pad_size_m;
     c.pad_half_sigma_m = 0.1f * config_.pad_size_m;
     const ChordVerdict v = judge_chord(estimator_, c);
@@ -256,6 +288,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         const float depth = in.sonar_valid ? in.sonar_distance_m : -in.position.z();
         const Eigen::Vector2f lean = in.body_down.z() > 0.5f ? Eigen::Vector2f(in.body_down.head<2>() / in.body_down.z())
                                                              : Eigen::Vector2f::Zero();
+        last_lean_ = lean;
         const float age = std::fmax(in.sonar_age_s, 0.f);
         const Eigen::Vector2f taken = here - in.velocity.head<2>() * age + lean * depth;
         // Over flat ground a tilted cone reads its nearest echo projected on its axis: the ray
@@ -277,6 +310,14 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             config_.sonar.usable(in.sonar_distance_m) && settle_count_ < 255) {
             settle_sum_ += ground - in.sonar_distance_m - settle_ref_;
             ++settle_count_;
+        }
+        // Every step on the top, whatever its value, for how likely an early fall was.
+        if (state_ == State::Pass && pass_rise_seen_ && detector_.on_platform() && in.sonar_valid && steady &&
+            config_.sonar.usable(in.sonar_distance_m) && pass_top_n_ < 0xFFFF) {
+            const float st = detector_.last_step_m();
+            pass_top_sum_ += st;
+            pass_top_sum2_ += st * st;
+            ++pass_top_n_;
         }
         // The top's distance sets the footprint; a reading that already sees the ground again
         // (the first of a falling edge's confirming run) is not one.
@@ -386,9 +427,12 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             } else if (edge == PlatformDetector::Edge::Falling && pass_rise_seen_) {
                 refresh_rise();
                 float fall_sigma = 0.f;
-                const float fall = edge_coordinate(false, pass_speed_, &fall_sigma);
+                float fall_across = 0.f;
+                const float fall = edge_coordinate(false, pass_speed_, &fall_sigma, nullptr, &fall_across);
+                const float doubt = fall_doubt(std::fabs(at(pass_axis_) - pass_rise_raw_));
+                fall_sigma = std::sqrt(fall_sigma * fall_sigma + doubt * doubt);
                 on_chord(pass_rise_, fall, pass_rise_sigma_, fall_sigma, pass_rise_raw_, at(pass_axis_),
-                         0.5f * (pass_cross_ + at(1 - pass_axis_)));
+                         0.5f * (pass_cross_ + at(1 - pass_axis_)), std::fmin(pass_rise_across_, fall_across));
                 break;
             }
             if (reached(in.position, pass_end_)) {

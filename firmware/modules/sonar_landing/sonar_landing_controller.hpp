@@ -110,8 +110,10 @@ private:
     void plan_or_descend();
     // The edge line the detector's latest edge crossed, along the pass's axis.
     // *sigma: its standard deviation (edge_sigma, and the spread of a low top's segment end).
-    // *reach: how far from the axis the edge was placed (sensitive_reach, or the rim).
-    float edge_coordinate(bool rising, float speed, float* sigma, float* reach = nullptr) const;
+    // *reach: how far from the axis the edge was placed (sensitive_reach, or the rim); *across:
+    // the part of it sideways (sensitive_reach's across).
+    float edge_coordinate(bool rising, float speed, float* sigma, float* reach = nullptr,
+                          float* across = nullptr) const;
     // The pass's rising edge, kept with what its reach was computed from ...
     void note_rise(float speed);
     // ... and placed again with the top's height this pass measured (a low top's only).
@@ -119,7 +121,7 @@ private:
     // A chord: its two edge lines with their sigmas, the raw positions of its edges and its mean
     // cross position.
     void on_chord(float near_edge, float far_edge, float near_sigma, float far_sigma, float raw_rise, float raw_fall,
-                  float cross);
+                  float cross, float across);
     bool reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const;
     float search_z() const { return -config_.search_height_m; }
     // Thresholds of centimetres (SL_PLAT_HMIN under 0.4 m): a low top, seen only where the cone
@@ -128,7 +130,13 @@ private:
     float edge_sigma(float speed) const;
     // One step's standard deviation (a low top's edge spreads by it times the reach's slope).
     float step_sigma() const;
+    // A low top's fall's extra sigma for coming early (premature_fall_sigma), from the pass's
+    // steps on the top; chord_m: how far the pass flew over it.
+    float fall_doubt(float chord_m) const;
     float pass_half_length(int axis, float speed) const;
+    // Whether a chord along the axis would be a low top's sideways one (ChordJudge's), at the
+    // latest reading's lean and the top's height as measured.
+    bool sideways(int axis) const;
 
     Config config_;
     PlatformDetector detector_;
@@ -153,12 +161,17 @@ private:
     float pass_rise_raw_ = 0.f;
     float pass_cross_ = 0.f;
     float pass_rise_reach_ = 0.f;
+    float pass_rise_across_ = 0.f;
+    Eigen::Vector2f last_lean_ = Eigen::Vector2f::Zero();  // the latest reading's
     float pass_rise_radius_ = 0.f;
     Eigen::Vector2f pass_rise_lean_ = Eigen::Vector2f::Zero();
     float top_distance_ = 0.f;  // the sonar's latest reading of the top
     float top_step_ = 0.f;      // ... and the step it made (the platform's height)
     float top_mean_ = 0.f;      // ... averaged over the top's readings
     bool top_known_ = false;
+    float pass_top_sum_ = 0.f;   // the pass's steps on the top since its rise (a low top's
+    float pass_top_sum2_ = 0.f;  // fall may come early: fall_odds.hpp) ...
+    uint16_t pass_top_n_ = 0;    // ... and how many
     uint32_t passes_ = 0;
     uint32_t chords_refused_ = 0;
 

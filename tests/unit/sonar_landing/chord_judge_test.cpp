@@ -133,3 +133,41 @@ TEST(ChordJudge, AChordOfThePadsOwnSideIsFullWhateverTheEstimateSays) {
     EXPECT_FLOAT_EQ(v.low, 7.302f);
     EXPECT_FLOAT_EQ(v.high, 9.346f);
 }
+
+// #17, 20 m region, 0.05-0.3 m tops in wind, seed 43 (0.263 m off): the north chords of its 6 cm
+// top, flown across the lean (east, 0.086), have both edges placed by the end of the cone's
+// segment that sees the top, 0.6 m sideways of its rim: the continuous cone's, where the
+// simulated sonar's rim rays are at 0 or 0.64 m. Every one came out 0.3-0.5 m short (this, the
+// third, 1.70 m), passed for the pad's own side (within 3 sigma of 1 m) and set the side to
+// 0.78 m. Sideways it is its midpoint only: (-3.247 - 4.948) / 2 = -4.0975 with the edges' noise
+// halved, sqrt(0.5 * 0.5 * (0.094^2 + 0.160^2)) = 0.0928 m, the shortfall (0.15 m) within the
+// reach the model gave each end.
+TEST(ChordJudge, ALowTopsSidewaysChordIsItsMidpoint) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(-4.039f, 90.541f), 0.13f, 1.f, 0.2f);
+    Chord c;
+    c.axis = 0;
+    c.direction = -1.f;
+    c.near_edge = -3.247f;
+    c.far_edge = -4.948f;
+    c.near_sigma = 0.094f;
+    c.far_sigma = 0.160f;
+    c.sampling_sigma = 0.036f;
+    c.low_steps = true;
+    c.raw_rise = -2.433f;
+    c.raw_fall = -5.646f;
+    c.cross = 90.809f;
+    c.footprint_m = 0.9f;
+    c.pad_half_m = 1.f;
+    c.pad_half_sigma_m = 0.2f;
+    c.across_m = 0.05f;  // edges at the rim, or along the lean: as before, both edges
+    EXPECT_EQ(judge_chord(e, c).use, ChordUse::Edges);
+    c.across_m = 0.6f;
+    const ChordVerdict v = judge_chord(e, c);
+    EXPECT_EQ(v.use, ChordUse::Midpoint);
+    EXPECT_NEAR(v.midpoint, -4.0975f, 1e-4f);
+    EXPECT_NEAR(v.midpoint_sigma, 0.0928f, 1e-4f);
+    // A tall top's chord (thresholds of decimetres) is never judged so.
+    c.low_steps = false;
+    EXPECT_EQ(judge_chord(e, c).form, ChordUse::Edges);
+}

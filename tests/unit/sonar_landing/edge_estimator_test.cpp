@@ -183,3 +183,26 @@ TEST(EdgeEstimator, TrueChordsAreChiSquareAgainstTheEstimate) {
     EXPECT_GT(mid_sum / scenes, 0.943);
     EXPECT_LT(mid_sum / scenes, 1.058);
 }
+
+// #17, 3 m region, 0.05-0.3 m tops in wind, seed 43, once north chords were midpoints only: after
+// one east chord (a sharp east edge, a west one of 0.3 m) the east is known to 0.12 m through a
+// side known to 0.12 m, and north chords' midpoints put the north within 0.05 m. A full north
+// chord would pin the side, and with it the east: the planner chose north for every pass left,
+// each a midpoint that says nothing of the side, the east never flown again, and the
+// measurement ran out of passes twice (landed on the ground). Told north gives a midpoint, it
+// flies east.
+TEST(PassPlanner, AnAxisThatGivesItsMidpointOnlyIsPlannedAsOne) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(-0.49f, 100.17f), 0.18f, 1.f, 0.2f);
+    e.add_midpoint(0, -0.49f, 0.05f);
+    e.add_edge(1, -1.f, 97.816f, 0.308f);
+    e.add_edge(1, 1.f, 99.579f, 0.036f);
+    ASSERT_GT(e.centre_sigma(1), 0.1f);
+    EXPECT_EQ(plan_next_pass(e, 0.037f, 0.03f), 0);
+    const bool north_midpoint[2] = {true, false};
+    EXPECT_EQ(plan_next_pass(e, 0.037f, 0.03f, north_midpoint), 1);
+    // Its prediction is what fusing that midpoint gives.
+    const float predicted = e.predicted_sigma_after_midpoint(0, 0.026f);
+    e.add_midpoint(0, -0.49f, 0.026f);
+    EXPECT_NEAR(e.centre_sigma(), predicted, 1e-6f);
+}

@@ -224,6 +224,15 @@ TEST(SonarGeometry, SensitiveReachOfALowTopSeenTilted) {
     EXPECT_NEAR(SonarGeometry::sensitive_reach(r, back, -east, 0.05f, 0.02f), 0.6722f, 1e-3f);
     // A step below the threshold shows nowhere: no segment to speak of, the rim is returned.
     EXPECT_FLOAT_EQ(SonarGeometry::sensitive_reach(r, back, -north, 0.01f, 0.02f), r);
+    // The part of the reach sideways: the half chord across the lean, nothing along it or at the
+    // rim.
+    float across = -1.f;
+    SonarGeometry::sensitive_reach(r, back, east, 0.05f, 0.02f, nullptr, &across);
+    EXPECT_NEAR(across, 0.6722f, 1e-3f);
+    SonarGeometry::sensitive_reach(r, back, -north, 0.05f, 0.02f, nullptr, &across);
+    EXPECT_NEAR(across, 0.f, 1e-6f);
+    SonarGeometry::sensitive_reach(r, back, north, 0.05f, 0.02f, nullptr, &across);
+    EXPECT_FLOAT_EQ(across, 0.f);
 }
 
 // The detector as the controller configures it for the lowest platform, SL_PLAT_HMIN 0.05 m
