@@ -75,6 +75,7 @@ void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float
                                             float half_side_sigma_m) {
     estimator_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
     chords_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
+    axis_sideways_[0] = axis_sideways_[1] = false;
 }
 
 bool SonarLandingController::reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const {
@@ -128,16 +129,6 @@ void SonarLandingController::begin_pass(int axis, float direction, const Eigen::
     pass_rise_seen_ = false;
     pass_first_ = false;
     state_ = State::PassStart;
-}
-
-bool SonarLandingController::sideways(int axis) const {
-    if (!low_steps()) return false;
-    const float r = config_.sonar.footprint_radius(top_distance_);
-    float rise = 0.f;
-    float fall = 0.f;
-    SonarGeometry::sensitive_reach(r, last_lean_, unit(axis), top_mean_, config_.detector.on_step_m, nullptr, &rise);
-    SonarGeometry::sensitive_reach(r, last_lean_, -unit(axis), top_mean_, config_.detector.off_step_m, nullptr, &fall);
-    return std::fmin(rise, fall) > kSidewaysM;
 }
 
 int SonarLandingController::plan_next_axis() const {
@@ -251,6 +242,9 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.footprint_m = config_.sonar.footprint_radius(top_distance_);
     c.first = pass_first_;
     c.across_m = across;
+    // Known from this chord on: the planner's prediction for the axis (a lean measured at the
+    // pass's end would be the braking's, along the other axis).
+    axis_sideways_[pass_axis_] = low_steps() && across > kSidewaysM;
     c.pad_half_m = 0.5f * config_.pad_size_m;
     c.pad_half_sigma_m = 0.1f * config_.pad_size_m;
     const ChordVerdict v = judge_chord(estimator_, c);
@@ -288,7 +282,6 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         const float depth = in.sonar_valid ? in.sonar_distance_m : -in.position.z();
         const Eigen::Vector2f lean = in.body_down.z() > 0.5f ? Eigen::Vector2f(in.body_down.head<2>() / in.body_down.z())
                                                              : Eigen::Vector2f::Zero();
-        last_lean_ = lean;
         const float age = std::fmax(in.sonar_age_s, 0.f);
         const Eigen::Vector2f taken = here - in.velocity.head<2>() * age + lean * depth;
         // Over flat ground a tilted cone reads its nearest echo projected on its axis: the ray
@@ -430,7 +423,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 float fall_across = 0.f;
                 const float fall = edge_coordinate(false, pass_speed_, &fall_sigma, nullptr, &fall_across);
                 const float doubt = fall_doubt(std::fabs(at(pass_axis_) - pass_rise_raw_));
-                fall_sigma = std::sqrt(fall_sigma * fall_sigma + doubt * doubt);
+                fall_sigma = std::fmax(fall_sigma, doubt);
                 on_chord(pass_rise_, fall, pass_rise_sigma_, fall_sigma, pass_rise_raw_, at(pass_axis_),
                          0.5f * (pass_cross_ + at(1 - pass_axis_)), std::fmin(pass_rise_across_, fall_across));
                 break;

@@ -134,9 +134,9 @@ private:
     // steps on the top; chord_m: how far the pass flew over it.
     float fall_doubt(float chord_m) const;
     float pass_half_length(int axis, float speed) const;
-    // Whether a chord along the axis would be a low top's sideways one (ChordJudge's), at the
-    // latest reading's lean and the top's height as measured.
-    bool sideways(int axis) const;
+    // Whether the measurement's last chord along the axis was a low top's sideways one
+    // (ChordJudge's): the wind's lean across it stays, so the next will be too.
+    bool sideways(int axis) const { return axis_sideways_[axis]; }
 
     Config config_;
     PlatformDetector detector_;
@@ -162,7 +162,7 @@ private:
     float pass_cross_ = 0.f;
     float pass_rise_reach_ = 0.f;
     float pass_rise_across_ = 0.f;
-    Eigen::Vector2f last_lean_ = Eigen::Vector2f::Zero();  // the latest reading's
+    bool axis_sideways_[2] = {false, false};
     float pass_rise_radius_ = 0.f;
     Eigen::Vector2f pass_rise_lean_ = Eigen::Vector2f::Zero();
     float top_distance_ = 0.f;  // the sonar's latest reading of the top
