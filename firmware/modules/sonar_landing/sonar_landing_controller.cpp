@@ -423,6 +423,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 float fall_across = 0.f;
                 const float fall = edge_coordinate(false, pass_speed_, &fall_sigma, nullptr, &fall_across);
                 const float doubt = fall_doubt(std::fabs(at(pass_axis_) - pass_rise_raw_));
+                // The larger, not the sum: the spread and the early fall are both the step's error.
                 fall_sigma = std::fmax(fall_sigma, doubt);
                 on_chord(pass_rise_, fall, pass_rise_sigma_, fall_sigma, pass_rise_raw_, at(pass_axis_),
                          0.5f * (pass_cross_ + at(1 - pass_axis_)), std::fmin(pass_rise_across_, fall_across));
