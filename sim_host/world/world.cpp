@@ -56,10 +56,22 @@ BodyKind World::kind_of(dGeomID geom) {
     return static_cast<BodyKind>(reinterpret_cast<uintptr_t>(dGeomGetData(geom)));
 }
 
+void World::add_posed_kinematic(dBodyID body) { posed_kinematic_.push_back(body); }
+
 void World::step() {
     contacts_.clear();
     for (auto& row : touching_) row.fill(false);
     dSpaceCollide(space_, this, &World::near_callback);
+    // ODE steps every enabled body as an island of its own: a posed kinematic body alone would
+    // cost a whole island's stepping (about a sixth of the physics) for a pose its owner replaces
+    // after the step. Disabled, it is skipped; with a contact it is enabled again before the step,
+    // so the islands are built (and ordered) exactly as if it had never been disabled.
+    for (dBodyID body : posed_kinematic_) {
+        if (dBodyGetNumJoints(body) > 0)
+            dBodyEnable(body);
+        else
+            dBodyDisable(body);
+    }
     dWorldStep(world_, dt());
     dJointGroupEmpty(contact_group_);
     time_us_ += config_.step_us;

@@ -55,6 +55,10 @@ public:
 
     static void tag(dGeomID geom, BodyKind kind);
     static BodyKind kind_of(dGeomID geom);
+    // A kinematic body whose owner sets its whole pose and velocity before every step (the
+    // truck): step() leaves it out of the integration whenever no contact joins it to a moving
+    // body, since ODE's integration of it would be overwritten anyway.
+    void add_posed_kinematic(dBodyID body);
 
     // Collides, adds this step's contact joints, integrates one fixed step, and advances time.
     // Forces must be added to the bodies before the call (ODE clears them after integrating).
@@ -84,6 +88,7 @@ private:
     dGeomID ground_ = nullptr;
     uint64_t time_us_ = 0;
     uint64_t steps_ = 0;
+    std::vector<dBodyID> posed_kinematic_;
     std::vector<ContactPoint> contacts_;
     std::array<std::array<bool, static_cast<size_t>(BodyKind::Count)>,
                static_cast<size_t>(BodyKind::Count)>

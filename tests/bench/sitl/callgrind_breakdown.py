@@ -38,7 +38,7 @@ def function_name(text):
 
 
 def main():
-    out = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", sys.argv[1]],
+    out = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", "--show=Ir", "--sort=Ir", sys.argv[1]],
                          capture_output=True, text=True, check=True).stdout
     cost = {}
     total = 0

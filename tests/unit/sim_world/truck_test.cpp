@@ -98,6 +98,8 @@ TEST(SimTruck, OdeBodyMovesWithTheReportedVelocity) {
     EXPECT_NEAR(sim::enu_to_ned(sim::from_ode(ode)).x(), before.x(), 1e-9);
     sim.step();
     EXPECT_NEAR((sim.truck().position_ned - before - v * sim.dt()).norm(), 0.0, 1e-9);
+    // Nothing touches it, so ODE does not integrate it (its pose is set every step instead).
+    EXPECT_FALSE(dBodyIsEnabled(dGeomGetBody(sim.truck_model().bed_geom())));
 }
 
 // The point the referee scores a landing against, bed_top_centre_ned, is the middle of the bed
@@ -161,6 +163,8 @@ TEST(SimTruck, CarriesALandedDrone) {
         sim.step();
         ASSERT_TRUE(sim.vehicle_contact().truck_bed) << i;
         ASSERT_FALSE(sim.vehicle_contact().ground);
+        // In contact, the truck's body is part of the step, so the contact sees its motion.
+        ASSERT_TRUE(dBodyIsEnabled(dGeomGetBody(sim.truck_model().bed_geom()))) << i;
     }
     EXPECT_LT((offset_in_truck() - settled).norm(), 0.05);
     EXPECT_GT((sim.vehicle().position_ned - start).norm(), 50.0);
