@@ -35,6 +35,12 @@ void Scheduler::tick() {
         started_ = true;
     }
     ++ticks_;
+    // One reading of the profiling clock ends a run and starts the next: on the host a reading
+    // costs about as much as a small task (40 ns), and two a run were 7 % of a SITL tick. A run's
+    // time so also holds the previous run's bookkeeping and the due tests in between (a few
+    // instructions).
+    uint64_t mark = 0;
+    bool marked = false;
     for (size_t k = 0; k < count_; ++k) {
         if (now < next_due_us_[k]) continue;
         TaskStats& s = stats_[k];
@@ -44,9 +50,14 @@ void Scheduler::tick() {
         }
         next_due_us_[k] += period_us_[k];
 
-        uint64_t start = clock_.profile_ns();
+        if (!marked) {
+            mark = clock_.profile_ns();
+            marked = true;
+        }
         tasks_[k].run(tasks_[k].context);
-        uint64_t elapsed = clock_.profile_ns() - start;
+        const uint64_t end = clock_.profile_ns();
+        uint64_t elapsed = end - mark;
+        mark = end;
         uint32_t ns = elapsed > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(elapsed);
 
         if (s.runs == 0 || ns < s.min_ns) s.min_ns = ns;
