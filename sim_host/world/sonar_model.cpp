@@ -10,6 +10,22 @@ SonarModel::SonarModel(const SonarConfig& config, Rng& rng)
     // One ray geometry outside every space, re-aimed for each direction: it never takes part in
     // the world's contact generation.
     ray_ = dCreateRay(nullptr, 1.0);
+    // Rays reach a little past the far end of the range, so an echo just beyond it is seen and
+    // reported as out of range rather than as silence.
+    const double reach = 1.5 * config_.max_range_m;
+    const double half_angle = half_angle_rad();
+    const int rings = config_.rings < 0 ? 0 : config_.rings;
+    for (int ring = 0; ring <= rings; ++ring) {
+        const double tilt = rings == 0 ? 0.0 : half_angle * ring / rings;
+        const int count = ring == 0 ? 1 : config_.rays_per_ring;
+        for (int k = 0; k < count; ++k) {
+            // Alternate rings are turned by half a step so the rays cover the cone evenly.
+            const double azimuth = 2.0 * M_PI * (k + 0.5 * (ring % 2)) / count;
+            fan_.push_back(Ray{Vec3(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
+                                    std::cos(tilt)),
+                               reach / std::cos(tilt)});
+        }
+    }
 }
 
 SonarModel::~SonarModel() { dGeomDestroy(ray_); }
@@ -18,34 +34,35 @@ double SonarModel::half_angle_rad() const {
     return std::atan2(config_.cone_radius_m, config_.max_range_m);
 }
 
+namespace {
+// ODE's boxes [min x, max x, min y, max y, min z, max z]; a plane's is infinite.
+bool boxes_overlap(const dReal* a, const dReal* b) {
+    return a[0] <= b[1] && b[0] <= a[1] && a[2] <= b[3] && b[2] <= a[3] && a[4] <= b[5] && b[4] <= a[5];
+}
+}  // namespace
+
 double SonarModel::cast(const VehicleState& vehicle) const {
     const Vec3 origin_ned = vehicle.position_ned + vehicle.attitude * config_.mount_frd_m;
     const Vec3 axis_ned = vehicle.attitude * Vec3::UnitZ();  // body down
     const Vec3 origin = ned_to_enu(origin_ned);
-    // Rays reach a little past the far end of the range, so an echo just beyond it is seen and
-    // reported as out of range rather than as silence.
-    const double reach = 1.5 * config_.max_range_m;
-    const double half_angle = half_angle_rad();
 
     double nearest = -1.0;
-    const int rings = config_.rings < 0 ? 0 : config_.rings;
-    for (int ring = 0; ring <= rings; ++ring) {
-        const double tilt = rings == 0 ? 0.0 : half_angle * ring / rings;
-        const int count = ring == 0 ? 1 : config_.rays_per_ring;
-        for (int k = 0; k < count; ++k) {
-            // Alternate rings are turned by half a step so the rays cover the cone evenly.
-            const double azimuth = 2.0 * M_PI * (k + 0.5 * (ring % 2)) / count;
-            const Vec3 dir_frd(std::sin(tilt) * std::cos(azimuth), std::sin(tilt) * std::sin(azimuth),
-                               std::cos(tilt));
-            const Vec3 dir = ned_to_enu(vehicle.attitude * dir_frd);
-            dGeomRaySet(ray_, origin.x(), origin.y(), origin.z(), dir.x(), dir.y(), dir.z());
-            dGeomRaySetLength(ray_, reach / std::cos(tilt));
-            for (dGeomID target : targets_) {
-                dContactGeom hit;
-                if (dCollide(ray_, target, 1, &hit, sizeof(dContactGeom)) < 1) continue;
-                const double along_axis = (enu_to_ned(from_ode(hit.pos)) - origin_ned).dot(axis_ned);
-                if (along_axis >= 0 && (nearest < 0 || along_axis < nearest)) nearest = along_axis;
-            }
+    for (const Ray& ray : fan_) {
+        const Vec3 dir = ned_to_enu(vehicle.attitude * ray.dir_frd);
+        dGeomRaySet(ray_, origin.x(), origin.y(), origin.z(), dir.x(), dir.y(), dir.z());
+        dGeomRaySetLength(ray_, ray.length_m);
+        dReal ray_box[6];
+        dGeomGetAABB(ray_, ray_box);
+        for (dGeomID target : targets_) {
+            // A target whose bounding box the ray's misses cannot echo it: the exact test (the
+            // dearer part of a reading) is left out, with the same result.
+            dReal target_box[6];
+            dGeomGetAABB(target, target_box);
+            if (!boxes_overlap(ray_box, target_box)) continue;
+            dContactGeom hit;
+            if (dCollide(ray_, target, 1, &hit, sizeof(dContactGeom)) < 1) continue;
+            const double along_axis = (enu_to_ned(from_ode(hit.pos)) - origin_ned).dot(axis_ned);
+            if (along_axis >= 0 && (nearest < 0 || along_axis < nearest)) nearest = along_axis;
         }
     }
     return nearest;

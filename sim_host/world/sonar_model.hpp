@@ -64,6 +64,13 @@ private:
     Schedule schedule_;
     std::vector<dGeomID> targets_;
     dGeomID ray_ = nullptr;
+    // The cone's rays in the body frame and their lengths, fixed by the configuration: worked
+    // out once instead of at every reading.
+    struct Ray {
+        Vec3 dir_frd;
+        double length_m;
+    };
+    std::vector<Ray> fan_;
     uint32_t dropouts_ = 0;
     uint32_t spikes_ = 0;
     bool stuck_held_ = false;  // the stuck reading is latched
