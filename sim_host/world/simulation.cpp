@@ -34,6 +34,8 @@ Simulation::Simulation(const SimConfig& config, uint64_t seed)
     sonar_.add_target(platform_.geom());
     sonar_.add_target(truck_.bed_geom());
     sonar_.add_target(truck_.cab_geom());
+    // 5 m to spare: what the vehicle can cover in one step at any speed it reaches.
+    truck_reach_m_ = truck_.bounding_radius_m() + 0.5 * config_.vehicle.box_size_m.norm() + sonar_.reach_m() + 5.0;
     VehicleState start;
     start.position_ned = Vec3(config_.start.north_m, config_.start.east_m,
                               -(config_.start.altitude_m + 0.5 * config_.vehicle.box_size_m.z()));
@@ -74,6 +76,13 @@ void Simulation::apply_faults(double dt) {
         for (int i = 0; i < Quadrotor::kRotors; ++i) quad_.set_thrust_fraction(i, 0.0);
 }
 
+void Simulation::place_truck_if_near(const Vec3& vehicle_ned) {
+    if ((truck_.state().position_ned - vehicle_ned).norm() < truck_reach_m_)
+        truck_.place_body();
+    else
+        truck_.withdraw_body();
+}
+
 void Simulation::step() {
     const double dt = world_.dt();
     imu_out_.fresh = fix_out_.fresh = sonar_out_.fresh = camera_out_.fresh = mag_out_.fresh = battery_out_.fresh = baro_out_.fresh =
@@ -84,11 +93,14 @@ void Simulation::step() {
     quad_.apply_forces(dt);
     world_.step();
     quad_.after_step(dt);
-    // The truck is moved to the pose of the new time, with the velocity for the next step.
-    truck_.before_step(time_s(), dt);
+    // The truck is moved to the pose of the new time, with the velocity for the next step. Its
+    // ODE body only when the vehicle could touch it or hear it before the next step: placing it
+    // (the rotation's re-orthonormalisation, both boxes' bounds) was a third of the truck's cost.
+    const VehicleState v = quad_.state();
+    truck_.advance(time_s(), dt);
+    place_truck_if_near(v.position_ned);
 
     const uint64_t now = time_us();
-    const VehicleState v = quad_.state();
     if (!v.position_ned.allFinite() || !v.velocity_ned.allFinite() ||
         !v.angular_velocity_frd.allFinite() || v.position_ned.norm() > 1e5)
         diverged_ = true;

@@ -94,7 +94,10 @@ public:
     bool diverged() const { return diverged_; }
 
     // Puts the vehicle somewhere (tests, scenario set-up), rotors at the given throttle.
-    void reset_vehicle(const VehicleState& state, double throttle) { quad_.reset(state, throttle); }
+    void reset_vehicle(const VehicleState& state, double throttle) {
+        quad_.reset(state, throttle);
+        place_truck_if_near(state.position_ned);
+    }
 
     const SimConfig& config() const { return config_; }
     World& world() { return world_; }
@@ -114,6 +117,7 @@ public:
 private:
     static const SimConfig& checked(const SimConfig& config);
     void apply_faults(double dt);
+    void place_truck_if_near(const Vec3& vehicle_ned);
 
     SimConfig config_;
     Rng rng_;
@@ -131,6 +135,7 @@ private:
     BatteryModel battery_;
     BaroModel baro_;
     Vec3 gust_ned_ = Vec3::Zero();
+    double truck_reach_m_ = 0;  // nearer than this, the vehicle or its sonar may touch the truck
     SensorOutput<hal::ImuSample> imu_out_;
     SensorOutput<hal::PositionFixSample> fix_out_;
     SensorOutput<hal::RangeSample> sonar_out_;

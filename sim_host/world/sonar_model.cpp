@@ -34,6 +34,12 @@ double SonarModel::half_angle_rad() const {
     return std::atan2(config_.cone_radius_m, config_.max_range_m);
 }
 
+double SonarModel::reach_m() const {
+    double longest = 0;
+    for (const Ray& ray : fan_) longest = std::max(longest, ray.length_m);
+    return config_.mount_frd_m.norm() + longest;
+}
+
 namespace {
 // ODE's boxes [min x, max x, min y, max y, min z, max z]; a plane's is infinite.
 bool boxes_overlap(const dReal* a, const dReal* b) {
@@ -56,6 +62,7 @@ double SonarModel::cast(const VehicleState& vehicle) const {
         for (dGeomID target : targets_) {
             // A target whose bounding box the ray's misses cannot echo it: the exact test (the
             // dearer part of a reading) is left out, with the same result.
+            if (!dGeomIsEnabled(target)) continue;  // withdrawn from the world (the truck's, far away)
             dReal target_box[6];
             dGeomGetAABB(target, target_box);
             if (!boxes_overlap(ray_box, target_box)) continue;

@@ -54,6 +54,8 @@ public:
     bool step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out);
 
     double half_angle_rad() const;
+    // How far from the vehicle's centre a ray can find an echo.
+    double reach_m() const;
     int ray_count() const { return 1 + config_.rings * config_.rays_per_ring; }
     uint32_t dropouts() const { return dropouts_; }
     uint32_t spikes() const { return spikes_; }

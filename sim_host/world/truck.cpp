@@ -1,5 +1,6 @@
 #include "sim_host/world/truck.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sim {
@@ -99,6 +100,11 @@ TruckState Truck::pose_at(double t) const {
 }
 
 void Truck::before_step(double t, double dt) {
+    advance(t, dt);
+    place_body();
+}
+
+void Truck::advance(double t, double dt) {
     TruckState now = t == next_t_ ? next_ : pose_at(t);
     next_t_ = t + dt;
     next_ = pose_at(next_t_);
@@ -106,13 +112,38 @@ void Truck::before_step(double t, double dt) {
     now.velocity_ned = (next.position_ned - now.position_ned) / dt;
     now.yaw_rate_rad_s = std::remainder(next.yaw_rad - now.yaw_rad, 2.0 * M_PI) / dt;
     state_ = now;
+}
 
+void Truck::place_body() {
+    if (!placed_) {
+        dGeomEnable(bed_);
+        dGeomEnable(cab_);
+        placed_ = true;
+    }
+    const TruckState& now = state_;
     const Vec3 p = ned_to_enu(now.position_ned);
     dBodySetPosition(body_, p.x(), p.y(), p.z());
     dBodySetRotation(body_, ode_rotation_of_yaw(now.yaw_rad).data());
     const Vec3 v = ned_to_enu(now.velocity_ned);
     dBodySetLinearVel(body_, v.x(), v.y(), v.z());
     dBodySetAngularVel(body_, 0, 0, -now.yaw_rate_rad_s);  // NED yaw is about -z in ENU
+}
+
+void Truck::withdraw_body() {
+    if (!placed_) return;
+    dGeomDisable(bed_);
+    dGeomDisable(cab_);
+    placed_ = false;
+}
+
+double Truck::bounding_radius_m() const {
+    const Vec3& bed = config_.bed_size_m;
+    const Vec3& cab = config_.cab_size_m;
+    const double bed_bottom = config_.bed_top_m - bed.z();
+    const double ahead = 0.5 * bed.x() + cab.x();
+    const double side = 0.5 * std::max(bed.y(), cab.y());
+    const double up = std::max({std::fabs(config_.bed_top_m), std::fabs(bed_bottom), std::fabs(bed_bottom + cab.z())});
+    return Vec3(ahead, side, up).norm();
 }
 
 }  // namespace sim

@@ -66,8 +66,20 @@ public:
 
     // Pose of time t (velocity fields left zero).
     TruckState pose_at(double t) const;
-    // Before World::step at time t.
+    // Before World::step at time t: advance(t, dt), then place_body().
     void before_step(double t, double dt);
+    // The state of time t, with the velocity that carries it to the pose of t + dt.
+    void advance(double t, double dt);
+    // The ODE body at the state's pose and velocity, its geometries enabled.
+    void place_body();
+    // The geometries disabled, so nothing collides with or echoes off them, and the body left
+    // where it is: for while nothing can reach the truck (place_body() brings it back exactly
+    // as if it had been placed all along, since every step sets its whole state).
+    void withdraw_body();
+    bool body_placed() const { return placed_; }
+    // The largest distance from the road point under the bed's centre to a point of the bed or
+    // the cab.
+    double bounding_radius_m() const;
     const TruckState& state() const { return state_; }
     const FigureEightRoad& road() const { return road_; }
     const TruckConfig& config() const { return config_; }
@@ -88,6 +100,7 @@ private:
     dBodyID body_ = nullptr;
     dGeomID bed_ = nullptr;
     dGeomID cab_ = nullptr;
+    bool placed_ = true;
     TruckState state_;
 };
 

@@ -86,11 +86,21 @@ TEST(SimTruck, FollowsTheRoadWithinTheLateralBias) {
     EXPECT_NEAR(sim.truck().road_s_m, 240.0, 240.0 * t.speed_variation);
 }
 
+// The vehicle put 3 m over the bed, hovering, so the truck's ODE body is in the world.
+void hover_over_truck(sim::Simulation& sim) {
+    sim::VehicleState over;
+    over.position_ned = sim.truck().bed_top_centre_ned + Vec3(0, 0, -3.0);
+    sim.reset_vehicle(over, 0.5);
+}
+
 TEST(SimTruck, OdeBodyMovesWithTheReportedVelocity) {
     sim::SimConfig c;
     c.truck.speed_m_s = 5;
     sim::Simulation sim(c, 4);
-    for (int i = 0; i < 1000; ++i) sim.step();
+    for (int i = 0; i < 1000; ++i) {
+        hover_over_truck(sim);
+        sim.step();
+    }
     const Vec3 before = sim.truck().position_ned;
     const Vec3 v = sim.truck().velocity_ned;
     const dReal* ode = dGeomGetPosition(sim.truck_model().bed_geom());
@@ -100,6 +110,37 @@ TEST(SimTruck, OdeBodyMovesWithTheReportedVelocity) {
     EXPECT_NEAR((sim.truck().position_ned - before - v * sim.dt()).norm(), 0.0, 1e-9);
     // Nothing touches it, so ODE does not integrate it (its pose is set every step instead).
     EXPECT_FALSE(dBodyIsEnabled(dGeomGetBody(sim.truck_model().bed_geom())));
+}
+
+// Out of the vehicle's and its sonar's reach the truck's body is withdrawn (not placed each
+// step); back within reach it is where the truck's state says, and the sonar hears its bed.
+TEST(SimTruck, BodyWithdrawnOutOfReachAndPlacedWithin) {
+    sim::SimConfig c;
+    c.truck.speed_m_s = 5;
+    sim::Simulation sim(c, 4);
+    for (int i = 0; i < 1000; ++i) sim.step();  // the vehicle at its start, the truck 50 m away
+    const dGeomID bed = sim.truck_model().bed_geom();
+    EXPECT_FALSE(sim.truck_model().body_placed());
+    EXPECT_FALSE(dGeomIsEnabled(bed));
+    EXPECT_FALSE(dGeomIsEnabled(sim.truck_model().cab_geom()));
+    const Vec3 stale = sim::enu_to_ned(sim::from_ode(dGeomGetPosition(bed)));
+    EXPECT_GT((stale - sim.truck().position_ned).norm(), 1.0) << "moved 2 s at 5 m/s since";
+
+    hover_over_truck(sim);
+    EXPECT_TRUE(sim.truck_model().body_placed());
+    EXPECT_TRUE(dGeomIsEnabled(bed));
+    EXPECT_NEAR(sim::enu_to_ned(sim::from_ode(dGeomGetPosition(bed))).x(), sim.truck().position_ned.x(), 1e-9);
+    EXPECT_NEAR(sim::enu_to_ned(sim::from_ode(dGeomGetPosition(bed))).y(), sim.truck().position_ned.y(), 1e-9);
+    for (int i = 0; i < 100; ++i) {
+        hover_over_truck(sim);
+        sim.step();
+        if (sim.sonar().fresh) break;
+    }
+    ASSERT_TRUE(sim.sonar().fresh);
+    ASSERT_TRUE(sim.sonar().sample.valid);
+    // 3 m from the vehicle's centre to the bed's top, less the sonar's mount below the centre;
+    // the ground is a metre further.
+    EXPECT_NEAR(sim.sonar().sample.distance_m, 3.0 - c.sonar.mount_frd_m.z(), 0.1);
 }
 
 // The point the referee scores a landing against, bed_top_centre_ned, is the middle of the bed
@@ -113,6 +154,7 @@ TEST(SimTruck, BedTopCentreIsTheMiddleOfTheBedGeometrysTopFace) {
     dVector3 lengths;
     dGeomBoxGetLengths(sim.truck_model().bed_geom(), lengths);
     for (int i = 0; i < 5000; ++i) {
+        hover_over_truck(sim);
         sim.step();
         if (i % 500 != 0) continue;
         const Vec3 centre = sim::enu_to_ned(sim::from_ode(dGeomGetPosition(sim.truck_model().bed_geom())));
