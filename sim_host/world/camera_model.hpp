@@ -52,6 +52,8 @@ public:
     bool step(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
               double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
               hal::CameraDetection& out);
+    // Whether step(now_us, ...) takes a capture, that is whether it reads target_ned at all.
+    bool capture_due(uint64_t now_us) const { return schedule_.pending(now_us); }
 
     const PinholeCamera& pinhole() const { return pinhole_; }
     uint32_t captures() const { return captures_; }

@@ -18,6 +18,8 @@ public:
         if (next_us_ <= now_us) next_us_ = now_us + period_us_;  // never queue a burst
         return true;
     }
+    // Whether due(now_us) would fire, without consuming the instant.
+    bool pending(uint64_t now_us) const { return period_us_ != 0 && now_us >= next_us_; }
     uint64_t period_us() const { return period_us_; }
 
 private:

@@ -77,6 +77,13 @@ void Simulation::apply_faults(double dt) {
 }
 
 void Simulation::place_truck_if_near(const Vec3& vehicle_ned) {
+    // Far from where the truck last was by more than it can have driven since, it is out of
+    // reach without working out where it is now (most steps nobody asks: see Truck::advance).
+    const double since_s = truck_.time_s() - truck_.settled_time_s();
+    if ((truck_.settled_state().position_ned - vehicle_ned).norm() - truck_.max_speed_m_s() * since_s >= truck_reach_m_) {
+        truck_.withdraw_body();
+        return;
+    }
     if ((truck_.state().position_ned - vehicle_ned).norm() < truck_reach_m_)
         truck_.place_body();
     else
@@ -116,8 +123,10 @@ void Simulation::step() {
         sonar_out_.fresh = true;
         ++sonar_out_.count;
     }
-    if (camera_.step(now, v.position_ned, v.attitude, gimbal_.pitch(), gimbal_.yaw(),
-                     truck_.state().bed_top_centre_ned, camera_out_.sample)) {
+    // The truck's state is worked out only for a capture (the model ignores it otherwise).
+    const Vec3 target_ned = camera_.capture_due(now) ? truck_.state().bed_top_centre_ned : Vec3::Zero();
+    if (camera_.step(now, v.position_ned, v.attitude, gimbal_.pitch(), gimbal_.yaw(), target_ned,
+                     camera_out_.sample)) {
         camera_out_.fresh = true;
         ++camera_out_.count;
     }

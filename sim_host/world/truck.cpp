@@ -105,6 +105,16 @@ void Truck::before_step(double t, double dt) {
 }
 
 void Truck::advance(double t, double dt) {
+    t_ = t;
+    dt_ = dt;
+    stale_ = true;
+}
+
+void Truck::settle() const {
+    const double t = t_;
+    const double dt = dt_;
+    stale_ = false;
+    state_t_ = t;
     TruckState now = t == next_t_ ? next_ : pose_at(t);
     next_t_ = t + dt;
     next_ = pose_at(next_t_);
@@ -120,7 +130,7 @@ void Truck::place_body() {
         dGeomEnable(cab_);
         placed_ = true;
     }
-    const TruckState& now = state_;
+    const TruckState& now = state();
     const Vec3 p = ned_to_enu(now.position_ned);
     dBodySetPosition(body_, p.x(), p.y(), p.z());
     dBodySetRotation(body_, ode_rotation_of_yaw(now.yaw_rad).data());
@@ -134,6 +144,19 @@ void Truck::withdraw_body() {
     dGeomDisable(bed_);
     dGeomDisable(cab_);
     placed_ = false;
+}
+
+double SmoothVariation::max_omega() const { return *std::max_element(omega_.begin(), omega_.end()); }
+
+double Truck::max_speed_m_s() const {
+    // Of the road point under the bed's centre. Along the road v0 (1 + a f) with |f| <= 1 per
+    // unit of time; per unit of distance the lateral offset half (bias - bias at start) swings at
+    // most half * max omega, and, at most 2 half off the centre line, turns with the road's
+    // heading at 1 / radius.
+    const double along = std::fabs(config_.speed_m_s) * (1.0 + std::fabs(config_.speed_variation));
+    const double half = 0.5 * std::fabs(config_.lateral_max_m);
+    const double turn = config_.road_radius_m > 0 ? 1.0 / config_.road_radius_m : 0.0;
+    return along * (1.0 + half * lateral_.max_omega() + 2.0 * half * turn);
 }
 
 double Truck::bounding_radius_m() const {

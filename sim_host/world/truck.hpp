@@ -36,6 +36,7 @@ public:
     // value(x) and derivative(x) from one sine and cosine of each term (the truck asks for both
     // at the same distance every step).
     void value_and_derivative(double x, double& value, double& derivative) const;
+    double max_omega() const;  // of its three terms: |derivative| never exceeds it
 
 private:
     std::array<double, 3> weight_{};
@@ -68,7 +69,8 @@ public:
     TruckState pose_at(double t) const;
     // Before World::step at time t: advance(t, dt), then place_body().
     void before_step(double t, double dt);
-    // The state of time t, with the velocity that carries it to the pose of t + dt.
+    // The state of time t, with the velocity that carries it to the pose of t + dt: worked out
+    // when first asked for (state(), place_body()), since most steps nobody asks.
     void advance(double t, double dt);
     // The ODE body at the state's pose and velocity, its geometries enabled.
     void place_body();
@@ -80,7 +82,16 @@ public:
     // The largest distance from the road point under the bed's centre to a point of the bed or
     // the cab.
     double bounding_radius_m() const;
-    const TruckState& state() const { return state_; }
+    const TruckState& state() const {
+        if (stale_) settle();
+        return state_;
+    }
+    // The last state worked out and its time, without working out the current one.
+    const TruckState& settled_state() const { return state_; }
+    double settled_time_s() const { return state_t_; }
+    double time_s() const { return t_; }
+    // No point of the truck moves faster (road speed, the lateral bias's swing, its turn).
+    double max_speed_m_s() const;
     const FigureEightRoad& road() const { return road_; }
     const TruckConfig& config() const { return config_; }
     dGeomID bed_geom() const { return bed_; }
@@ -95,13 +106,18 @@ private:
     // The pose before_step computed for t + dt last time: most steps start exactly there (the
     // step time is whole microseconds, so t + dt is the next step's time two times in three), and
     // the same time gives the same pose, so it is taken instead of computed again.
-    double next_t_ = -1;
-    TruckState next_{};
+    void settle() const;
+    double t_ = 0;   // of the last advance()
+    double dt_ = 0;  // of the last advance()
+    mutable bool stale_ = false;
+    mutable double state_t_ = 0;
+    mutable double next_t_ = -1;
+    mutable TruckState next_{};
     dBodyID body_ = nullptr;
     dGeomID bed_ = nullptr;
     dGeomID cab_ = nullptr;
     bool placed_ = true;
-    TruckState state_;
+    mutable TruckState state_;
 };
 
 }  // namespace sim

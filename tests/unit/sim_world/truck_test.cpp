@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -214,6 +215,30 @@ TEST(SimTruck, CarriesALandedDrone) {
     const double drone_yaw = std::atan2(sim.vehicle().attitude(1, 0), sim.vehicle().attitude(0, 0));
     EXPECT_GT(std::fabs(sim.truck().yaw_rad - start_yaw), 0.5);
     EXPECT_NEAR(std::remainder(drone_yaw - sim.truck().yaw_rad, 2 * M_PI), 0.0, 0.02);
+}
+
+// The bound the simulation uses to leave the truck's state unasked: no step of a fast, swerving
+// truck (short lateral period, wide bias, large speed variation) moves it faster.
+TEST(SimTruck, NeverFasterThanItsSpeedBound) {
+    sim::World world(sim::WorldConfig{});
+    sim::TruckConfig c;
+    c.speed_m_s = 12;
+    c.speed_variation = 0.5;
+    c.lateral_max_m = 3;
+    c.lateral_period_m = 20;
+    sim::Rng rng(7);
+    sim::Truck truck(world, c, rng);
+    const double bound = truck.max_speed_m_s();
+    EXPECT_GE(bound, 12 * 1.5);
+    double fastest = 0;
+    sim::Vec3 last = truck.pose_at(0).position_ned;
+    for (int k = 1; k <= 60000; ++k) {  // 120 s: round the figure eight
+        const sim::Vec3 p = truck.pose_at(k * 0.002).position_ned;
+        fastest = std::max(fastest, (p - last).norm() / 0.002);
+        last = p;
+    }
+    EXPECT_LE(fastest, bound);
+    EXPECT_GT(fastest, 0.8 * 12 * 1.5) << "the case drives near its top speed";
 }
 
 }  // namespace
