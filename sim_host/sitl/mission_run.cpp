@@ -60,6 +60,12 @@ RefereeConfig referee_config(const ParamLookup& param) {
 }
 
 RefereeInput truth_input(const sim::Simulation& sim, bool armed) {
+    RefereeInput in = truth_input_without_truck(sim, armed);
+    add_truck_truth(sim, in);
+    return in;
+}
+
+RefereeInput truth_input_without_truck(const sim::Simulation& sim, bool armed) {
     RefereeInput in;
     const sim::VehicleState truth = sim.vehicle();
     const sim::VehicleContact contact = sim.vehicle_contact();
@@ -73,13 +79,16 @@ RefereeInput truth_input(const sim::Simulation& sim, bool armed) {
     in.touching_truck_bed = contact.truck_bed;
     in.touching_truck_cab = contact.truck_cab;
     in.platform_centre_ned = sim.platform_top_centre_ned();
+    return in;
+}
+
+void add_truck_truth(const sim::Simulation& sim, RefereeInput& in) {
     in.truck_bed_centre_ned = sim.truck().bed_top_centre_ned;
     in.truck_yaw_rad = sim.truck().yaw_rad;
     // The tracker estimates what the camera sees, the bed's top centre (the road-level point under
     // it is 1 m lower: scored against that, every track was at least 1 m off).
     in.truck_position_ned = sim.truck().bed_top_centre_ned;
     in.truck_velocity_ned = sim.truck().velocity_ned;
-    return in;
 }
 
 bool bed_in_view(const sim::Simulation& sim) {
@@ -101,8 +110,9 @@ void CameraWatch::fill(const sim::Simulation& sim, RefereeInput& in) {
     in.camera_detection = detections != detections_;
     // A capture with the bed's centre nearer than the camera's minimum range is not one the
     // pointing can be judged on: the vehicle is on the bed, or a hand's breadth above it.
-    const double range = (sim.truck().bed_top_centre_ned - sim.vehicle().position_ned).norm();
-    in.camera_capture = captures != captures_ && range >= sim.config().camera.min_range_m;
+    // (The range only for a new capture: the truck's state is worked out when asked for.)
+    in.camera_capture = captures != captures_ &&
+                        (sim.truck().bed_top_centre_ned - sim.vehicle().position_ned).norm() >= sim.config().camera.min_range_m;
     if (in.camera_capture) in.truck_in_view = bed_in_view(sim);
     captures_ = captures;
     detections_ = detections;
@@ -217,7 +227,7 @@ RunResult fly(const RunSettings& s) {
             }
         }
 
-        RefereeInput in = truth_input(sim, v.motor_command().armed);
+        RefereeInput in = truth_input_without_truck(sim, v.motor_command().armed);
         const msg::TargetPositionNedFiltered& track = topics.target_position_ned_filtered.latest();
         if (track.valid) {  // a lost track that is only coasted is not scored
             in.tracker_valid = true;
@@ -240,6 +250,8 @@ RunResult fly(const RunSettings& s) {
             in.horizon_fresh = true;
             in.horizon = horizon_estimate(topics.estimator_status.latest());
         }
+        // The truck's state is worked out only for the instants the referee judges it at.
+        if (referee->reads_truck(in)) add_truck_truth(sim, in);
         referee->observe(in);
 
         if (log) {

@@ -50,6 +50,9 @@ RefereeConfig referee_config(const ParamLookup& param);
 // The referee's view of one instant: the simulator's truth (no tracker: the caller adds what
 // the firmware reports).
 RefereeInput truth_input(const sim::Simulation& sim, bool armed);
+// The same without the truck's fields, and those alone (see Referee::reads_truck).
+RefereeInput truth_input_without_truck(const sim::Simulation& sim, bool armed);
+void add_truck_truth(const sim::Simulation& sim, RefereeInput& in);
 
 // Whether the cargo bed's centre projects inside the simulated camera's image, from the true
 // pose and gimbal angles: the pointing alone, at any range (too near or too far for a detection

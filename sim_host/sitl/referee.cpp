@@ -107,6 +107,18 @@ void Referee::observe(const RefereeInput& in) {
     if (in.t_s - rest_start_ >= config_.settle_time_s) on_landed(in, s);
 }
 
+bool Referee::reads_truck(const RefereeInput& in) const {
+    // The outcome's speeds relative to the bed, the touchdown, the tracking error.
+    if (in.touching_truck_bed || in.touching_truck_cab || in.tracker_valid) return true;
+    if (truck_landed_) return false;
+    // The descent's figures, in the following phase as observe(in) will find it: takeoff and
+    // leaving the platform are noticed there before the descent is judged.
+    const bool touching = in.touching_ground || in.touching_platform;
+    if (mission_ == MissionKind::TargetFollowing) return airborne_seen_ || (!touching && in.position_ned.z() < -0.5);
+    return mission_ == MissionKind::Full &&
+           (std::isfinite(leave_platform_time_) || (platform_landed_ && !in.touching_platform));
+}
+
 bool Referee::in_following_phase() const {
     if (mission_ == MissionKind::TargetFollowing) return airborne_seen_;
     return mission_ == MissionKind::Full && std::isfinite(leave_platform_time_);

@@ -72,6 +72,10 @@ public:
     Referee(MissionKind mission, const RefereeConfig& config);
 
     void observe(const RefereeInput& in);
+    // Whether observe(in) reads in's truck fields (truck_*): on the truck, with a valid track,
+    // or in the following phase before the touchdown; otherwise they may be left unfilled (the
+    // truck's state is a tenth of a SITL tick's work when worked out every tick).
+    bool reads_truck(const RefereeInput& in) const;
     // The mission's own success criterion is met: the run may stop.
     bool finished() const { return finished_; }
     // A failure that cannot be recovered (crash, landed in the wrong place).

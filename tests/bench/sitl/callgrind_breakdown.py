@@ -13,7 +13,9 @@ import sys
 # them, without the file and the arguments.
 PARTS = [
     ("physics: ODE step and collisions", ["sim::World::step"]),
-    ("truck kinematics", ["sim::Truck::before_step"]),
+    # (Its state is worked out when first asked for, by settle(), whoever asks; place_body() asks
+    # after the simulation has, so the two do not overlap.)
+    ("truck kinematics", ["sim::Truck::settle", "sim::Truck::place_body", "sim::Truck::withdraw_body"]),
     ("sonar rays", ["sim::SonarModel::step"]),
     ("other sensor models (IMU, fix, magnetometer, camera, battery, gimbal)",
      ["sim::ImuModel::step", "sim::PositionFixModel::step", "sim::MagnetometerModel::step", "sim::CameraModel::step",

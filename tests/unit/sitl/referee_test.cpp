@@ -284,6 +284,44 @@ TEST(Referee, TruckLandingFigures) {
     EXPECT_NEAR(r.truck_touchdown_offset_m, 0.0, 1e-9);
 }
 
+// reads_truck() covers every instant observe() reads the truck at: the same flights with the
+// truck's fields poisoned (NaN) whenever it says they are not read give the very same figures, for
+// the following mission and for the full one (no platform landing in it: the truck is read only
+// with a valid track, here none, or on the bed), on the bed or beside the road at the end.
+TEST(Referee, ReadsTruckCoversEveryUseOfTheTruck) {
+    const double nan = std::nan("");
+    for (sitl::MissionKind mission : {sitl::MissionKind::TargetFollowing, sitl::MissionKind::Full}) {
+        for (bool beside_the_road : {false, true}) {
+            auto alter = [&](int k, sitl::RefereeInput& in) {
+                if (mission == sitl::MissionKind::Full) in.tracker_valid = false;
+                if (beside_the_road) end_beside_the_road(k, in);
+            };
+            sitl::Referee all(mission, {});
+            sitl::Referee asked(mission, {});
+            int unread = 0;
+            for (int k = 0; k <= TruckLanding::kLast; ++k) {
+                sitl::RefereeInput in = TruckLanding::at(k);
+                alter(k, in);
+                all.observe(in);
+                if (!asked.reads_truck(in)) {
+                    in.truck_bed_centre_ned.setConstant(nan);
+                    in.truck_position_ned.setConstant(nan);
+                    in.truck_velocity_ned.setConstant(nan);
+                    in.truck_yaw_rad = nan;
+                    ++unread;
+                }
+                asked.observe(in);
+            }
+            sitl::RunResult a, b;
+            all.fill(a, false);
+            asked.fill(b, false);
+            EXPECT_EQ(sitl::format_json(a), sitl::format_json(b));
+            // On the ground before takeoff at least (the full mission: all but the bed's ticks).
+            EXPECT_GE(unread, mission == sitl::MissionKind::Full ? 800 : 50);
+        }
+    }
+}
+
 TEST(Referee, TruckFiguresAreNullWithoutATouchdownOnTheBed) {
     sitl::Referee ref(sitl::MissionKind::TargetFollowing, {});
     // The same flight, but it ends on the ground beside the road instead of on the bed.
