@@ -5,7 +5,7 @@ namespace sitl {
 void TruthHistory::push(const TruthSample& s) {
     if (count_ > 0 && s.time_us <= nth(count_ - 1).time_us) return;
     while (count_ > 0 && s.time_us - nth(0).time_us > span_us_) {
-        head_ = (head_ + 1) % ring_.size();
+        head_ = (head_ + 1) & (ring_.size() - 1);
         --count_;
     }
     if (count_ == ring_.size()) {
@@ -15,7 +15,7 @@ void TruthHistory::push(const TruthSample& s) {
         ring_.swap(grown);
         head_ = 0;
     }
-    ring_[(head_ + count_) % ring_.size()] = s;
+    ring_[(head_ + count_) & (ring_.size() - 1)] = s;
     ++count_;
 }
 

@@ -33,7 +33,9 @@ public:
     size_t size() const { return count_; }
 
 private:
-    const TruthSample& nth(size_t k) const { return ring_[(head_ + k) % ring_.size()]; }  // 0: oldest
+    // 0: oldest. The ring's size is a power of two (64, doubled when full), so the wrap is a mask:
+    // a division in each step of at()'s binary search was a fifth of the referee's work.
+    const TruthSample& nth(size_t k) const { return ring_[(head_ + k) & (ring_.size() - 1)]; }
 
     uint64_t span_us_;
     std::vector<TruthSample> ring_;
