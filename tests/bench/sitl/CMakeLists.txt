@@ -17,7 +17,7 @@ if(EXISTS "${DC_ODE_BASELINE_SOURCE}")
   set(baseline_args --baseline $<TARGET_FILE:ode_baseline>)
 endif()
 add_custom_target(bench-sitl
-  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench_sitl.py $<TARGET_FILE:dronecourse-sitl> ${baseline_args} --callgrind
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bench_sitl.py $<TARGET_FILE:dronecourse-sitl> ${baseline_args} --callgrind --cache-sim
   DEPENDS dronecourse-sitl USES_TERMINAL)
 if(TARGET ode_baseline)
   add_dependencies(bench-sitl ode_baseline)
