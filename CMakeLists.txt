@@ -18,6 +18,23 @@ if(DC_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Link-time optimisation of the SITL, in optimised host builds (not the sanitizer's, not a
+# board's): every static library's objects carry GCC's intermediate code besides their machine
+# code (fat objects, so the tests link the machine code as before), and the SITL's link optimises
+# across all of them (the full mission: 5 % fewer instructions, 0.94x CPU, the flight the same).
+option(DC_SITL_LTO "link the SITL with link-time optimisation (optimised host builds)" ON)
+set(DC_SITL_LTO_ACTIVE OFF)
+if(DC_SITL_LTO AND NOT CMAKE_CROSSCOMPILING AND NOT DC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
+   AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
+  set(DC_SITL_LTO_ACTIVE ON)
+endif()
+function(dc_lto_objects target)
+  get_target_property(type ${target} TYPE)
+  if(DC_SITL_LTO_ACTIVE AND type STREQUAL "STATIC_LIBRARY")
+    target_compile_options(${target} PRIVATE -flto=auto -ffat-lto-objects)
+  endif()
+endfunction()
+
 # Firmware-side discipline: warnings are errors, no exceptions or RTTI, Eigen never allocates.
 # Applied to everything under hal/, drivers/ and firmware/, on the host as on boards, so the rules
 # are checked by every build and not only by the cross compiler.
@@ -26,12 +43,14 @@ function(dc_firmware_target target)
     -Wall -Wextra -Wpedantic -Werror -Wshadow -Wnon-virtual-dtor -Wcast-align
     $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions -fno-rtti>)
   target_compile_definitions(${target} PUBLIC EIGEN_NO_MALLOC)
+  dc_lto_objects(${target})
 endfunction()
 
 # Host-side targets (simulator, tools, tests) may use the standard library freely but still build
 # warning-free.
 function(dc_host_target target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+  dc_lto_objects(${target})
 endfunction()
 
 # Adds every immediate subfolder of the current folder that has a CMakeLists.txt, so a new

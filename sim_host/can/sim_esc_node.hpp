@@ -4,6 +4,7 @@
 #include "drivers/cyphal/node.hpp"
 #include "drivers/esc/cyphal_motors.hpp"
 #include "hal/motors.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace simcan {
 
@@ -15,7 +16,7 @@ public:
     SimEscNode(hal::CanBus& bus, uint8_t node_id, const esc::CyphalMotorsConfig& subjects,
                uint64_t readiness_timeout_us = 500000);
 
-    void service(uint64_t now_us);
+    SIM_PROFILED void service(uint64_t now_us);
     // The command the motors follow now.
     hal::MotorCommand command() const;
 

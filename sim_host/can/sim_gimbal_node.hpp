@@ -4,6 +4,7 @@
 #include "drivers/cyphal/node.hpp"
 #include "drivers/gimbal/gimbal_types.hpp"
 #include "hal/can_bus.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace simcan {
 
@@ -20,7 +21,7 @@ struct SimGimbalNodeConfig {
 class SimGimbalNode {
 public:
     SimGimbalNode(hal::CanBus& bus, const SimGimbalNodeConfig& config);
-    void service(uint64_t now_us);
+    SIM_PROFILED void service(uint64_t now_us);
 
     bool has_command() const { return commands_ > 0; }
     gimbal::AngularCommand last_command() const { return last_command_; }

@@ -3,6 +3,7 @@
 
 #include "drivers/cyphal/node.hpp"
 #include "hal/can_bus.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace simcan {
 
@@ -20,7 +21,7 @@ public:
     SimSonarNode(hal::CanBus& bus, const SimSonarNodeConfig& config);
     void set_distance(float meter) { distance_m_ = meter; }
     void set_silent(bool silent) { silent_ = silent; }
-    void service(uint64_t now_us);
+    SIM_PROFILED void service(uint64_t now_us);
     uint32_t published() const { return published_; }
     cyphal::Node& node() { return node_; }
 

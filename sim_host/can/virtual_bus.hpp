@@ -9,6 +9,7 @@
 
 #include "hal/can_bus.hpp"
 #include "sim_host/can/frame_sink.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace simcan {
 
@@ -114,7 +115,7 @@ public:
     void add_tap(FrameSink& sink) { taps_.push_back(&sink); }
 
     // Plays the wire from the previous call up to now_us (mission time, microseconds).
-    void advance_to(uint64_t now_us);
+    SIM_PROFILED void advance_to(uint64_t now_us);
 
     const VirtualBusStats& stats() const { return stats_; }
     uint64_t now_us() const { return now_us_; }

@@ -7,6 +7,7 @@
 #include "sim_host/sitl/estimation_score.hpp"
 #include "sim_host/sitl/outcome.hpp"
 #include "sim_host/sitl/run_result.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sitl {
 
@@ -71,7 +72,7 @@ class Referee {
 public:
     Referee(MissionKind mission, const RefereeConfig& config);
 
-    void observe(const RefereeInput& in);
+    SIM_PROFILED void observe(const RefereeInput& in);
     // Whether observe(in) reads in's truck fields (truck_*): on the truck, with a valid track,
     // or in the following phase before the touchdown; otherwise they may be left unfilled (the
     // truck's state is a tenth of a SITL tick's work when worked out every tick).

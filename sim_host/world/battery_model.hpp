@@ -2,6 +2,7 @@
 #include <cstdint>
 
 #include "hal/battery.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -45,7 +46,7 @@ public:
 
     // Advances by dt under the given rotor thrusts (N); true when a monitor sample is due, then
     // written to out, stamped now_us.
-    bool step(uint64_t now_us, double dt_s, const double (&rotor_thrust_n)[4], hal::BatterySample& out);
+    SIM_PROFILED bool step(uint64_t now_us, double dt_s, const double (&rotor_thrust_n)[4], hal::BatterySample& out);
 
     double state_of_charge() const { return soc_; }
     double terminal_voltage_v() const { return voltage_v_; }

@@ -7,6 +7,7 @@
 #include "sim_host/world/pinhole.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -49,9 +50,9 @@ public:
 
     // True when a detection falls due in this step (out then holds it); captures are taken on
     // the schedule and seen with the pose and gimbal angles of their exposure.
-    bool step(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
-              double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
-              hal::CameraDetection& out);
+    SIM_PROFILED bool step(uint64_t now_us, const Vec3& vehicle_position_ned, const Mat3& vehicle_attitude,
+                           double gimbal_pitch, double gimbal_yaw, const Vec3& target_ned,
+                           hal::CameraDetection& out);
     // Whether step(now_us, ...) takes a capture, that is whether it reads target_ned at all.
     bool capture_due(uint64_t now_us) const { return schedule_.pending(now_us); }
 

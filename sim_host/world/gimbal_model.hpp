@@ -4,6 +4,7 @@
 
 #include "hal/gimbal.hpp"
 #include "sim_host/world/fault_window.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -29,7 +30,7 @@ public:
 
     void command(double pitch_rad, double yaw_rad);
     // One step of the servos, at simulation time t_s (the faults' windows are on that clock).
-    void step(double dt, double t_s);
+    SIM_PROFILED void step(double dt, double t_s);
 
     double pitch() const { return pitch_; }
     double yaw() const { return yaw_; }

@@ -5,6 +5,7 @@
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -26,8 +27,8 @@ public:
     ImuModel(const ImuConfig& config, Rng& rng);
 
     // Called once per physics step with that step's truth; true when a sample was produced.
-    bool step(uint64_t now_us, const Vec3& specific_force_frd, const Vec3& rate_frd,
-              hal::ImuSample& out);
+    SIM_PROFILED bool step(uint64_t now_us, const Vec3& specific_force_frd, const Vec3& rate_frd,
+                           hal::ImuSample& out);
 
     const Vec3& gyro_bias() const { return gyro_bias_; }
     const Vec3& accel_bias() const { return accel_bias_; }

@@ -6,6 +6,7 @@
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -47,7 +48,7 @@ public:
 
     // Called once per physics step; r_ned_frd is the attitude, height_m the height of the
     // vehicle above the ground under it. True when a sample was produced.
-    bool step(uint64_t now_us, const Mat3& r_ned_frd, double height_m, hal::MagSample& out);
+    SIM_PROFILED bool step(uint64_t now_us, const Mat3& r_ned_frd, double height_m, hal::MagSample& out);
 
     // The noise-free reading for an attitude and height, outside any timed disturbance.
     Vec3 ideal(const Mat3& r_ned_frd, double height_m) const;

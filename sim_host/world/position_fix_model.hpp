@@ -8,6 +8,7 @@
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -47,8 +48,8 @@ public:
 
     // Called once per physics step with that step's truth; true when a fix fell due (at most one
     // per step), written to out.
-    bool step(uint64_t now_us, const Vec3& position_ned, const Vec3& velocity_ned,
-              hal::PositionFixSample& out);
+    SIM_PROFILED bool step(uint64_t now_us, const Vec3& position_ned, const Vec3& velocity_ned,
+                           hal::PositionFixSample& out);
 
     size_t pending() const { return pending_.size(); }
     uint32_t dropped() const { return pending_.dropped(); }

@@ -8,6 +8,7 @@
 #include "sim_host/world/fault_window.hpp"
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/world.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -70,12 +71,12 @@ public:
     const Vec3& wind() const { return wind_ned_; }
 
     // Before World::step: advances the motor lag by one step and adds rotor, drag forces.
-    void apply_forces(double dt);
+    SIM_PROFILED void apply_forces(double dt);
     // The share of its nominal thrust rotor i (0-based) gives: 1 but for a rotor fault.
     void set_thrust_fraction(int i, double fraction) { thrust_fraction_[i] = fraction; }
     double thrust_fraction(int i) const { return thrust_fraction_[i]; }
     // After World::step: updates the acceleration measured over the step.
-    void after_step(double dt);
+    SIM_PROFILED void after_step(double dt);
 
     // The body's state as of the last after_step() or reset(), read from ODE then: the sensors,
     // the forces and the referee ask for it several times a step, and the conversion of ODE's

@@ -10,6 +10,7 @@
 #include "sim_host/world/quadrotor.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -51,7 +52,7 @@ public:
     // Noise-free nearest echo projected on the axis; negative when nothing is within reach.
     double cast(const VehicleState& vehicle) const;
 
-    bool step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out);
+    SIM_PROFILED bool step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out);
 
     double half_angle_rad() const;
     // How far from the vehicle's centre a ray can find an echo.

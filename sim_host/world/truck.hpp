@@ -7,6 +7,7 @@
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/world.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -73,7 +74,7 @@ public:
     // when first asked for (state(), place_body()), since most steps nobody asks.
     void advance(double t, double dt);
     // The ODE body at the state's pose and velocity, its geometries enabled.
-    void place_body();
+    SIM_PROFILED void place_body();
     // The geometries disabled, so nothing collides with or echoes off them, and the body left
     // where it is: for while nothing can reach the truck (place_body() brings it back exactly
     // as if it had been placed all along, since every step sets its whole state).
@@ -106,7 +107,7 @@ private:
     // The pose before_step computed for t + dt last time: most steps start exactly there (the
     // step time is whole microseconds, so t + dt is the next step's time two times in three), and
     // the same time gives the same pose, so it is taken instead of computed again.
-    void settle() const;
+    SIM_PROFILED void settle() const;
     double t_ = 0;   // of the last advance()
     double dt_ = 0;  // of the last advance()
     mutable bool stale_ = false;

@@ -6,6 +6,7 @@
 #include <ode/ode.h>
 
 #include "sim_host/world/frames.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -62,7 +63,7 @@ public:
 
     // Collides, adds this step's contact joints, integrates one fixed step, and advances time.
     // Forces must be added to the bodies before the call (ODE clears them after integrating).
-    void step();
+    SIM_PROFILED void step();
 
     uint64_t time_us() const { return time_us_; }
     uint32_t step_us() const { return config_.step_us; }

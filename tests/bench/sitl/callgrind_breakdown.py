@@ -10,7 +10,8 @@ import subprocess
 import sys
 
 # (part, function names whose inclusive cost is the part's); names as callgrind_annotate prints
-# them, without the file and the arguments.
+# them, without the file and the arguments. The simulator's are SIM_PROFILED (sim_host/world/
+# profiled.hpp): out of line even in the link-time-optimised SITL, so they are found there too.
 PARTS = [
     ("physics: ODE step and collisions", ["sim::World::step"]),
     # (Its state is worked out when first asked for, by settle(), whoever asks; place_body() asks
