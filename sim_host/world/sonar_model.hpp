@@ -10,6 +10,7 @@
 #include "sim_host/world/quadrotor.hpp"
 #include "sim_host/world/rng.hpp"
 #include "sim_host/world/schedule.hpp"
+#include "sim_host/world/profiled.hpp"
 
 namespace sim {
 
@@ -51,9 +52,11 @@ public:
     // Noise-free nearest echo projected on the axis; negative when nothing is within reach.
     double cast(const VehicleState& vehicle) const;
 
-    bool step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out);
+    SIM_PROFILED bool step(uint64_t now_us, const VehicleState& vehicle, hal::RangeSample& out);
 
     double half_angle_rad() const;
+    // How far from the vehicle's centre a ray can find an echo.
+    double reach_m() const;
     int ray_count() const { return 1 + config_.rings * config_.rays_per_ring; }
     uint32_t dropouts() const { return dropouts_; }
     uint32_t spikes() const { return spikes_; }
@@ -64,6 +67,13 @@ private:
     Schedule schedule_;
     std::vector<dGeomID> targets_;
     dGeomID ray_ = nullptr;
+    // The cone's rays in the body frame and their lengths, fixed by the configuration: worked
+    // out once instead of at every reading.
+    struct Ray {
+        Vec3 dir_frd;
+        double length_m;
+    };
+    std::vector<Ray> fan_;
     uint32_t dropouts_ = 0;
     uint32_t spikes_ = 0;
     bool stuck_held_ = false;  // the stuck reading is latched

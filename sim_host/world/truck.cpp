@@ -1,5 +1,6 @@
 #include "sim_host/world/truck.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sim {
@@ -44,6 +45,7 @@ Truck::Truck(World& world, const TruckConfig& config, Rng& rng)
       lateral_at_start_(lateral_.value(0.0)) {
     body_ = dBodyCreate(world.ode_world());
     dBodySetKinematic(body_);
+    world.add_posed_kinematic(body_);  // before_step sets its whole state every step
     const Vec3& bed = config_.bed_size_m;
     const Vec3& cab = config_.cab_size_m;
     const double bed_bottom = config_.bed_top_m - bed.z();
@@ -98,6 +100,21 @@ TruckState Truck::pose_at(double t) const {
 }
 
 void Truck::before_step(double t, double dt) {
+    advance(t, dt);
+    place_body();
+}
+
+void Truck::advance(double t, double dt) {
+    t_ = t;
+    dt_ = dt;
+    stale_ = true;
+}
+
+void Truck::settle() const {
+    const double t = t_;
+    const double dt = dt_;
+    stale_ = false;
+    state_t_ = t;
     TruckState now = t == next_t_ ? next_ : pose_at(t);
     next_t_ = t + dt;
     next_ = pose_at(next_t_);
@@ -105,13 +122,51 @@ void Truck::before_step(double t, double dt) {
     now.velocity_ned = (next.position_ned - now.position_ned) / dt;
     now.yaw_rate_rad_s = std::remainder(next.yaw_rad - now.yaw_rad, 2.0 * M_PI) / dt;
     state_ = now;
+}
 
+void Truck::place_body() {
+    if (!placed_) {
+        dGeomEnable(bed_);
+        dGeomEnable(cab_);
+        placed_ = true;
+    }
+    const TruckState& now = state();
     const Vec3 p = ned_to_enu(now.position_ned);
     dBodySetPosition(body_, p.x(), p.y(), p.z());
     dBodySetRotation(body_, ode_rotation_of_yaw(now.yaw_rad).data());
     const Vec3 v = ned_to_enu(now.velocity_ned);
     dBodySetLinearVel(body_, v.x(), v.y(), v.z());
     dBodySetAngularVel(body_, 0, 0, -now.yaw_rate_rad_s);  // NED yaw is about -z in ENU
+}
+
+void Truck::withdraw_body() {
+    if (!placed_) return;
+    dGeomDisable(bed_);
+    dGeomDisable(cab_);
+    placed_ = false;
+}
+
+double SmoothVariation::max_omega() const { return *std::max_element(omega_.begin(), omega_.end()); }
+
+double Truck::max_speed_m_s() const {
+    // Of the road point under the bed's centre. Along the road v0 (1 + a f) with |f| <= 1 per
+    // unit of time; per unit of distance the lateral offset half (bias - bias at start) swings at
+    // most half * max omega, and, at most 2 half off the centre line, turns with the road's
+    // heading at 1 / radius.
+    const double along = std::fabs(config_.speed_m_s) * (1.0 + std::fabs(config_.speed_variation));
+    const double half = 0.5 * std::fabs(config_.lateral_max_m);
+    const double turn = config_.road_radius_m > 0 ? 1.0 / config_.road_radius_m : 0.0;
+    return along * (1.0 + half * lateral_.max_omega() + 2.0 * half * turn);
+}
+
+double Truck::bounding_radius_m() const {
+    const Vec3& bed = config_.bed_size_m;
+    const Vec3& cab = config_.cab_size_m;
+    const double bed_bottom = config_.bed_top_m - bed.z();
+    const double ahead = 0.5 * bed.x() + cab.x();
+    const double side = 0.5 * std::max(bed.y(), cab.y());
+    const double up = std::max({std::fabs(config_.bed_top_m), std::fabs(bed_bottom), std::fabs(bed_bottom + cab.z())});
+    return Vec3(ahead, side, up).norm();
 }
 
 }  // namespace sim

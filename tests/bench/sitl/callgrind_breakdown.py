@@ -10,10 +10,13 @@ import subprocess
 import sys
 
 # (part, function names whose inclusive cost is the part's); names as callgrind_annotate prints
-# them, without the file and the arguments.
+# them, without the file and the arguments. The simulator's are SIM_PROFILED (sim_host/world/
+# profiled.hpp): out of line even in the link-time-optimised SITL, so they are found there too.
 PARTS = [
     ("physics: ODE step and collisions", ["sim::World::step"]),
-    ("truck kinematics", ["sim::Truck::before_step"]),
+    # (Its state is worked out when first asked for, by settle(), whoever asks; place_body() asks
+    # after the simulation has, so the two do not overlap.)
+    ("truck kinematics", ["sim::Truck::settle", "sim::Truck::place_body", "sim::Truck::withdraw_body"]),
     ("sonar rays", ["sim::SonarModel::step"]),
     ("other sensor models (IMU, fix, magnetometer, camera, battery, gimbal)",
      ["sim::ImuModel::step", "sim::PositionFixModel::step", "sim::MagnetometerModel::step", "sim::CameraModel::step",
@@ -38,7 +41,7 @@ def function_name(text):
 
 
 def main():
-    out = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", sys.argv[1]],
+    out = subprocess.run(["callgrind_annotate", "--inclusive=yes", "--threshold=100", "--show=Ir", "--sort=Ir", sys.argv[1]],
                          capture_output=True, text=True, check=True).stdout
     cost = {}
     total = 0
