@@ -48,12 +48,23 @@ World::~World() {
     dCloseODE();
 }
 
+namespace {
+// A geometry's user data points at its kind in this table (an integer cast to a pointer would
+// hide the kind from the optimiser's alias analysis, and a geometry without data reads None).
+constexpr BodyKind kKinds[] = {BodyKind::None, BodyKind::Ground, BodyKind::Platform,
+                               BodyKind::TruckBed, BodyKind::TruckCab, BodyKind::Vehicle};
+static_assert(sizeof(kKinds) / sizeof(kKinds[0]) == static_cast<size_t>(BodyKind::Count), "one entry a kind");
+}  // namespace
+
 void World::tag(dGeomID geom, BodyKind kind) {
-    dGeomSetData(geom, reinterpret_cast<void*>(static_cast<uintptr_t>(kind)));
+    const auto index = static_cast<size_t>(kind);
+    if (index >= static_cast<size_t>(BodyKind::Count)) return;
+    dGeomSetData(geom, const_cast<BodyKind*>(&kKinds[index]));
 }
 
 BodyKind World::kind_of(dGeomID geom) {
-    return static_cast<BodyKind>(reinterpret_cast<uintptr_t>(dGeomGetData(geom)));
+    const void* data = dGeomGetData(geom);
+    return data != nullptr ? *static_cast<const BodyKind*>(data) : BodyKind::None;
 }
 
 void World::add_posed_kinematic(dBodyID body) { posed_kinematic_.push_back(body); }
