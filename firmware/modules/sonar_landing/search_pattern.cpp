@@ -11,14 +11,20 @@ float track_spacing(float footprint_radius_m, float pad_size_m, float overlap) {
 
 namespace {
 
-size_t lawn_mower(const SearchArea& area, float spacing, float margin, Eigen::Vector2f* out, size_t capacity) {
+size_t lawn_mower(const SearchArea& area, float spacing, float margin, bool on_borders, Eigen::Vector2f* out,
+                  size_t capacity) {
     const float half = 0.5f * area.size_m;
     // Enough tracks that every point of the area is within half a spacing of one: each track
     // covers a strip of one spacing, centred in it (the first strip starts at the border).
-    const int tracks = std::max(1, static_cast<int>(std::ceil(area.size_m / spacing)));
+    // on_borders: on the strips' borders instead (one more track), where the centred tracks'
+    // swaths are thinnest.
+    const int strips = std::max(1, static_cast<int>(std::ceil(area.size_m / spacing)));
+    const int tracks = on_borders ? strips + 1 : strips;
+    const float offset = on_borders ? 0.f : 0.5f;
     size_t n = 0;
     for (int k = 0; k < tracks; ++k) {
-        const float east = area.centre.y() - half + area.size_m * (static_cast<float>(k) + 0.5f) / static_cast<float>(tracks);
+        const float east =
+            area.centre.y() - half + area.size_m * (static_cast<float>(k) + offset) / static_cast<float>(strips);
         const float south_end = area.centre.x() - half - margin;
         const float north_end = area.centre.x() + half + margin;
         const bool northbound = (k % 2) == 0;
@@ -52,10 +58,10 @@ size_t spiral(const SearchArea& area, float spacing, float margin, Eigen::Vector
 }  // namespace
 
 size_t make_pattern(PatternType type, const SearchArea& area, float spacing_m, float margin_m,
-                    Eigen::Vector2f* out, size_t capacity) {
+                    Eigen::Vector2f* out, size_t capacity, int sweep) {
     if (!(spacing_m > 0.f) || !(area.size_m >= 0.f)) return 0;
     return type == PatternType::Spiral ? spiral(area, spacing_m, margin_m, out, capacity)
-                                       : lawn_mower(area, spacing_m, margin_m, out, capacity);
+                                       : lawn_mower(area, spacing_m, margin_m, sweep % 2 == 1, out, capacity);
 }
 
 }  // namespace sonar_landing

@@ -24,7 +24,12 @@ float track_spacing(float footprint_radius_m, float pad_size_m, float overlap);
 // platform at the border are crossed. Spiral: a square spiral out from the centre with legs growing
 // by one spacing every two turns, until it covers the area plus margin. Returns the count (at most
 // capacity; a pattern that would not fit is cut, which the caller sees as count == capacity).
+// sweep: how many times the pattern was flown without a find. A lawn-mower's odd sweeps put their
+// tracks on the strips' borders (one more track), half a strip from the even ones': the swath the
+// spacing counts on is the level cone's, and a low top seen tilted in wind shows only on a
+// segment of the rim away from the lean (SonarGeometry::sensitive_reach), which may not reach a
+// pad centred at a strip's border. The spiral is the same every sweep.
 size_t make_pattern(PatternType type, const SearchArea& area, float spacing_m, float margin_m,
-                    Eigen::Vector2f* out, size_t capacity);
+                    Eigen::Vector2f* out, size_t capacity, int sweep = 0);
 
 }  // namespace sonar_landing

@@ -51,12 +51,12 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     const float distance_to_top = config_.search_height_m - config_.platform_max_height_m;
     const float footprint = config_.sonar.footprint_radius(distance_to_top);
     spacing_ = track_spacing(footprint, config_.pad_size_m, config_.overlap);
-    const float margin = 0.5f * config_.pad_size_m + footprint;
-    pattern_count_ = make_pattern(config_.pattern, config_.area, spacing_, margin, pattern_, kMaxPatternPoints);
+    pattern_margin_ = 0.5f * config_.pad_size_m + footprint;
+    remake_pattern(0);
     pattern_index_ = 0;
     detector_.reset();
     detector_.reset_ground();
-    reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + margin, 0.5f * config_.pad_size_m,
+    reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + pattern_margin_, 0.5f * config_.pad_size_m,
                    0.1f * config_.pad_size_m);
     passes_ = 0;
     chords_refused_ = 0;
@@ -69,6 +69,11 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     last_sonar_us_ = 0;
     hold_ = Eigen::Vector3f(position.x(), position.y(), search_z());
     state_ = pattern_count_ > 0 ? State::Climb : State::Failed;
+}
+
+void SonarLandingController::remake_pattern(int sweep) {
+    pattern_count_ =
+        make_pattern(config_.pattern, config_.area, spacing_, pattern_margin_, pattern_, kMaxPatternPoints, sweep);
 }
 
 void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m,
@@ -395,7 +400,13 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                     // Nothing found: fly the pattern once more (a platform seen through noise
                     // dropouts), then give up.
                     pattern_index_ = 0;
-                    if (++search_misses_ >= 2) state_ = State::Failed;
+                    if (++search_misses_ >= 2) {
+                        state_ = State::Failed;
+                    } else {
+                        // Flown again half a strip over (make_pattern's sweep): in wind a low
+                        // top at a strip's border can lie beyond what the leaning cone sees.
+                        remake_pattern(search_misses_);
+                    }
                 }
             }
             break;

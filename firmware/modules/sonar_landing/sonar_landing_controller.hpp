@@ -106,6 +106,7 @@ public:
 private:
     // The estimator and the chord log from the same prior.
     void reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m, float half_side_sigma_m);
+    void remake_pattern(int sweep);
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
     void plan_or_descend();
     // The edge line the detector's latest edge crossed, along the pass's axis.
@@ -147,6 +148,7 @@ private:
     size_t pattern_count_ = 0;
     size_t pattern_index_ = 0;
     float spacing_ = 1.f;
+    float pattern_margin_ = 0.f;
 
     int pass_axis_ = 0;
     float pass_dir_ = 1.f;

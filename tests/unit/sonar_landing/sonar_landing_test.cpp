@@ -432,6 +432,54 @@ TEST(SearchPattern, LawnMowerCoversAreaWithFootprintSpacing) {
     EXPECT_NEAR(pts[2].y(), 100.75f, 1e-4f);
 }
 
+TEST(SearchPattern, SecondSweepFliesTheStripsBorders) {
+    // 20 m, 0.05-0.3 m in 5 m/s wind from 270 deg, seed 184 (never found, then home): a 5.5 cm
+    // top centred at 109.97 m east, 3 cm inside the region's border. Searched at 3.5 m, the
+    // swath is 0.8576 m of footprint at the 0.3 m top (2.9716 m of spacing: 7 strips of 2.857 m).
+    SearchArea area{Eigen::Vector2f(0.f, 100.f), 20.f};
+    const float r = 1.34f * 3.2f / 5.f;
+    const float spacing = track_spacing(r, 2.f, 0.8f);
+    Eigen::Vector2f first[64];
+    Eigen::Vector2f second[64];
+    const size_t n0 = make_pattern(PatternType::LawnMower, area, spacing, 1.9f, first, 64, 0);
+    const size_t n1 = make_pattern(PatternType::LawnMower, area, spacing, 1.9f, second, 64, 1);
+    ASSERT_EQ(n0, 14u);
+    ASSERT_EQ(n1, 16u);  // one more track, on every strip's border
+    for (size_t k = 0; k < 7; ++k) EXPECT_NEAR(first[2 * k].y(), 90.f + 20.f * (k + 0.5f) / 7.f, 1e-4f);
+    for (size_t k = 0; k < 8; ++k) {
+        EXPECT_NEAR(second[2 * k].y(), 90.f + 20.f * k / 7.f, 1e-4f);
+        EXPECT_FLOAT_EQ(second[2 * k].y(), second[2 * k + 1].y());
+        EXPECT_NEAR(std::fabs(second[2 * k].x() - second[2 * k + 1].x()), 20.f + 3.8f, 1e-4f);
+    }
+    // Every point of the region lies within a quarter strip of a track of one sweep or the other.
+    for (float y = 90.f; y <= 110.f; y += 0.05f) {
+        float best = 1e9f;
+        for (size_t i = 0; i < n0; i += 2) best = std::fmin(best, std::fabs(first[i].y() - y));
+        for (size_t i = 0; i < n1; i += 2) best = std::fmin(best, std::fabs(second[i].y() - y));
+        EXPECT_LE(best, 0.25f * 20.f / 7.f + 1e-3f) << y;
+    }
+    // The vehicle holds 0.1 rad against the wind (its cone's axis leans 0.1 east of down, 0.32 m
+    // at 3.2 m) and flies 0.15 m east of its track (SITL). A 5.5 cm top against the 3.1 cm "on"
+    // threshold shows only on the segment of depth 0.024 / sin(0.0997) = 0.241 m on the west rim:
+    // from the axis's point r west to g - r = -0.617 m east of it.
+    const Eigen::Vector2f lean(0.f, 0.1f);
+    const float west = SonarGeometry::sensitive_reach(r, lean, Eigen::Vector2f(0.f, -1.f), 0.055f, 0.031f);
+    const float east = SonarGeometry::sensitive_reach(r, lean, Eigen::Vector2f(0.f, 1.f), 0.055f, 0.031f);
+    EXPECT_NEAR(west, r, 1e-4f);
+    EXPECT_NEAR(east, 0.024f * std::sqrt(1.f + 0.01f) / 0.1f - r, 2e-3f);
+    const float pad_west = 109.97f - 1.f;
+    const float pad_east = 109.97f + 1.f;
+    const auto sees = [&](const Eigen::Vector2f* pts, size_t n) {
+        for (size_t i = 0; i < n; i += 2) {
+            const float axis = pts[i].y() + 0.15f + 0.1f * 3.2f;
+            if (axis + east > pad_west && axis - west < pad_east) return true;
+        }
+        return false;
+    };
+    EXPECT_FALSE(sees(first, n0));  // its nearest track, 108.57 m, sees up to 108.42 m
+    EXPECT_TRUE(sees(second, n1));  // the border's track, 110 m: 109.61-109.85 m
+}
+
 TEST(SearchPattern, SpiralGrowsFromCentreAndCoversArea) {
     SearchArea area{Eigen::Vector2f(0.f, 100.f), 20.f};
     Eigen::Vector2f pts[64];
