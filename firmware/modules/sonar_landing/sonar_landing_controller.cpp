@@ -61,6 +61,8 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     passes_ = 0;
     chords_refused_ = 0;
     search_misses_ = 0;
+    blind_sweeps_ = 0;
+    sweep_found_ = false;
     last_dir_[0] = last_dir_[1] = -1.f;
     top_distance_ = distance_to_top;
     top_step_ = config_.platform_max_height_m;
@@ -364,6 +366,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             out.setpoint = Eigen::Vector3f(wp.x(), wp.y(), search_z());
             out.speed_limit_m_s = config_.search_speed_m_s;
             if (edge == PlatformDetector::Edge::Rising) {
+                sweep_found_ = true;
                 const Eigen::Vector2f hit = detector_.edge_position();
                 const float r = config_.sonar.footprint_radius(top_distance_);
                 const float reach = 0.5f * config_.pad_size_m + r;
@@ -402,11 +405,14 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                     pattern_index_ = 0;
                     if (++search_misses_ >= 2) {
                         state_ = State::Failed;
-                    } else {
-                        // Flown again half a strip over (make_pattern's sweep): in wind a low
-                        // top at a strip's border can lie beyond what the leaning cone sees.
-                        remake_pattern(search_misses_);
+                    } else if (!sweep_found_) {
+                        // Nothing seen on the whole sweep: flown again half a strip over
+                        // (make_pattern's sweep), as in wind a low top at a strip's border can
+                        // lie beyond what the leaning cone sees. A sweep that found the platform
+                        // (and lost it in the passes) is flown again as it was: it sees it there.
+                        remake_pattern(++blind_sweeps_);
                     }
+                    sweep_found_ = false;
                 }
             }
             break;

@@ -186,6 +186,8 @@ private:
     uint64_t last_sonar_us_ = 0;
     float sonar_period_s_ = 0.05f;
     uint8_t search_misses_ = 0;
+    uint8_t blind_sweeps_ = 0;  // sweeps of the pattern without a rising edge
+    bool sweep_found_ = false;
 };
 
 }  // namespace sonar_landing

@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <random>
+#include <vector>
 
 #include "firmware/modules/sonar_landing/platform_detector.hpp"
 #include "firmware/modules/sonar_landing/search_pattern.hpp"
@@ -77,7 +79,9 @@ struct Flight {
 // Flies the controller in closed loop: a point mass following the setpoint with a P controller and
 // the controller's speed limit, the sonar at 20 Hz, a land descent at 0.7 m/s ending on whatever is
 // below (pad top or ground), "landed" a second after touchdown, disarm on request.
-Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
+// each, if given, sees the controller after every update.
+Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s,
+           const std::function<void(const SonarLandingController&)>& each = nullptr) {
     const float dt = 0.05f;
     Eigen::Vector3f p(0.f, 70.f, -8.f);
     Eigen::Vector3f v = Eigen::Vector3f::Zero();
@@ -95,6 +99,7 @@ Flight fly(SonarLandingController& slc, SyntheticWorld& world, double max_s) {
         in.landed = landed;
         in.armed = armed;
         f.out = slc.update(in);
+        if (each) each(slc);
         if (slc.state() == SonarLandingController::State::Done) break;
         if (f.out.request_disarm) armed = false;
         const float floor_z = world.on_pad(p.head<2>()) ? -world.platform_height : 0.f;
@@ -528,6 +533,33 @@ TEST(SonarLanding, FindsAndLandsOnPlatform3mAnd20mRegions) {
             }
         }
     }
+}
+
+TEST(SonarLanding, ASweepWithoutAFindIsFlownAgainOnTheStripsBorders) {
+    // Nothing to find: the first sweep's tracks are centred in their strips (inside the 3 m
+    // region's borders, 98.5 and 101.5 m east), the second's on the strips' borders, the region's
+    // own borders first and last, one track more; then it gives up.
+    SyntheticWorld world(Eigen::Vector2f(500.f, 500.f), 1.f, 3);
+    SonarLandingController slc;
+    slc.configure(config_for(3.f, PatternType::LawnMower));
+    std::vector<std::vector<float>> sweeps;
+    const Flight f = fly(slc, world, 600.0, [&](const SonarLandingController& c) {
+        std::vector<float> east;
+        for (size_t i = 0; i < c.pattern_size(); ++i) east.push_back(c.pattern_point(i).y());
+        if (sweeps.empty() || sweeps.back() != east) sweeps.push_back(east);
+    });
+    EXPECT_EQ(f.final_state, SonarLandingController::State::Failed);
+    ASSERT_EQ(sweeps.size(), 2u);
+    const std::vector<float>& a = sweeps[0];
+    const std::vector<float>& b = sweeps[1];
+    ASSERT_GE(a.size(), 2u);
+    ASSERT_EQ(b.size(), a.size() + 2);
+    EXPECT_GT(a.front(), 98.5f);
+    EXPECT_LT(a.back(), 101.5f);
+    EXPECT_NEAR(b.front(), 98.5f, 1e-4f);
+    EXPECT_NEAR(b.back(), 101.5f, 1e-4f);
+    // Each of the second sweep's inner tracks halfway between two of the first's.
+    for (size_t k = 1; 2 * k < a.size(); ++k) EXPECT_NEAR(b[2 * k], 0.5f * (a[2 * k - 2] + a[2 * k]), 1e-4f);
 }
 
 TEST(SonarLanding, GivesUpWhenThereIsNoPlatform) {
