@@ -45,7 +45,7 @@ Truck::Truck(World& world, const TruckConfig& config, Rng& rng)
       lateral_at_start_(lateral_.value(0.0)) {
     body_ = dBodyCreate(world.ode_world());
     dBodySetKinematic(body_);
-    world.add_posed_kinematic(body_);  // before_step sets its whole state every step
+    world.add_posed_kinematic(body_);  // place_body sets its whole state whenever it is placed
     const Vec3& bed = config_.bed_size_m;
     const Vec3& cab = config_.cab_size_m;
     const double bed_bottom = config_.bed_top_m - bed.z();

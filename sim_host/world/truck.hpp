@@ -104,7 +104,7 @@ private:
     SmoothVariation speed_;
     SmoothVariation lateral_;
     double lateral_at_start_;  // lateral_.value(0), which pose_at takes off every pose
-    // The pose before_step computed for t + dt last time: most steps start exactly there (the
+    // The pose settle() computed for t + dt last time: most steps start exactly there (the
     // step time is whole microseconds, so t + dt is the next step's time two times in three), and
     // the same time gives the same pose, so it is taken instead of computed again.
     SIM_PROFILED void settle() const;

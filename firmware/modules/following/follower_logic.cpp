@@ -129,6 +129,8 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
     out.gate = gate_.update(gi, dt);
 
     float descent_rate = 0.f;  // commanded descent, fed forward so the height does not lag
+    // The gate open on a trusted fix: what lets the vehicle go lower.
+    const bool descent_open = out.gate == DescentGate::Verdict::Open && in.navigation_ok;
     switch (state_) {
         case State::Search: {
             // A fresh detection, even one still too uncertain to follow: stop sweeping and keep
@@ -154,7 +156,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         case State::Follow:
             if (!good) enter(State::Search, in.now_us);
             else if (horizontal > 2.f * config_.approach_radius_m) enter(State::Approach, in.now_us);
-            else if (out.gate == DescentGate::Verdict::Open && in.navigation_ok) enter(State::Descend, in.now_us);
+            else if (descent_open) enter(State::Descend, in.now_us);
             break;
         case State::Descend:
             if (!good) {
@@ -162,7 +164,7 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
                 break;
             }
             // Outside the gate the height is held: the guidance closes the gap first.
-            if (out.gate == DescentGate::Verdict::Open && in.navigation_ok) descent_rate = config_.descend_speed_m_s;
+            if (descent_open) descent_rate = config_.descend_speed_m_s;
             height_ -= descent_rate * dt;
             if (height_ <= config_.land_height_m) enter(State::Land, in.now_us);
             break;

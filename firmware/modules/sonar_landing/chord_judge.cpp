@@ -38,8 +38,8 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& c) {
     // the midpoint is the pad's (20 m, 0.05-0.3 m in wind, seed 43: every north chord 0.3-0.5 m
     // short, fused as full, set the side to 0.78 m, and the one sharp east edge placed the
     // centre 0.2 m off).
-    const bool sideways = c.low_steps && c.across_m > kSidewaysM;
-    if (!c.first && across_span && full_length && !sideways) {
+    v.sideways = c.low_steps && c.across_m > kSidewaysM;
+    if (!c.first && across_span && full_length && !v.sideways) {
         const float d2 = estimator.chord_distance2(c.axis, v.low, v.low_sigma, v.high, v.high_sigma);
         v.form = ChordUse::Edges;
         v.use = d2 > kChordGate2 ? ChordUse::Refused : ChordUse::Edges;
@@ -53,7 +53,7 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& c) {
     const float full_half = a + c.footprint_m;
     const float raw_half = 0.5f * std::fabs(c.raw_fall - c.raw_rise);
     // Sideways, the chord may be short by as much as the reach the model gave each end.
-    const float model_slack = sideways ? c.across_m : 0.f;
+    const float model_slack = v.sideways ? c.across_m : 0.f;
     const float shortfall =
         std::fmax((c.low_steps ? std::fabs(a - half) : full_half - raw_half) - model_slack - 2.f * sigma, 0.f);
     v.midpoint = 0.5f * (v.low + v.high);

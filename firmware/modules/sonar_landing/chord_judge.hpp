@@ -34,6 +34,9 @@ struct ChordVerdict {
     ChordUse form = ChordUse::Midpoint;                              // Edges or Midpoint: what it is (or would be) fused as
     float low = 0.f, high = 0.f, low_sigma = 0.f, high_sigma = 0.f;  // Edges: side -1 and +1
     float midpoint = 0.f, midpoint_sigma = 0.f;                      // Midpoint
+    // A low top's chord with both edges reaching sideways past kSidewaysM: its midpoint only,
+    // and the axis's next chord will be one too (the planner's prediction).
+    bool sideways = false;
 };
 
 // What the estimator should make of a chord. Both edges, where the pass ran across the pad's
@@ -47,8 +50,8 @@ ChordVerdict judge_chord(const EdgeEstimator& estimator, const Chord& chord);
 
 // The chi-square gates at 1e-4: 2 degrees of freedom (both edges) and 1 (a midpoint).
 constexpr float kChordGate2 = 18.42f;
+constexpr float kChordGate1 = 15.14f;
 // A low top's chord whose two edges both reach sideways further than this is its midpoint only.
 constexpr float kSidewaysM = 0.1f;
-constexpr float kChordGate1 = 15.14f;
 
 }  // namespace sonar_landing

@@ -56,8 +56,7 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     pattern_index_ = 0;
     detector_.reset();
     detector_.reset_ground();
-    reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + pattern_margin_, 0.5f * config_.pad_size_m,
-                   0.1f * config_.pad_size_m);
+    reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + pattern_margin_);
     passes_ = 0;
     chords_refused_ = 0;
     search_misses_ = 0;
@@ -78,10 +77,9 @@ void SonarLandingController::remake_pattern(int sweep) {
         make_pattern(config_.pattern, config_.area, spacing_, pattern_margin_, pattern_, kMaxPatternPoints, sweep);
 }
 
-void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m,
-                                            float half_side_sigma_m) {
-    estimator_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
-    chords_.reset(centre, centre_sigma_m, half_side_m, half_side_sigma_m);
+void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m) {
+    estimator_.reset(centre, centre_sigma_m, pad_half_m(), pad_half_sigma_m());
+    chords_.reset(centre, centre_sigma_m, pad_half_m(), pad_half_sigma_m());
     axis_sideways_[0] = axis_sideways_[1] = false;
 }
 
@@ -249,12 +247,12 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.footprint_m = config_.sonar.footprint_radius(top_distance_);
     c.first = pass_first_;
     c.across_m = across;
+    c.pad_half_m = pad_half_m();
+    c.pad_half_sigma_m = pad_half_sigma_m();
+    const ChordVerdict v = judge_chord(estimator_, c);
     // Known from this chord on: the planner's prediction for the axis (a lean measured at the
     // pass's end would be the braking's, along the other axis).
-    axis_sideways_[pass_axis_] = low_steps() && across > kSidewaysM;
-    c.pad_half_m = 0.5f * config_.pad_size_m;
-    c.pad_half_sigma_m = 0.1f * config_.pad_size_m;
-    const ChordVerdict v = judge_chord(estimator_, c);
+    axis_sideways_[pass_axis_] = v.sideways;
     switch (v.use) {
         case ChordUse::Edges:
             estimator_.add_edge(pass_axis_, -1.f, v.low, v.low_sigma);
@@ -369,7 +367,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 sweep_found_ = true;
                 const Eigen::Vector2f hit = detector_.edge_position();
                 const float r = config_.sonar.footprint_radius(top_distance_);
-                const float reach = 0.5f * config_.pad_size_m + r;
+                const float reach = pad_half_m() + r;
                 const Eigen::Vector2f leg = pattern_index_ > 0 ? Eigen::Vector2f(wp - pattern_[pattern_index_ - 1])
                                                                : Eigen::Vector2f(wp - hit);
                 const int axis = std::fabs(leg.x()) >= std::fabs(leg.y()) ? 0 : 1;
@@ -380,7 +378,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 const float dir = leg(axis) >= 0.f ? 1.f : -1.f;
                 Eigen::Vector2f guess = hit;
                 if (aligned) guess(axis) += dir * reach;
-                reset_estimate(guess, reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                reset_estimate(guess, reach);
                 passes_ = 0;
                 last_dir_[0] = last_dir_[1] = -1.f;
                 if (aligned) {
@@ -482,8 +480,8 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             } else if (judged) {
                 // The estimate is off the pad (a disturbed pass): measure again from here.
                 const float r = config_.sonar.footprint_radius(top_distance_);
-                const float reach = 0.5f * config_.pad_size_m + r;
-                reset_estimate(hold_.head<2>(), reach, 0.5f * config_.pad_size_m, 0.1f * config_.pad_size_m);
+                const float reach = pad_half_m() + r;
+                reset_estimate(hold_.head<2>(), reach);
                 passes_ = 0;
                 begin_pass(0, 1.f, hold_.head<2>(), 2.f * reach + 0.5f + config_.search_speed_m_s / config_.position_gain,
                            config_.fine_speed_m_s);

@@ -104,8 +104,11 @@ public:
     int plan_next_axis() const;
 
 private:
-    // The estimator and the chord log from the same prior.
-    void reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m, float half_side_m, float half_side_sigma_m);
+    // The estimator and the chord log from the same prior: the centre, and the pad's half side
+    // as configured (SL_PAD_SIZE) with a sigma of a tenth of the side.
+    void reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m);
+    float pad_half_m() const { return 0.5f * config_.pad_size_m; }
+    float pad_half_sigma_m() const { return 0.1f * config_.pad_size_m; }
     void remake_pattern(int sweep);
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
     void plan_or_descend();
