@@ -1,4 +1,4 @@
-add_library(dc_sonar_landing_algo STATIC platform_detector.cpp edge_estimator.cpp chord_judge.cpp chord_log.cpp fall_odds.cpp pass_planner.cpp search_pattern.cpp sonar_landing_controller.cpp)
+add_library(dc_sonar_landing_algo STATIC platform_detector.cpp edge_estimator.cpp chord_judge.cpp chord_log.cpp fall_odds.cpp pass_planner.cpp pass_span.cpp search_pattern.cpp sonar_landing_controller.cpp)
 target_link_libraries(dc_sonar_landing_algo PUBLIC dc_hal Eigen3::Eigen)
 dc_firmware_target(dc_sonar_landing_algo)
 

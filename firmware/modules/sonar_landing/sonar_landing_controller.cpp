@@ -5,6 +5,7 @@
 #include "firmware/modules/sonar_landing/chord_judge.hpp"
 #include "firmware/modules/sonar_landing/fall_odds.hpp"
 #include "firmware/modules/sonar_landing/pass_planner.hpp"
+#include "firmware/modules/sonar_landing/pass_span.hpp"
 
 namespace sonar_landing {
 
@@ -133,6 +134,7 @@ void SonarLandingController::begin_pass(int axis, float direction, const Eigen::
     pass_end_ = Eigen::Vector3f(b.x(), b.y(), search_z());
     pass_rise_seen_ = false;
     pass_first_ = false;
+    pass_passed_over_ = false;
     state_ = State::PassStart;
 }
 
@@ -250,6 +252,22 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.pad_half_m = pad_half_m();
     c.pad_half_sigma_m = pad_half_sigma_m();
     const ChordVerdict v = judge_chord(estimator_, c);
+    if (!pass_first_ && !could_be_the_pad(estimator_, pass_axis_, v) &&
+        pad_still_ahead(estimator_, pass_axis_, pass_dir_, config_.sonar.footprint_radius(top_distance_), raw_fall)) {
+        // Not the platform's (a step of the height's wander or a turn's tilt at the pass's start,
+        // metres from an estimate known to centimetres): the pass flies on, as the pad it was
+        // planned across is still ahead; ending it there cost a whole pass (3 m, 0.05-0.3 m in
+        // wind, seeds 147 and 185: 0.6 m chords 3 m off, and a fourth pass, 5 s more). A refused
+        // one is logged all the same: later chords may outvote the estimate that refused it.
+        if (v.use == ChordUse::Refused) {
+            ++chords_refused_;
+            chords_.add(pass_axis_, v, false);
+            chords_.refit(&estimator_);
+        }
+        pass_passed_over_ = true;
+        pass_rise_seen_ = false;
+        return;
+    }
     // Known from this chord on: the planner's prediction for the axis (a lean measured at the
     // pass's end would be the braking's, along the other axis).
     axis_sideways_[pass_axis_] = v.sideways;
@@ -445,8 +463,15 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
                 break;
             }
             if (reached(in.position, pass_end_)) {
-                // Crossed without a complete chord: back to the pattern where it was.
-                state_ = State::Search;
+                if (pass_passed_over_) {
+                    // Only chords that were not the pad's: the pass is spent all the same.
+                    ++passes_;
+                    last_dir_[pass_axis_] = pass_dir_;
+                    plan_or_descend();
+                } else {
+                    // Crossed without a complete chord: back to the pattern where it was.
+                    state_ = State::Search;
+                }
             }
             break;
         }

@@ -105,10 +105,17 @@ public:
 
 private:
     // The estimator and the chord log from the same prior: the centre, and the pad's half side
-    // as configured (SL_PAD_SIZE) with a sigma of a tenth of the side.
+    // as configured (SL_PAD_SIZE) with pad_half_sigma_m().
     void reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m);
     float pad_half_m() const { return 0.5f * config_.pad_size_m; }
-    float pad_half_sigma_m() const { return 0.1f * config_.pad_size_m; }
+    // The half side's prior sigma. A low top's upwind edge is blurred whichever way it is flown
+    // (in wind its sensitive_reach, pass after pass), so its chords say little of the side, and a
+    // prior of a tenth of the side let edges placed short by 0.2-0.4 m shrink it and carry the
+    // error into the centre through the sharp downwind edge (3 m, 0.05-0.3 m in wind, seed 101:
+    // the side 0.91 m, the centre 0.11 m off at 1.6 sigma). SL_PAD_SIZE is the pad as built,
+    // known to centimetres: 2 % of the side (4 cm on 2 m) there. Thresholds of decimetres keep the
+    // tenth: their edges are sharp and measure the side themselves.
+    float pad_half_sigma_m() const { return (low_steps() ? 0.02f : 0.1f) * config_.pad_size_m; }
     void remake_pattern(int sweep);
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
     void plan_or_descend();
@@ -157,7 +164,8 @@ private:
     float pass_dir_ = 1.f;
     float last_dir_[2] = {-1.f, -1.f};
     float pass_speed_ = 1.f;
-    bool pass_first_ = false;  // the search's own chord: midpoint only
+    bool pass_first_ = false;        // the search's own chord: midpoint only
+    bool pass_passed_over_ = false;  // a chord of this pass was not the pad's (pass_span.hpp)
     Eigen::Vector3f pass_start_ = Eigen::Vector3f::Zero();
     Eigen::Vector3f pass_end_ = Eigen::Vector3f::Zero();
     bool pass_rise_seen_ = false;

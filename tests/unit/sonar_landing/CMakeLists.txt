@@ -1,3 +1,3 @@
-dc_add_test(test_sonar_landing SOURCES sonar_landing_test.cpp edge_estimator_test.cpp chord_judge_test.cpp chord_log_test.cpp fall_odds_test.cpp LIBS dc_sonar_landing_algo)
+dc_add_test(test_sonar_landing SOURCES sonar_landing_test.cpp edge_estimator_test.cpp chord_judge_test.cpp chord_log_test.cpp fall_odds_test.cpp pass_span_test.cpp LIBS dc_sonar_landing_algo)
 dc_add_test(test_sonar_landing_module SOURCES sonar_landing_module_test.cpp LIBS dc_mod_sonar_landing dc_mod_position_control)
 target_include_directories(test_sonar_landing_module PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/module_support)

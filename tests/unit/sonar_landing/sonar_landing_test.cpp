@@ -33,6 +33,11 @@ struct SyntheticWorld {
         return d.x() <= pad_half && d.y() <= pad_half;
     }
 
+    // Where the vehicle's own position makes the readings short (the height estimate's wander,
+    // a turn's tilt): a step that is no object's; none if glitch_m is 0.
+    Eigen::Vector2f glitch_min = Eigen::Vector2f::Zero(), glitch_max = Eigen::Vector2f::Zero();
+    float glitch_m = 0.f;
+
     // Depth at which a ray from p at height h, moving u horizontally per metre of depth, first
     // enters the platform's box (its top or a side wall, as a real cone sees both); h if never.
     float box_depth(const Eigen::Vector2f& p, const Eigen::Vector2f& u, float h) const {
@@ -64,6 +69,10 @@ struct SyntheticWorld {
             }
         }
         distance = nearest + noise(rng);
+        const Eigen::Vector2f at = vehicle.head<2>();
+        if (glitch_m > 0.f && (at.array() >= glitch_min.array()).all() && (at.array() <= glitch_max.array()).all()) {
+            distance -= glitch_m;
+        }
         if (unit(rng) < dropout) return false;
         return distance >= sonar.min_range_m && distance <= sonar.max_range_m;
     }
@@ -568,4 +577,94 @@ TEST(SonarLanding, GivesUpWhenThereIsNoPlatform) {
     slc.configure(config_for(3.f, PatternType::LawnMower));
     const Flight f = fly(slc, world, 600.0);
     EXPECT_EQ(f.final_state, SonarLandingController::State::Failed);
+}
+
+// #17 (3 m region, 0.05-0.3 m tops in wind, seeds 147 and 185): a step in a pass's run-up, metres
+// from an estimate known to centimetres (the cone's axis tilted a metre ahead by the turn into
+// the pass), ended the pass, and another was flown for the pad, 5 s more. Here a 15 cm top at the
+// region's centre, and readings 6 cm short while the vehicle is 2.8-3.25 m east of it (a strip
+// the search never flies: its tracks at 99.25 and 100.75 m, the footprint 0.94 m), in the run-up
+// of every pass flown west; a goal of 1.2 cm keeps the passes coming, so the east axis is flown
+// both ways. The false step is seen, and no pass ends on it.
+TEST(SonarLanding, AStepOffThePadInARunUpDoesNotEndThePass) {
+    int false_rises = 0;
+    int passes_ended_on_it = 0;
+    int west_passes = 0;
+    SyntheticWorld world(Eigen::Vector2f(0.f, 100.f), 0.15f, 7);
+    world.glitch_min = Eigen::Vector2f(-0.5f, 102.8f);
+    world.glitch_max = Eigen::Vector2f(0.5f, 103.25f);
+    world.glitch_m = 0.06f;
+    SonarLandingController::Config config = config_for(3.f, PatternType::LawnMower);
+    config.platform_min_height_m = 0.05f;
+    config.platform_max_height_m = 0.3f;
+    config.centre_sigma_m = 0.012f;
+    config.max_passes = 6;
+    SonarLandingController slc;
+    slc.configure(config);
+    SonarLandingController::State last = SonarLandingController::State::Idle;
+    bool was_on = false;
+    bool flying_west = false;
+    const Flight f = fly(slc, world, 600.0, [&](const SonarLandingController& c) {
+        // A rising edge seen over the strip, on a pass flown west.
+        const bool west = c.planned_axis() == 1 && c.planned_direction() < 0.f;
+        const bool on = c.detector().on_platform();
+        if (c.state() == SonarLandingController::State::Pass && west && on && !was_on &&
+            c.detector().edge_position().y() > 102.f) {
+            ++false_rises;
+        }
+        was_on = on;
+        // The planner has moved on to the next pass when this one ends: its direction as flown.
+        if (last == SonarLandingController::State::Pass && c.state() != last && flying_west) {
+            ++west_passes;
+            if (c.detector().edge_position().y() > 102.f) ++passes_ended_on_it;
+        }
+        if (c.state() == SonarLandingController::State::Pass) flying_west = west;
+        last = c.state();
+    });
+    ASSERT_EQ(f.final_state, SonarLandingController::State::Done);
+    EXPECT_GE(west_passes, 1);
+    EXPECT_GE(false_rises, 1);
+    EXPECT_EQ(passes_ended_on_it, 0);
+    EXPECT_LT((f.touchdown.head<2>() - world.platform_centre).norm(), 0.1f);
+}
+
+// #17, 3 m region, 0.05-0.3 m tops in wind, seed 101 (0.204 m off): the three east chords' west
+// edges, the upwind one, blurred whichever way they were flown (sigmas 0.18-0.33 m) and all
+// placed short (99.441, 99.637, 99.791 m against the truth's 99.402 m), the east edges sharp
+// (101.377, 101.409, 101.582 m against 101.402 m). With a prior of a tenth of the side (0.2 m on
+// the half side) they shrank it to 0.91 m and the sharp edges set the centre 0.109 m east of the
+// truth (100.402 m), sigma 0.067 (by hand, the filter's three updates: 100.511 m). With the low
+// top's prior (2 % of the side: 0.04 m) the centre is 0.047 m off (100.449 m, sigma 0.041).
+TEST(SonarLanding, ALowTopsSideIsThePadsAsConfigured) {
+    SonarLandingController::Config low = config_for(3.f, PatternType::LawnMower);
+    low.platform_min_height_m = 0.05f;
+    low.platform_max_height_m = 0.3f;
+    SonarLandingController slc;
+    slc.configure(low);
+    slc.start(Eigen::Vector3f(0.f, 70.f, -8.f));
+    EXPECT_NEAR(slc.estimator().half_side_sigma(), 0.04f, 1e-6f);
+    SonarLandingController tall;
+    tall.configure(config_for(3.f, PatternType::LawnMower));
+    tall.start(Eigen::Vector3f(0.f, 70.f, -8.f));
+    EXPECT_NEAR(tall.estimator().half_side_sigma(), 0.2f, 1e-6f);
+
+    const auto east_after_seed_101 = [](float half_side_sigma) {
+        EdgeEstimator e;
+        e.reset(Eigen::Vector2f(-1.467f, 100.872f), 1.886f, 1.f, half_side_sigma);
+        const float chords[3][4] = {
+            {99.441f, 0.303f, 101.377f, 0.041f}, {99.637f, 0.179f, 101.409f, 0.036f}, {99.791f, 0.334f, 101.582f, 0.069f}};
+        for (const auto& c : chords) {
+            e.add_edge(1, -1.f, c[0], c[1]);
+            e.add_edge(1, 1.f, c[2], c[3]);
+        }
+        return e;
+    };
+    constexpr float kTrueEast = 100.402f;
+    const EdgeEstimator tenth = east_after_seed_101(0.2f);
+    EXPECT_NEAR(tenth.centre().y(), 100.511f, 0.001f);
+    EXPECT_GT(tenth.centre().y() - kTrueEast, 0.1f);
+    const EdgeEstimator as_built = east_after_seed_101(slc.estimator().half_side_sigma());
+    EXPECT_NEAR(as_built.centre().y(), 100.449f, 0.001f);
+    EXPECT_LT(std::fabs(as_built.centre().y() - kTrueEast), 0.05f);
+    EXPECT_LT(std::fabs(as_built.centre().y() - kTrueEast), 1.5f * as_built.centre_sigma(1));
 }
