@@ -60,6 +60,25 @@ float EdgeEstimator::midpoint_distance2(int axis, float coordinate_m, float sigm
     return s > 0.f ? y * y / s : 0.f;
 }
 
+float EdgeEstimator::edge_distance2(int axis, float side, float coordinate_m, float sigma_m) const {
+    Vec3 h = Vec3::Zero();
+    h(axis) = 1.f;
+    h(2) = side;
+    const float y = coordinate_m - h.dot(x_);
+    const float s = h.dot(P_ * h) + sigma_m * sigma_m;
+    return s > 0.f ? y * y / s : 0.f;
+}
+
+float EdgeEstimator::predicted_sigma_after_edge(int axis, float side, float sigma_m) const {
+    Vec3 x = x_;
+    Mat3 P = P_;
+    Vec3 h = Vec3::Zero();
+    h(axis) = 1.f;
+    h(2) = side;
+    update(x, P, h, h.dot(x), sigma_m * sigma_m);
+    return std::sqrt(std::fmax(P(0, 0), P(1, 1)));
+}
+
 float EdgeEstimator::half_side_sigma() const { return std::sqrt(P_(2, 2)); }
 
 float EdgeEstimator::centre_sigma(int axis) const { return std::sqrt(P_(axis, axis)); }

@@ -43,6 +43,10 @@ public:
     // gust's tilt) lands metres from an estimate known to centimetres.
     float chord_distance2(int axis, float low_m, float low_sigma_m, float high_m, float high_sigma_m) const;
     float midpoint_distance2(int axis, float coordinate_m, float sigma_m) const;
+    // ... and of one edge line (side -1 or +1) from c + side * a (1 dof).
+    float edge_distance2(int axis, float side, float coordinate_m, float sigma_m) const;
+    // The centre's sigma (larger axis) expected after one edge line on an axis, measured with sigma_m.
+    float predicted_sigma_after_edge(int axis, float side, float sigma_m) const;
 
 private:
     static void update(Vec3& x, Mat3& P, const Vec3& h, float z, float r2);

@@ -13,7 +13,6 @@ float span_half(const EdgeEstimator& e, int axis) {
 }  // namespace
 
 bool could_be_the_pad(const EdgeEstimator& estimator, int axis, const ChordVerdict& verdict) {
-    if (verdict.use == ChordUse::Refused) return false;
     const float c = estimator.centre()(axis);
     const float half = span_half(estimator, axis);
     return verdict.high >= c - half && verdict.low <= c + half;

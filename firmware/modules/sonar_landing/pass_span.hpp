@@ -10,8 +10,9 @@ namespace sonar_landing {
 // run-up, metres from an estimate known to centimetres) should not end a pass that has yet to
 // fly over that span.
 
-// Whether a judged chord may be the pad's: it passed its gate, and its two edge lines touch the
-// span where the pad may be along the pass's axis.
+// Whether a judged chord may be the pad's by where it lies: its two edge lines touch the span
+// where the pad may be along the pass's axis. (One there that its gate refused may still be: the
+// estimate may be the wrong one, which the chord log judges.)
 bool could_be_the_pad(const EdgeEstimator& estimator, int axis, const ChordVerdict& verdict);
 
 // Whether a pass along axis in direction (+-1) has yet to reach the end of that span, where the

@@ -60,6 +60,8 @@ void SonarLandingController::start(const Eigen::Vector3f& position) {
     reset_estimate(config_.area.centre, 0.5f * config_.area.size_m + pattern_margin_);
     passes_ = 0;
     chords_refused_ = 0;
+    approach_edges_ = 0;
+    approach_pending_ = false;
     search_misses_ = 0;
     blind_sweeps_ = 0;
     sweep_found_ = false;
@@ -82,6 +84,34 @@ void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float
     estimator_.reset(centre, centre_sigma_m, pad_half_m(), pad_half_sigma_m());
     chords_.reset(centre, centre_sigma_m, pad_half_m(), pad_half_sigma_m());
     axis_sideways_[0] = axis_sideways_[1] = false;
+}
+
+bool SonarLandingController::fly_approach(PlatformDetector::Edge edge, const Inputs& in) {
+    const bool near = (in.position.head<2>() - hold_.head<2>()).norm() <= 0.3f;
+    if (edge != PlatformDetector::Edge::Rising && !near) return false;
+    approach_pending_ = false;
+    if (edge == PlatformDetector::Edge::Rising) {
+        float sigma = 0.f;
+        const float speed = std::fmax(std::fabs(in.velocity(pass_axis_)), 0.1f);
+        const float e = edge_coordinate(true, speed, &sigma);
+        const float side = -pass_dir_;  // the edge the last chord left, flown back to
+        if (estimator_.edge_distance2(pass_axis_, side, e, sigma) <= kChordGate1) {
+            estimator_.add_edge(pass_axis_, side, e, sigma);
+            ++approach_edges_;
+        } else {
+            ++chords_refused_;
+        }
+    }
+    pass_dir_ = -pass_dir_;
+    if (estimator_.centre_sigma() <= config_.centre_sigma_m) {
+        // Agreed and within the goal: on to the centre as it now is.
+        const Eigen::Vector2f c = estimator_.centre();
+        hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());
+        return false;
+    }
+    // Not seen, or not where the estimate said: the pass after all.
+    plan_or_descend();
+    return true;
 }
 
 bool SonarLandingController::reached(const Eigen::Vector3f& position, const Eigen::Vector3f& target) const {
@@ -146,7 +176,7 @@ int SonarLandingController::plan_next_axis() const {
     return plan_next_pass(estimator_, edge_sigma(config_.fine_speed_m_s), goal, midpoint_only);
 }
 
-void SonarLandingController::plan_or_descend() {
+void SonarLandingController::plan_or_descend(float approach_sigma_m) {
     const int axis = plan_next_axis();
     if (axis < 0 && estimator_.centre_sigma() > 4.f * config_.centre_sigma_m) {
         // Out of passes and still far from sure (chords that disagree, or steps that were not
@@ -156,11 +186,21 @@ void SonarLandingController::plan_or_descend() {
         state_ = State::Search;
         return;
     }
-    if (axis < 0) {
+    // The way back to the centre crosses again the edge the last chord left (the same rim, the
+    // other way, a few seconds on): where that one edge would bring the centre within the goal,
+    // it is measured on the way instead of flying another pass, and the descent waits on it
+    // (fly_approach). 3 m, 0.05-0.3 m in wind: seeds 158, 132, 113 and 111 had 0.030-0.032 m
+    // after their third chord, and a fourth pass, 5-6 s more.
+    const bool approach = axis >= 0 && low_steps() && approach_sigma_m > 0.f && passes_ >= 2 &&
+                          estimator_.predicted_sigma_after_edge(pass_axis_, pass_dir_, approach_sigma_m) <=
+                              config_.centre_sigma_m;
+    if (axis < 0 || approach) {
         const Eigen::Vector2f c = estimator_.centre();
         hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());
         settle_start_us_ = 0;
         state_ = State::Centre;
+        approach_pending_ = approach;
+        if (approach) pass_dir_ = -pass_dir_;  // flown back: edge_coordinate's direction
         return;
     }
     // Each axis is flown back and forth in turn: whatever lag is left in the edge positions
@@ -252,13 +292,16 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     c.pad_half_m = pad_half_m();
     c.pad_half_sigma_m = pad_half_sigma_m();
     const ChordVerdict v = judge_chord(estimator_, c);
-    if (!pass_first_ && !could_be_the_pad(estimator_, pass_axis_, v) &&
+    if (low_steps() && !pass_first_ && !could_be_the_pad(estimator_, pass_axis_, v) &&
         pad_still_ahead(estimator_, pass_axis_, pass_dir_, config_.sonar.footprint_radius(top_distance_), raw_fall)) {
         // Not the platform's (a step of the height's wander or a turn's tilt at the pass's start,
         // metres from an estimate known to centimetres): the pass flies on, as the pad it was
         // planned across is still ahead; ending it there cost a whole pass (3 m, 0.05-0.3 m in
         // wind, seeds 147 and 185: 0.6 m chords 3 m off, and a fourth pass, 5 s more). A refused
         // one is logged all the same: later chords may outvote the estimate that refused it.
+        // Thresholds of decimetres: no tilt makes such a step (a chord off the estimate there is
+        // the fix's noise: on a 0.5 m fix, flying on made 8 of 100 full missions' landings 1-4 s
+        // slower).
         if (v.use == ChordUse::Refused) {
             ++chords_refused_;
             chords_.add(pass_axis_, v, false);
@@ -285,7 +328,9 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     chords_.refit(&estimator_);
     ++passes_;
     last_dir_[pass_axis_] = pass_dir_;
-    plan_or_descend();
+    // A full chord's far edge can be met again on the way back; a midpoint's edges are the
+    // model's as much as the pad's.
+    plan_or_descend(v.use == ChordUse::Edges ? far_sigma : 0.f);
 }
 
 SonarLandingController::Outputs SonarLandingController::update(const Inputs& in) {
@@ -479,6 +524,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
         case State::Centre: {
             out.setpoint = hold_;
             out.speed_limit_m_s = config_.search_speed_m_s;
+            if (approach_pending_ && fly_approach(edge, in)) break;
             // Near the estimate and the platform under the sonar: descend, and finish converging
             // on the way down.
             const bool near = (here - hold_.head<2>()).norm() <= 0.3f && std::fabs(in.position.z() - hold_.z()) < 0.3f;

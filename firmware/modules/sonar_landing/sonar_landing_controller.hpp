@@ -91,6 +91,8 @@ public:
     uint32_t passes_flown() const { return passes_; }
     // Chords too far from the estimate to be the platform's (EdgeEstimator::chord_distance2).
     uint32_t chords_refused() const { return chords_refused_; }
+    // Edges fused on the way back to the centre (plan_or_descend's approach).
+    uint32_t approach_edges() const { return approach_edges_; }
     // The measurement's chords, and how many fused ones the later chords outvoted (ChordLog).
     const ChordLog& chord_log() const { return chords_; }
     const PlatformDetector& detector() const { return detector_; }
@@ -118,7 +120,12 @@ private:
     float pad_half_sigma_m() const { return (low_steps() ? 0.02f : 0.1f) * config_.pad_size_m; }
     void remake_pattern(int sweep);
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
-    void plan_or_descend();
+    // approach_sigma_m: the sigma of the far edge the last chord left (0: none to meet again).
+    void plan_or_descend(float approach_sigma_m = 0.f);
+    // The Centre state's way back over that edge (plan_or_descend): its rise fused when the gate
+    // agrees; at the rise (or over the centre without one) the descent goes on if the centre is
+    // within the goal, else the planned pass is flown. Returns whether it left the Centre state.
+    bool fly_approach(PlatformDetector::Edge edge, const Inputs& in);
     // The edge line the detector's latest edge crossed, along the pass's axis.
     // *sigma: its standard deviation (edge_sigma, and the spread of a low top's segment end).
     // *reach: how far from the axis the edge was placed (sensitive_reach, or the rim); *across:
@@ -187,6 +194,8 @@ private:
     uint16_t pass_top_n_ = 0;    // ... and how many
     uint32_t passes_ = 0;
     uint32_t chords_refused_ = 0;
+    uint32_t approach_edges_ = 0;
+    bool approach_pending_ = false;  // Centre: the way back's edge still to be met
 
     Eigen::Vector3f hold_ = Eigen::Vector3f::Zero();
     float flare_z_ = 0.f;

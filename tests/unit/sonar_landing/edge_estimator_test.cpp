@@ -206,3 +206,26 @@ TEST(PassPlanner, AnAxisThatGivesItsMidpointOnlyIsPlannedAsOne) {
     e.add_midpoint(0, -0.49f, 0.026f);
     EXPECT_NEAR(e.centre_sigma(), predicted, 1e-6f);
 }
+
+// #17, 3 m region, 0.05-0.3 m tops in wind, seed 158: the search's chord (its midpoint 0.736 m,
+// sigma 0.079), a full east chord (97.553 and 99.568 m, 0.038 each) and a full north chord flown
+// south (1.689 m, 0.038; its far edge -0.414 m, 0.070) left the centre north at 0.032 m against
+// the goal of 0.03, and a fourth pass was flown (5.8 s). The way back to the centre crosses that
+// far edge again (side -1): one more edge of 0.070 m brings it within the goal, the prediction
+// what fusing it gives, whatever its value.
+TEST(EdgeEstimator, TheWayBacksEdgeWouldSettleSeed158) {
+    EdgeEstimator e;
+    e.reset(Eigen::Vector2f(0.736f, 99.944f), 1.845f, 1.f, 0.04f);
+    e.add_midpoint(0, 0.736f, 0.079f);
+    e.add_edge(1, -1.f, 97.553f, 0.038f);
+    e.add_edge(1, 1.f, 99.568f, 0.038f);
+    e.add_edge(0, 1.f, 1.689f, 0.038f);
+    e.add_edge(0, -1.f, -0.414f, 0.070f);
+    EXPECT_NEAR(e.centre_sigma(0), 0.032f, 0.0005f);
+    EXPECT_GE(plan_next_pass(e, 0.038f, 0.03f), 0);  // a pass more, as flown
+    const float predicted = e.predicted_sigma_after_edge(0, -1.f, 0.070f);
+    EXPECT_LE(predicted, 0.03f);
+    EdgeEstimator after = e;
+    after.add_edge(0, -1.f, -0.2f, 0.070f);
+    EXPECT_NEAR(after.centre_sigma(), predicted, 1e-6f);
+}

@@ -47,11 +47,15 @@ TEST(PassSpan, ATurnsStepInTheRunUpIsNotThePad) {
     EXPECT_TRUE(pad_still_ahead(e, 0, 1.f, 0.45f, 0.8242f - 0.004f));
 }
 
-// The gate's verdict comes first: a refused chord is not the pad's, wherever it lies.
-TEST(PassSpan, ARefusedChordIsNotThePad) {
+// Where it lies, not the gate, says whether a chord may be the pad's: one refused within the span
+// may be right against a wrong estimate (the chord log's to judge), and ends its pass as before.
+TEST(PassSpan, ARefusedChordWithinTheSpanMayBeThePad) {
     EdgeEstimator e;
     e.reset(Eigen::Vector2f(-0.764f, 100.427f), 0.036f, 1.005f, 0.026f);
     ChordVerdict v = midpoint_chord(-1.818f, 0.206f, 0.03f);
+    v.use = ChordUse::Refused;
+    EXPECT_TRUE(could_be_the_pad(e, 0, v));
+    v = midpoint_chord(3.331f, 3.908f, 1.170f);
     v.use = ChordUse::Refused;
     EXPECT_FALSE(could_be_the_pad(e, 0, v));
 }
