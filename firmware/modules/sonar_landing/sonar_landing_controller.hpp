@@ -91,6 +91,8 @@ public:
     uint32_t passes_flown() const { return passes_; }
     // Chords too far from the estimate to be the platform's (EdgeEstimator::chord_distance2).
     uint32_t chords_refused() const { return chords_refused_; }
+    // Edges fused on the way back to the centre (plan_or_descend's approach).
+    uint32_t approach_edges() const { return approach_edges_; }
     // The measurement's chords, and how many fused ones the later chords outvoted (ChordLog).
     const ChordLog& chord_log() const { return chords_; }
     const PlatformDetector& detector() const { return detector_; }
@@ -105,13 +107,25 @@ public:
 
 private:
     // The estimator and the chord log from the same prior: the centre, and the pad's half side
-    // as configured (SL_PAD_SIZE) with a sigma of a tenth of the side.
+    // as configured (SL_PAD_SIZE) with pad_half_sigma_m().
     void reset_estimate(const Eigen::Vector2f& centre, float centre_sigma_m);
     float pad_half_m() const { return 0.5f * config_.pad_size_m; }
-    float pad_half_sigma_m() const { return 0.1f * config_.pad_size_m; }
+    // The half side's prior sigma. A low top's upwind edge is blurred whichever way it is flown
+    // (in wind its sensitive_reach, pass after pass), so its chords say little of the side, and a
+    // prior of a tenth of the side let edges placed short by 0.2-0.4 m shrink it and carry the
+    // error into the centre through the sharp downwind edge (3 m, 0.05-0.3 m in wind, seed 101:
+    // the side 0.91 m, the centre 0.11 m off at 1.6 sigma). SL_PAD_SIZE is the pad as built,
+    // known to centimetres: 2 % of the side (4 cm on 2 m) there. Thresholds of decimetres keep the
+    // tenth: their edges are sharp and measure the side themselves.
+    float pad_half_sigma_m() const { return (low_steps() ? 0.02f : 0.1f) * config_.pad_size_m; }
     void remake_pattern(int sweep);
     void begin_pass(int axis, float direction, const Eigen::Vector2f& through, float half_length, float speed);
-    void plan_or_descend();
+    // approach_sigma_m: the sigma of the far edge the last chord left (0: none to meet again).
+    void plan_or_descend(float approach_sigma_m = 0.f);
+    // The Centre state's way back over that edge (plan_or_descend): its rise fused when the gate
+    // agrees; at the rise (or over the centre without one) the descent goes on if the centre is
+    // within the goal, else the planned pass is flown. Returns whether it left the Centre state.
+    bool fly_approach(PlatformDetector::Edge edge, const Inputs& in);
     // The edge line the detector's latest edge crossed, along the pass's axis.
     // *sigma: its standard deviation (edge_sigma, and the spread of a low top's segment end).
     // *reach: how far from the axis the edge was placed (sensitive_reach, or the rim); *across:
@@ -157,7 +171,8 @@ private:
     float pass_dir_ = 1.f;
     float last_dir_[2] = {-1.f, -1.f};
     float pass_speed_ = 1.f;
-    bool pass_first_ = false;  // the search's own chord: midpoint only
+    bool pass_first_ = false;        // the search's own chord: midpoint only
+    bool pass_passed_over_ = false;  // a chord of this pass was not the pad's (pass_span.hpp)
     Eigen::Vector3f pass_start_ = Eigen::Vector3f::Zero();
     Eigen::Vector3f pass_end_ = Eigen::Vector3f::Zero();
     bool pass_rise_seen_ = false;
@@ -179,6 +194,8 @@ private:
     uint16_t pass_top_n_ = 0;    // ... and how many
     uint32_t passes_ = 0;
     uint32_t chords_refused_ = 0;
+    uint32_t approach_edges_ = 0;
+    bool approach_pending_ = false;  // Centre: the way back's edge still to be met
 
     Eigen::Vector3f hold_ = Eigen::Vector3f::Zero();
     float flare_z_ = 0.f;
