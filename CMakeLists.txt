@@ -20,13 +20,18 @@ endif()
 
 # Link-time optimisation of the SITL, in optimised host builds (not the sanitizer's, not a
 # board's): every static library's objects carry GCC's intermediate code besides their machine
-# code (fat objects, so the tests link the machine code as before), and the SITL's link optimises
+# code (fat objects, so the tests link the machine code as before: -fno-lto below), and the SITL's link optimises
 # across all of them (the full mission: 5 % fewer instructions, 0.94x CPU, the flight the same).
 option(DC_SITL_LTO "link the SITL with link-time optimisation (optimised host builds)" ON)
 set(DC_SITL_LTO_ACTIVE OFF)
 if(DC_SITL_LTO AND NOT CMAKE_CROSSCOMPILING AND NOT DC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   set(DC_SITL_LTO_ACTIVE ON)
+  # GCC links fat objects with link-time optimisation unless told not to, whatever the link's own
+  # flags: without this every test and tool linking the firmware ran the whole LTO (10 s of CPU
+  # for each of the largest test executables, 0.3 s without). A target with DC_LTO_LINK set (the
+  # SITL) is left out: -fno-lto anywhere on a link line wins over -flto.
+  add_link_options("$<$<NOT:$<BOOL:$<TARGET_PROPERTY:DC_LTO_LINK>>>:-fno-lto>")
 endif()
 function(dc_lto_objects target)
   get_target_property(type ${target} TYPE)
