@@ -1,4 +1,5 @@
 #pragma once
+#include "sim_host/world/anchored_sine.hpp"
 #include "sim_host/world/frames.hpp"
 
 namespace sim {
@@ -19,9 +20,12 @@ public:
         double east_m = 0;
         double heading_rad = 0;  // direction of travel, NED yaw (0 north, pi/2 east)
         double curvature = 0;    // 1/m, positive when turning right (clockwise from above)
+        double right_north = 0;  // unit vector to the right of the direction of travel
+        double right_east = 0;
     };
 
     // s is the arc length from the start, any real value (the road repeats every length()).
+    // The circles' sines and cosines are anchored (AnchoredSine: the truck asks every step).
     Point at(double s) const;
     double length() const;
     double radius() const { return radius_; }
@@ -33,6 +37,9 @@ private:
     double start_north_;
     double start_east_;
     double radius_;
+    // The angle on loop A is s / r - pi/2 on both its halves (2 pi apart), on loop B pi/2 - s / r.
+    AnchoredSine loop_a_;
+    AnchoredSine loop_b_;
 };
 
 }  // namespace sim

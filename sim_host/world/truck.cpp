@@ -14,7 +14,12 @@ SmoothVariation::SmoothVariation(Rng& rng, double typical_period) {
         total += weight_[k];
     }
     for (double& w : weight_) w /= total;  // weights sum to 1: |value| <= 1
-    for (size_t k = 0; k < weight_.size(); ++k) cos_phase_[k] = std::cos(phase_[k]);
+    for (size_t k = 0; k < weight_.size(); ++k) {
+        cos_phase_[k] = std::cos(phase_[k]);
+        term_[k] = AnchoredSine(omega_[k], phase_[k]);
+        weight_omega_[k] = weight_[k] * omega_[k];
+        weight_per_omega_[k] = weight_[k] / omega_[k];
+    }
 }
 
 double SmoothVariation::value(double x) const {
@@ -66,13 +71,24 @@ Truck::~Truck() {
     dBodyDestroy(body_);
 }
 
-void SmoothVariation::value_and_derivative(double x, double& value, double& derivative) const {
+void SmoothVariation::anchored_value_and_derivative(double x, double& value, double& derivative) const {
     value = derivative = 0;
     for (size_t k = 0; k < weight_.size(); ++k) {
-        const double a = omega_[k] * x + phase_[k];
-        value += weight_[k] * std::sin(a);
-        derivative += weight_[k] * omega_[k] * std::cos(a);
+        double s = 0, c = 1;
+        term_[k].at(x, s, c);
+        value += weight_[k] * s;
+        derivative += weight_omega_[k] * c;
     }
+}
+
+double SmoothVariation::anchored_integral(double x) const {
+    double v = 0;
+    for (size_t k = 0; k < weight_.size(); ++k) {
+        double s = 0, c = 1;
+        term_[k].at(x, s, c);
+        v += weight_per_omega_[k] * (cos_phase_[k] - c);
+    }
+    return v;
 }
 
 TruckState Truck::pose_at(double t) const {
@@ -80,17 +96,17 @@ TruckState Truck::pose_at(double t) const {
     const double v0 = config_.speed_m_s;
     const double a = config_.speed_variation;
     // Travelled distance: integral of v0 (1 + a f(t)).
-    const double travelled = v0 * (t + a * speed_.integral(t));
+    const double travelled = v0 * (t + a * speed_.anchored_integral(t));
     // The lateral bias is a function of distance, not time: a parked truck stays put, and the
     // bias swings at a rate proportional to speed. It starts at zero so the truck starts on the
     // road's centre line.
     const double half = 0.5 * config_.lateral_max_m;
     double bias = 0, bias_rate = 0;
-    lateral_.value_and_derivative(travelled, bias, bias_rate);
+    lateral_.anchored_value_and_derivative(travelled, bias, bias_rate);
     const double lateral = half * (bias - lateral_at_start_);
     const double slope = half * bias_rate;  // d lateral / d s
     const FigureEightRoad::Point p = road_.at(config_.start_s_m + travelled);
-    const Vec3 right(-std::sin(p.heading_rad), std::cos(p.heading_rad), 0.0);
+    const Vec3 right(p.right_north, p.right_east, 0.0);
     s.position_ned = Vec3(p.north_m, p.east_m, 0.0) + lateral * right;
     s.yaw_rad = p.heading_rad + std::atan(slope);
     s.bed_top_centre_ned = s.position_ned + Vec3(0, 0, -config_.bed_top_m);
@@ -120,7 +136,11 @@ void Truck::settle() const {
     next_ = pose_at(next_t_);
     const TruckState& next = next_;
     now.velocity_ned = (next.position_ned - now.position_ned) / dt;
-    now.yaw_rate_rad_s = std::remainder(next.yaw_rad - now.yaw_rad, 2.0 * M_PI) / dt;
+    // The turn of one step, well under half a turn: wrapped by hand (std::remainder is a call).
+    double turn = next.yaw_rad - now.yaw_rad;
+    if (turn > M_PI) turn -= 2.0 * M_PI;
+    if (turn < -M_PI) turn += 2.0 * M_PI;
+    now.yaw_rate_rad_s = turn / dt;
     state_ = now;
 }
 

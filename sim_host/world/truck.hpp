@@ -3,6 +3,7 @@
 
 #include <ode/ode.h>
 
+#include "sim_host/world/anchored_sine.hpp"
 #include "sim_host/world/figure_eight.hpp"
 #include "sim_host/world/frames.hpp"
 #include "sim_host/world/rng.hpp"
@@ -34,9 +35,11 @@ public:
     double value(double x) const;
     double integral(double x) const;  // from 0 to x
     double derivative(double x) const;
-    // value(x) and derivative(x) from one sine and cosine of each term (the truck asks for both
-    // at the same distance every step).
-    void value_and_derivative(double x, double& value, double& derivative) const;
+    // value(x) and derivative(x), and integral(x), from each term's AnchoredSine (to within a
+    // few units in the last place): the truck asks for them every step, at a time or distance
+    // a step on from the last.
+    void anchored_value_and_derivative(double x, double& value, double& derivative) const;
+    double anchored_integral(double x) const;
     double max_omega() const;  // of its three terms: |derivative| never exceeds it
 
 private:
@@ -44,6 +47,9 @@ private:
     std::array<double, 3> omega_{};
     std::array<double, 3> phase_{};
     std::array<double, 3> cos_phase_{};  // the integral's constant terms, once
+    std::array<AnchoredSine, 3> term_{};
+    std::array<double, 3> weight_omega_{};      // weight times omega: the derivative's
+    std::array<double, 3> weight_per_omega_{};  // weight over omega: the integral's
 };
 
 struct TruckState {

@@ -6,6 +6,7 @@ dc_add_test(sim_world_tests
     sonar_test.cpp
     camera_test.cpp
     truck_test.cpp
+    anchored_sine_test.cpp
     simulation_test.cpp
     params_test.cpp
     magnetometer_test.cpp

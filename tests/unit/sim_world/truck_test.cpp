@@ -33,6 +33,9 @@ TEST(SimRoad, FigureEightByHand) {
         EXPECT_NEAR(p.north_m, x.n, 1e-9) << x.s;
         EXPECT_NEAR(p.east_m, x.e, 1e-9) << x.s;
         EXPECT_NEAR(std::remainder(p.heading_rad - x.heading, 2 * M_PI), 0.0, 1e-9) << x.s;
+        // right of north is east: the heading turned a quarter clockwise
+        EXPECT_NEAR(p.right_north, -std::sin(x.heading), 1e-9) << x.s;
+        EXPECT_NEAR(p.right_east, std::cos(x.heading), 1e-9) << x.s;
     }
     EXPECT_NEAR(road.length(), 4 * M_PI * r, 1e-12);
 }
@@ -46,19 +49,6 @@ TEST(SimRoad, ContinuousHeadingMatchesDirectionOfTravel) {
         EXPECT_NEAR(std::remainder(travel - a.heading_rad, 2 * M_PI), 0.0, 2e-4) << s;
         EXPECT_NEAR(std::hypot(b.north_m - a.north_m, b.east_m - a.east_m), ds, 1e-6);
         EXPECT_NEAR(road.distance_to(a.north_m, a.east_m), 0.0, 1e-9);
-    }
-}
-
-TEST(SimSmoothVariation, ValueAndDerivativeTogetherAreEachAlone) {
-    sim::Rng rng(7);
-    const sim::SmoothVariation f(rng, 40.0);
-    for (double x = -50; x < 400; x += 0.37) {
-        double v = 0, d = 0;
-        f.value_and_derivative(x, v, d);
-        EXPECT_EQ(v, f.value(x)) << x;
-        EXPECT_EQ(d, f.derivative(x)) << x;
-        // and the derivative is the value's slope (central difference)
-        EXPECT_NEAR(d, (f.value(x + 1e-4) - f.value(x - 1e-4)) / 2e-4, 1e-6) << x;
     }
 }
 
