@@ -92,6 +92,14 @@ else()
   # One GoogleTest executable per call; each TEST becomes its own CTest entry. Its sources are
   # compiled as one translation unit (a unity build), so GoogleTest's and Eigen's headers are
   # parsed once per executable instead of once per file: the largest share of the suite's build.
+  # GoogleTest's header precompiled once for every test executable (parsing it was a second of
+  # CPU in each of the 45 unity units, in each build that compiles them). The consumers' flags
+  # are the owner's (dc_add_test below); the definitions they differ in (EIGEN_NO_MALLOC) are
+  # ones GoogleTest never reads, so GCC takes the header as valid for every one of them.
+  add_library(dc_gtest_pch OBJECT tests/pch/gtest_pch.cpp)
+  target_link_libraries(dc_gtest_pch PRIVATE GTest::gtest)
+  target_compile_options(dc_gtest_pch PRIVATE -Wall -Wextra -Werror -Wno-subobject-linkage)
+  target_precompile_headers(dc_gtest_pch PRIVATE <gtest/gtest.h>)
   function(dc_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
@@ -101,6 +109,7 @@ else()
     # A fixture in a file's anonymous namespace is right in a test file; GCC warns about it only
     # because the unity build includes that file into another.
     target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
+    target_precompile_headers(${name} REUSE_FROM dc_gtest_pch)
     dc_unit_target(${name})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
   endfunction()
