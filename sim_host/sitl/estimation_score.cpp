@@ -19,15 +19,20 @@ TruthSample EstimationScore::truth_at(uint64_t time_us, const TruthSample& now) 
 void EstimationScore::observe(const TruthSample& now, const NavigationEstimate& est, const HorizonEstimate* horizon) {
     history_.push(now);
     last_ = EstimationErrors{};
+    // The attitude and the position are mostly of the same instant: its truth is looked up once.
+    TruthSample at_attitude;
     if (est.attitude_valid) {
-        const Eigen::Vector3d d = attitude_error_ned(truth_at(est.attitude_time_us, now).attitude, est.attitude);
+        at_attitude = truth_at(est.attitude_time_us, now);
+        const Eigen::Vector3d d = attitude_error_ned(at_attitude.attitude, est.attitude);
         last_.tilt_rad = tilt_error(d);
         last_.yaw_rad = d.z();
         tilt_.add(last_.tilt_rad);
         yaw_.add(last_.yaw_rad);
     }
     if (est.position_valid) {
-        const TruthSample t = truth_at(est.position_time_us, now);
+        const TruthSample t = est.attitude_valid && est.attitude_time_us == est.position_time_us
+                                ? at_attitude
+                                : truth_at(est.position_time_us, now);
         last_.position_m = (t.position_ned - est.position_ned).norm();
         last_.velocity_m_s = (t.velocity_ned - est.velocity_ned).norm();
         position_.add(last_.position_m);
