@@ -20,13 +20,18 @@ endif()
 
 # Link-time optimisation of the SITL, in optimised host builds (not the sanitizer's, not a
 # board's): every static library's objects carry GCC's intermediate code besides their machine
-# code (fat objects, so the tests link the machine code as before), and the SITL's link optimises
+# code (fat objects, so the tests link the machine code as before: -fno-lto below), and the SITL's link optimises
 # across all of them (the full mission: 5 % fewer instructions, 0.94x CPU, the flight the same).
 option(DC_SITL_LTO "link the SITL with link-time optimisation (optimised host builds)" ON)
 set(DC_SITL_LTO_ACTIVE OFF)
 if(DC_SITL_LTO AND NOT CMAKE_CROSSCOMPILING AND NOT DC_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU"
    AND CMAKE_BUILD_TYPE MATCHES "^(Release|RelWithDebInfo)$")
   set(DC_SITL_LTO_ACTIVE ON)
+  # GCC links fat objects with link-time optimisation unless told not to, whatever the link's own
+  # flags: without this every test and tool linking the firmware ran the whole LTO (10 s of CPU
+  # for each of the largest test executables, 0.3 s without). A target with DC_LTO_LINK set (the
+  # SITL) is left out: -fno-lto anywhere on a link line wins over -flto.
+  add_link_options("$<$<NOT:$<BOOL:$<TARGET_PROPERTY:DC_LTO_LINK>>>:-fno-lto>")
 endif()
 function(dc_lto_objects target)
   get_target_property(type ${target} TYPE)
@@ -87,6 +92,14 @@ else()
   # One GoogleTest executable per call; each TEST becomes its own CTest entry. Its sources are
   # compiled as one translation unit (a unity build), so GoogleTest's and Eigen's headers are
   # parsed once per executable instead of once per file: the largest share of the suite's build.
+  # GoogleTest's header precompiled once for every test executable (parsing it was a second of
+  # CPU in each of the 45 unity units, in each build that compiles them). The consumers' flags
+  # are the owner's (dc_add_test below); the definitions they differ in (EIGEN_NO_MALLOC) are
+  # ones GoogleTest never reads, so GCC takes the header as valid for every one of them.
+  add_library(dc_gtest_pch OBJECT tests/pch/gtest_pch.cpp)
+  target_link_libraries(dc_gtest_pch PRIVATE GTest::gtest)
+  target_compile_options(dc_gtest_pch PRIVATE -Wall -Wextra -Werror -Wno-subobject-linkage)
+  target_precompile_headers(dc_gtest_pch PRIVATE <gtest/gtest.h>)
   function(dc_add_test name)
     cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
     add_executable(${name} ${ARG_SOURCES})
@@ -96,6 +109,7 @@ else()
     # A fixture in a file's anonymous namespace is right in a test file; GCC warns about it only
     # because the unity build includes that file into another.
     target_compile_options(${name} PRIVATE -Wno-subobject-linkage)
+    target_precompile_headers(${name} REUSE_FROM dc_gtest_pch)
     dc_unit_target(${name})
     gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS unit)
   endfunction()
