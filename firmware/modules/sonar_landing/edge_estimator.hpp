@@ -1,4 +1,5 @@
 #pragma once
+#include <initializer_list>
 #include <Eigen/Core>
 #include <cstdint>
 
@@ -50,6 +51,8 @@ public:
 
 private:
     static void update(Vec3& x, Mat3& P, const Vec3& h, float z, float r2);
+    // The centre's sigma (larger axis) after edge lines on an axis (side -1, +1; 0 the midpoint).
+    float predicted_sigma(int axis, std::initializer_list<float> sides, float sigma_m) const;
 
     Vec3 x_ = Vec3::Zero();
     Mat3 P_ = Mat3::Identity();

@@ -86,8 +86,18 @@ void SonarLandingController::reset_estimate(const Eigen::Vector2f& centre, float
     axis_sideways_[0] = axis_sideways_[1] = false;
 }
 
+void SonarLandingController::hold_over_estimate() {
+    const Eigen::Vector2f c = estimator_.centre();
+    hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());
+}
+
+void SonarLandingController::count_pass() {
+    ++passes_;
+    last_dir_[pass_axis_] = pass_dir_;
+}
+
 bool SonarLandingController::fly_approach(PlatformDetector::Edge edge, const Inputs& in) {
-    const bool near = (in.position.head<2>() - hold_.head<2>()).norm() <= 0.3f;
+    const bool near = (in.position.head<2>() - hold_.head<2>()).norm() <= kOverHoldM;
     if (edge != PlatformDetector::Edge::Rising && !near) return false;
     approach_pending_ = false;
     if (edge == PlatformDetector::Edge::Rising) {
@@ -104,9 +114,7 @@ bool SonarLandingController::fly_approach(PlatformDetector::Edge edge, const Inp
     }
     pass_dir_ = -pass_dir_;
     if (estimator_.centre_sigma() <= config_.centre_sigma_m) {
-        // Agreed and within the goal: on to the centre as it now is.
-        const Eigen::Vector2f c = estimator_.centre();
-        hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());
+        hold_over_estimate();  // agreed and within the goal: on to the centre as it now is
         return false;
     }
     // Not seen, or not where the estimate said: the pass after all.
@@ -195,8 +203,7 @@ void SonarLandingController::plan_or_descend(float approach_sigma_m) {
                           estimator_.predicted_sigma_after_edge(pass_axis_, pass_dir_, approach_sigma_m) <=
                               config_.centre_sigma_m;
     if (axis < 0 || approach) {
-        const Eigen::Vector2f c = estimator_.centre();
-        hold_ = Eigen::Vector3f(c.x(), c.y(), search_z());
+        hold_over_estimate();
         settle_start_us_ = 0;
         state_ = State::Centre;
         approach_pending_ = approach;
@@ -326,8 +333,7 @@ void SonarLandingController::on_chord(float near_edge, float far_edge, float nea
     // ones outvote it, and the ones it had refused are fused (ChordLog).
     chords_.add(pass_axis_, v, v.use != ChordUse::Refused);
     chords_.refit(&estimator_);
-    ++passes_;
-    last_dir_[pass_axis_] = pass_dir_;
+    count_pass();
     // A full chord's far edge can be met again on the way back; a midpoint's edges are the
     // model's as much as the pad's.
     plan_or_descend(v.use == ChordUse::Edges ? far_sigma : 0.f);
@@ -510,8 +516,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             if (reached(in.position, pass_end_)) {
                 if (pass_passed_over_) {
                     // Only chords that were not the pad's: the pass is spent all the same.
-                    ++passes_;
-                    last_dir_[pass_axis_] = pass_dir_;
+                    count_pass();
                     plan_or_descend();
                 } else {
                     // Crossed without a complete chord: back to the pattern where it was.
@@ -527,7 +532,7 @@ SonarLandingController::Outputs SonarLandingController::update(const Inputs& in)
             if (approach_pending_ && fly_approach(edge, in)) break;
             // Near the estimate and the platform under the sonar: descend, and finish converging
             // on the way down.
-            const bool near = (here - hold_.head<2>()).norm() <= 0.3f && std::fabs(in.position.z() - hold_.z()) < 0.3f;
+            const bool near = (here - hold_.head<2>()).norm() <= kOverHoldM && std::fabs(in.position.z() - hold_.z()) < 0.3f;
             if (!near) break;
             // Arriving over a top of centimetres after a fall seen on it (its readings dip
             // through the "off" threshold), the detector needs a few readings to see it again:

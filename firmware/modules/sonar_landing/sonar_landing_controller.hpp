@@ -126,6 +126,13 @@ private:
     // agrees; at the rise (or over the centre without one) the descent goes on if the centre is
     // within the goal, else the planned pass is flown. Returns whether it left the Centre state.
     bool fly_approach(PlatformDetector::Edge edge, const Inputs& in);
+    // Over the centre as estimated now, at the search height (the Centre state's hold).
+    void hold_over_estimate();
+    // A pass spent (a chord fused or refused, or one flown over chords that were not the pad's):
+    // counted, its direction remembered so the axis is flown the other way next.
+    void count_pass();
+    // Horizontally this close to the hold counts as over it.
+    static constexpr float kOverHoldM = 0.3f;
     // The edge line the detector's latest edge crossed, along the pass's axis.
     // *sigma: its standard deviation (edge_sigma, and the spread of a low top's segment end).
     // *reach: how far from the axis the edge was placed (sensitive_reach, or the rim); *across:
