@@ -1,14 +1,20 @@
 #include "sim_host/report/csv_table.hpp"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
+#include <string>
 
 #include <gtest/gtest.h>
 
 namespace {
 
+// One file per test and process: ctest runs the tests of this file in parallel, and a shared
+// name let one test read what another was writing.
 std::string write_temp(const std::string& text) {
-    std::string path = ::testing::TempDir() + "report_csv_test.csv";
+    const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string path = ::testing::TempDir() + "report_csv_" + test->name() + "_" + std::to_string(::getpid()) + ".csv";
     std::ofstream(path) << text;
     return path;
 }
