@@ -172,6 +172,8 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
             if (!committed_ && height < config_.commit_height_m) {
                 committed_ = true;
                 committed_at_us_ = in.now_us;
+                commit_bed_position_ = bed.position.head<2>();
+                commit_bed_velocity_ = bed.velocity.head<2>();
                 no_truck_samples_ = 0;
             }
             const bool committed = committed_;
@@ -240,6 +242,15 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         out.setpoint = in.position;
         out.velocity_ff.setZero();
         out.speed_limit_m_s = config_.guidance.max_speed_m_s;
+    } else if (state_ == State::Land && committed_ && !in.landed && config_.commit_dead_reckoning) {
+        // Committed, not yet down: the bed where it was at the commit, carried on at the velocity
+        // it had then (no turn: the track's turn rate, unseen from this close, would swing it).
+        const float since = static_cast<float>(in.now_us - committed_at_us_) * 1e-6f;
+        const Eigen::Vector2f to = commit_bed_position_ + commit_bed_velocity_ * since;
+        out.setpoint = Eigen::Vector3f(to.x(), to.y(), bed.position.z() - height_);
+        out.velocity_ff = Eigen::Vector3f(commit_bed_velocity_.x(), commit_bed_velocity_.y(), descent_rate);
+        out.speed_limit_m_s = config_.guidance.max_speed_m_s;
+        out.yaw_free = true;
     } else if (state_ == State::Land && committed_) {
         // Committed, touching down or on the bed: the camera is too close to see the bed and the
         // track drifts off it, so the vehicle stops steering by it; it keeps its own horizontal

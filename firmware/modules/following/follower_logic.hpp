@@ -47,6 +47,7 @@ public:
         // Within this height above the tracked bed the landing is committed: in contact the
         // sonar reads nonsense (0.7 m on a 1 m bed), which looked like "ground, truck gone".
         float commit_height_m = 0.4f;
+        bool commit_dead_reckoning = true;
         float abort_gate_time_s = 0.2f;  // closed this long in the final metre: abort
         // In the final metre (not yet committed) the track must have been corrected this
         // recently: coasting there, it drifted with the vehicle off the bed and the vehicle went
@@ -187,6 +188,9 @@ private:
     bool committed_ = false;
     bool facing_ = false;  // the bed far enough off the vertical for its bearing to count
     uint64_t committed_at_us_ = 0;
+    // The bed at the commit, carried on at its velocity then until the land detector's word.
+    Eigen::Vector2f commit_bed_position_ = Eigen::Vector2f::Zero();
+    Eigen::Vector2f commit_bed_velocity_ = Eigen::Vector2f::Zero();
     float yaw_sp_ = 0.f;
     float yaw_goal_ = 0.f;  // where the heading turns to, at face_rate
 };

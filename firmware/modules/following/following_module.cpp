@@ -27,6 +27,7 @@ constexpr core::ParamField<FollowingModule::Params> kParams[] = {
     core::param(&FollowingModule::Params::var_v_gate, "FOL_VAR_V_GATE", 1.f, 0.01f, 1e4f, "m^2/s^2", "largest velocity variance an approach starts on"),
     core::param(&FollowingModule::Params::gate_var, "FOL_GATE_VAR", 0.5f, 0.001f, 100.f, "m^2", "descent gate track position variance"),
     core::param(&FollowingModule::Params::acc_ff, "FOL_ACC_FF", 1.f, 0.f, 1.f, "", "feed the track's turn acceleration forward (0 off)"),
+    core::param(&FollowingModule::Params::commit_dr, "FOL_COMMIT_DR", 1.f, 0.f, 1.f, "", "committed, until landed: fly onto the bed as it was at the commit carried at its velocity (0: hold the vehicle's own velocity)"),
     core::param(&FollowingModule::Params::face, "FOL_FACE", 1.f, 0.f, 1.f, "", "yaw faces the bed off the vertical (0: yaw 0, north)"),
     core::param(&FollowingModule::Params::pursue_rng, "FOL_PURSUE_RNG", 50.f, 0.f, 80.f, "m", "searching, fly to this far from the track's prediction (0: hold)"),
     core::param(&FollowingModule::Params::pursue_time, "FOL_PURSUE_TIME", 10.f, 0.f, 60.f, "s", "searching, pursue a track corrected at most this long ago"),
@@ -77,6 +78,7 @@ void FollowingModule::update() {
         c.var_velocity_gate_m2_s2 = params_.get(p_.var_v_gate);
         c.gate.var_max_m2 = params_.get(p_.gate_var);
         c.accel_feed_forward = params_.get(p_.acc_ff) != 0;
+        c.commit_dead_reckoning = params_.get(p_.commit_dr) != 0;
         c.face_target = params_.get(p_.face) != 0;
         c.face_rate_rad_s = params_.get(p_.face_rate);
         c.pursue_range_m = params_.get(p_.pursue_rng);

@@ -48,6 +48,7 @@ public:
         core::FloatParam var_v_gate;   // FOL_VAR_V_GATE
         core::FloatParam gate_var;     // FOL_GATE_VAR
         core::IntParam acc_ff;         // FOL_ACC_FF
+        core::IntParam commit_dr;      // FOL_COMMIT_DR
         core::IntParam face;           // FOL_FACE
         core::FloatParam face_rate;    // FOL_FACE_RATE
         core::FloatParam pursue_rng;   // FOL_PURSUE_RNG

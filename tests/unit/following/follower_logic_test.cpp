@@ -332,6 +332,83 @@ TEST(Follower, LandingCommittedLowOverTheBed) {
     EXPECT_GE(g.aborts(), 1u);
 }
 
+// Committed and not yet down, the vehicle flies onto the bed as the track had it at the commit,
+// carried on at the velocity it had then: setpoint p_c + v_c t, feed-forward v_c, whatever the
+// track says afterwards (from this close the camera sees nothing and the track's turn rate swings
+// it). FOL_COMMIT_DR 0 keeps the vehicle's own velocity instead.
+TEST(Follower, CommittedFliesOntoTheBedAsItWasAtTheCommit) {
+    for (bool dead_reckoning : {true, false}) {
+        FollowerLogic::Config c;
+        c.commit_dead_reckoning = dead_reckoning;
+        FollowerLogic f;
+        f.configure(c);
+        Scene s;
+        s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
+        f.start(s.now);
+        FollowerLogic::Outputs out;
+        FollowerLogic::Inputs in;
+        for (int k = 0; k < 50 * 120 && !out.yaw_free; ++k) {
+            in = s.inputs();
+            out = f.update(in);
+            if (!out.yaw_free) s.step(out, 0.02f);
+        }
+        ASSERT_TRUE(out.yaw_free) << dead_reckoning;
+        const Eigen::Vector2f p_c = in.target.track.position.head<2>();
+        const Eigen::Vector2f v_c = in.target.track.velocity.head<2>();
+        const uint64_t t_c = in.now_us;
+        int checked = 0;
+        for (int k = 0; k < 50 && !s.landed; ++k) {
+            s.step(out, 0.02f);
+            in = s.inputs();
+            if (in.landed) break;                                       // down: the vehicle's own velocity, friction does the rest
+            in.target.track.velocity = Eigen::Vector3f(1.f, 4.f, 0.f);  // the track swings off
+            out = f.update(in);
+            const float t = static_cast<float>(in.now_us - t_c) * 1e-6f;
+            if (dead_reckoning) {
+                EXPECT_NEAR(out.setpoint.x(), p_c.x() + v_c.x() * t, 1e-4f);
+                EXPECT_NEAR(out.setpoint.y(), p_c.y() + v_c.y() * t, 1e-3f);
+                EXPECT_NEAR(out.velocity_ff.x(), v_c.x(), 1e-6f);
+                EXPECT_NEAR(out.velocity_ff.y(), v_c.y(), 1e-6f);
+            } else {
+                EXPECT_NEAR(out.velocity_ff.x(), in.velocity.x(), 1e-6f);
+                EXPECT_NEAR(out.velocity_ff.y(), in.velocity.y(), 1e-6f);
+            }
+            ++checked;
+        }
+        EXPECT_GT(checked, 3) << dead_reckoning;
+    }
+}
+
+// A vehicle knocked sideways at the commit (0.5 m/s across the bed, as a late track correction
+// leaves it): keeping its own velocity it drifts 0.5 m/s times the time to the bed, about 0.25 m
+// (0.4 m at 0.8 m/s); flying onto the dead-reckoned bed the position loop takes most of it back.
+TEST(Follower, CommittedDeadReckoningTakesBackAKnockAtTheCommit) {
+    float offset[2] = {0.f, 0.f};
+    for (int i = 0; i < 2; ++i) {
+        FollowerLogic::Config c;
+        c.commit_dead_reckoning = i == 0;
+        FollowerLogic f;
+        f.configure(c);
+        Scene s;
+        s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
+        f.start(s.now);
+        bool knocked = false;
+        for (int k = 0; k < 50 * 120 && f.state() != State::Done && !s.landed; ++k) {
+            const FollowerLogic::Outputs out = f.update(s.inputs());
+            if (out.yaw_free && !knocked) {
+                s.v.x() += 0.5f;
+                knocked = true;
+            }
+            s.step(out, 0.02f);
+        }
+        ASSERT_TRUE(knocked);
+        ASSERT_TRUE(s.landed);
+        offset[i] = (s.p.head<2>() - s.truck.head<2>()).norm();
+    }
+    EXPECT_GT(offset[1], 0.15f);
+    EXPECT_LT(offset[0], 0.5f * offset[1]);
+}
+
 // The feed-forward is the track's velocity as it is, however fast (no clamp on the truck's speed),
 // and the speed limit is the vehicle's own.
 TEST(Follower, FeedForwardIsTheTracksVelocity) {
