@@ -242,22 +242,22 @@ FollowerLogic::Outputs FollowerLogic::update(const Inputs& in) {
         out.setpoint = in.position;
         out.velocity_ff.setZero();
         out.speed_limit_m_s = config_.guidance.max_speed_m_s;
-    } else if (state_ == State::Land && committed_ && !in.landed && config_.commit_dead_reckoning) {
-        // Committed, not yet down: the bed where it was at the commit, carried on at the velocity
-        // it had then (no turn: the track's turn rate, unseen from this close, would swing it).
-        const float since = static_cast<float>(in.now_us - committed_at_us_) * 1e-6f;
-        const Eigen::Vector2f to = commit_bed_position_ + commit_bed_velocity_ * since;
-        out.setpoint = Eigen::Vector3f(to.x(), to.y(), bed.position.z() - height_);
-        out.velocity_ff = Eigen::Vector3f(commit_bed_velocity_.x(), commit_bed_velocity_.y(), descent_rate);
-        out.speed_limit_m_s = config_.guidance.max_speed_m_s;
-        out.yaw_free = true;
     } else if (state_ == State::Land && committed_) {
-        // Committed, touching down or on the bed: the camera is too close to see the bed and the
-        // track drifts off it, so the vehicle stops steering by it; it keeps its own horizontal
-        // velocity (the truck's, once on the bed, friction does the rest) and pushes down, so
-        // the thrust drops and the land detector can tell.
-        out.setpoint = Eigen::Vector3f(in.position.x(), in.position.y(), bed.position.z() - height_);
-        out.velocity_ff = Eigen::Vector3f(in.velocity.x(), in.velocity.y(), descent_rate);
+        // Committed: the camera is too close to see the bed and the track drifts off it, so the
+        // vehicle stops steering by it. Until the land detector's word it flies onto the bed as
+        // it was at the commit, carried on at the velocity it had then (no turn: the track's turn
+        // rate, unseen from this close, would swing it); down, or with commit_dead_reckoning off,
+        // it keeps its own horizontal velocity (the truck's, once on the bed, friction does the
+        // rest). It pushes down all the while, so the thrust drops and the land detector can tell.
+        Eigen::Vector2f to = in.position.head<2>();
+        Eigen::Vector2f velocity = in.velocity.head<2>();
+        if (config_.commit_dead_reckoning && !in.landed) {
+            const float since = static_cast<float>(in.now_us - committed_at_us_) * 1e-6f;
+            to = commit_bed_position_ + commit_bed_velocity_ * since;
+            velocity = commit_bed_velocity_;
+        }
+        out.setpoint = Eigen::Vector3f(to.x(), to.y(), bed.position.z() - height_);
+        out.velocity_ff = Eigen::Vector3f(velocity.x(), velocity.y(), descent_rate);
         out.speed_limit_m_s = config_.guidance.max_speed_m_s;
         out.yaw_free = true;
     } else {

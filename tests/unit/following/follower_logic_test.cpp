@@ -110,6 +110,18 @@ void fly_until(FollowerLogic& f, Scene& s, State st, float seconds) {
     for (int k = 0; k < static_cast<int>(50 * seconds) && f.state() != st; ++k) s.step(f.update(s.inputs()), 0.02f);
 }
 
+// Flies until the follower commits to the touchdown (its yaw left free) and returns that tick's
+// outputs; in: that tick's inputs. The scene is not stepped past the commit.
+FollowerLogic::Outputs fly_to_commit(FollowerLogic& f, Scene& s, FollowerLogic::Inputs& in) {
+    FollowerLogic::Outputs out;
+    for (int k = 0; k < 50 * 120 && !out.yaw_free; ++k) {
+        in = s.inputs();
+        out = f.update(in);
+        if (!out.yaw_free) s.step(out, 0.02f);
+    }
+    return out;
+}
+
 }  // namespace
 
 TEST(Follower, SearchApproachFollowDescendLandDone) {
@@ -345,13 +357,8 @@ TEST(Follower, CommittedFliesOntoTheBedAsItWasAtTheCommit) {
         Scene s;
         s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
         f.start(s.now);
-        FollowerLogic::Outputs out;
         FollowerLogic::Inputs in;
-        for (int k = 0; k < 50 * 120 && !out.yaw_free; ++k) {
-            in = s.inputs();
-            out = f.update(in);
-            if (!out.yaw_free) s.step(out, 0.02f);
-        }
+        FollowerLogic::Outputs out = fly_to_commit(f, s, in);
         ASSERT_TRUE(out.yaw_free) << dead_reckoning;
         const Eigen::Vector2f p_c = in.target.track.position.head<2>();
         const Eigen::Vector2f v_c = in.target.track.velocity.head<2>();
@@ -392,16 +399,14 @@ TEST(Follower, CommittedDeadReckoningTakesBackAKnockAtTheCommit) {
         Scene s;
         s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
         f.start(s.now);
-        bool knocked = false;
-        for (int k = 0; k < 50 * 120 && f.state() != State::Done && !s.landed; ++k) {
-            const FollowerLogic::Outputs out = f.update(s.inputs());
-            if (out.yaw_free && !knocked) {
-                s.v.x() += 0.5f;
-                knocked = true;
-            }
+        FollowerLogic::Inputs in;
+        FollowerLogic::Outputs out = fly_to_commit(f, s, in);
+        ASSERT_TRUE(out.yaw_free);
+        s.v.x() += 0.5f;  // the knock
+        for (int k = 0; k < 50 * 10 && !s.landed; ++k) {
             s.step(out, 0.02f);
+            out = f.update(s.inputs());
         }
-        ASSERT_TRUE(knocked);
         ASSERT_TRUE(s.landed);
         offset[i] = (s.p.head<2>() - s.truck.head<2>()).norm();
     }
