@@ -122,6 +122,17 @@ FollowerLogic::Outputs fly_to_commit(FollowerLogic& f, Scene& s, FollowerLogic::
     return out;
 }
 
+// A follower with FOL_COMMIT_DR on or off over a truck driving straight at 4 m/s, flown to its
+// commit (fly_to_commit).
+FollowerLogic::Outputs commit_over_truck(bool dead_reckoning, FollowerLogic& f, Scene& s, FollowerLogic::Inputs& in) {
+    FollowerLogic::Config c;
+    c.commit_dead_reckoning = dead_reckoning;
+    f.configure(c);
+    s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
+    f.start(s.now);
+    return fly_to_commit(f, s, in);
+}
+
 }  // namespace
 
 TEST(Follower, SearchApproachFollowDescendLandDone) {
@@ -350,15 +361,10 @@ TEST(Follower, LandingCommittedLowOverTheBed) {
 // it). FOL_COMMIT_DR 0 keeps the vehicle's own velocity instead.
 TEST(Follower, CommittedFliesOntoTheBedAsItWasAtTheCommit) {
     for (bool dead_reckoning : {true, false}) {
-        FollowerLogic::Config c;
-        c.commit_dead_reckoning = dead_reckoning;
         FollowerLogic f;
-        f.configure(c);
         Scene s;
-        s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
-        f.start(s.now);
         FollowerLogic::Inputs in;
-        FollowerLogic::Outputs out = fly_to_commit(f, s, in);
+        FollowerLogic::Outputs out = commit_over_truck(dead_reckoning, f, s, in);
         ASSERT_TRUE(out.yaw_free) << dead_reckoning;
         const Eigen::Vector2f p_c = in.target.track.position.head<2>();
         const Eigen::Vector2f v_c = in.target.track.velocity.head<2>();
@@ -392,15 +398,10 @@ TEST(Follower, CommittedFliesOntoTheBedAsItWasAtTheCommit) {
 TEST(Follower, CommittedDeadReckoningTakesBackAKnockAtTheCommit) {
     float offset[2] = {0.f, 0.f};
     for (int i = 0; i < 2; ++i) {
-        FollowerLogic::Config c;
-        c.commit_dead_reckoning = i == 0;
         FollowerLogic f;
-        f.configure(c);
         Scene s;
-        s.truck_v = Eigen::Vector3f(0.f, 4.f, 0.f);
-        f.start(s.now);
         FollowerLogic::Inputs in;
-        FollowerLogic::Outputs out = fly_to_commit(f, s, in);
+        FollowerLogic::Outputs out = commit_over_truck(i == 0, f, s, in);
         ASSERT_TRUE(out.yaw_free);
         s.v.x() += 0.5f;  // the knock
         for (int k = 0; k < 50 * 10 && !s.landed; ++k) {
